@@ -11,22 +11,48 @@ namespace auv::core::math {
 inline constexpr Real kPi = R(3.14159265358979323846);
 inline constexpr Real kTwoPi = R(6.28318530717958647692);
 
-inline Real sin(Real x) { return std::sin(x); }
-inline Real cos(Real x) { return std::cos(x); }
-inline Real atan(Real x) { return std::atan(x); }
-inline Real atan2(Real y, Real x) { return std::atan2(y, x); }
-inline Real sqrt(Real x) { return std::sqrt(x); }
-inline Real exp(Real x) { return std::exp(x); }
-inline Real abs(Real x) { return std::fabs(x); }
-inline bool is_finite(Real x) { return std::isfinite(x); }
+inline Real sin(Real x) {
+  return std::sin(x);
+}
+inline Real cos(Real x) {
+  return std::cos(x);
+}
+inline Real atan(Real x) {
+  return std::atan(x);
+}
+inline Real atan2(Real y, Real x) {
+  return std::atan2(y, x);
+}
+inline Real sqrt(Real x) {
+  return std::sqrt(x);
+}
+inline Real exp(Real x) {
+  return std::exp(x);
+}
+inline Real abs(Real x) {
+  return std::fabs(x);
+}
+inline bool is_finite(Real x) {
+  return std::isfinite(x);
+}
 
-constexpr Real min(Real a, Real b) { return a < b ? a : b; }
-constexpr Real max(Real a, Real b) { return a > b ? a : b; }
-constexpr Real clamp(Real x, Real lo, Real hi) { return x < lo ? lo : (x > hi ? hi : x); }
-constexpr Real square(Real x) { return x * x; }
+constexpr Real min(Real a, Real b) {
+  return a < b ? a : b;
+}
+constexpr Real max(Real a, Real b) {
+  return a > b ? a : b;
+}
+constexpr Real clamp(Real x, Real lo, Real hi) {
+  return x < lo ? lo : (x > hi ? hi : x);
+}
+constexpr Real square(Real x) {
+  return x * x;
+}
 
 /// -1, 0 or +1.
-constexpr Real sign(Real x) { return x > R(0) ? R(1) : (x < R(0) ? R(-1) : R(0)); }
+constexpr Real sign(Real x) {
+  return x > R(0) ? R(1) : (x < R(0) ? R(-1) : R(0));
+}
 
 /// Wraps an angle [rad] into (-pi, pi].
 Real wrap_pi(Real angle_rad);

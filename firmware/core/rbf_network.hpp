@@ -79,7 +79,8 @@ class RbfNetwork {
   /// then projection onto |W| <= weight_bound.
   void adapt(const Basis& phi, Real signal, Real gain, Real leakage, Real dt_s) {
     for (std::size_t i = 0; i < kNodes; ++i) {
-      const Real rate = gain * (phi[i] * signal - leakage * (weights_[i] - config_.initial_weights[i]));
+      const Real rate =
+          gain * (phi[i] * signal - leakage * (weights_[i] - config_.initial_weights[i]));
       weights_[i] += rate * dt_s;
     }
     project();

@@ -10,6 +10,8 @@ using Real = float;
 
 /// Real from a compile-time literal, written once so that a fixed-point Real can
 /// intercept the conversion: `R(2.5)`.
-constexpr Real R(double value) { return static_cast<Real>(value); }
+constexpr Real R(double value) {
+  return static_cast<Real>(value);
+}
 
 }  // namespace auv::core

@@ -1,7 +1,8 @@
 // Maths facade: angle wrapping into (-pi, pi], guarded division.
-#include <CppUTest/TestHarness.h>
-
 #include "firmware/core/math.hpp"
+
+// CppUTest last: its leak-detection macros redefine new.
+#include <CppUTest/TestHarness.h>
 
 using auv::core::R;
 namespace m = auv::core::math;

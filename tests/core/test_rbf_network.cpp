@@ -1,13 +1,14 @@
 // RbfNetwork: basis values, output, adaptation direction, leakage, projection, grid centres.
-#include <CppUTest/TestHarness.h>
-
 #include <cmath>
 
 #include "firmware/core/rbf_network.hpp"
 
+// CppUTest last: its leak-detection macros redefine new.
+#include <CppUTest/TestHarness.h>
+
 using auv::core::R;
-using auv::core::Real;
 using auv::core::RbfNetwork;
+using auv::core::Real;
 
 namespace {
 using Net1 = RbfNetwork<1, 3>;
@@ -44,7 +45,8 @@ TEST(RbfNetwork, AdaptationMovesOutputTowardsSignalSign) {
   net.adapt(phi, R(1), R(2), R(0), R(0.1));
   // dW = gain * phi * signal * dt, so the output is gain*dt*|phi|^2 > 0.
   Real expected = 0;
-  for (const Real p : phi) expected += R(0.2) * p * p;
+  for (const Real p : phi)
+    expected += R(0.2) * p * p;
   DOUBLES_EQUAL(expected, net.output(phi), 1e-6);
 }
 
@@ -61,7 +63,8 @@ TEST(RbfNetwork, LeakagePullsWeightsBackToInitial) {
 TEST(RbfNetwork, ProjectionKeepsWeightsInsideBound) {
   Net1 net(three_nodes());
   const auto phi = net.basis({R(0)});
-  for (int k = 0; k < 1000; ++k) net.adapt(phi, R(100), R(10), R(0), R(0.1));
+  for (int k = 0; k < 1000; ++k)
+    net.adapt(phi, R(100), R(10), R(0), R(0.1));
   DOUBLES_EQUAL(10.0, net.weight_norm(), 1e-4);
 }
 

@@ -1,0 +1,23 @@
+// auv-sim: the host test bench. Subcommands: maneuver (open loop).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "host_sim/cli/maneuver_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"auv-sim: 6-DOF NPS AUV II simulator and test bench for the AUV autopilot"};
+  app.require_subcommand(1);
+  const auto run_maneuver = auv::sim::cli::add_maneuver_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message naming the problem
+    return 2;
+  }
+  if (app.got_subcommand("maneuver")) {
+    return run_maneuver();
+  }
+  return 2;
+}

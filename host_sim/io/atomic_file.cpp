@@ -1,0 +1,39 @@
+// AtomicFile: temporary file + rename.
+#include "host_sim/io/atomic_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace auv::sim {
+
+namespace {
+std::string temp_path_for(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".partial")).string();
+}
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temp_path_(temp_path_for(path_)), stream_(temp_path_) {}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    stream_.close();
+    std::remove(temp_path_.c_str());
+  }
+}
+
+bool AtomicFile::commit() {
+  stream_.flush();
+  if (!stream_) {
+    return false;
+  }
+  stream_.close();
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    return false;
+  }
+  committed_ = true;
+  return true;
+}
+
+}  // namespace auv::sim

@@ -1,0 +1,50 @@
+// Actuators as the firmware commands them: two propellers [rpm], rudder and stern plane
+// [rad] (the paper's vehicle has no bow planes). Each follows its command through a
+// first-order lag (time constant 0.1 s); the fins also have a slew-rate limit.
+//
+// Sign conventions (from the NPS AUV II derivatives, docs/vehicle-model.md):
+//   positive rudder       -> yaw moment negative -> the vehicle turns to port;
+//   positive stern plane  -> pitch moment negative (nose down) -> the vehicle dives.
+#pragma once
+
+#include <numbers>
+
+namespace auv::sim {
+
+struct ActuatorCommand {
+  double rudder_rad = 0.0;
+  double stern_rad = 0.0;
+  double rpm_port = 0.0;
+  double rpm_stbd = 0.0;
+};
+
+/// The actuators' actual positions and speeds (part of the plant state).
+struct ActuatorState {
+  double rudder_rad = 0.0;
+  double stern_rad = 0.0;
+  double rpm_port = 0.0;
+  double rpm_stbd = 0.0;
+};
+
+inline constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+/// Propeller limit of the default plant: 2450 rpm gives the paper's 3.08 m/s top speed.
+inline constexpr double kPaperPropLimitRpm = 2450.0;
+/// The published NPS AUV II limit (top speed 1.885 m/s).
+inline constexpr double kStockPropLimitRpm = 1500.0;
+
+struct ActuatorLimits {
+  double fin_limit_rad = 20.0 * kDegToRad;
+  double fin_rate_limit_radps = 30.0 * kDegToRad;
+  double prop_limit_rpm = kPaperPropLimitRpm;
+  double time_constant_s = 0.1;
+};
+
+/// The command after amplitude saturation.
+ActuatorCommand saturate(const ActuatorCommand& cmd, const ActuatorLimits& lim);
+
+/// d/dt of the actuator state for a (saturated) command.
+ActuatorState actuator_rates(const ActuatorState& state, const ActuatorCommand& saturated_cmd,
+                             const ActuatorLimits& lim);
+
+}  // namespace auv::sim
