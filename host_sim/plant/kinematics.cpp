@@ -14,25 +14,39 @@ Mat3 skew(const Vec3& a) {
   return s;
 }
 
-Mat3 rotation_body_to_ned(double phi_rad, double theta_rad, double psi_rad) {
-  const double cphi = std::cos(phi_rad), sphi = std::sin(phi_rad);
-  const double cth = std::cos(theta_rad), sth = std::sin(theta_rad);
-  const double cpsi = std::cos(psi_rad), spsi = std::sin(psi_rad);
+AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad)
+    : sphi(std::sin(phi_rad)),
+      cphi(std::cos(phi_rad)),
+      sth(std::sin(theta_rad)),
+      cth(std::cos(theta_rad)),
+      spsi(std::sin(psi_rad)),
+      cpsi(std::cos(psi_rad)) {}
+
+Mat3 rotation_body_to_ned(const AttitudeTrig& a) {
   Mat3 r;
-  r << cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth, spsi * cth,
-      cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi,  //
-      -sth, cth * sphi, cth * cphi;
+  r << a.cpsi * a.cth, -a.spsi * a.cphi + a.cpsi * a.sth * a.sphi,
+      a.spsi * a.sphi + a.cpsi * a.cphi * a.sth,  //
+      a.spsi * a.cth, a.cpsi * a.cphi + a.sphi * a.sth * a.spsi,
+      -a.cpsi * a.sphi + a.sth * a.spsi * a.cphi,  //
+      -a.sth, a.cth * a.sphi, a.cth * a.cphi;
   return r;
 }
 
-Mat3 euler_rate_transform(double phi_rad, double theta_rad) {
-  const double cphi = std::cos(phi_rad), sphi = std::sin(phi_rad);
-  const double cth = std::cos(theta_rad), tth = std::tan(theta_rad);
+Mat3 rotation_body_to_ned(double phi_rad, double theta_rad, double psi_rad) {
+  return rotation_body_to_ned(AttitudeTrig(phi_rad, theta_rad, psi_rad));
+}
+
+Mat3 euler_rate_transform(const AttitudeTrig& a) {
+  const double tth = a.sth / a.cth;
   Mat3 t;
-  t << 1.0, sphi * tth, cphi * tth,  //
-      0.0, cphi, -sphi,              //
-      0.0, sphi / cth, cphi / cth;
+  t << 1.0, a.sphi * tth, a.cphi * tth,  //
+      0.0, a.cphi, -a.sphi,              //
+      0.0, a.sphi / a.cth, a.cphi / a.cth;
   return t;
+}
+
+Mat3 euler_rate_transform(double phi_rad, double theta_rad) {
+  return euler_rate_transform(AttitudeTrig(phi_rad, theta_rad, 0.0));
 }
 
 Mat6 kinematics_jacobian(const Vec6& eta) {

@@ -53,7 +53,8 @@ void Plant::reset(const PlantState& state) {
 PlantRates Plant::rates(const PlantState& s, const ActuatorCommand& saturated_cmd,
                         const Vec3& current_ned) const {
   const VehicleParams& p = config_.vehicle;
-  const Mat3 r = rotation_body_to_ned(s.eta(3), s.eta(4), s.eta(5));
+  const AttitudeTrig trig(s.eta(3), s.eta(4), s.eta(5));
+  const Mat3 r = rotation_body_to_ned(trig);
   const Vec3 nu_c = r.transpose() * current_ned;
   Vec6 nu_r = s.nu;
   nu_r.head<3>() -= nu_c;
@@ -64,11 +65,13 @@ PlantRates Plant::rates(const PlantState& s, const ActuatorCommand& saturated_cm
 
   const Vec6 tau = velocity_forces(p, nu_r) + control_forces(p, nu_r, s.act) +
                    cross_flow_drag(p, nu_r) - rigid_body_coriolis(mass_rb_, s.nu) * s.nu -
-                   restoring_forces(p, s.eta(3), s.eta(4)) + mass_a_ * nu_c_dot;
+                   restoring_forces(p, trig) + mass_a_ * nu_c_dot;
 
   PlantRates out;
   out.nu_dot = mass_inverse_ * tau;
-  out.eta_dot = kinematics_jacobian(s.eta) * s.nu;
+  // eta_dot = J(eta) nu, reusing R (kinematics_jacobian() would recompute it).
+  out.eta_dot.head<3>() = r * s.nu.head<3>();
+  out.eta_dot.tail<3>() = euler_rate_transform(trig) * s.nu.tail<3>();
   out.act_dot = actuator_rates(s.act, saturated_cmd, config_.limits);
   return out;
 }

@@ -53,9 +53,12 @@ Mat6 rigid_body_coriolis(const Mat6& m_rb, const Vec6& nu) {
 }
 
 Vec6 restoring_forces(const VehicleParams& p, double phi_rad, double theta_rad) {
+  return restoring_forces(p, AttitudeTrig(phi_rad, theta_rad, 0.0));
+}
+
+Vec6 restoring_forces(const VehicleParams& p, const AttitudeTrig& a) {
   const double w = p.weight_n, b = p.buoyancy_n;
-  const double sphi = std::sin(phi_rad), cphi = std::cos(phi_rad);
-  const double sth = std::sin(theta_rad), cth = std::cos(theta_rad);
+  const double sphi = a.sphi, cphi = a.cphi, sth = a.sth, cth = a.cth;
   const double xw = p.cg_m[0] * w - p.cb_m[0] * b;
   const double yw = p.cg_m[1] * w - p.cb_m[1] * b;
   const double zw = p.cg_m[2] * w - p.cb_m[2] * b;

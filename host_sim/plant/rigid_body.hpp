@@ -9,6 +9,7 @@
 #pragma once
 
 #include "host_sim/plant/eigen_types.hpp"
+#include "host_sim/plant/kinematics.hpp"
 #include "host_sim/plant/vehicle_params.hpp"
 
 namespace auv::sim {
@@ -21,5 +22,6 @@ Mat6 rigid_body_coriolis(const Mat6& m_rb, const Vec6& nu);
 
 /// g(eta), on the left-hand side of M nu_dot + C nu + D nu + g = tau.
 Vec6 restoring_forces(const VehicleParams& p, double phi_rad, double theta_rad);
+Vec6 restoring_forces(const VehicleParams& p, const AttitudeTrig& a);
 
 }  // namespace auv::sim
