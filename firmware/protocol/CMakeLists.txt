@@ -1,0 +1,13 @@
+# firmware/protocol: the CAN message set (table, fixed-point codec, E2E counter and CRC,
+# receive checks). Shared by the firmware node and the host simulator; depends on nothing
+# but the C++ standard library (no firmware/core).
+add_library(auv_protocol STATIC
+  crc8.cpp
+  e2e.cpp
+  rx_checker.cpp
+  signal_codec.cpp
+  table_checks.cpp
+  static_checks.cpp)
+target_include_directories(auv_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(auv_protocol PUBLIC cxx_std_20)
+auv_firmware_target(auv_protocol)

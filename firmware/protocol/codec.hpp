@@ -1,0 +1,147 @@
+// Typed codec: encode(message struct, counter) -> frame, decode(frame) -> message struct.
+//
+//   const Encoded e = encode(NavPosition{.north_m = 12.5f, .east_m = -3.0f, .valid = true}, c);
+//   if (e.saturated()) { ... a value was limited to its range ... }
+//   const Decoded<NavPosition> d = decode<NavPosition>(frame);
+//   if (d.ok()) { use(d.message); }
+//
+// decode checks everything that one frame can show (id, DLC, CRC, ranges); the counter
+// sequence needs history and is RxChecker's job.
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <type_traits>
+
+#include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/e2e.hpp"
+#include "firmware/protocol/messages.hpp"
+#include "firmware/protocol/signal_codec.hpp"
+#include "firmware/protocol/status.hpp"
+#include "firmware/protocol/table.hpp"
+
+namespace auv::protocol {
+
+template <class M>
+concept WireMessage = requires(M& m) {
+  { M::kId } -> std::convertible_to<std::uint16_t>;
+  M::visit(m, [](auto&) {});
+};
+
+namespace codec_detail {
+
+template <class T>
+constexpr double to_value(const T& field) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return field ? 1.0 : 0.0;
+  } else if constexpr (std::is_enum_v<T>) {
+    return static_cast<double>(static_cast<std::underlying_type_t<T>>(field));
+  } else {
+    return static_cast<double>(field);
+  }
+}
+
+/// Contract: value came out of a range-checked frame, so it fits T.
+template <class T>
+constexpr void from_value(double value, T& field) {
+  if constexpr (std::is_same_v<T, bool>) {
+    field = value != 0.0;
+  } else if constexpr (std::is_enum_v<T>) {
+    field = static_cast<T>(static_cast<std::underlying_type_t<T>>(value));
+  } else {
+    field = static_cast<T>(value);
+  }
+}
+
+/// A field type suits a signal: bool <-> one bit, enum <-> labelled integer, integer <->
+/// unscaled integer whose range fits, float <-> anything numeric.
+template <class T>
+constexpr bool field_suits(const Signal& s) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return s.length == 1 && s.kind == SignalKind::Unsigned;
+  } else if constexpr (std::is_enum_v<T>) {
+    using U = std::underlying_type_t<T>;
+    return !s.values.empty() && s.factor == 1.0 && s.offset == 0.0 && s.min >= 0.0 &&
+           s.max <= static_cast<double>(std::numeric_limits<U>::max());
+  } else if constexpr (std::is_integral_v<T>) {
+    return s.kind == SignalKind::Unsigned && s.factor == 1.0 && s.offset == 0.0 && s.min >= 0.0 &&
+           s.max <= static_cast<double>(std::numeric_limits<T>::max());
+  } else {
+    return std::is_same_v<T, float>;
+  }
+}
+
+}  // namespace codec_detail
+
+/// The table entry of a message type.
+template <WireMessage M>
+[[nodiscard]] constexpr const Message& spec_of() {
+  constexpr std::size_t index = message_index(M::kId);
+  static_assert(index < kMessageCount, "message type has no table entry");
+  return kMessages[index];
+}
+
+/// Compile-time check that M's visit() walks the table's signals: same count, suitable types.
+template <WireMessage M>
+[[nodiscard]] constexpr bool fields_match_table() {
+  const Message& spec = spec_of<M>();
+  M m{};
+  std::size_t count = 0;
+  bool suits = true;
+  M::visit(m, [&](auto& field) {
+    using T = std::remove_cvref_t<decltype(field)>;
+    suits =
+        suits && count < spec.signals.size() && codec_detail::field_suits<T>(spec.signals[count]);
+    ++count;
+  });
+  return suits && count == spec.signals.size();
+}
+
+/// All values of a message in table order.
+template <WireMessage M>
+[[nodiscard]] constexpr SignalValues to_values(const M& message) {
+  SignalValues values{};
+  std::size_t i = 0;
+  M::visit(message, [&](const auto& field) { values[i++] = codec_detail::to_value(field); });
+  return values;
+}
+
+template <WireMessage M>
+[[nodiscard]] Encoded encode(const M& message, std::uint8_t counter) {
+  static_assert(fields_match_table<M>(), "visit() does not match the table's signals");
+  const SignalValues values = to_values(message);
+  const Message& spec = spec_of<M>();
+  return pack(spec, std::span<const double>(values).first(spec.signals.size()), counter);
+}
+
+template <WireMessage M>
+struct [[nodiscard]] Decoded {
+  RxStatus status = RxStatus::UnknownId;
+  M message{};               ///< meaningful only when ok()
+  std::uint8_t counter = 0;  ///< E2E counter of the frame
+  [[nodiscard]] bool ok() const { return status == RxStatus::Ok; }
+};
+
+template <WireMessage M>
+[[nodiscard]] Decoded<M> decode(const CanFrame& frame) {
+  static_assert(fields_match_table<M>(), "visit() does not match the table's signals");
+  Decoded<M> out;
+  if (frame.id != M::kId) {
+    return out;
+  }
+  out.status = verify(frame);
+  if (out.status != RxStatus::Ok) {
+    return out;
+  }
+  SignalValues values{};
+  unpack(spec_of<M>(), frame, values);
+  std::size_t i = 0;
+  M::visit(out.message, [&](auto& field) { codec_detail::from_value(values[i++], field); });
+  out.counter = e2e::counter_of(frame);
+  return out;
+}
+
+}  // namespace auv::protocol

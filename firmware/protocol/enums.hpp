@@ -1,0 +1,37 @@
+// Enumerated signal values shared by the table (DBC labels) and the typed messages.
+#pragma once
+
+#include <cstdint>
+
+namespace auv::protocol {
+
+/// Mode the node reports in NODE_STATUS.
+enum class NodeMode : std::uint8_t { Boot = 0, Idle = 1, Run = 2, Abort = 3, Failsafe = 4 };
+
+/// Mode an operator asks for in CMD_MODE (the same numbers as NodeMode).
+enum class ModeRequest : std::uint8_t { Idle = 1, Run = 2, Abort = 3 };
+
+/// Which command a CMD_ACK answers.
+enum class CommandKind : std::uint8_t { Mode = 0, Path = 1, Param = 2 };
+
+/// Outcome of a command, echoed in CMD_ACK.
+enum class AckResult : std::uint8_t {
+  Accepted = 0,
+  RejectedInMode = 1,   ///< not allowed in the current mode
+  UnknownId = 2,        ///< no such path or parameter
+  ValueOutOfRange = 3,  ///< the value is outside the parameter's bounds
+};
+
+/// Bits of NODE_STATUS.fault_bits. The node owns their meaning; these are the assignments.
+namespace fault {
+inline constexpr std::uint8_t kNavStale = 1u << 0;       ///< navigation older than allowed
+inline constexpr std::uint8_t kNavInvalid = 1u << 1;     ///< a nav frame says valid = 0
+inline constexpr std::uint8_t kRxErrors = 1u << 2;       ///< frames rejected since last status
+inline constexpr std::uint8_t kOverrun = 1u << 3;        ///< a tick missed its deadline
+inline constexpr std::uint8_t kBusOff = 1u << 4;         ///< the CAN controller went bus-off
+inline constexpr std::uint8_t kTxFailed = 1u << 5;       ///< a frame could not be sent
+inline constexpr std::uint8_t kActuatorLimit = 1u << 6;  ///< a command was saturated
+inline constexpr std::uint8_t kFailsafe = 1u << 7;       ///< failsafe outputs are active
+}  // namespace fault
+
+}  // namespace auv::protocol

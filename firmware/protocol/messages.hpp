@@ -1,0 +1,254 @@
+// Typed messages: one struct per table entry, fields in SI units named with their unit.
+//
+// Each struct names its CAN id (kId) and lists its fields in table order in visit(); the
+// codec (codec.hpp) moves them through the table's scaling, and checks at compile time that
+// the fields match the table's signals in number and kind. Defaults are valid wire values.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/protocol/enums.hpp"
+#include "firmware/protocol/table.hpp"
+
+namespace auv::protocol {
+
+// ---- operator -> node ---------------------------------------------------------------
+
+struct CmdMode {
+  static constexpr std::uint16_t kId = ids::kCmdMode;
+  ModeRequest mode = ModeRequest::Idle;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.mode);
+  }
+};
+
+struct CmdPath {
+  static constexpr std::uint16_t kId = ids::kCmdPath;
+  std::uint8_t path_id = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.path_id);
+  }
+};
+
+struct CmdParam {
+  static constexpr std::uint16_t kId = ids::kCmdParam;
+  std::uint8_t param_id = 0;
+  float value = 0.0f;  ///< [the parameter's unit]
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.param_id);
+    f(m.value);
+  }
+};
+
+struct CmdAck {
+  static constexpr std::uint16_t kId = ids::kCmdAck;
+  AckResult result = AckResult::Accepted;
+  CommandKind command = CommandKind::Mode;
+  std::uint8_t command_counter = 0;  ///< E2E counter of the answered frame
+  std::uint8_t argument = 0;         ///< requested mode, path id or param id
+  float value = 0.0f;                ///< parameter value as applied
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.result);
+    f(m.command);
+    f(m.command_counter);
+    f(m.argument);
+    f(m.value);
+  }
+};
+
+// ---- simulator (vehicle sensors) -> node ------------------------------------------------
+
+struct Sync {
+  static constexpr std::uint16_t kId = ids::kSync;
+  std::uint32_t tick = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.tick);
+  }
+};
+
+struct NavPosition {
+  static constexpr std::uint16_t kId = ids::kNavPosition;
+  float north_m = 0.0f;  ///< [m] local NED, from the mission origin
+  float east_m = 0.0f;   ///< [m]
+  bool valid = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.valid);
+    f(m.north_m);
+    f(m.east_m);
+  }
+};
+
+struct NavDepth {
+  static constexpr std::uint16_t kId = ids::kNavDepth;
+  float depth_m = 0.0f;  ///< [m] down positive
+  bool valid = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.valid);
+    f(m.depth_m);
+  }
+};
+
+struct NavAttitude {
+  static constexpr std::uint16_t kId = ids::kNavAttitude;
+  float roll_rad = 0.0f;   ///< [rad] (-pi, pi]
+  float pitch_rad = 0.0f;  ///< [rad] [-pi/2, pi/2], nose up positive
+  float yaw_rad = 0.0f;    ///< [rad] (-pi, pi], from north, clockwise
+  bool valid = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.valid);
+    f(m.roll_rad);
+    f(m.pitch_rad);
+    f(m.yaw_rad);
+  }
+};
+
+struct NavBodyVelocity {
+  static constexpr std::uint16_t kId = ids::kNavBodyVelocity;
+  float u_mps = 0.0f;  ///< [m/s] surge
+  float v_mps = 0.0f;  ///< [m/s] sway
+  float w_mps = 0.0f;  ///< [m/s] heave
+  bool valid = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.valid);
+    f(m.u_mps);
+    f(m.v_mps);
+    f(m.w_mps);
+  }
+};
+
+struct NavBodyRates {
+  static constexpr std::uint16_t kId = ids::kNavBodyRates;
+  float p_rps = 0.0f;  ///< [rad/s] roll rate
+  float q_rps = 0.0f;  ///< [rad/s] pitch rate
+  float r_rps = 0.0f;  ///< [rad/s] yaw rate
+  bool valid = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.valid);
+    f(m.p_rps);
+    f(m.q_rps);
+    f(m.r_rps);
+  }
+};
+
+struct NavGroundVelocity {
+  static constexpr std::uint16_t kId = ids::kNavGroundVelocity;
+  float north_mps = 0.0f;  ///< [m/s]
+  float east_mps = 0.0f;   ///< [m/s]
+  float down_mps = 0.0f;   ///< [m/s]
+  bool valid = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.valid);
+    f(m.north_mps);
+    f(m.east_mps);
+    f(m.down_mps);
+  }
+};
+
+// ---- node -> simulator (actuator nodes, operator) ------------------------------------------
+
+struct ActCommand {
+  static constexpr std::uint16_t kId = ids::kActCommand;
+  float port_rpm = 0.0f;         ///< [rpm]
+  float starboard_rpm = 0.0f;    ///< [rpm]
+  float rudder_rad = 0.0f;       ///< [rad]
+  float stern_plane_rad = 0.0f;  ///< [rad]
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.port_rpm);
+    f(m.starboard_rpm);
+    f(m.rudder_rad);
+    f(m.stern_plane_rad);
+  }
+};
+
+struct NodeStatus {
+  static constexpr std::uint16_t kId = ids::kNodeStatus;
+  NodeMode mode = NodeMode::Boot;
+  std::uint8_t fault_bits = 0;  ///< fault::k* bits
+  std::uint32_t cycle_time_us = 0;
+  std::uint32_t max_cycle_time_us = 0;
+  std::uint32_t overruns = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.mode);
+    f(m.fault_bits);
+    f(m.cycle_time_us);
+    f(m.max_cycle_time_us);
+    f(m.overruns);
+  }
+};
+
+struct NodeRxErrors {
+  static constexpr std::uint16_t kId = ids::kNodeRxErrors;
+  std::uint32_t wrong_dlc = 0;
+  std::uint32_t bad_crc = 0;
+  std::uint32_t repeated_counter = 0;
+  std::uint32_t skipped_counter = 0;
+  std::uint32_t out_of_range = 0;
+  std::uint32_t unknown_id = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.wrong_dlc);
+    f(m.bad_crc);
+    f(m.repeated_counter);
+    f(m.skipped_counter);
+    f(m.out_of_range);
+    f(m.unknown_id);
+  }
+};
+
+struct TlmTracking {
+  static constexpr std::uint16_t kId = ids::kTlmTracking;
+  float cross_track_m = 0.0f;     ///< [m]
+  float vertical_track_m = 0.0f;  ///< [m]
+  float speed_error_mps = 0.0f;   ///< [m/s]
+  bool port_saturated = false;
+  bool starboard_saturated = false;
+  bool rudder_saturated = false;
+  bool stern_plane_saturated = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.port_saturated);
+    f(m.starboard_saturated);
+    f(m.rudder_saturated);
+    f(m.stern_plane_saturated);
+    f(m.cross_track_m);
+    f(m.vertical_track_m);
+    f(m.speed_error_mps);
+  }
+};
+
+struct TlmAdaptive {
+  static constexpr std::uint16_t kId = ids::kTlmAdaptive;
+  float speed_weight_norm = 0.0f;
+  float diving_weight_norm = 0.0f;
+  float steering_weight_norm = 0.0f;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.speed_weight_norm);
+    f(m.diving_weight_norm);
+    f(m.steering_weight_norm);
+  }
+};
+
+struct TlmSteering {
+  static constexpr std::uint16_t kId = ids::kTlmSteering;
+  float b_hat = 0.0f;  ///< [1/s^2] rudder effectiveness estimate
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.b_hat);
+  }
+};
+
+}  // namespace auv::protocol

@@ -1,0 +1,79 @@
+// The vocabulary of the message table: nodes, signals, messages, and what follows from a
+// signal's description (its raw range). No values live here; table.hpp holds them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace auv::protocol {
+
+/// Bus participants. SIM stands for everything that is not the autopilot: on a vehicle the
+/// navigation unit, the propeller and fin nodes and the operator's link.
+enum class Node : std::uint8_t { Autopilot, Sim };
+
+enum class SignalKind : std::uint8_t {
+  Unsigned,  ///< raw is an unsigned integer, physical = raw * factor + offset
+  Signed,    ///< raw is two's complement, physical = raw * factor + offset
+  Float32,   ///< raw is an IEEE-754 binary32 (length 32, factor 1, offset 0)
+};
+
+/// A label for one raw value of an enumerated signal (DBC VAL_).
+struct ValueName {
+  std::int64_t raw;
+  std::string_view name;
+};
+
+struct Signal {
+  std::string_view name;   ///< DBC signal name; equals the field name of the typed struct
+  std::uint8_t start_bit;  ///< least significant bit, Intel numbering
+  std::uint8_t length;     ///< bits, 1..32
+  SignalKind kind;
+  double factor;          ///< physical units per raw step (> 0)
+  double offset;          ///< physical value of raw 0
+  double min;             ///< smallest valid physical value
+  double max;             ///< largest valid physical value
+  std::string_view unit;  ///< SI unit as written in the DBC
+  std::string_view comment;
+  std::span<const ValueName> values;  ///< labels of an enumerated signal, else empty
+};
+
+struct Message {
+  std::uint16_t id;       ///< 11-bit CAN identifier; lower wins arbitration
+  std::string_view name;  ///< DBC message name
+  std::uint8_t dlc;       ///< fixed data length, bytes
+  Node sender;
+  Node receiver;
+  std::uint16_t period_ms;          ///< 0: sent on event
+  std::span<const Signal> signals;  ///< payload signals, ascending start bit (header excluded)
+  std::string_view comment;
+};
+
+/// Most payload signals one message may have (bounds the per-message value arrays).
+inline constexpr std::size_t kMaxSignals = 16;
+
+/// Physical value -> raw step count; round half away from zero. Contract: |x| < 2^62.
+[[nodiscard]] constexpr std::int64_t round_to_int(double x) {
+  return x < 0.0 ? -static_cast<std::int64_t>(-x + 0.5) : static_cast<std::int64_t>(x + 0.5);
+}
+
+/// The raw values a signal's bits can hold (Float32: the bit patterns).
+[[nodiscard]] constexpr std::int64_t representable_min(const Signal& s) {
+  return s.kind == SignalKind::Signed ? -(std::int64_t{1} << (s.length - 1u)) : 0;
+}
+[[nodiscard]] constexpr std::int64_t representable_max(const Signal& s) {
+  return s.kind == SignalKind::Signed ? (std::int64_t{1} << (s.length - 1u)) - 1
+                                      : (std::int64_t{1} << s.length) - 1;
+}
+
+/// The raw values that decode to [min, max]: the valid part of the representable range.
+/// Meaningless for Float32, whose validity is checked on the decoded value.
+[[nodiscard]] constexpr std::int64_t raw_min(const Signal& s) {
+  return round_to_int((s.min - s.offset) / s.factor);
+}
+[[nodiscard]] constexpr std::int64_t raw_max(const Signal& s) {
+  return round_to_int((s.max - s.offset) / s.factor);
+}
+
+}  // namespace auv::protocol

@@ -1,0 +1,252 @@
+// The message table: every CAN message and signal of the AUV bus, in one place.
+//
+// Everything else derives from it: the typed codec (codec.hpp), the receive checks
+// (rx_checker.hpp) and the DBC (host_sim/tools/auv-dbc -> docs/auv.dbc). table_checks.cpp
+// proves at compile time that it is consistent (ids, names, bit layout, ranges).
+//
+// Every frame starts with the E2E header (kHeaderSignals): byte 0 the CRC, the low nibble of
+// byte 1 the rolling counter; payload signals start at bit 12. Scaling choices and their
+// reasons are in docs/protocol.md.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string_view>
+
+#include "firmware/protocol/enums.hpp"
+#include "firmware/protocol/spec.hpp"
+
+namespace auv::protocol {
+
+/// Goes into every frame's data id (so into every CRC): peers of different versions reject
+/// each other's frames as bad CRC instead of misreading them.
+inline constexpr std::uint8_t kProtocolVersion = 1;
+
+namespace ids {
+inline constexpr std::uint16_t kCmdMode = 0x040;
+inline constexpr std::uint16_t kCmdPath = 0x041;
+inline constexpr std::uint16_t kCmdParam = 0x042;
+inline constexpr std::uint16_t kCmdAck = 0x048;
+inline constexpr std::uint16_t kSync = 0x080;
+inline constexpr std::uint16_t kActCommand = 0x100;
+inline constexpr std::uint16_t kNavPosition = 0x110;
+inline constexpr std::uint16_t kNavDepth = 0x111;
+inline constexpr std::uint16_t kNavAttitude = 0x112;
+inline constexpr std::uint16_t kNavBodyVelocity = 0x113;
+inline constexpr std::uint16_t kNavBodyRates = 0x114;
+inline constexpr std::uint16_t kNavGroundVelocity = 0x115;
+inline constexpr std::uint16_t kNodeStatus = 0x200;
+inline constexpr std::uint16_t kNodeRxErrors = 0x201;
+inline constexpr std::uint16_t kTlmTracking = 0x300;
+inline constexpr std::uint16_t kTlmAdaptive = 0x301;
+inline constexpr std::uint16_t kTlmSteering = 0x302;
+}  // namespace ids
+
+namespace table_detail {
+
+constexpr Signal scaled(std::string_view name, std::uint8_t start, std::uint8_t length,
+                        SignalKind kind, double factor, double offset, double min, double max,
+                        std::string_view unit, std::string_view comment) {
+  return Signal{name, start, length, kind, factor, offset, min, max, unit, comment, {}};
+}
+
+constexpr Signal flag(std::string_view name, std::uint8_t bit, std::string_view comment) {
+  return Signal{name, bit, 1, SignalKind::Unsigned, 1, 0, 0, 1, "", comment, {}};
+}
+
+/// An unsigned integer; valid raw range [min, max].
+constexpr Signal integer(std::string_view name, std::uint8_t start, std::uint8_t length, double min,
+                         double max, std::string_view unit, std::string_view comment,
+                         std::span<const ValueName> values = {}) {
+  return Signal{name, start, length, SignalKind::Unsigned, 1, 0, min, max, unit, comment, values};
+}
+
+constexpr Signal float32(std::string_view name, std::uint8_t start, std::string_view comment) {
+  constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+  return Signal{name, start, 32, SignalKind::Float32, 1, 0, -kFloatMax, kFloatMax, "", comment, {}};
+}
+
+constexpr SignalKind kS = SignalKind::Signed;
+constexpr SignalKind kU = SignalKind::Unsigned;
+
+}  // namespace table_detail
+
+// ---- E2E header, the same in every frame ----------------------------------------------
+inline constexpr auto kHeaderSignals = std::to_array<Signal>({
+    table_detail::integer("crc", 0, 8, 0, 255, "",
+                          "CRC-8 SAE J1850 as in AUTOSAR E2E profile 1: init 0x00, no final "
+                          "xor, over data id (0x1000 * version + CAN id, low byte first) and "
+                          "bytes 1..DLC-1"),
+    table_detail::integer("counter", 8, 4, 0, 15, "",
+                          "Rolling counter: +1 per frame of this id, 15 wraps to 0"),
+});
+inline constexpr std::uint8_t kPayloadStartBit = 12;
+
+// ---- enumerations -------------------------------------------------------------------
+inline constexpr auto kNodeModeNames =
+    std::to_array<ValueName>({{0, "BOOT"}, {1, "IDLE"}, {2, "RUN"}, {3, "ABORT"}, {4, "FAILSAFE"}});
+inline constexpr auto kModeRequestNames =
+    std::to_array<ValueName>({{1, "IDLE"}, {2, "RUN"}, {3, "ABORT"}});
+inline constexpr auto kCommandKindNames =
+    std::to_array<ValueName>({{0, "MODE"}, {1, "PATH"}, {2, "PARAM"}});
+inline constexpr auto kAckResultNames = std::to_array<ValueName>(
+    {{0, "ACCEPTED"}, {1, "REJECTED_IN_MODE"}, {2, "UNKNOWN_ID"}, {3, "VALUE_OUT_OF_RANGE"}});
+
+// ---- signals, per message, ascending start bit ------------------------------------------
+// clang-format off
+namespace table_detail {
+
+inline constexpr auto kCmdMode = std::to_array<Signal>({
+    integer("mode", 16, 8, 1, 3, "", "Requested mode", kModeRequestNames),
+});
+inline constexpr auto kCmdPath = std::to_array<Signal>({
+    integer("path_id", 16, 8, 0, 255, "", "Path to follow on the next run"),
+});
+inline constexpr auto kCmdParam = std::to_array<Signal>({
+    integer("param_id", 16, 8, 0, 255, "", "Parameter number (node's parameter list)"),
+    float32("value", 24, "New value, in the parameter's own unit"),
+});
+inline constexpr auto kCmdAck = std::to_array<Signal>({
+    integer("result", 12, 4, 0, 3, "", "Outcome of the command", kAckResultNames),
+    integer("command", 16, 4, 0, 2, "", "Which command is answered", kCommandKindNames),
+    integer("command_counter", 20, 4, 0, 15, "", "Counter of the answered command frame"),
+    integer("argument", 24, 8, 0, 255, "", "Echo: requested mode, path id or param id"),
+    float32("value", 32, "Echo: parameter value as applied (0 for mode and path)"),
+});
+inline constexpr auto kSync = std::to_array<Signal>({
+    integer("tick", 16, 32, 0, 4294967295.0, "", "Lockstep tick number; the node steps once per SYNC"),
+});
+inline constexpr auto kActCommand = std::to_array<Signal>({
+    scaled("port_rpm",        12, 13, kS, 1,    0, -4000, 4000, "rpm", "Port propeller speed"),
+    scaled("starboard_rpm",   25, 13, kS, 1,    0, -4000, 4000, "rpm", "Starboard propeller speed"),
+    scaled("rudder_rad",      38, 13, kS, 2e-4, 0, -0.8,  0.8,  "rad", "Rudder angle"),
+    scaled("stern_plane_rad", 51, 13, kS, 2e-4, 0, -0.8,  0.8,  "rad", "Stern plane angle"),
+});
+inline constexpr auto kNavPosition = std::to_array<Signal>({
+    flag("valid", 12, "1: the navigation solution is usable"),
+    scaled("north_m", 16, 24, kS, 0.001, 0, -8388.607, 8388.607, "m", "North of the mission origin"),
+    scaled("east_m",  40, 24, kS, 0.001, 0, -8388.607, 8388.607, "m", "East of the mission origin"),
+});
+inline constexpr auto kNavDepth = std::to_array<Signal>({
+    flag("valid", 12, "1: the depth is usable"),
+    scaled("depth_m", 16, 24, kU, 0.001, -10, -10, 11000, "m", "Depth below the surface (down positive)"),
+});
+inline constexpr auto kNavAttitude = std::to_array<Signal>({
+    flag("valid", 12, "1: the attitude is usable"),
+    scaled("roll_rad",  16, 16, kS, 1e-4, 0, -3.1416, 3.1416, "rad", "Roll phi in (-pi, pi]"),
+    scaled("pitch_rad", 32, 16, kS, 1e-4, 0, -1.5708, 1.5708, "rad", "Pitch theta, nose up positive"),
+    scaled("yaw_rad",   48, 16, kS, 1e-4, 0, -3.1416, 3.1416, "rad", "Yaw psi from north, clockwise, in (-pi, pi]"),
+});
+inline constexpr auto kNavBodyVelocity = std::to_array<Signal>({
+    flag("valid", 12, "1: the body velocity is usable"),
+    scaled("u_mps", 16, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge, through the water"),
+    scaled("v_mps", 32, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Sway, through the water"),
+    scaled("w_mps", 48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Heave, through the water"),
+});
+inline constexpr auto kNavBodyRates = std::to_array<Signal>({
+    flag("valid", 12, "1: the body rates are usable"),
+    scaled("p_rps", 16, 16, kS, 1e-4, 0, -3.2767, 3.2767, "rad/s", "Roll rate"),
+    scaled("q_rps", 32, 16, kS, 1e-4, 0, -3.2767, 3.2767, "rad/s", "Pitch rate"),
+    scaled("r_rps", 48, 16, kS, 1e-4, 0, -3.2767, 3.2767, "rad/s", "Yaw rate"),
+});
+inline constexpr auto kNavGroundVelocity = std::to_array<Signal>({
+    flag("valid", 12, "1: the velocity over ground is usable"),
+    scaled("north_mps", 16, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Velocity over ground, north"),
+    scaled("east_mps",  32, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Velocity over ground, east"),
+    scaled("down_mps",  48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Velocity over ground, down"),
+});
+inline constexpr auto kNodeStatus = std::to_array<Signal>({
+    integer("mode",              12, 4,  0, 4,     "",   "Node mode", kNodeModeNames),
+    integer("fault_bits",        16, 8,  0, 255,   "",   "Fault bits, see docs/protocol.md"),
+    integer("cycle_time_us",     24, 16, 0, 65535, "us", "Duration of the last tick (saturates)"),
+    integer("max_cycle_time_us", 40, 16, 0, 65535, "us", "Longest tick since start (saturates)"),
+    integer("overruns",          56, 8,  0, 255,   "",   "Ticks that missed their deadline (saturates)"),
+});
+inline constexpr auto kNodeRxErrors = std::to_array<Signal>({
+    integer("wrong_dlc",        16, 8, 0, 255, "", "Frames rejected for their length (saturates)"),
+    integer("bad_crc",          24, 8, 0, 255, "", "Frames rejected for their CRC (saturates)"),
+    integer("repeated_counter", 32, 8, 0, 255, "", "Frames rejected as repeats (saturates)"),
+    integer("skipped_counter",  40, 8, 0, 255, "", "Frames rejected after a gap (saturates)"),
+    integer("out_of_range",     48, 8, 0, 255, "", "Frames rejected for a raw value out of range (saturates)"),
+    integer("unknown_id",       56, 8, 0, 255, "", "Frames with an id not in the table (saturates)"),
+});
+inline constexpr auto kTlmTracking = std::to_array<Signal>({
+    flag("port_saturated",        12, "1: port rpm was limited this tick"),
+    flag("starboard_saturated",   13, "1: starboard rpm was limited this tick"),
+    flag("rudder_saturated",      14, "1: rudder was limited this tick"),
+    flag("stern_plane_saturated", 15, "1: stern plane was limited this tick"),
+    scaled("cross_track_m",    16, 16, kS, 0.01,  0, -327.67, 327.67, "m",   "Signed cross-track error"),
+    scaled("vertical_track_m", 32, 16, kS, 0.01,  0, -327.67, 327.67, "m",   "Signed vertical-track error"),
+    scaled("speed_error_mps",  48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge speed error u - u_d"),
+});
+inline constexpr auto kTlmAdaptive = std::to_array<Signal>({
+    scaled("speed_weight_norm",    16, 16, kU, 0.001, 0, 0, 65.535, "", "|W| of the speed controller's network"),
+    scaled("diving_weight_norm",   32, 16, kU, 0.001, 0, 0, 65.535, "", "Weight norm of the diving controller's networks"),
+    scaled("steering_weight_norm", 48, 16, kU, 0.001, 0, 0, 65.535, "", "|W| of the steering controller's network"),
+});
+inline constexpr auto kTlmSteering = std::to_array<Signal>({
+    scaled("b_hat", 16, 32, kS, 1e-7, 0, -200, 200, "1/s^2", "Steering: adaptive rudder effectiveness estimate"),
+});
+
+}  // namespace table_detail
+// clang-format on
+
+// ---- messages, ascending id -----------------------------------------------------------
+inline constexpr auto kMessages = std::to_array<Message>({
+    {ids::kCmdMode, "CMD_MODE", 3, Node::Sim, Node::Autopilot, 0, table_detail::kCmdMode,
+     "Operator: change mode (idle, run, abort); answered by CMD_ACK"},
+    {ids::kCmdPath, "CMD_PATH", 3, Node::Sim, Node::Autopilot, 0, table_detail::kCmdPath,
+     "Operator: choose the path; answered by CMD_ACK"},
+    {ids::kCmdParam, "CMD_PARAM", 7, Node::Sim, Node::Autopilot, 0, table_detail::kCmdParam,
+     "Operator: set one parameter; answered by CMD_ACK"},
+    {ids::kCmdAck, "CMD_ACK", 8, Node::Autopilot, Node::Sim, 0, table_detail::kCmdAck,
+     "Answer to one CMD_* frame"},
+    {ids::kSync, "SYNC", 6, Node::Sim, Node::Autopilot, 100, table_detail::kSync,
+     "Lockstep tick; in lockstep mode it drives the node's 10 Hz step"},
+    {ids::kActCommand, "ACT_COMMAND", 8, Node::Autopilot, Node::Sim, 100, table_detail::kActCommand,
+     "Propeller and fin commands, after saturation and rate limits"},
+    {ids::kNavPosition, "NAV_POSITION", 8, Node::Sim, Node::Autopilot, 100,
+     table_detail::kNavPosition, "Horizontal position in the local NED frame of the mission"},
+    {ids::kNavDepth, "NAV_DEPTH", 5, Node::Sim, Node::Autopilot, 100, table_detail::kNavDepth,
+     "Depth"},
+    {ids::kNavAttitude, "NAV_ATTITUDE", 8, Node::Sim, Node::Autopilot, 100,
+     table_detail::kNavAttitude, "Euler angles (ZYX)"},
+    {ids::kNavBodyVelocity, "NAV_BODY_VELOCITY", 8, Node::Sim, Node::Autopilot, 100,
+     table_detail::kNavBodyVelocity, "Velocity through the water in body axes"},
+    {ids::kNavBodyRates, "NAV_BODY_RATES", 8, Node::Sim, Node::Autopilot, 100,
+     table_detail::kNavBodyRates, "Angular rates in body axes"},
+    {ids::kNavGroundVelocity, "NAV_GROUND_VELOCITY", 8, Node::Sim, Node::Autopilot, 100,
+     table_detail::kNavGroundVelocity, "Velocity over ground in NED axes (gives the crab angle)"},
+    {ids::kNodeStatus, "NODE_STATUS", 8, Node::Autopilot, Node::Sim, 100, table_detail::kNodeStatus,
+     "Heartbeat: mode, faults, cycle time"},
+    {ids::kNodeRxErrors, "NODE_RX_ERRORS", 8, Node::Autopilot, Node::Sim, 1000,
+     table_detail::kNodeRxErrors, "Receive-side rejection counts since start"},
+    {ids::kTlmTracking, "TLM_TRACKING", 8, Node::Autopilot, Node::Sim, 100,
+     table_detail::kTlmTracking, "Path-following errors and actuator saturation"},
+    {ids::kTlmAdaptive, "TLM_ADAPTIVE", 8, Node::Autopilot, Node::Sim, 100,
+     table_detail::kTlmAdaptive, "Weight norms of the three adaptive networks"},
+    {ids::kTlmSteering, "TLM_STEERING", 6, Node::Autopilot, Node::Sim, 100,
+     table_detail::kTlmSteering, "Steering controller's adaptive gain"},
+});
+
+inline constexpr std::size_t kMessageCount = kMessages.size();
+
+/// Position of id in kMessages, or kMessageCount when the id is not in the table.
+[[nodiscard]] constexpr std::size_t message_index(std::uint32_t id) {
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    if (kMessages[i].id == id) {
+      return i;
+    }
+  }
+  return kMessageCount;
+}
+
+/// The table entry of id, or nullptr.
+[[nodiscard]] constexpr const Message* find_message(std::uint32_t id) {
+  const std::size_t index = message_index(id);
+  return index < kMessageCount ? &kMessages[index] : nullptr;
+}
+
+}  // namespace auv::protocol

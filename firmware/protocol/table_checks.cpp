@@ -1,0 +1,112 @@
+// Compile-time proof that the message table is self-consistent. A table edit that breaks a
+// rule below fails the build of auv_protocol with the rule's message.
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/table.hpp"
+
+namespace auv::protocol {
+namespace {
+
+constexpr bool ids_ascending_and_standard() {
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    if (kMessages[i].id > kMaxStandardId) {
+      return false;
+    }
+    if (i > 0 && kMessages[i - 1].id >= kMessages[i].id) {
+      return false;
+    }
+  }
+  return true;
+}
+
+constexpr bool message_names_unique() {
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    for (std::size_t j = i + 1; j < kMessageCount; ++j) {
+      if (kMessages[i].name == kMessages[j].name) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+constexpr bool signal_fits(const Signal& s, std::uint8_t dlc) {
+  if (s.length < 1 || s.length > 32 || s.start_bit + s.length > 8 * dlc) {
+    return false;
+  }
+  if (!(s.factor > 0.0) || !(s.min <= s.max) || s.name.empty()) {
+    return false;
+  }
+  if (s.kind == SignalKind::Float32) {
+    return s.length == 32 && s.factor == 1.0 && s.offset == 0.0;
+  }
+  // The valid raw range must be exactly representable: min and max on the grid of the
+  // factor, inside what the bits can hold.
+  const double min_steps = (s.min - s.offset) / s.factor;
+  const double max_steps = (s.max - s.offset) / s.factor;
+  const double min_error = min_steps - static_cast<double>(raw_min(s));
+  const double max_error = max_steps - static_cast<double>(raw_max(s));
+  if (min_error > 1e-6 || min_error < -1e-6 || max_error > 1e-6 || max_error < -1e-6) {
+    return false;
+  }
+  return raw_min(s) >= representable_min(s) && raw_max(s) <= representable_max(s);
+}
+
+constexpr bool layout_valid(const Message& m) {
+  if (m.dlc < 2 || m.dlc > kMaxDlc || m.signals.empty() || m.signals.size() > kMaxSignals) {
+    return false;
+  }
+  if (m.sender == m.receiver || m.name.empty()) {
+    return false;
+  }
+  std::uint64_t used = (std::uint64_t{1} << kPayloadStartBit) - 1u;  // the E2E header
+  std::uint8_t previous_start = 0;
+  for (const Signal& s : m.signals) {
+    if (!signal_fits(s, m.dlc) || s.start_bit < kPayloadStartBit || s.start_bit < previous_start) {
+      return false;
+    }
+    const std::uint64_t field = ((std::uint64_t{1} << s.length) - 1u) << s.start_bit;
+    if ((used & field) != 0) {
+      return false;
+    }
+    used |= field;
+    previous_start = s.start_bit;
+    for (const Signal& other : m.signals) {
+      if (&other != &s && other.name == s.name) {
+        return false;
+      }
+    }
+    for (const ValueName& v : s.values) {
+      if (v.raw < raw_min(s) || v.raw > raw_max(s) || v.name.empty()) {
+        return false;
+      }
+    }
+  }
+  // The last byte must carry something, or the DLC is longer than it needs to be.
+  return (used >> (8u * (m.dlc - 1u))) != 0;
+}
+
+constexpr bool all_layouts_valid() {
+  for (const Message& m : kMessages) {
+    if (!layout_valid(m)) {
+      return false;
+    }
+  }
+  for (const Signal& s : kHeaderSignals) {
+    if (!signal_fits(s, 2)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+static_assert(ids_ascending_and_standard(), "ids must be 11-bit and listed in ascending order");
+static_assert(message_names_unique(), "message names must be unique");
+static_assert(all_layouts_valid(),
+              "every signal must fit its DLC after the E2E header, without overlap, with a "
+              "range that is on its grid and representable, and a unique name");
+
+}  // namespace
+}  // namespace auv::protocol
