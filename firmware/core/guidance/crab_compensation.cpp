@@ -1,0 +1,65 @@
+// Crab-angle estimate from the velocity over ground.
+#include "firmware/core/guidance/crab_compensation.hpp"
+
+#include "firmware/core/math.hpp"
+
+namespace auv::core::guidance {
+
+namespace m = auv::core::math;
+
+CrabConfigError validate(const CrabConfig& config) {
+  if (!(config.min_ground_speed_mps >= R(0)) || !m::is_finite(config.min_ground_speed_mps)) {
+    return CrabConfigError::kBadMinSpeed;
+  }
+  if (!(config.filter_time_constant_s >= R(0)) || !m::is_finite(config.filter_time_constant_s)) {
+    return CrabConfigError::kBadTimeConstant;
+  }
+  if (!(config.max_crab_rad > R(0) && config.max_crab_rad <= R(0.5) * m::kPi)) {
+    return CrabConfigError::kBadMaxCrab;
+  }
+  return CrabConfigError::kOk;
+}
+
+CrabConfigError CrabEstimator::configure(const CrabConfig& config) {
+  const CrabConfigError error = validate(config);
+  if (error == CrabConfigError::kOk) {
+    config_ = config;
+    reset();
+  }
+  return error;
+}
+
+CrabOutput CrabEstimator::update(Real ground_north_mps, Real ground_east_mps, Real heading_rad,
+                                 Real dt_s) {
+  CrabOutput out;
+  out.ground_speed_mps = m::sqrt(m::square(ground_north_mps) + m::square(ground_east_mps));
+  out.valid = config_.enabled && out.ground_speed_mps >= config_.min_ground_speed_mps &&
+              out.ground_speed_mps > R(0);
+  if (out.ground_speed_mps > R(0)) {
+    out.course_rad = m::atan2(ground_east_mps, ground_north_mps);
+  }
+  if (!out.valid) {
+    crab_rad_ = R(0);
+    out.crab_rad = R(0);
+    was_valid_ = false;
+    return out;
+  }
+
+  out.crab_measured_rad = m::wrap_pi(out.course_rad - heading_rad);
+  const Real target_rad =
+      m::clamp(out.crab_measured_rad, -config_.max_crab_rad, config_.max_crab_rad);
+
+  // Exact discretisation of tau d(beta_hat)/dt + beta_hat = beta for a held input.
+  const Real tau_s = config_.filter_time_constant_s;
+  const Real gain = (tau_s > R(0) && dt_s > R(0)) ? R(1) - m::exp(-dt_s / tau_s) : R(1);
+  // |beta_hat| and |target| are < pi/2, so their plain difference is already the short way.
+  const Real step_rad = gain * (target_rad - crab_rad_);
+  crab_rad_ += step_rad;
+  out.crab_rad = crab_rad_;
+  // The first valid step jumps from the guard's 0: no rate for that one.
+  out.crab_rate_rps = (was_valid_ && dt_s > R(0)) ? step_rad / dt_s : R(0);
+  was_valid_ = true;
+  return out;
+}
+
+}  // namespace auv::core::guidance
