@@ -1,0 +1,152 @@
+// Guidance: tracking, LOS / ILOS, crab compensation, heading reference and depth.
+#include "firmware/core/guidance/guidance.hpp"
+
+#include "firmware/core/math.hpp"
+
+namespace auv::core::guidance {
+
+namespace m = auv::core::math;
+
+namespace {
+
+bool finite(const GuidanceInputs& in) {
+  return m::is_finite(in.position.north_m) && m::is_finite(in.position.east_m) &&
+         m::is_finite(in.position.down_m) && m::is_finite(in.heading_rad) &&
+         m::is_finite(in.yaw_rate_rps) && m::is_finite(in.ground_north_mps) &&
+         m::is_finite(in.ground_east_mps);
+}
+
+}  // namespace
+
+GuidanceError validate(const GuidanceConfig& config) {
+  if (validate(config.los) != LosConfigError::kOk) {
+    return GuidanceError::kBadLosConfig;
+  }
+  if (validate(config.crab) != CrabConfigError::kOk) {
+    return GuidanceError::kBadCrabConfig;
+  }
+  if (validate(config.heading_reference) != ReferenceModelConfigError::kOk) {
+    return GuidanceError::kBadReferenceConfig;
+  }
+  return GuidanceError::kOk;
+}
+
+Guidance::Guidance() {
+  // The default configuration is valid; applying it derives Delta and the bounds.
+  (void)configure(GuidanceConfig{});
+}
+
+GuidanceError Guidance::configure(const GuidanceConfig& config) {
+  const GuidanceError error = validate(config);
+  if (error != GuidanceError::kOk) {
+    return error;
+  }
+  config_ = config;
+  // Each part was validated above, so none of these can refuse.
+  (void)los_.configure(config.los);
+  (void)crab_.configure(config.crab);
+  (void)reference_.configure(config.heading_reference);
+  reset();
+  return GuidanceError::kOk;
+}
+
+GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
+  if (segments.empty()) {
+    return GuidanceError::kEmptyPath;
+  }
+  if (segments.size() > kMaxPathSegments) {
+    return GuidanceError::kPathTooLong;
+  }
+  for (const PathSegment& segment : segments) {
+    if (validate(segment) != PathError::kOk) {
+      return GuidanceError::kBadPathSegment;
+    }
+  }
+  path_.clear();
+  for (const PathSegment& segment : segments) {
+    (void)path_.add(segment);  // validated and within capacity: cannot refuse
+  }
+  tracker_.reset();
+  los_.reset();
+  last_ = GuidanceOutput{};
+  return GuidanceError::kOk;
+}
+
+void Guidance::reset() {
+  tracker_.reset();
+  los_.reset();
+  crab_.reset();
+  reference_started_ = false;
+  last_ = GuidanceOutput{};
+}
+
+GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
+  if (!(dt_s > R(0)) || !m::is_finite(dt_s) || !finite(inputs)) {
+    GuidanceOutput held = last_;
+    held.status = GuidanceStatus::kInvalidInput;
+    held.segment_switched = false;
+    return held;
+  }
+  const TrackResult track = tracker_.update(path_.segments(), inputs.position);
+  if (track.status != TrackStatus::kOk) {
+    GuidanceOutput none{};
+    none.status = GuidanceStatus::kNoPath;
+    return none;
+  }
+  if (track.switched) {
+    los_.reset_integral();  // the disturbance is seen from a new direction
+  }
+  const SegmentQuery& q = track.query;
+
+  GuidanceOutput out;
+  out.status = GuidanceStatus::kOk;
+  out.path_course_rad = q.course_rad;
+  out.cross_track_m = q.cross_track_m;
+  out.vertical_track_m = q.vertical_track_m;
+  out.depth_desired_m = q.depth_desired_m;
+  out.progress_m = track.progress_m;
+  out.closest = q.closest;
+  out.segment_index = track.segment_index;
+  out.segment_switched = track.switched;
+  out.complete = track.complete;
+
+  // Rate of the closest point along the path [m/s] and what follows from it.
+  const Real tangential_mps = inputs.ground_north_mps * m::cos(q.course_rad) +
+                              inputs.ground_east_mps * m::sin(q.course_rad);
+  out.progress_rate_mps = q.progress_per_tangent * tangential_mps;
+  out.depth_rate_desired_mps = q.depth_slope * out.progress_rate_mps;
+  out.path_turn_rate_rps = q.curvature_per_m * out.progress_rate_mps;
+
+  // LOS / ILOS, eqs. 43-44.
+  const LosOutput los = los_.update(q.course_rad, q.cross_track_m, dt_s);
+  out.course_desired_rad = los.course_desired_rad;
+  out.ilos_integral_m = los.integral_m;
+
+  // Course to heading through the measured crab angle.
+  const CrabOutput crab =
+      crab_.update(inputs.ground_north_mps, inputs.ground_east_mps, inputs.heading_rad, dt_s);
+  out.course_rad = crab.course_rad;
+  out.ground_speed_mps = crab.ground_speed_mps;
+  out.crab_rad = crab.crab_rad;
+  out.heading_desired_rad = m::wrap_pi(out.course_desired_rad - crab.crab_rad);
+
+  // Heading reference model, started from the vehicle's own heading so that the first
+  // reference is not a step.
+  if (!reference_started_) {
+    reference_.reset(inputs.heading_rad, inputs.yaw_rate_rps);
+    reference_started_ = true;
+  }
+  out.crab_rate_rps = crab.crab_rate_rps;
+  out.heading_rate_ff_rps =
+      config_.path_rate_feedforward ? out.path_turn_rate_rps - crab.crab_rate_rps : R(0);
+  const ReferenceOutput ref =
+      reference_.update(out.heading_desired_rad, out.heading_rate_ff_rps, dt_s);
+  out.heading_ref_rad = ref.angle_rad;
+  out.heading_rate_ref_rps = ref.rate_rps;
+  out.heading_accel_ref_rps2 = ref.accel_rps2;
+
+  last_ = out;
+  return out;
+}
+
+}  // namespace auv::core::guidance

@@ -1,0 +1,139 @@
+// Guidance: path -> desired course, heading reference and depth (paper Sec. 3.3.1).
+//
+// One update per control tick:
+//   1. track the path (closest point, segment switching, helix turn continuity)
+//   2. LOS / ILOS: chi_d = alpha + atan(-(e_y + sigma y_int) / Delta)          (eqs. 43-44)
+//   3. course to heading: psi_d = chi_d - beta_hat, beta = wrap(chi - psi)
+//   4. heading reference model: psi_d -> psi_ref, dpsi_ref/dt, d2psi_ref/dt2, fed forward
+//      with the rate of psi_d that is known without differentiating noise: the turn rate
+//      of the path tangent, kappa ds/dt, minus the rate of the crab estimate
+//   5. depth: z_d(s), dz_d/dt = (dz_d/ds) ds/dt, e_z = z - z_d
+// ds/dt is the rate of the closest point along the path: the ground velocity along the
+// tangent, times R / rho on an arc (exactly the tangential velocity when on the circle).
+// The path is copied in (fixed capacity), so the caller's storage need not outlive it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "firmware/core/guidance/crab_compensation.hpp"
+#include "firmware/core/guidance/los.hpp"
+#include "firmware/core/guidance/ned.hpp"
+#include "firmware/core/guidance/path.hpp"
+#include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/core/guidance/path_tracker.hpp"
+#include "firmware/core/guidance/reference_model.hpp"
+#include "firmware/core/real.hpp"
+
+namespace auv::core::guidance {
+
+inline constexpr std::size_t kMaxPathSegments = 32;
+
+struct GuidanceConfig {
+  LosConfig los{};
+  CrabConfig crab{};
+  ReferenceModelConfig heading_reference{};
+  bool path_rate_feedforward = true;  ///< feed kappa ds/dt - dbeta_hat/dt to the model
+};
+
+enum class GuidanceError : std::uint8_t {
+  kOk = 0,
+  kBadLosConfig,        ///< see validate(LosConfig)
+  kBadCrabConfig,       ///< see validate(CrabConfig)
+  kBadReferenceConfig,  ///< see validate(ReferenceModelConfig)
+  kEmptyPath,
+  kPathTooLong,     ///< more than kMaxPathSegments
+  kBadPathSegment,  ///< a segment fails validate(PathSegment)
+};
+
+[[nodiscard]] GuidanceError validate(const GuidanceConfig& config);
+
+enum class GuidanceStatus : std::uint8_t {
+  kOk = 0,
+  kNoPath,        ///< no path set: the output holds zeros, nothing advanced
+  kInvalidInput,  ///< dt <= 0 or a non-finite input: previous output repeated
+};
+
+struct GuidanceInputs {
+  NedPoint position;             ///< NED [m]
+  Real heading_rad = R(0);       ///< psi, from north, clockwise positive
+  Real yaw_rate_rps = R(0);      ///< r; only starts the reference model
+  Real ground_north_mps = R(0);  ///< velocity over ground, north
+  Real ground_east_mps = R(0);   ///< velocity over ground, east
+};
+
+struct GuidanceOutput {
+  GuidanceStatus status = GuidanceStatus::kNoPath;
+
+  Real path_course_rad = R(0);         ///< alpha (eq. 43)
+  Real course_desired_rad = R(0);      ///< chi_d (eq. 44)
+  Real heading_desired_rad = R(0);     ///< psi_d = chi_d - beta_hat, before the model
+  Real heading_ref_rad = R(0);         ///< psi_ref, after the reference model
+  Real heading_rate_ref_rps = R(0);    ///< dpsi_ref/dt
+  Real heading_accel_ref_rps2 = R(0);  ///< d2psi_ref/dt2
+  Real path_turn_rate_rps = R(0);      ///< kappa ds/dt, turn rate of the path tangent
+  Real heading_rate_ff_rps = R(0);     ///< feedforward given to the model (0 when off)
+
+  Real course_rad = R(0);  ///< chi over ground
+  Real ground_speed_mps = R(0);
+  Real crab_rad = R(0);         ///< beta_hat
+  Real crab_rate_rps = R(0);    ///< d(beta_hat)/dt
+  Real ilos_integral_m = R(0);  ///< y_int (0 without ILOS)
+
+  Real cross_track_m = R(0);           ///< e_y, > 0 to starboard of the path
+  Real vertical_track_m = R(0);        ///< e_z = z - z_d, > 0 below the path
+  Real depth_desired_m = R(0);         ///< z_d(s)
+  Real depth_rate_desired_mps = R(0);  ///< dz_d/dt
+  Real progress_m = R(0);              ///< along the whole path
+  Real progress_rate_mps = R(0);       ///< ds/dt
+  NedPoint closest;                    ///< closest point on the current segment
+
+  std::size_t segment_index = 0;
+  bool segment_switched = false;  ///< in this update (the ILOS integral was reset)
+  bool complete = false;          ///< the end of the path has been reached (sticky)
+};
+
+class Guidance {
+ public:
+  Guidance();
+
+  /// Validates the whole configuration and applies all of it or none; resets the state.
+  [[nodiscard]] GuidanceError configure(const GuidanceConfig& config);
+
+  /// Copies the path in and restarts tracking from its first segment.
+  [[nodiscard]] GuidanceError set_path(std::span<const PathSegment> segments);
+  template <std::size_t kCapacity>
+  [[nodiscard]] GuidanceError set_path(const Path<kCapacity>& path) {
+    return set_path(path.segments());
+  }
+
+  /// One guidance step of dt_s [s] > 0.
+  GuidanceOutput update(const GuidanceInputs& inputs, Real dt_s);
+
+  /// Back to the start of the path; ILOS, crab filter and reference model cleared (the
+  /// reference model restarts from the measured heading on the next update).
+  void reset();
+
+  // State, for telemetry and tests.
+  [[nodiscard]] const GuidanceConfig& config() const { return config_; }
+  [[nodiscard]] std::span<const PathSegment> path() const { return path_.segments(); }
+  [[nodiscard]] const PathTracker& tracker() const { return tracker_; }
+  [[nodiscard]] const LosGuidance& los() const { return los_; }
+  [[nodiscard]] const CrabEstimator& crab() const { return crab_; }
+  [[nodiscard]] const HeadingReferenceModel& heading_reference() const { return reference_; }
+  [[nodiscard]] bool reference_started() const { return reference_started_; }
+  [[nodiscard]] const GuidanceOutput& last_output() const { return last_; }
+
+ private:
+  GuidanceConfig config_{};
+  Path<kMaxPathSegments> path_{};
+  PathTracker tracker_{};
+  LosGuidance los_{};
+  CrabEstimator crab_{};
+  HeadingReferenceModel reference_{};
+  bool reference_started_ = false;
+  GuidanceOutput last_{};
+};
+
+}  // namespace auv::core::guidance
