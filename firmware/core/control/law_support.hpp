@@ -1,0 +1,93 @@
+// Helpers shared by the control laws: RBF network configurations, checks of values, and
+// the physical ranges every input is clamped to, so that any finite input (however large)
+// keeps every intermediate finite: no inf - inf, no 0 * inf, no NaN.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "firmware/core/math.hpp"
+#include "firmware/core/rbf_network.hpp"
+
+namespace auv::core::control {
+
+/// A grid network: centres evenly spaced over [lo, hi] per input, one width per input,
+/// weights bounded by `weight_bound`, W0 = 0. When the grid does not match kNodes the
+/// returned weight bound is 0, which `network_config_valid` rejects (errors as values).
+template <std::size_t kInputs, std::size_t kNodes>
+typename RbfNetwork<kInputs, kNodes>::Config make_grid_network(
+    const std::array<Real, kInputs>& lo, const std::array<Real, kInputs>& hi,
+    const std::array<std::size_t, kInputs>& counts, const std::array<Real, kInputs>& widths,
+    Real weight_bound) {
+  typename RbfNetwork<kInputs, kNodes>::Config c{};
+  c.widths = widths;
+  c.weight_bound =
+      make_grid_centres<kInputs, kNodes>(lo, hi, counts, c.centres) ? weight_bound : R(0);
+  return c;
+}
+
+/// Widths finite and > 0, bound finite and > 0, centres and W0 finite.
+template <std::size_t kInputs, std::size_t kNodes>
+[[nodiscard]] bool network_config_valid(const typename RbfNetwork<kInputs, kNodes>::Config& c) {
+  if (!(math::is_finite(c.weight_bound) && c.weight_bound > R(0))) {
+    return false;
+  }
+  for (const Real w : c.widths) {
+    if (!(math::is_finite(w) && w > R(0))) {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    if (!math::is_finite(c.initial_weights[i])) {
+      return false;
+    }
+    for (const Real x : c.centres[i]) {
+      if (!math::is_finite(x)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// True when every value is finite.
+template <std::size_t kCount>
+[[nodiscard]] bool all_finite(const std::array<Real, kCount>& values) {
+  for (const Real v : values) {
+    if (!math::is_finite(v)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Generous physical ranges of the inputs (far outside anything the vehicle does).
+inline constexpr Real kMaxSpeedMps = R(20);        ///< |u|, |v|, |u_d|
+inline constexpr Real kMaxRateRps = R(10);         ///< |q|, |r|, reference rates
+inline constexpr Real kMaxAccel = R(100);          ///< reference accelerations [m/s^2, rad/s^2]
+inline constexpr Real kMaxDepthErrorM = R(10000);  ///< |z - z_d|
+inline constexpr Real kMaxDepthRateMps = R(100);   ///< |dz_d/dt|
+
+/// x clamped to [-bound, bound].
+[[nodiscard]] constexpr Real limit(Real x, Real bound) {
+  return math::clamp(x, -bound, bound);
+}
+
+/// Finite and >= 0.
+[[nodiscard]] inline bool non_negative(Real x) {
+  return math::is_finite(x) && x >= R(0);
+}
+/// Finite and > 0.
+[[nodiscard]] inline bool positive(Real x) {
+  return math::is_finite(x) && x > R(0);
+}
+/// A usable control period: finite and > 0.
+[[nodiscard]] inline bool valid_step(Real dt_s) {
+  return positive(dt_s);
+}
+/// Gain factor while an actuator saturates: in [0, 1].
+[[nodiscard]] inline bool valid_scale(Real s) {
+  return non_negative(s) && s <= R(1);
+}
+
+}  // namespace auv::core::control
