@@ -1,6 +1,7 @@
 // The whole protocol API in one include: table, typed messages, codec, checker, sequencer.
 #pragma once
 
+#include "firmware/protocol/bus_load.hpp"
 #include "firmware/protocol/can_frame.hpp"
 #include "firmware/protocol/codec.hpp"
 #include "firmware/protocol/e2e.hpp"

@@ -1,0 +1,294 @@
+// Every signal of every message: encode at its minimum, its maximum and one resolution step
+// above the minimum; the raw field (read bit by bit at the position docs/protocol.md gives)
+// must be the hand-computed raw value, and decode must give the value back.
+#include <CppUTest/TestHarness.h>
+
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/messages.hpp"
+#include "tests/protocol/reference.hpp"
+#include "tests/protocol/test_support.hpp"
+
+using namespace auv::protocol;
+
+namespace {
+
+struct Field {
+  unsigned start;
+  unsigned length;
+  bool is_signed;
+};
+
+/// Sets one field of an otherwise default message, encodes, and checks raw and round trip.
+/// tolerance: how far the decoded value may be from value (below half a step).
+template <class M, class T>
+void check(T M::*member, T value, Field field, std::int64_t expected_raw, double tolerance = 0) {
+  M message{};
+  message.*member = value;
+  const Encoded encoded = encode(message, 9);
+  CHECK_FALSE(encoded.saturated());
+  LONGS_EQUAL(M::kId, encoded.frame.id);
+  const std::int64_t raw =
+      reference::field(encoded.frame, field.start, field.length, field.is_signed);
+  CHECK_EQUAL(expected_raw, raw);
+  const Decoded<M> decoded = decode<M>(encoded.frame);
+  CHECK_EQUAL(RxStatus::Ok, decoded.status);
+  LONGS_EQUAL(9, decoded.counter);
+  if constexpr (std::is_floating_point_v<T>) {
+    DOUBLES_EQUAL(static_cast<double>(value), static_cast<double>(decoded.message.*member),
+                  tolerance);
+  } else {
+    CHECK(value == decoded.message.*member);
+  }
+}
+
+constexpr Field kValid{12, 1, false};
+
+}  // namespace
+
+TEST_GROUP(Signals){};
+
+TEST(Signals, SyncTickCoversFullUint32) {
+  constexpr Field tick{16, 32, false};
+  check(&Sync::tick, std::uint32_t{0}, tick, 0);
+  check(&Sync::tick, std::uint32_t{4294967295u}, tick, 4294967295);
+  check(&Sync::tick, std::uint32_t{1}, tick, 1);
+}
+
+TEST(Signals, NavPositionMillimetresOverPlusMinus8388m) {
+  constexpr Field north{16, 24, true};
+  constexpr Field east{40, 24, true};
+  check(&NavPosition::valid, true, kValid, 1);
+  // 1 mm per raw step: -8388.607 m -> -8388607.
+  check(&NavPosition::north_m, -8388.607f, north, -8388607, 5e-4);
+  check(&NavPosition::north_m, 8388.607f, north, 8388607, 5e-4);
+  check(&NavPosition::north_m, -8388.606f, north, -8388606, 5e-4);
+  check(&NavPosition::east_m, -8388.607f, east, -8388607, 5e-4);
+  check(&NavPosition::east_m, 8388.607f, east, 8388607, 5e-4);
+  check(&NavPosition::east_m, -8388.606f, east, -8388606, 5e-4);
+}
+
+TEST(Signals, NavDepthMillimetresWithTenMetreOffset) {
+  constexpr Field depth{16, 24, false};
+  check(&NavDepth::valid, true, kValid, 1);
+  // raw = (depth + 10 m) / 1 mm.
+  check(&NavDepth::depth_m, -10.0f, depth, 0, 5e-4);
+  check(&NavDepth::depth_m, 11000.0f, depth, 11010000, 5e-4);
+  check(&NavDepth::depth_m, -9.999f, depth, 1, 5e-4);
+}
+
+TEST(Signals, NavAttitudeTenthOfMilliradian) {
+  constexpr Field roll{16, 16, true};
+  constexpr Field pitch{32, 16, true};
+  constexpr Field yaw{48, 16, true};
+  check(&NavAttitude::valid, true, kValid, 1);
+  check(&NavAttitude::roll_rad, -3.1416f, roll, -31416, 5e-5);
+  check(&NavAttitude::roll_rad, 3.1416f, roll, 31416, 5e-5);
+  check(&NavAttitude::roll_rad, -3.1415f, roll, -31415, 5e-5);
+  check(&NavAttitude::pitch_rad, -1.5708f, pitch, -15708, 5e-5);
+  check(&NavAttitude::pitch_rad, 1.5708f, pitch, 15708, 5e-5);
+  check(&NavAttitude::pitch_rad, -1.5707f, pitch, -15707, 5e-5);
+  check(&NavAttitude::yaw_rad, -3.1416f, yaw, -31416, 5e-5);
+  check(&NavAttitude::yaw_rad, 3.1416f, yaw, 31416, 5e-5);
+  check(&NavAttitude::yaw_rad, -3.1415f, yaw, -31415, 5e-5);
+}
+
+TEST(Signals, NavBodyVelocityMillimetrePerSecond) {
+  constexpr Field u{16, 16, true};
+  constexpr Field v{32, 16, true};
+  constexpr Field w{48, 16, true};
+  check(&NavBodyVelocity::valid, true, kValid, 1);
+  check(&NavBodyVelocity::u_mps, -32.767f, u, -32767, 5e-4);
+  check(&NavBodyVelocity::u_mps, 32.767f, u, 32767, 5e-4);
+  check(&NavBodyVelocity::u_mps, -32.766f, u, -32766, 5e-4);
+  check(&NavBodyVelocity::v_mps, -32.767f, v, -32767, 5e-4);
+  check(&NavBodyVelocity::v_mps, 32.767f, v, 32767, 5e-4);
+  check(&NavBodyVelocity::v_mps, -32.766f, v, -32766, 5e-4);
+  check(&NavBodyVelocity::w_mps, -32.767f, w, -32767, 5e-4);
+  check(&NavBodyVelocity::w_mps, 32.767f, w, 32767, 5e-4);
+  check(&NavBodyVelocity::w_mps, -32.766f, w, -32766, 5e-4);
+}
+
+TEST(Signals, NavBodyRatesTenthOfMilliradianPerSecond) {
+  constexpr Field p{16, 16, true};
+  constexpr Field q{32, 16, true};
+  constexpr Field r{48, 16, true};
+  check(&NavBodyRates::valid, true, kValid, 1);
+  check(&NavBodyRates::p_rps, -3.2767f, p, -32767, 5e-5);
+  check(&NavBodyRates::p_rps, 3.2767f, p, 32767, 5e-5);
+  check(&NavBodyRates::p_rps, -3.2766f, p, -32766, 5e-5);
+  check(&NavBodyRates::q_rps, -3.2767f, q, -32767, 5e-5);
+  check(&NavBodyRates::q_rps, 3.2767f, q, 32767, 5e-5);
+  check(&NavBodyRates::q_rps, -3.2766f, q, -32766, 5e-5);
+  check(&NavBodyRates::r_rps, -3.2767f, r, -32767, 5e-5);
+  check(&NavBodyRates::r_rps, 3.2767f, r, 32767, 5e-5);
+  check(&NavBodyRates::r_rps, -3.2766f, r, -32766, 5e-5);
+}
+
+TEST(Signals, NavGroundVelocityMillimetrePerSecond) {
+  constexpr Field north{16, 16, true};
+  constexpr Field east{32, 16, true};
+  constexpr Field down{48, 16, true};
+  check(&NavGroundVelocity::valid, true, kValid, 1);
+  check(&NavGroundVelocity::north_mps, -32.767f, north, -32767, 5e-4);
+  check(&NavGroundVelocity::north_mps, 32.767f, north, 32767, 5e-4);
+  check(&NavGroundVelocity::north_mps, -32.766f, north, -32766, 5e-4);
+  check(&NavGroundVelocity::east_mps, -32.767f, east, -32767, 5e-4);
+  check(&NavGroundVelocity::east_mps, 32.767f, east, 32767, 5e-4);
+  check(&NavGroundVelocity::east_mps, -32.766f, east, -32766, 5e-4);
+  check(&NavGroundVelocity::down_mps, -32.767f, down, -32767, 5e-4);
+  check(&NavGroundVelocity::down_mps, 32.767f, down, 32767, 5e-4);
+  check(&NavGroundVelocity::down_mps, -32.766f, down, -32766, 5e-4);
+}
+
+TEST(Signals, ActCommandRpmAndFinAngles) {
+  constexpr Field port{12, 13, true};
+  constexpr Field starboard{25, 13, true};
+  constexpr Field rudder{38, 13, true};
+  constexpr Field stern{51, 13, true};
+  check(&ActCommand::port_rpm, -4000.0f, port, -4000, 0.5);
+  check(&ActCommand::port_rpm, 4000.0f, port, 4000, 0.5);
+  check(&ActCommand::port_rpm, -3999.0f, port, -3999, 0.5);
+  check(&ActCommand::starboard_rpm, -4000.0f, starboard, -4000, 0.5);
+  check(&ActCommand::starboard_rpm, 4000.0f, starboard, 4000, 0.5);
+  check(&ActCommand::starboard_rpm, -3999.0f, starboard, -3999, 0.5);
+  // 0.2 mrad per step: 0.8 rad -> 4000.
+  check(&ActCommand::rudder_rad, -0.8f, rudder, -4000, 1e-4);
+  check(&ActCommand::rudder_rad, 0.8f, rudder, 4000, 1e-4);
+  check(&ActCommand::rudder_rad, -0.7998f, rudder, -3999, 1e-4);
+  check(&ActCommand::stern_plane_rad, -0.8f, stern, -4000, 1e-4);
+  check(&ActCommand::stern_plane_rad, 0.8f, stern, 4000, 1e-4);
+  check(&ActCommand::stern_plane_rad, -0.7998f, stern, -3999, 1e-4);
+}
+
+TEST(Signals, NodeStatusFields) {
+  constexpr Field mode{12, 4, false};
+  constexpr Field faults{16, 8, false};
+  constexpr Field cycle{24, 16, false};
+  constexpr Field max_cycle{40, 16, false};
+  constexpr Field overruns{56, 8, false};
+  check(&NodeStatus::mode, NodeMode::Boot, mode, 0);
+  check(&NodeStatus::mode, NodeMode::Failsafe, mode, 4);
+  check(&NodeStatus::mode, NodeMode::Idle, mode, 1);
+  check(&NodeStatus::fault_bits, std::uint8_t{0}, faults, 0);
+  check(&NodeStatus::fault_bits, std::uint8_t{255}, faults, 255);
+  check(&NodeStatus::fault_bits, std::uint8_t{1}, faults, 1);
+  check(&NodeStatus::cycle_time_us, std::uint32_t{0}, cycle, 0);
+  check(&NodeStatus::cycle_time_us, std::uint32_t{65535}, cycle, 65535);
+  check(&NodeStatus::cycle_time_us, std::uint32_t{1}, cycle, 1);
+  check(&NodeStatus::max_cycle_time_us, std::uint32_t{0}, max_cycle, 0);
+  check(&NodeStatus::max_cycle_time_us, std::uint32_t{65535}, max_cycle, 65535);
+  check(&NodeStatus::max_cycle_time_us, std::uint32_t{1}, max_cycle, 1);
+  check(&NodeStatus::overruns, std::uint32_t{0}, overruns, 0);
+  check(&NodeStatus::overruns, std::uint32_t{255}, overruns, 255);
+  check(&NodeStatus::overruns, std::uint32_t{1}, overruns, 1);
+}
+
+TEST(Signals, NodeRxErrorsByteCounters) {
+  struct Row {
+    std::uint32_t NodeRxErrors::*member;
+    unsigned start;
+  };
+  const Row rows[] = {{&NodeRxErrors::wrong_dlc, 16},        {&NodeRxErrors::bad_crc, 24},
+                      {&NodeRxErrors::repeated_counter, 32}, {&NodeRxErrors::skipped_counter, 40},
+                      {&NodeRxErrors::out_of_range, 48},     {&NodeRxErrors::unknown_id, 56}};
+  for (const Row& row : rows) {
+    const Field field{row.start, 8, false};
+    check(row.member, std::uint32_t{0}, field, 0);
+    check(row.member, std::uint32_t{255}, field, 255);
+    check(row.member, std::uint32_t{1}, field, 1);
+  }
+}
+
+TEST(Signals, TlmTrackingErrorsAndSaturationFlags) {
+  check(&TlmTracking::port_saturated, true, Field{12, 1, false}, 1);
+  check(&TlmTracking::starboard_saturated, true, Field{13, 1, false}, 1);
+  check(&TlmTracking::rudder_saturated, true, Field{14, 1, false}, 1);
+  check(&TlmTracking::stern_plane_saturated, true, Field{15, 1, false}, 1);
+  constexpr Field cross{16, 16, true};
+  constexpr Field vertical{32, 16, true};
+  constexpr Field speed{48, 16, true};
+  // 1 cm per step: 327.67 m -> 32767.
+  check(&TlmTracking::cross_track_m, -327.67f, cross, -32767, 5e-3);
+  check(&TlmTracking::cross_track_m, 327.67f, cross, 32767, 5e-3);
+  check(&TlmTracking::cross_track_m, -327.66f, cross, -32766, 5e-3);
+  check(&TlmTracking::vertical_track_m, -327.67f, vertical, -32767, 5e-3);
+  check(&TlmTracking::vertical_track_m, 327.67f, vertical, 32767, 5e-3);
+  check(&TlmTracking::vertical_track_m, -327.66f, vertical, -32766, 5e-3);
+  check(&TlmTracking::speed_error_mps, -32.767f, speed, -32767, 5e-4);
+  check(&TlmTracking::speed_error_mps, 32.767f, speed, 32767, 5e-4);
+  check(&TlmTracking::speed_error_mps, -32.766f, speed, -32766, 5e-4);
+}
+
+TEST(Signals, TlmAdaptiveWeightNorms) {
+  constexpr Field speed{16, 16, false};
+  constexpr Field diving{32, 16, false};
+  constexpr Field steering{48, 16, false};
+  check(&TlmAdaptive::speed_weight_norm, 0.0f, speed, 0, 5e-4);
+  check(&TlmAdaptive::speed_weight_norm, 65.535f, speed, 65535, 5e-4);
+  check(&TlmAdaptive::speed_weight_norm, 0.001f, speed, 1, 5e-4);
+  check(&TlmAdaptive::diving_weight_norm, 0.0f, diving, 0, 5e-4);
+  check(&TlmAdaptive::diving_weight_norm, 65.535f, diving, 65535, 5e-4);
+  check(&TlmAdaptive::diving_weight_norm, 0.001f, diving, 1, 5e-4);
+  check(&TlmAdaptive::steering_weight_norm, 0.0f, steering, 0, 5e-4);
+  check(&TlmAdaptive::steering_weight_norm, 65.535f, steering, 65535, 5e-4);
+  check(&TlmAdaptive::steering_weight_norm, 0.001f, steering, 1, 5e-4);
+}
+
+TEST(Signals, TlmSteeringBHat) {
+  constexpr Field b_hat{16, 32, true};
+  check(&TlmSteering::b_hat, -200.0f, b_hat, -2000000000, 5e-8);
+  check(&TlmSteering::b_hat, 200.0f, b_hat, 2000000000, 5e-8);
+  // One step (1e-7) above the minimum is below float's resolution at 200, so the step is
+  // shown at zero, where the float can carry it.
+  check(&TlmSteering::b_hat, 1e-7f, b_hat, 1, 5e-8);
+}
+
+TEST(Signals, CmdModeLabelledValues) {
+  constexpr Field mode{16, 8, false};
+  check(&CmdMode::mode, ModeRequest::Idle, mode, 1);
+  check(&CmdMode::mode, ModeRequest::Abort, mode, 3);
+  check(&CmdMode::mode, ModeRequest::Run, mode, 2);
+}
+
+TEST(Signals, CmdPathId) {
+  constexpr Field path{16, 8, false};
+  check(&CmdPath::path_id, std::uint8_t{0}, path, 0);
+  check(&CmdPath::path_id, std::uint8_t{255}, path, 255);
+  check(&CmdPath::path_id, std::uint8_t{1}, path, 1);
+}
+
+TEST(Signals, CmdParamIdAndFloatValue) {
+  constexpr Field id{16, 8, false};
+  constexpr Field value{24, 32, false};
+  check(&CmdParam::param_id, std::uint8_t{0}, id, 0);
+  check(&CmdParam::param_id, std::uint8_t{255}, id, 255);
+  check(&CmdParam::param_id, std::uint8_t{1}, id, 1);
+  // IEEE-754 binary32 bit patterns: -FLT_MAX 0xFF7FFFFF, FLT_MAX 0x7F7FFFFF, 1.0 0x3F800000,
+  // smallest subnormal 0x00000001 (the finest step a float has).
+  check(&CmdParam::value, -std::numeric_limits<float>::max(), value, 0xFF7FFFFF);
+  check(&CmdParam::value, std::numeric_limits<float>::max(), value, 0x7F7FFFFF);
+  check(&CmdParam::value, 1.0f, value, 0x3F800000);
+  check(&CmdParam::value, std::numeric_limits<float>::denorm_min(), value, 0x00000001);
+}
+
+TEST(Signals, CmdAckFields) {
+  check(&CmdAck::result, AckResult::Accepted, Field{12, 4, false}, 0);
+  check(&CmdAck::result, AckResult::ValueOutOfRange, Field{12, 4, false}, 3);
+  check(&CmdAck::result, AckResult::RejectedInMode, Field{12, 4, false}, 1);
+  check(&CmdAck::command, CommandKind::Mode, Field{16, 4, false}, 0);
+  check(&CmdAck::command, CommandKind::Param, Field{16, 4, false}, 2);
+  check(&CmdAck::command, CommandKind::Path, Field{16, 4, false}, 1);
+  check(&CmdAck::command_counter, std::uint8_t{0}, Field{20, 4, false}, 0);
+  check(&CmdAck::command_counter, std::uint8_t{15}, Field{20, 4, false}, 15);
+  check(&CmdAck::command_counter, std::uint8_t{1}, Field{20, 4, false}, 1);
+  check(&CmdAck::argument, std::uint8_t{0}, Field{24, 8, false}, 0);
+  check(&CmdAck::argument, std::uint8_t{255}, Field{24, 8, false}, 255);
+  check(&CmdAck::argument, std::uint8_t{1}, Field{24, 8, false}, 1);
+  check(&CmdAck::value, -std::numeric_limits<float>::max(), Field{32, 32, false}, 0xFF7FFFFF);
+  check(&CmdAck::value, std::numeric_limits<float>::max(), Field{32, 32, false}, 0x7F7FFFFF);
+  check(&CmdAck::value, -2.0f, Field{32, 32, false}, 0xC0000000);
+}
