@@ -1,0 +1,24 @@
+# libFuzzer targets. They need clang (-fsanitize=fuzzer), so a g++ build skips them;
+# tests/fuzz/run configures build/fuzz with clang and runs them for a bounded time.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(auv_fuzz_default ON)
+else()
+  set(auv_fuzz_default OFF)
+endif()
+option(AUV_BUILD_FUZZ "Build the libFuzzer targets (clang only)" ${auv_fuzz_default})
+
+if(NOT AUV_BUILD_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(STATUS "tests/fuzz: skipped, libFuzzer needs clang (compiler is ${CMAKE_CXX_COMPILER_ID})")
+  return()
+endif()
+
+# protocol_fuzz: random frames into the decoders and the receive checker.
+add_executable(protocol_fuzz fuzz_protocol.cpp)
+target_link_libraries(protocol_fuzz PRIVATE auv_protocol)
+target_include_directories(protocol_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(protocol_fuzz PRIVATE -g -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=all)
+target_link_options(protocol_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
