@@ -1,0 +1,50 @@
+// protocol_dbc_samples: one frame of every message, encoded by the firmware codec with
+// known values, printed as a `candump -L` log. decode_with_dbc_test decodes them with an
+// independent DBC reader and compares with dbc_samples.expected, written by hand.
+#include <cstdio>
+
+#include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/messages.hpp"
+
+namespace {
+
+using namespace auv::protocol;
+
+int failures = 0;
+
+template <class M>
+void print(const M& message, unsigned counter) {
+  const Encoded encoded = encode(message, static_cast<std::uint8_t>(counter));
+  if (encoded.saturated()) {
+    std::fprintf(stderr, "sample of id %03X saturated\n", static_cast<unsigned>(M::kId));
+    ++failures;
+  }
+  std::printf("(%u.000000) can0 %03X#", counter, static_cast<unsigned>(encoded.frame.id));
+  for (unsigned i = 0; i < encoded.frame.dlc; ++i) {
+    std::printf("%02X", encoded.frame.data[i]);
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+int main() {
+  print(CmdMode{ModeRequest::Abort}, 0);
+  print(CmdPath{3}, 1);
+  print(CmdParam{7, 2.5f}, 2);
+  print(CmdAck{AckResult::ValueOutOfRange, CommandKind::Param, 9, 7, -1.25f}, 3);
+  print(Sync{4000000000u}, 4);
+  print(ActCommand{1500.0f, -1234.0f, 0.35f, -0.6f}, 5);
+  print(NavPosition{123.456f, -7.89f, true}, 6);
+  print(NavDepth{42.5f, true}, 7);
+  print(NavAttitude{0.1234f, -0.5f, 3.1416f, true}, 8);
+  print(NavBodyVelocity{1.8f, -0.02f, 0.0f, true}, 9);
+  print(NavBodyRates{0.0123f, -0.0001f, 0.5f, false}, 10);
+  print(NavGroundVelocity{0.25f, -1.5f, 0.001f, true}, 11);
+  print(NodeStatus{NodeMode::Run, 0x05, 1234, 56789, 3}, 12);
+  print(NodeRxErrors{1, 2, 3, 4, 5, 6}, 13);
+  print(TlmTracking{1.23f, -0.45f, 0.012f, true, false, false, true}, 14);
+  print(TlmAdaptive{1.5f, 0.25f, 12.345f}, 15);
+  print(TlmSteering{-0.1234567f}, 0);
+  return failures == 0 ? 0 : 1;
+}
