@@ -1,6 +1,6 @@
 # auv-sim command-line tool.
 find_package(CLI11 REQUIRED)
-add_executable(auv-sim main.cpp maneuver_command.cpp)
+add_executable(auv-sim main.cpp maneuver_command.cpp mission_command.cpp)
 target_include_directories(auv-sim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(auv-sim PRIVATE auv_maneuver auv_sim_io CLI11::CLI11)
+target_link_libraries(auv-sim PRIVATE auv_maneuver auv_mission auv_sim_io CLI11::CLI11)
 target_compile_options(auv-sim PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)

@@ -1,13 +1,15 @@
-// auv-sim: the host test bench. Subcommands: maneuver (open loop).
+// auv-sim: the host test bench. Subcommands: maneuver (open loop), mission (closed loop).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "host_sim/cli/maneuver_command.hpp"
+#include "host_sim/cli/mission_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"auv-sim: 6-DOF NPS AUV II simulator and test bench for the AUV autopilot"};
   app.require_subcommand(1);
   const auto run_maneuver = auv::sim::cli::add_maneuver_command(app);
+  const auto run_mission = auv::sim::cli::add_mission_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -18,6 +20,9 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("maneuver")) {
     return run_maneuver();
+  }
+  if (app.got_subcommand("mission")) {
+    return run_mission();
   }
   return 2;
 }

@@ -1,0 +1,128 @@
+// The autopilot step: NavSample -> ActuatorCommand + telemetry, once per control period.
+//
+//   guidance (path tracking, LOS eqs. 43-44, crab compensation, heading reference)
+//     -> speed (Sec. 3.1) -> thrust -> propeller map -> rpm
+//     -> diving (Sec. 3.2) -> stern plane
+//     -> steering (Sec. 3.3.2) -> rudder
+//   -> amplitude and slew limits (CommandShaper)
+// or the baseline PID/PI laws in place of the three adaptive ones. Pure: no I/O, no
+// clock; the node calls step() at 10 Hz.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "firmware/core/autopilot/actuator_command.hpp"
+#include "firmware/core/autopilot/autopilot_config.hpp"
+#include "firmware/core/autopilot/command_shaper.hpp"
+#include "firmware/core/autopilot/nav_sample.hpp"
+#include "firmware/core/guidance/guidance.hpp"
+#include "firmware/core/guidance/path_segment.hpp"
+
+namespace auv::core {
+
+enum class [[nodiscard]] AutopilotError : std::uint8_t{
+    kOk = 0,
+    kBadPeriod,
+    kBadSpeedRef,
+    kBadGuidance,
+    kBadSpeedController,
+    kBadDivingController,
+    kBadSteeringController,
+    kBadBaseline,
+    kBadPropellers,
+    kBadPath,
+};
+
+enum class AutopilotStatus : std::uint8_t {
+  kOk = 0,
+  kNotReady,      ///< not configured or no path: neutral command
+  kInvalidInput,  ///< invalid or non-finite navigation: previous command held
+  kComplete,      ///< the end of the path was reached; still steering along its end
+};
+
+/// One tick's telemetry: path errors, references, adaptive state, saturation.
+struct AutopilotTelemetry {
+  Real cross_track_m = R(0);
+  Real vertical_track_m = R(0);   ///< z - z_d
+  Real speed_error_mps = R(0);    ///< u - u_d
+  Real heading_error_rad = R(0);  ///< psi - psi_ref (wrapped)
+  Real course_desired_rad = R(0);
+  Real heading_desired_rad = R(0);
+  Real heading_ref_rad = R(0);
+  Real heading_rate_ref_rps = R(0);
+  Real depth_desired_m = R(0);
+  Real depth_rate_desired_mps = R(0);
+  Real surge_ref_mps = R(0);
+  Real crab_rad = R(0);
+  Real progress_m = R(0);
+  Real thrust_n = R(0);
+  Real speed_weight_norm = R(0);
+  Real diving_w1_norm = R(0);
+  Real diving_w2_norm = R(0);
+  Real steering_weight_norm = R(0);
+  Real steering_b_hat = R(0);
+  Real pitch_command_rad = R(0);
+  bool rudder_saturated = false;  ///< at the amplitude limit (law or shaper)
+  bool stern_saturated = false;
+  bool thrust_saturated = false;
+  bool complete = false;
+  std::uint8_t segment_index = 0;
+};
+
+struct AutopilotOutput {
+  ActuatorCommand command;
+  AutopilotTelemetry telemetry;
+  AutopilotStatus status = AutopilotStatus::kNotReady;
+};
+
+class Autopilot {
+ public:
+  Autopilot() = default;
+
+  /// Applies a whole valid configuration (and resets) or nothing.
+  AutopilotError configure(const AutopilotConfig& config);
+  /// Sets the path to follow and resets.
+  AutopilotError set_path(std::span<const guidance::PathSegment> segments);
+
+  /// One control period. The command is held when the sample is invalid.
+  AutopilotOutput step(const NavSample& nav);
+
+  /// Adaptive states, filters and guidance back to their start; the slew limits restart
+  /// from `current` (what the actuators are doing now).
+  void reset(const ActuatorCommand& current = ActuatorCommand{});
+
+  [[nodiscard]] const AutopilotConfig& config() const { return config_; }
+  [[nodiscard]] const guidance::Guidance& guidance() const { return guidance_; }
+  [[nodiscard]] const control::SpeedController& speed() const { return speed_; }
+  [[nodiscard]] const control::DivingController& diving() const { return diving_; }
+  [[nodiscard]] const control::SteeringController& steering() const { return steering_; }
+  [[nodiscard]] bool ready() const { return configured_ && has_path_; }
+
+ private:
+  struct LawOutput {
+    Real thrust_n;
+    Real stern_rad;
+    Real rudder_rad;
+  };
+  LawOutput run_adaptive(const NavSample& nav, const guidance::GuidanceOutput& g,
+                         AutopilotTelemetry& t);
+  LawOutput run_baseline(const NavSample& nav, const guidance::GuidanceOutput& g,
+                         AutopilotTelemetry& t);
+
+  AutopilotConfig config_{};
+  guidance::Guidance guidance_{};
+  control::SpeedController speed_{};
+  control::DivingController diving_{};
+  control::SteeringController steering_{};
+  control::BaselineSpeed baseline_speed_{};
+  control::BaselineDepth baseline_depth_{};
+  control::BaselineHeading baseline_heading_{};
+  control::PropellerMap propellers_{};
+  CommandShaper shaper_{};
+  AutopilotOutput last_{};
+  bool configured_ = false;
+  bool has_path_ = false;
+};
+
+}  // namespace auv::core

@@ -1,0 +1,29 @@
+// Autopilot presets.
+#include "firmware/core/autopilot/autopilot_config.hpp"
+
+namespace auv::core {
+
+AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset preset) {
+  AutopilotConfig c;
+  c.controller = controller;
+  c.propellers = control::PropellerMapConfig::nps_auv2();
+  c.limits.rpm_limit = c.propellers.rpm_max;
+  c.speed = control::SpeedControllerConfig::paper();
+  c.baseline_speed = control::BaselineSpeedConfig::nps_auv2();
+  c.baseline_depth = control::BaselineDepthConfig::nps_auv2();
+  c.baseline_heading = control::BaselineHeadingConfig::nps_auv2();
+  // The heading reference may not ask for more turn rate than the rudder gives: ~0.07
+  // rad/s at 15 deg and 1.4 m/s (docs/vehicle-model.md), so 0.1 rad/s with margin for the
+  // transient; the 30 m helix needs 0.06 rad/s.
+  c.guidance.heading_reference.max_rate_rps = R(0.1);
+  if (preset == GainPreset::kPaper) {
+    c.diving = control::DivingControllerConfig::paper();
+    c.steering = control::SteeringControllerConfig::paper();
+  } else {
+    c.diving = control::DivingControllerConfig::tuned();
+    c.steering = control::SteeringControllerConfig::tuned();
+  }
+  return c;
+}
+
+}  // namespace auv::core

@@ -1,0 +1,48 @@
+// Configuration of the autopilot step: which controllers, their gains, guidance and the
+// command limits, with the presets the product ships.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/core/autopilot/command_shaper.hpp"
+#include "firmware/core/control/baseline_depth.hpp"
+#include "firmware/core/control/baseline_heading.hpp"
+#include "firmware/core/control/baseline_speed.hpp"
+#include "firmware/core/control/diving_controller.hpp"
+#include "firmware/core/control/propeller_map.hpp"
+#include "firmware/core/control/speed_controller.hpp"
+#include "firmware/core/control/steering_controller.hpp"
+#include "firmware/core/guidance/guidance.hpp"
+#include "firmware/core/real.hpp"
+
+namespace auv::core {
+
+enum class ControllerKind : std::uint8_t {
+  kAdaptive = 0,  ///< the paper's three adaptive RBF controllers
+  kBaseline = 1,  ///< PID heading, PID depth through a pitch loop, PI speed
+};
+
+enum class GainPreset : std::uint8_t {
+  kPaper = 0,  ///< the paper's gains, mapped as PAPER_NOTES says
+  kTuned = 1,  ///< ours (docs/autopilot.md gives the reasons)
+};
+
+struct AutopilotConfig {
+  ControllerKind controller = ControllerKind::kAdaptive;
+  Real period_s = R(0.1);       ///< T, the control period
+  Real surge_ref_mps = R(1.8);  ///< u_d through the water
+  guidance::GuidanceConfig guidance{};
+  control::SpeedControllerConfig speed{};
+  control::DivingControllerConfig diving{};
+  control::SteeringControllerConfig steering{};
+  control::BaselineSpeedConfig baseline_speed{};
+  control::BaselineDepthConfig baseline_depth{};
+  control::BaselineHeadingConfig baseline_heading{};
+  control::PropellerMapConfig propellers{};
+  CommandLimits limits{};
+
+  /// A complete configuration for the NPS AUV II with the raised propeller limit.
+  static AutopilotConfig make(ControllerKind controller, GainPreset preset);
+};
+
+}  // namespace auv::core

@@ -1,0 +1,174 @@
+// `auv-sim mission`: options, scenario, the run, log.csv, path.csv, summary.json, plots.
+#include "host_sim/cli/mission_command.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+#include "host_sim/io/atomic_file.hpp"
+#include "host_sim/mission/metrics.hpp"
+#include "host_sim/mission/mission_output.hpp"
+#include "host_sim/mission/mission_runner.hpp"
+#include "host_sim/mission/scenario.hpp"
+
+namespace auv::sim::cli {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Options {
+  std::string scenario;
+  std::string controller = "ann";
+  std::string gains = "tuned";
+  double current_mps = 0.0;
+  double current_dir_deg = 90.0;
+  double duration_s = 0.0;
+  std::string out;
+  bool plots = true;
+  bool quiet = false;
+};
+
+int fail(const std::string& message, int code) {
+  std::cerr << "auv-sim mission: " << message << "\n";
+  return code;
+}
+
+int run(Options& o, CLI::App& cmd) {
+  ScenarioResult loaded = load_scenario(o.scenario, AUV_SCENARIO_DIR);
+  if (!loaded.ok)
+    return fail(loaded.error, 2);
+  Scenario& sc = loaded.scenario;
+  if (cmd.count("--current-mps") > 0) {
+    if (!(o.current_mps >= 0.0 && std::isfinite(o.current_mps)))
+      return fail("--current-mps must be >= 0", 2);
+    sc.current.speed_mps = o.current_mps;
+  }
+  if (cmd.count("--current-dir-deg") > 0) {
+    if (!std::isfinite(o.current_dir_deg))
+      return fail("--current-dir-deg must be finite", 2);
+    sc.current.direction_rad = o.current_dir_deg * kDeg;
+  }
+  if (cmd.count("--duration-s") > 0) {
+    if (!(o.duration_s > 0.0 && std::isfinite(o.duration_s)))
+      return fail("--duration-s must be > 0", 2);
+    sc.duration_s = o.duration_s;
+  }
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec || !fs::is_directory(o.out))
+    return fail("cannot create output directory '" + o.out + "'", 2);
+
+  MissionOptions mo;
+  mo.controller =
+      o.controller == "pid" ? core::ControllerKind::kBaseline : core::ControllerKind::kAdaptive;
+  mo.gains = o.gains == "paper" ? core::GainPreset::kPaper : core::GainPreset::kTuned;
+
+  // Outputs of an earlier run in DIR must not survive to look like this run's.
+  for (const char* f : {"log.csv", "summary.json", "path.csv"})
+    fs::remove(fs::path(o.out) / f, ec);
+
+  AtomicFile log((fs::path(o.out) / "log.csv").string());
+  if (!log.ok())
+    return fail("cannot write in '" + o.out + "'", 2);
+  log.stream() << log_header();
+  MetricsAccumulator steady(sc.steady_from_s), full(0.0);
+  int next_progress_s = 60;
+  const MissionResult result = run_mission(sc, mo, [&](const MissionTick& tick) {
+    write_log_row(log.stream(), tick);
+    steady.add(tick);
+    full.add(tick);
+    if (!o.quiet && tick.time_s >= next_progress_s) {
+      std::cerr << "  t = " << next_progress_s << " s, progress "
+                << static_cast<int>(tick.autopilot.telemetry.progress_m) << " m\r" << std::flush;
+      next_progress_s += 60;
+    }
+  });
+  if (!o.quiet)
+    std::cerr << std::string(40, ' ') << "\r";
+  if (!result.configured || !result.error.empty())
+    return fail(result.error, 1);
+  if (!log.commit())
+    return fail("writing log.csv failed", 1);
+
+  AtomicFile path_file((fs::path(o.out) / "path.csv").string());
+  write_path_samples(path_file.stream(), sc.path, 0.5);
+  if (!path_file.commit())
+    return fail("writing path.csv failed", 1);
+
+  RunSummary s;
+  s.scenario = sc.name;
+  s.controller = o.controller;
+  s.gains = o.gains;
+  s.current_mps = sc.current.speed_mps;
+  s.current_dir_deg = sc.current.direction_rad / kDeg;
+  s.duration_s = sc.duration_s;
+  s.steady_from_s = sc.steady_from_s;
+  s.result = result;
+  s.steady = steady.result();
+  s.full = full.result();
+  AtomicFile summary((fs::path(o.out) / "summary.json").string());
+  write_summary_json(summary.stream(), s);
+  if (!summary.commit())
+    return fail("writing summary.json failed", 1);
+
+  if (result.surfaced) {
+    std::cerr << "auv-sim mission: warning: the vehicle rose above the surface (z < 0) at t = "
+              << result.first_surfaced_time_s << " s; the model has no free surface\n";
+  }
+  if (o.plots) {
+    const std::string problem =
+        make_mission_plots(o.out, sc.name + " (" + o.controller + ", " + o.gains + ", current " +
+                                      std::to_string(sc.current.speed_mps).substr(0, 4) + " m/s)");
+    if (!problem.empty())
+      std::cerr << "auv-sim mission: warning: " << problem << "\n";
+  }
+  if (!o.quiet) {
+    std::cout << sc.name << " [" << o.controller << ", " << o.gains << ", current "
+              << sc.current.speed_mps
+              << " m/s]: " << (result.completed ? "completed" : "NOT completed")
+              << " at t = " << result.end_time_s << " s; steady cross-track RMS "
+              << s.steady.cross_track_rms_m << " m, depth RMS " << s.steady.depth_rms_m
+              << " m, speed RMS " << s.steady.speed_rms_mps << " m/s -> " << o.out << "/\n";
+  }
+  return result.completed ? 0 : 3;
+}
+
+}  // namespace
+
+std::function<int()> add_mission_command(CLI::App& app) {
+  auto options = std::make_shared<Options>();
+  Options& o = *options;
+  CLI::App* cmd = app.add_subcommand(
+      "mission",
+      "Fly a scenario with the autopilot in the loop (10 Hz control, plant at 100 Hz). "
+      "Writes DIR/log.csv (10 Hz truth, references, errors, commands, telemetry), "
+      "DIR/path.csv, DIR/summary.json and PNG plots. Exit 0 when the path was completed, 3 "
+      "when the time ran out first, 2 for bad input.");
+  cmd->add_option("--scenario", o.scenario,
+                  "Scenario name (a file in host_sim/scenarios, e.g. paper-spiral) or a path to "
+                  "a .toml file")
+      ->required();
+  cmd->add_option("--controller", o.controller,
+                  "ann: the paper's adaptive NN controllers; pid: the baseline")
+      ->check(CLI::IsMember({"ann", "pid"}))
+      ->default_val("ann");
+  cmd->add_option("--gains", o.gains, "paper: the paper's gains; tuned: ours (docs/autopilot.md)")
+      ->check(CLI::IsMember({"paper", "tuned"}))
+      ->default_val("tuned");
+  cmd->add_option("--current-mps", o.current_mps,
+                  "Ocean current speed [m/s] (overrides the scenario)");
+  cmd->add_option(
+      "--current-dir-deg", o.current_dir_deg,
+      "Direction the current flows towards, from north [deg] (default: the scenario's)");
+  cmd->add_option("--duration-s", o.duration_s,
+                  "Longest simulated time [s] (overrides the scenario)");
+  cmd->add_option("--out", o.out, "Output directory (created)")->required();
+  cmd->add_flag("!--no-plots", o.plots, "Skip the PNG plots");
+  cmd->add_flag("--quiet", o.quiet, "No progress or result line");
+  return [options, cmd]() { return run(*options, *cmd); };
+}
+
+}  // namespace auv::sim::cli

@@ -1,0 +1,41 @@
+// Error metrics.
+#include "host_sim/mission/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace auv::sim {
+
+void MetricsAccumulator::add(const MissionTick& tick) {
+  if (tick.time_s < from_s_ - 1e-9)
+    return;
+  const auto& t = tick.autopilot.telemetry;
+  const double ey = t.cross_track_m, ez = t.vertical_track_m, eu = t.speed_error_mps;
+  ++n_;
+  sum_y2_ += ey * ey;
+  sum_z2_ += ez * ez;
+  sum_u2_ += eu * eu;
+  max_y_ = std::max(max_y_, std::fabs(ey));
+  max_z_ = std::max(max_z_, std::fabs(ez));
+  max_u_ = std::max(max_u_, std::fabs(eu));
+  rudder_sat_ += t.rudder_saturated ? 1 : 0;
+  stern_sat_ += t.stern_saturated ? 1 : 0;
+}
+
+ErrorMetrics MetricsAccumulator::result() const {
+  ErrorMetrics m;
+  m.samples = n_;
+  if (n_ == 0)
+    return m;
+  m.cross_track_rms_m = std::sqrt(sum_y2_ / n_);
+  m.cross_track_max_m = max_y_;
+  m.depth_rms_m = std::sqrt(sum_z2_ / n_);
+  m.depth_max_m = max_z_;
+  m.speed_rms_mps = std::sqrt(sum_u2_ / n_);
+  m.speed_max_mps = max_u_;
+  m.rudder_saturated_fraction = static_cast<double>(rudder_sat_) / n_;
+  m.stern_saturated_fraction = static_cast<double>(stern_sat_) / n_;
+  return m;
+}
+
+}  // namespace auv::sim

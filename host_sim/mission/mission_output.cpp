@@ -1,0 +1,127 @@
+// Mission output: CSV rows, path samples, JSON summary, plots.
+#include "host_sim/mission/mission_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace auv::sim {
+
+const char* log_header() {
+  return "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,u_rel,current_n,current_e,"
+         "chi_d,psi_d,psi_ref,z_d,u_d,e_y,e_z,e_u,e_psi,progress,"
+         "cmd_rpm_port,cmd_rpm_stbd,cmd_rudder,cmd_stern,delta_r,delta_s,n_port,n_stbd,"
+         "thrust,w_speed,w_dive1,w_dive2,w_steer,b_hat,theta_cmd,"
+         "sat_rudder,sat_stern,sat_thrust,complete,surfaced\n";
+}
+
+void write_log_row(std::ostream& os, const MissionTick& k) {
+  const PlantState& s = k.truth;
+  const auto& t = k.autopilot.telemetry;
+  const auto& c = k.autopilot.command;
+  char line[1200];
+  std::snprintf(line, sizeof line,
+                "%.1f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                "%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,"
+                "%.7g,%.7g,%.7g,%.7g,%.9g,%.9g,%.9g,%.9g,"
+                "%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,"
+                "%d,%d,%d,%d,%d\n",
+                k.time_s, s.eta(0), s.eta(1), s.eta(2), s.eta(3), s.eta(4), s.eta(5), s.nu(0),
+                s.nu(1), s.nu(2), s.nu(3), s.nu(4), s.nu(5), k.surge_rel_mps, k.current_ned(0),
+                k.current_ned(1), double(t.course_desired_rad), double(t.heading_desired_rad),
+                double(t.heading_ref_rad), double(t.depth_desired_m), double(t.surge_ref_mps),
+                double(t.cross_track_m), double(t.vertical_track_m), double(t.speed_error_mps),
+                double(t.heading_error_rad), double(t.progress_m), double(c.rpm_port),
+                double(c.rpm_stbd), double(c.rudder_rad), double(c.stern_rad), s.act.rudder_rad,
+                s.act.stern_rad, s.act.rpm_port, s.act.rpm_stbd, double(t.thrust_n),
+                double(t.speed_weight_norm), double(t.diving_w1_norm), double(t.diving_w2_norm),
+                double(t.steering_weight_norm), double(t.steering_b_hat),
+                double(t.pitch_command_rad), t.rudder_saturated, t.stern_saturated,
+                t.thrust_saturated, t.complete, k.surfaced);
+  os << line;
+}
+
+void write_path_samples(std::ostream& os, const std::vector<core::guidance::PathSegment>& path,
+                        double step_m) {
+  namespace g = core::guidance;
+  os << "x,y,z\n";
+  for (const g::PathSegment& seg : path) {
+    const double length = g::segment_length_m(seg);
+    const int n = std::max(2, static_cast<int>(std::ceil(length / step_m)) + 1);
+    for (int i = 0; i < n; ++i) {
+      const double f = static_cast<double>(i) / (n - 1);
+      double x, y, z;
+      if (seg.kind == g::SegmentKind::kLine) {
+        const auto& a = seg.line.start;
+        const auto& b = seg.line.end;
+        x = a.north_m + f * (b.north_m - a.north_m);
+        y = a.east_m + f * (b.east_m - a.east_m);
+        z = a.down_m + f * (b.down_m - a.down_m);
+      } else {
+        const auto& a = seg.arc;
+        const double sign = a.direction == g::TurnDirection::kClockwise ? 1.0 : -1.0;
+        const double bearing = a.start_bearing_rad + sign * f * a.sweep_rad;
+        x = a.centre_north_m + a.radius_m * std::cos(bearing);
+        y = a.centre_east_m + a.radius_m * std::sin(bearing);
+        z = a.start_depth_m + a.depth_change_per_turn_m * f * a.sweep_rad / (2.0 * M_PI);
+      }
+      char line[96];
+      std::snprintf(line, sizeof line, "%.4f,%.4f,%.4f\n", x, y, z);
+      os << line;
+    }
+  }
+}
+
+namespace {
+nlohmann::ordered_json metrics_json(const ErrorMetrics& m) {
+  nlohmann::ordered_json j;
+  j["samples"] = m.samples;
+  j["cross_track_rms_m"] = m.cross_track_rms_m;
+  j["cross_track_max_m"] = m.cross_track_max_m;
+  j["depth_rms_m"] = m.depth_rms_m;
+  j["depth_max_m"] = m.depth_max_m;
+  j["speed_rms_mps"] = m.speed_rms_mps;
+  j["speed_max_mps"] = m.speed_max_mps;
+  j["rudder_saturated_fraction"] = m.rudder_saturated_fraction;
+  j["stern_saturated_fraction"] = m.stern_saturated_fraction;
+  return j;
+}
+}  // namespace
+
+void write_summary_json(std::ostream& os, const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["controller"] = s.controller;
+  j["gains"] = s.gains;
+  j["current_mps"] = s.current_mps;
+  j["current_dir_deg"] = s.current_dir_deg;
+  j["duration_s"] = s.result.end_time_s;
+  j["max_duration_s"] = s.duration_s;
+  j["completed"] = s.result.completed;
+  j["surfaced"] = s.result.surfaced;
+  if (s.result.surfaced)
+    j["first_surfaced_time_s"] = s.result.first_surfaced_time_s;
+  j["ticks"] = s.result.ticks;
+  j["steady_from_s"] = s.steady_from_s;
+  j["steady"] = metrics_json(s.steady);
+  j["full"] = metrics_json(s.full);
+  os << j.dump(2) << "\n";
+}
+
+std::string make_mission_plots(const std::string& dir, const std::string& title) {
+  const char* env = std::getenv("AUV_PLOT_DIR");
+  const std::string script = std::string(env != nullptr ? env : AUV_PLOT_DIR) + "/mission.gp";
+  if (!std::filesystem::exists(script))
+    return "plot script " + script + " not found";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    return "gnuplot is not installed (apt-get install gnuplot-nox); no plots written";
+  }
+  const std::string cmd = "gnuplot -e \"dir='" + dir + "'; name='" + title + "'\" '" + script + "'";
+  if (std::system(cmd.c_str()) != 0)
+    return "gnuplot failed: " + cmd;
+  return "";
+}
+
+}  // namespace auv::sim

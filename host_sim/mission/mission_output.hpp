@@ -1,0 +1,38 @@
+// What `auv-sim mission` writes: DIR/log.csv (10 Hz), DIR/path.csv (the desired path,
+// sampled), DIR/summary.json, and the PNG plots (gnuplot).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "host_sim/mission/metrics.hpp"
+#include "host_sim/mission/mission_runner.hpp"
+
+namespace auv::sim {
+
+/// The header line of log.csv.
+const char* log_header();
+/// One row of log.csv (fixed formatting: equal runs give equal bytes).
+void write_log_row(std::ostream& os, const MissionTick& tick);
+
+/// Points along the path every ~step_m of horizontal length: "x,y,z" rows.
+void write_path_samples(std::ostream& os, const std::vector<core::guidance::PathSegment>& path,
+                        double step_m);
+
+struct RunSummary {
+  std::string scenario;
+  std::string controller;  ///< "ann" | "pid"
+  std::string gains;       ///< "paper" | "tuned"
+  double current_mps = 0, current_dir_deg = 0, duration_s = 0, steady_from_s = 120;
+  MissionResult result;
+  ErrorMetrics steady, full;
+};
+
+/// summary.json.
+void write_summary_json(std::ostream& os, const RunSummary& s);
+
+/// Runs gnuplot on scripts/plots/mission.gp for DIR; returns "" or what went wrong.
+std::string make_mission_plots(const std::string& dir, const std::string& title);
+
+}  // namespace auv::sim

@@ -1,0 +1,343 @@
+// TOML scenario loading and validation (toml++).
+#include "host_sim/mission/scenario.hpp"
+
+#include <toml++/toml.h>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+namespace auv::sim {
+namespace {
+
+namespace g = core::guidance;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Collects the first error with the key it belongs to.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  bool failed() const { return !error_.empty(); }
+  const std::string& error() const { return error_; }
+
+  void fail(const std::string& key, const std::string& what) {
+    if (error_.empty()) {
+      error_ = file_ + ": " + key + ": " + what;
+    }
+  }
+
+  // A number (integer or float) at `key` in `table`; `required` or the default.
+  double number(const toml::table& table, const std::string& prefix, const char* key,
+                double fallback, bool required = false) {
+    const toml::node* node = table.get(key);
+    const std::string full = prefix + key;
+    if (node == nullptr) {
+      if (required)
+        fail(full, "missing (a number is required)");
+      return fallback;
+    }
+    if (const auto v = node->value<double>();
+        v && (node->is_floating_point() || node->is_integer())) {
+      if (!std::isfinite(*v))
+        fail(full, "must be a finite number");
+      return *v;
+    }
+    fail(full, std::string("must be a number, not ") + type_name(*node));
+    return fallback;
+  }
+
+  std::string text(const toml::table& table, const std::string& prefix, const char* key,
+                   const std::string& fallback, bool required = false) {
+    const toml::node* node = table.get(key);
+    const std::string full = prefix + key;
+    if (node == nullptr) {
+      if (required)
+        fail(full, "missing (a string is required)");
+      return fallback;
+    }
+    if (const auto v = node->value<std::string>(); v && node->is_string())
+      return *v;
+    fail(full, std::string("must be a string, not ") + type_name(*node));
+    return fallback;
+  }
+
+  bool boolean(const toml::table& table, const std::string& prefix, const char* key,
+               bool fallback) {
+    const toml::node* node = table.get(key);
+    if (node == nullptr)
+      return fallback;
+    if (node->is_boolean())
+      return *node->value<bool>();
+    fail(prefix + key, std::string("must be true or false, not ") + type_name(*node));
+    return fallback;
+  }
+
+  // [n, e, d] array of three numbers.
+  g::NedPoint point(const toml::table& table, const std::string& prefix, const char* key) {
+    const std::string full = prefix + key;
+    const toml::array* arr = table.get_as<toml::array>(key);
+    if (arr == nullptr || arr->size() != 3) {
+      fail(full, "must be an array of three numbers [north_m, east_m, depth_m]");
+      return {};
+    }
+    double v[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto x = (*arr)[i].value<double>();
+      if (!x || !std::isfinite(*x)) {
+        fail(full, "must be an array of three numbers [north_m, east_m, depth_m]");
+        return {};
+      }
+      v[i] = *x;
+    }
+    return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+  }
+
+  void known_keys(const toml::table& table, const std::string& prefix,
+                  std::initializer_list<const char*> keys) {
+    for (const auto& [k, node] : table) {
+      (void)node;
+      bool known = false;
+      for (const char* name : keys)
+        known = known || k.str() == name;
+      if (!known)
+        fail(prefix + std::string(k.str()), "unknown key");
+    }
+  }
+
+ private:
+  static const char* type_name(const toml::node& node) {
+    switch (node.type()) {
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a float";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date/time";
+    }
+  }
+
+  std::string file_;
+  std::string error_;
+};
+
+const char* path_error_text(g::PathError e) {
+  switch (e) {
+    case g::PathError::kOk:
+      return "ok";
+    case g::PathError::kFull:
+      return "too many segments";
+    case g::PathError::kZeroLength:
+      return "has zero horizontal length";
+    case g::PathError::kZeroRadius:
+      return "has a radius that is not > 0";
+    case g::PathError::kBadSweep:
+      return "has a sweep / number of turns that is not > 0";
+    case g::PathError::kNotFinite:
+      return "has a value that is not finite";
+    case g::PathError::kBadDirection:
+      return "has a bad direction";
+    case g::PathError::kBadKind:
+      return "has a bad kind";
+  }
+  return "is invalid";
+}
+
+void read_segment(Reader& r, const toml::table& t, std::size_t index, Scenario& s) {
+  const std::string prefix = "path[" + std::to_string(index) + "].";
+  const std::string type = r.text(t, prefix, "type", "", true);
+  g::SegmentResult made;
+  if (type == "line") {
+    r.known_keys(t, prefix, {"type", "from", "to"});
+    made = g::make_line(r.point(t, prefix, "from"), r.point(t, prefix, "to"));
+  } else if (type == "arc" || type == "helix") {
+    const bool helix = type == "helix";
+    if (helix) {
+      r.known_keys(t, prefix,
+                   {"type", "centre_north_m", "centre_east_m", "radius_m", "start_bearing_deg",
+                    "turns", "direction", "start_depth_m", "depth_per_turn_m"});
+    } else {
+      r.known_keys(t, prefix,
+                   {"type", "centre_north_m", "centre_east_m", "radius_m", "start_bearing_deg",
+                    "sweep_deg", "direction", "depth_m"});
+    }
+    const std::string dir = r.text(t, prefix, "direction", "clockwise");
+    g::TurnDirection direction = g::TurnDirection::kClockwise;
+    if (dir == "counterclockwise" || dir == "counter-clockwise") {
+      direction = g::TurnDirection::kCounterClockwise;
+    } else if (dir != "clockwise") {
+      r.fail(prefix + "direction",
+             "must be \"clockwise\" or \"counterclockwise\", not \"" + dir + "\"");
+    }
+    const auto f = [&](const char* key, double fallback, bool required) {
+      return static_cast<float>(r.number(t, prefix, key, fallback, required));
+    };
+    if (helix) {
+      g::HelixSpec h;
+      h.centre_north_m = f("centre_north_m", 0, true);
+      h.centre_east_m = f("centre_east_m", 0, true);
+      h.radius_m = f("radius_m", 0, true);
+      h.start_bearing_rad =
+          static_cast<float>(kDeg * r.number(t, prefix, "start_bearing_deg", 0, true));
+      h.turns = f("turns", 0, true);
+      h.direction = direction;
+      h.start_depth_m = f("start_depth_m", 0, true);
+      h.depth_change_per_turn_m = f("depth_per_turn_m", 0, true);
+      made = g::make_helix(h);
+    } else {
+      g::ArcSpec a;
+      a.centre_north_m = f("centre_north_m", 0, true);
+      a.centre_east_m = f("centre_east_m", 0, true);
+      a.radius_m = f("radius_m", 0, true);
+      a.start_bearing_rad =
+          static_cast<float>(kDeg * r.number(t, prefix, "start_bearing_deg", 0, true));
+      a.sweep_rad = static_cast<float>(kDeg * r.number(t, prefix, "sweep_deg", 0, true));
+      a.direction = direction;
+      a.depth_m = f("depth_m", 0, true);
+      made = g::make_arc(a);
+    }
+  } else if (!type.empty()) {
+    r.fail(prefix + "type", "must be \"line\", \"arc\" or \"helix\", not \"" + type + "\"");
+    return;
+  }
+  if (r.failed())
+    return;
+  if (made.error != g::PathError::kOk) {
+    r.fail(prefix.substr(0, prefix.size() - 1),
+           std::string("the segment ") + path_error_text(made.error));
+    return;
+  }
+  s.path.push_back(made.segment);
+}
+
+}  // namespace
+
+ScenarioResult load_scenario_file(const std::string& path) {
+  ScenarioResult result;
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+        << e.description();
+    result.error = msg.str();
+    return result;
+  }
+  Reader r(path);
+  Scenario& s = result.scenario;
+  s.source = path;
+  r.known_keys(root, "",
+               {"name", "description", "start", "mission", "current", "guidance", "path"});
+  s.name = r.text(root, "", "name", "", true);
+  s.description = r.text(root, "", "description", "");
+
+  if (const toml::table* t = root.get_as<toml::table>("start")) {
+    r.known_keys(*t, "start.", {"north_m", "east_m", "depth_m", "heading_deg", "surge_mps"});
+    s.start_north_m = r.number(*t, "start.", "north_m", 0, true);
+    s.start_east_m = r.number(*t, "start.", "east_m", 0, true);
+    s.start_depth_m = r.number(*t, "start.", "depth_m", 0, true);
+    s.start_heading_rad = kDeg * r.number(*t, "start.", "heading_deg", 0, true);
+    s.start_surge_mps = r.number(*t, "start.", "surge_mps", 0);
+    if (s.start_depth_m < 0)
+      r.fail("start.depth_m", "must be >= 0 (depth is positive down)");
+  } else {
+    r.fail("start", "missing table [start] (north_m, east_m, depth_m, heading_deg)");
+  }
+  if (const toml::table* t = root.get_as<toml::table>("mission")) {
+    r.known_keys(*t, "mission.", {"surge_mps", "duration_s", "steady_from_s", "propeller"});
+    s.surge_ref_mps = r.number(*t, "mission.", "surge_mps", 1.8);
+    s.duration_s = r.number(*t, "mission.", "duration_s", 600.0);
+    s.steady_from_s = r.number(*t, "mission.", "steady_from_s", 120.0);
+    s.propeller = r.text(*t, "mission.", "propeller", "paper");
+    if (!(s.surge_ref_mps > 0 && s.surge_ref_mps <= 3.0))
+      r.fail("mission.surge_mps", "must be in (0, 3] m/s");
+    if (!(s.duration_s > 0))
+      r.fail("mission.duration_s", "must be > 0");
+    if (s.propeller != "paper" && s.propeller != "stock")
+      r.fail("mission.propeller", "must be \"paper\" (2450 rpm) or \"stock\" (1500 rpm)");
+  }
+  if (const toml::table* t = root.get_as<toml::table>("current")) {
+    r.known_keys(*t, "current.",
+                 {"speed_mps", "direction_deg", "vertical_mps", "varying", "time_constant_s",
+                  "speed_sigma_mps", "direction_sigma_deg", "seed"});
+    CurrentConfig& c = s.current;
+    c.speed_mps = r.number(*t, "current.", "speed_mps", 0);
+    c.direction_rad = kDeg * r.number(*t, "current.", "direction_deg", 0);
+    c.vertical_mps = r.number(*t, "current.", "vertical_mps", 0);
+    c.varying = r.boolean(*t, "current.", "varying", false);
+    c.speed_time_constant_s = c.direction_time_constant_s =
+        r.number(*t, "current.", "time_constant_s", 300);
+    c.speed_sigma_mps = r.number(*t, "current.", "speed_sigma_mps", 0.05);
+    c.direction_sigma_rad = kDeg * r.number(*t, "current.", "direction_sigma_deg", 10);
+    c.seed = static_cast<std::uint64_t>(r.number(*t, "current.", "seed", 1));
+    if (c.speed_mps < 0)
+      r.fail("current.speed_mps", "must be >= 0");
+    if (!(c.speed_time_constant_s > 0))
+      r.fail("current.time_constant_s", "must be > 0");
+  }
+  if (const toml::table* t = root.get_as<toml::table>("guidance")) {
+    r.known_keys(*t, "guidance.", {"lookahead_factor", "ilos"});
+    s.lookahead_factor = r.number(*t, "guidance.", "lookahead_factor", 2.0);
+    s.ilos = r.boolean(*t, "guidance.", "ilos", false);
+    if (s.lookahead_factor < 2.0 || s.lookahead_factor > 5.0)
+      r.fail("guidance.lookahead_factor", "must be in [2, 5] (Delta = n L, paper eq. 44)");
+  }
+  if (const toml::array* arr = root.get_as<toml::array>("path")) {
+    std::size_t index = 0;
+    for (const toml::node& n : *arr) {
+      if (const toml::table* seg = n.as_table()) {
+        read_segment(r, *seg, index, s);
+      } else {
+        r.fail("path[" + std::to_string(index) + "]", "must be a table ([[path]])");
+      }
+      ++index;
+    }
+    if (arr->empty())
+      r.fail("path", "must have at least one segment");
+    if (s.path.size() > core::guidance::kMaxPathSegments)
+      r.fail("path",
+             "has more than " + std::to_string(core::guidance::kMaxPathSegments) + " segments");
+  } else {
+    r.fail("path",
+           "missing: give the path as [[path]] tables (type = \"line\" | \"arc\" | \"helix\")");
+  }
+  if (r.failed()) {
+    result.error = r.error();
+    return result;
+  }
+  result.ok = true;
+  return result;
+}
+
+ScenarioResult load_scenario(const std::string& name_or_file, const std::string& scenario_dir) {
+  namespace fs = std::filesystem;
+  if (name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".toml")) {
+    if (!fs::exists(name_or_file)) {
+      return {false, name_or_file + ": no such scenario file", {}};
+    }
+    return load_scenario_file(name_or_file);
+  }
+  const fs::path file = fs::path(scenario_dir) / (name_or_file + ".toml");
+  if (!fs::exists(file)) {
+    std::string known;
+    if (fs::is_directory(scenario_dir)) {
+      for (const auto& e : fs::directory_iterator(scenario_dir)) {
+        if (e.path().extension() == ".toml")
+          known += " " + e.path().stem().string();
+      }
+    }
+    return {false, "unknown scenario '" + name_or_file + "' (known:" + known + ")", {}};
+  }
+  return load_scenario_file(file.string());
+}
+
+}  // namespace auv::sim

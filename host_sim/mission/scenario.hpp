@@ -1,0 +1,46 @@
+// A mission scenario: start pose, path, desired speed, current, duration. Loaded from a
+// TOML file (host_sim/scenarios/*.toml, or a user's own); every mistake is reported with
+// the file, the key and what is wrong.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "firmware/core/guidance/guidance.hpp"
+#include "firmware/core/guidance/path_segment.hpp"
+#include "host_sim/plant/ocean_current.hpp"
+
+namespace auv::sim {
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source;  ///< the file it came from
+  double start_north_m = 0.0;
+  double start_east_m = 0.0;
+  double start_depth_m = 0.0;
+  double start_heading_rad = 0.0;
+  double start_surge_mps = 0.0;
+  double surge_ref_mps = 1.8;
+  double duration_s = 600.0;        ///< upper bound; the run ends earlier when the path is done
+  double steady_from_s = 120.0;     ///< the `steady` metrics start here
+  std::string propeller = "paper";  ///< "paper" (2450 rpm) or "stock" (1500 rpm)
+  double lookahead_factor = 2.0;
+  bool ilos = false;
+  CurrentConfig current{};
+  std::vector<core::guidance::PathSegment> path;
+};
+
+struct ScenarioResult {
+  bool ok = false;
+  std::string error;  ///< "<file>: <key>: <what is wrong>"
+  Scenario scenario;
+};
+
+/// Loads a TOML scenario file.
+ScenarioResult load_scenario_file(const std::string& path);
+
+/// Resolves NAME (a file in the scenario directory) or a path to a .toml file.
+ScenarioResult load_scenario(const std::string& name_or_file, const std::string& scenario_dir);
+
+}  // namespace auv::sim
