@@ -1,0 +1,188 @@
+// Adaptive RBF steering controller with a robust term (paper Sec. 3.3.2).
+#include "firmware/core/control/steering_controller.hpp"
+
+#include "firmware/core/control/law_support.hpp"
+#include "firmware/core/control/nps_auv2_nominal.hpp"
+#include "firmware/core/math.hpp"
+
+namespace auv::core::control {
+
+namespace {
+
+SteeringControllerConfig nps_common() {
+  const NpsAuv2Nominal n = nps_auv2_nominal();
+  const Real u_ref = n.design_speed_mps;
+  // b_psi = N_dr u^2 / (I_z - N_rdot) = -0.154 1/s^2 per rad at 1.8 m/s.
+  const Real b_nominal = n.rudder_moment_nm_per_rad_mps2 * u_ref * u_ref / n.yaw_inertia_kgm2;
+  SteeringControllerConfig c;
+  c.b_ref_speed_mps = u_ref;
+  c.scale_b_with_speed2 = true;
+  c.b_initial_rps2_per_rad = b_nominal;
+  // The true effectiveness is trusted within a factor of 3 either way; the interval keeps
+  // the known sign (negative here) and stays away from 0.
+  c.b_min_rps2_per_rad = math::min(R(3) * b_nominal, b_nominal / R(3));
+  c.b_max_rps2_per_rad = math::max(R(3) * b_nominal, b_nominal / R(3));
+  c.rudder_limit_rad = R(0.349066);  // 20 deg
+  c.min_speed_mps = R(0.5);
+  c.saturated_adaptation_scale = R(0);
+  // Kappa >= |Delta f| + |d|: the residual after the network has learnt the slow part.
+  // Sway coupling N_v u v / I' ~ 0.05 v (v up to 0.2 m/s in a turn) and current-induced
+  // moments are ~0.01 rad/s^2; 0.02 is 37 % of the rudder authority |b| 0.349 = 0.054, so
+  // the robust term alone never saturates the rudder.
+  c.kappa_rps2 = R(0.02);
+  // x = [r, v]: 5 x 3 nodes over r in +-0.1 rad/s (full rudder holds ~0.1 rad/s at 1.8
+  // m/s) and v in +-0.3 m/s; |f_psi| <= 0.56 r + 0.05 |v| + |d| ~ 0.1 rad/s^2, so w0 = 0.3.
+  c.network = make_grid_network<2, 15>({R(-0.1), R(-0.3)}, {R(0.1), R(0.3)}, {5, 3},
+                                       {R(0.05), R(0.3)}, R(0.3));
+  return c;
+}
+
+}  // namespace
+
+SteeringControllerConfig SteeringControllerConfig::paper() {
+  SteeringControllerConfig c = nps_common();
+  c.k_per_s = R(2.8);
+  c.lyapunov_q = R(2) * c.k_per_s;  // P = 1: lambda_psi and the gammas act on s itself
+  c.lambda_psi_rps = R(0.1);
+  c.gamma1 = R(2);
+  c.gamma2 = R(1.5);
+  return c;
+}
+
+SteeringControllerConfig SteeringControllerConfig::tuned() {
+  SteeringControllerConfig c = nps_common();
+  // delta_r b = -2K de/dt - K^2 e + ...: with K = 0.6 the rudder stays linear for heading
+  // errors up to |b| 0.349 / K^2 = 0.15 rad (8.6 deg) instead of 0.4 deg at K = 2.8.
+  c.k_per_s = R(0.6);
+  c.lyapunov_q = R(2) * c.k_per_s;
+  c.lambda_psi_rps = R(0.1);
+  // Adaptation below the loop bandwidth: sqrt(gamma1 |Phi|^2 P) ~ 0.35 rad/s < K.
+  c.gamma1 = R(0.1);
+  c.gamma2 = R(0.05);
+  return c;
+}
+
+ConfigError validate(const SteeringControllerConfig& c) {
+  if (!positive(c.k_per_s) || !positive(c.lyapunov_q) || !non_negative(c.kappa_rps2) ||
+      !positive(c.lambda_psi_rps) || !non_negative(c.gamma1) || !non_negative(c.gamma2) ||
+      !valid_scale(c.saturated_adaptation_scale)) {
+    return ConfigError::kBadGain;
+  }
+  const Real b0 = c.b_initial_rps2_per_rad;
+  const Real lo = c.b_min_rps2_per_rad;
+  const Real hi = c.b_max_rps2_per_rad;
+  const bool interval_ok = math::is_finite(lo) && math::is_finite(hi) && lo < hi &&
+                           (lo > R(0) || hi < R(0)) && b0 >= lo && b0 <= hi;
+  if (!interval_ok || !positive(c.b_ref_speed_mps)) {
+    return ConfigError::kBadPlantData;
+  }
+  if (!positive(c.rudder_limit_rad)) {
+    return ConfigError::kBadLimit;
+  }
+  if (!positive(c.min_speed_mps)) {
+    return ConfigError::kBadSpeedGuard;
+  }
+  if (!network_config_valid<2, 15>(c.network)) {
+    return ConfigError::kBadNetwork;
+  }
+  return ConfigError::kOk;
+}
+
+ConfigError SteeringController::configure(const Config& config) {
+  const ConfigError error = validate(config);
+  if (error != ConfigError::kOk) {
+    return error;
+  }
+  config_ = config;
+  network_.configure(config.network);
+  p_ = config.lyapunov_q / (R(2) * config.k_per_s);  // eq. 50 with A = -K
+  configured_ = true;
+  reset();
+  return ConfigError::kOk;
+}
+
+void SteeringController::reset() {
+  network_.reset();
+  b_hat_ = config_.b_initial_rps2_per_rad;
+  state_ = State{};
+  state_.weight_norm = network_.weight_norm();
+  state_.b_hat_rps2_per_rad = b_hat_;
+  state_.b_effective_rps2_per_rad = b_hat_;
+  last_ = Output{};
+  last_.status = configured_ ? ControlStatus::kOk : ControlStatus::kNotConfigured;
+}
+
+SteeringController::Output SteeringController::update(const Inputs& in, Real dt_s) {
+  if (!configured_) {
+    return Output{};
+  }
+  Output out = last_;
+  if (!valid_step(dt_s)) {
+    out.status = ControlStatus::kInvalidTimeStep;
+    return out;
+  }
+  if (!all_finite<7>({in.heading_rad, in.heading_ref_rad, in.heading_ref_rate_rps,
+                      in.heading_ref_accel_rps2, in.yaw_rate_rps, in.surge_mps, in.sway_mps})) {
+    out.status = ControlStatus::kInvalidInput;
+    return out;
+  }
+  const Config& c = config_;
+
+  const Real r = limit(in.yaw_rate_rps, kMaxRateRps);
+  const Real r_ref = limit(in.heading_ref_rate_rps, kMaxRateRps);
+  const Real accel_ref = limit(in.heading_ref_accel_rps2, kMaxAccel);
+  const Real surge = limit(in.surge_mps, kMaxSpeedMps);
+  const Real sway = limit(in.sway_mps, kMaxSpeedMps);
+
+  // Eqs. 47-49: heading error (wrapped: the short way round) and the filtered error.
+  const Real e = math::wrap_pi(math::wrap_pi(in.heading_rad) - math::wrap_pi(in.heading_ref_rad));
+  const Real e_rate = r - r_ref;
+  const Real s = e_rate + c.k_per_s * e;
+  const Real ps = p_ * s;
+
+  // Low-speed guard on the effectiveness: b_eff = b_hat (u0 / u_ref)^2, u0 >= u_min.
+  const bool low_speed = surge < c.min_speed_mps;
+  const Real u0 = math::max(surge, c.min_speed_mps);
+  const Real speed_ratio = u0 / c.b_ref_speed_mps;
+  const Real rho = c.scale_b_with_speed2 ? speed_ratio * speed_ratio : R(1);
+  const Real b_eff = b_hat_ * rho;
+
+  const auto phi = network_.basis({r, sway});
+  const Real f_hat = network_.output(phi);                                  // eq. 53
+  const Real nu = -c.kappa_rps2 * ps / (math::abs(ps) + c.lambda_psi_rps);  // eq. 57
+
+  // Eq. 66 written for the filtered error s (PAPER_NOTES section 5).
+  const Real rudder_unsat = (-f_hat + accel_ref - c.k_per_s * e_rate - c.k_per_s * s + nu) / b_eff;
+  const Real rudder = math::clamp(rudder_unsat, -c.rudder_limit_rad, c.rudder_limit_rad);
+  const bool saturated = rudder != rudder_unsat;
+
+  // Eq. 59, with the applied rudder; projections keep |W| <= w0 and b_hat in [b_min, b_max].
+  const Real scale = low_speed ? R(0) : (saturated ? c.saturated_adaptation_scale : R(1));
+  if (scale > R(0)) {
+    network_.adapt(phi, ps, c.gamma1 * scale, R(0), dt_s);
+    const Real b_rate = c.gamma2 * scale * rho * rudder * ps;
+    b_hat_ = math::clamp(b_hat_ + b_rate * dt_s, c.b_min_rps2_per_rad, c.b_max_rps2_per_rad);
+  }
+
+  state_.heading_error_rad = e;
+  state_.heading_error_rate_rps = e_rate;
+  state_.filtered_error_rps = s;
+  state_.robust_term_rps2 = nu;
+  state_.f_hat_rps2 = f_hat;
+  state_.weight_norm = network_.weight_norm();
+  state_.b_hat_rps2_per_rad = b_hat_;
+  state_.b_effective_rps2_per_rad = b_eff;
+  state_.rudder_unsat_rad = rudder_unsat;
+  state_.rudder_rad = rudder;
+  state_.adaptation_scale = scale;
+  state_.saturated = saturated;
+  state_.low_speed = low_speed;
+
+  out.rudder_rad = rudder;
+  out.saturated = saturated;
+  out.status = ControlStatus::kOk;
+  last_ = out;
+  return out;
+}
+
+}  // namespace auv::core::control
