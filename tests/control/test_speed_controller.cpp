@@ -76,6 +76,16 @@ TEST(SpeedController, ConvergesToTheSigmaModificationEquilibriumDespiteMassAndDi
   DOUBLES_EQUAL(expected, c.state().error_mps, 5e-4);
 }
 
+TEST(SpeedController, TunedPresetLeavesAQuarterOfThePaperSteadyError) {
+  SpeedController tuned(SpeedControllerConfig::tuned());
+  SurgePlant plant = mismatched_plant(1.5);
+  for (int k = 0; k < 2000; ++k)
+    plant.step(step(tuned, plant.u, kUd));
+  const double expected = expected_steady_error(tuned, plant.u);
+  CHECK(std::fabs(expected) < 0.3 * std::fabs(expected_steady_error(c, kUd)));
+  DOUBLES_EQUAL(expected, plant.u - kUd, 3e-4);
+}
+
 TEST(SpeedController, NetworkCarriesItsEquilibriumShareOfTheDrag) {
   SurgePlant plant = mismatched_plant(1.5);
   for (int k = 0; k < 2000; ++k)

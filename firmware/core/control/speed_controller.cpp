@@ -28,6 +28,15 @@ SpeedControllerConfig SpeedControllerConfig::paper() {
   return c;
 }
 
+SpeedControllerConfig SpeedControllerConfig::tuned() {
+  SpeedControllerConfig c = paper();
+  // Steady error e = f_u / (k_u + |Phi|^2 / lambda): -0.011 m/s at lambda = 1.2 with 240 N
+  // of drag and disturbance, -0.0027 m/s at 0.1. The leak rate Gamma lambda = 0.18 1/s
+  // still pulls unused weights back to W0 within seconds.
+  c.leakage_s = R(0.1);
+  return c;
+}
+
 ConfigError validate(const SpeedControllerConfig& c) {
   if (!positive(c.surge_mass_kg)) {
     return ConfigError::kBadPlantData;
