@@ -1,15 +1,20 @@
-// auv-sim: the host test bench. Subcommands: maneuver (open loop), mission (closed loop).
+// auv-sim: the host test bench. Subcommands: maneuver (open loop), mission (closed loop),
+// compare-tracks, report.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "host_sim/cli/compare_command.hpp"
 #include "host_sim/cli/maneuver_command.hpp"
 #include "host_sim/cli/mission_command.hpp"
+#include "host_sim/cli/report_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"auv-sim: 6-DOF NPS AUV II simulator and test bench for the AUV autopilot"};
   app.require_subcommand(1);
   const auto run_maneuver = auv::sim::cli::add_maneuver_command(app);
   const auto run_mission = auv::sim::cli::add_mission_command(app);
+  const auto run_compare = auv::sim::cli::add_compare_command(app);
+  const auto run_report = auv::sim::cli::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -23,6 +28,12 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("mission")) {
     return run_mission();
+  }
+  if (app.got_subcommand("compare-tracks")) {
+    return run_compare();
+  }
+  if (app.got_subcommand("report")) {
+    return run_report();
   }
   return 2;
 }

@@ -1,7 +1,7 @@
 # Missions: scenarios (TOML), the in-process mission loop, metrics.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(auv_mission STATIC scenario.cpp mission_runner.cpp metrics.cpp mission_output.cpp)
+add_library(auv_mission STATIC scenario.cpp mission_runner.cpp metrics.cpp mission_output.cpp track_compare.cpp)
 target_include_directories(auv_mission PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(auv_mission PUBLIC auv_plant auv_core PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(auv_mission PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)

@@ -1,0 +1,99 @@
+// Track comparison at equal progress: B is interpolated linearly in progress at each of
+// A's samples; only samples where the progress increases are used (in the start-up
+// transient the closest point can stand still).
+#include "host_sim/mission/track_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace auv::sim {
+namespace {
+
+struct TrackPoint {
+  double progress, x, y, z;
+};
+
+std::string read_track(const std::string& file, std::vector<TrackPoint>& out) {
+  std::ifstream in(file);
+  if (!in)
+    return file + ": cannot read";
+  std::string line;
+  if (!std::getline(in, line))
+    return file + ": empty";
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(line);
+    std::string name;
+    while (std::getline(ss, name, ','))
+      names.push_back(name);
+  }
+  const auto col = [&](const char* n) {
+    const auto it = std::find(names.begin(), names.end(), n);
+    return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+  };
+  const int ix = col("x"), iy = col("y"), iz = col("z"), ip = col("progress");
+  if (ix < 0 || iy < 0 || iz < 0 || ip < 0)
+    return file + ": not a mission log (needs x,y,z,progress)";
+  double last = -1e300;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ','))
+      v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (static_cast<int>(v.size()) != static_cast<int>(names.size()))
+      return file + ": ragged row";
+    if (v[ip] > last) {
+      out.push_back({v[ip], v[ix], v[iy], v[iz]});
+      last = v[ip];
+    }
+  }
+  if (out.size() < 2)
+    return file + ": fewer than two samples";
+  return "";
+}
+
+}  // namespace
+
+TrackDifference compare_tracks(const std::string& log_a, const std::string& log_b,
+                               double from_progress_m) {
+  TrackDifference d;
+  std::vector<TrackPoint> a, b;
+  if (std::string e = read_track(log_a, a); !e.empty())
+    return {false, e};
+  if (std::string e = read_track(log_b, b); !e.empty())
+    return {false, e};
+  d.from_progress_m = std::max({from_progress_m, a.front().progress, b.front().progress});
+  d.to_progress_m = std::min(a.back().progress, b.back().progress);
+  double sum_h2 = 0, sum_z2 = 0;
+  std::size_t j = 0;
+  for (const TrackPoint& p : a) {
+    if (p.progress < d.from_progress_m || p.progress > d.to_progress_m)
+      continue;
+    while (j + 2 < b.size() && b[j + 1].progress < p.progress)
+      ++j;
+    const TrackPoint& b0 = b[j];
+    const TrackPoint& b1 = b[j + 1];
+    const double f = std::clamp((p.progress - b0.progress) / (b1.progress - b0.progress), 0.0, 1.0);
+    const double dx = p.x - (b0.x + f * (b1.x - b0.x));
+    const double dy = p.y - (b0.y + f * (b1.y - b0.y));
+    const double dz = p.z - (b0.z + f * (b1.z - b0.z));
+    const double h = std::hypot(dx, dy);
+    sum_h2 += h * h;
+    sum_z2 += dz * dz;
+    d.horizontal_max_m = std::max(d.horizontal_max_m, h);
+    d.depth_max_m = std::max(d.depth_max_m, std::fabs(dz));
+    ++d.samples;
+  }
+  if (d.samples == 0)
+    return {false, "the two runs share no progress range"};
+  d.horizontal_rms_m = std::sqrt(sum_h2 / d.samples);
+  d.depth_rms_m = std::sqrt(sum_z2 / d.samples);
+  d.ok = true;
+  return d;
+}
+
+}  // namespace auv::sim
