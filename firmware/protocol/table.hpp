@@ -182,9 +182,9 @@ inline constexpr auto kTlmTracking = std::to_array<Signal>({
     scaled("speed_error_mps",  48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge speed error u - u_d"),
 });
 inline constexpr auto kTlmAdaptive = std::to_array<Signal>({
-    scaled("speed_weight_norm",    16, 16, kU, 0.001, 0, 0, 65.535, "", "|W| of the speed controller's network"),
-    scaled("diving_weight_norm",   32, 16, kU, 0.001, 0, 0, 65.535, "", "Weight norm of the diving controller's networks"),
-    scaled("steering_weight_norm", 48, 16, kU, 0.001, 0, 0, 65.535, "", "|W| of the steering controller's network"),
+    scaled("speed_weight_norm",    16, 16, kU, 1e-4, 0, 0, 6.5535, "", "|W| of the speed controller's network"),
+    scaled("diving_weight_norm",   32, 16, kU, 1e-4, 0, 0, 6.5535, "", "Weight norm of the diving controller's networks"),
+    scaled("steering_weight_norm", 48, 16, kU, 1e-4, 0, 0, 6.5535, "", "|W| of the steering controller's network"),
 });
 inline constexpr auto kTlmSteering = std::to_array<Signal>({
     scaled("b_hat", 16, 32, kS, 1e-7, 0, -200, 200, "1/s^2", "Steering: adaptive rudder effectiveness estimate"),

@@ -44,7 +44,7 @@ int main() {
   print(NodeStatus{NodeMode::Run, 0x05, 1234, 56789, 3}, 12);
   print(NodeRxErrors{1, 2, 3, 4, 5, 6}, 13);
   print(TlmTracking{1.23f, -0.45f, 0.012f, true, false, false, true}, 14);
-  print(TlmAdaptive{1.5f, 0.25f, 12.345f}, 15);
+  print(TlmAdaptive{1.5f, 0.25f, 1.2345f}, 15);
   print(TlmSteering{-0.1234567f}, 0);
   return failures == 0 ? 0 : 1;
 }

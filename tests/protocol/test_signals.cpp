@@ -227,15 +227,15 @@ TEST(Signals, TlmAdaptiveWeightNorms) {
   constexpr Field speed{16, 16, false};
   constexpr Field diving{32, 16, false};
   constexpr Field steering{48, 16, false};
-  check(&TlmAdaptive::speed_weight_norm, 0.0f, speed, 0, 5e-4);
-  check(&TlmAdaptive::speed_weight_norm, 65.535f, speed, 65535, 5e-4);
-  check(&TlmAdaptive::speed_weight_norm, 0.001f, speed, 1, 5e-4);
-  check(&TlmAdaptive::diving_weight_norm, 0.0f, diving, 0, 5e-4);
-  check(&TlmAdaptive::diving_weight_norm, 65.535f, diving, 65535, 5e-4);
-  check(&TlmAdaptive::diving_weight_norm, 0.001f, diving, 1, 5e-4);
-  check(&TlmAdaptive::steering_weight_norm, 0.0f, steering, 0, 5e-4);
-  check(&TlmAdaptive::steering_weight_norm, 65.535f, steering, 65535, 5e-4);
-  check(&TlmAdaptive::steering_weight_norm, 0.001f, steering, 1, 5e-4);
+  check(&TlmAdaptive::speed_weight_norm, 0.0f, speed, 0, 5e-5);
+  check(&TlmAdaptive::speed_weight_norm, 6.5535f, speed, 65535, 5e-5);
+  check(&TlmAdaptive::speed_weight_norm, 0.0001f, speed, 1, 5e-5);
+  check(&TlmAdaptive::diving_weight_norm, 0.0f, diving, 0, 5e-5);
+  check(&TlmAdaptive::diving_weight_norm, 6.5535f, diving, 65535, 5e-5);
+  check(&TlmAdaptive::diving_weight_norm, 0.0001f, diving, 1, 5e-5);
+  check(&TlmAdaptive::steering_weight_norm, 0.0f, steering, 0, 5e-5);
+  check(&TlmAdaptive::steering_weight_norm, 6.5535f, steering, 65535, 5e-5);
+  check(&TlmAdaptive::steering_weight_norm, 0.0001f, steering, 1, 5e-5);
 }
 
 TEST(Signals, TlmSteeringBHat) {
