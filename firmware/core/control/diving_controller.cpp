@@ -65,7 +65,7 @@ DivingControllerConfig DivingControllerConfig::tuned() {
   c.c3_per_s = R(1.5);
   c.k12_per_s2 = R(0.01);
   c.k23_per_s2 = R(0.3);
-  // Adaptation slower than the loop it sits in: sqrt(Gamma1 |Phi|^2) ~ 0.1 rad/s < c1,
+  // Adaptation slower than the loop it sits in: sqrt(Gamma1 |Phi|^2) ~ 0.13 rad/s < c1,
   // sqrt(u0 Gamma2 |Phi|^2) ~ 0.5 rad/s < c3.
   c.gamma1 = R(0.01);
   c.gamma2 = R(0.1);

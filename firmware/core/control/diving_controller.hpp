@@ -44,10 +44,10 @@ struct DivingControllerConfig {
   Real c3_per_s = R(0);                      ///< c3 > 0
   Real k12_per_s2 = R(1);                    ///< weight of Z1 in alpha2 (paper: 1) > 0
   Real k23_per_s2 = R(1);                    ///< weight of Z2 in M_Ty (paper: 1) > 0
-  Real gamma1 = R(0);                        ///< Gamma1 [1/s^2] >= 0
-  Real gamma2 = R(0);                        ///< Gamma2 [s/m ... per s] >= 0
-  Real sigma1 = R(0);                        ///< sigma1 >= 0 (leakage of W1)
-  Real sigma3 = R(0);                        ///< sigma3 >= 0 (leakage of W2)
+  Real gamma1 = R(0);                        ///< Gamma1 >= 0 [1/s^2]: dW1/dt per Z1
+  Real gamma2 = R(0);                        ///< Gamma2 >= 0 [rad/(m s)]: dW2/dt per Z3
+  Real sigma1 = R(0);                        ///< sigma1 >= 0: leakage of W1
+  Real sigma3 = R(0);                        ///< sigma3 >= 0: leakage of W2
   Real b_per_kgm2 = R(0);                    ///< b = 1/(I_y - M_qdot) [1/(kg m^2)] > 0
   Real stern_moment_nm_per_rad_mps2 = R(0);  ///< M_ds [N m/(rad (m/s)^2)], != 0 (NPS: < 0)
   Real filter_time_constant_s = R(0.2);      ///< tau of the command filters (>= 2 T)

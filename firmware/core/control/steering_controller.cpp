@@ -56,7 +56,7 @@ SteeringControllerConfig SteeringControllerConfig::tuned() {
   c.k_per_s = R(0.6);
   c.lyapunov_q = R(2) * c.k_per_s;
   c.lambda_psi_rps = R(0.1);
-  // Adaptation below the loop bandwidth: sqrt(gamma1 |Phi|^2 P) ~ 0.35 rad/s < K.
+  // Adaptation below the loop bandwidth: sqrt(gamma1 |Phi|^2 P) ~ 0.4 rad/s < K.
   c.gamma1 = R(0.1);
   c.gamma2 = R(0.05);
   return c;
