@@ -78,9 +78,11 @@ TrackDifference compare_tracks(const std::string& log_a, const std::string& log_
     const TrackPoint& b0 = b[j];
     const TrackPoint& b1 = b[j + 1];
     const double f = std::clamp((p.progress - b0.progress) / (b1.progress - b0.progress), 0.0, 1.0);
-    const double dx = p.x - (b0.x + f * (b1.x - b0.x));
-    const double dy = p.y - (b0.y + f * (b1.y - b0.y));
-    const double dz = p.z - (b0.z + f * (b1.z - b0.z));
+    // (1 - f) b0 + f b1 is exact at both ends: a run compared with itself gives 0.
+    const auto lerp = [f](double u, double v) { return (1.0 - f) * u + f * v; };
+    const double dx = p.x - lerp(b0.x, b1.x);
+    const double dy = p.y - lerp(b0.y, b1.y);
+    const double dz = p.z - lerp(b0.z, b1.z);
     const double h = std::hypot(dx, dy);
     sum_h2 += h * h;
     sum_z2 += dz * dz;

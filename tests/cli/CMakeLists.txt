@@ -1,3 +1,5 @@
 # Command-line behaviour of auv-sim: exit codes, messages, no half-written files.
 add_test(NAME cli_maneuver
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_maneuver_cli.sh $<TARGET_FILE:auv-sim>)
+add_test(NAME cli_mission
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_mission_cli.sh $<TARGET_FILE:auv-sim>)
