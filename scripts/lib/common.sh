@@ -20,8 +20,9 @@ ensure_apt_packages() {
 }
 
 # Packages every host build needs.
+# python3-canmatrix: an independent DBC decoder that checks docs/auv.dbc against the codec.
 AUV_HOST_PACKAGES=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev
-  libtomlplusplus-dev nlohmann-json3-dev libcpputest-dev libbenchmark-dev)
+  libtomlplusplus-dev nlohmann-json3-dev libcpputest-dev libbenchmark-dev python3-canmatrix)
 
 # Packages the demo needs on top (plots).
 AUV_DEMO_PACKAGES=(gnuplot-nox)
