@@ -32,6 +32,7 @@ plot log using 1:24 with lines lw 2 title 'e_u'
 
 set output dir.'/actuators.png'
 set multiplot layout 2,1 title name.': actuators'
+unset title
 set ylabel 'fins [deg]'
 plot log using 1:($31*180/pi) with lines lw 2 title 'rudder', '' using 1:($32*180/pi) with lines lw 2 title 'stern plane', \
      '' using 1:($29*180/pi) with lines dt 2 title 'rudder cmd', '' using 1:($30*180/pi) with lines dt 2 title 'stern cmd'

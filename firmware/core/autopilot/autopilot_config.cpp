@@ -8,7 +8,8 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   c.controller = controller;
   c.propellers = control::PropellerMapConfig::nps_auv2();
   c.limits.rpm_limit = c.propellers.rpm_max;
-  c.speed = control::SpeedControllerConfig::paper();
+  c.speed = preset == GainPreset::kPaper ? control::SpeedControllerConfig::paper()
+                                         : control::SpeedControllerConfig::tuned();
   c.baseline_speed = control::BaselineSpeedConfig::nps_auv2();
   c.baseline_depth = control::BaselineDepthConfig::nps_auv2();
   c.baseline_heading = control::BaselineHeadingConfig::nps_auv2();

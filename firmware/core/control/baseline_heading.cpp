@@ -12,7 +12,10 @@ BaselineHeadingConfig BaselineHeadingConfig::nps_auv2() {
   const Real u = n.design_speed_mps;
   const Real damping = -n.yaw_damping_nms_per_mps * u / n.yaw_inertia_kgm2;  // a > 0
   const Real b = math::abs(n.rudder_moment_nm_per_rad_mps2) * u * u / n.yaw_inertia_kgm2;
-  const Real omega = R(0.5);
+  // 0.5 rad/s on the reduced model limit-cycled on the 6-DOF plant (sway-yaw coupling:
+  // 2.25 m RMS cross-track on the spiral, rudder saturated 17 %); 0.9 rad/s is the
+  // bandwidth retuned on the 6-DOF plant (docs/autopilot.md).
+  const Real omega = R(0.9);
   const Real zeta = R(0.9);
   const Real rudder_limit = R(0.349066);  // 20 deg
   BaselineHeadingConfig c;

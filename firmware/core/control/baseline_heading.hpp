@@ -21,7 +21,8 @@ struct BaselineHeadingConfig {
   Real rudder_effectiveness_sign = R(-1);  ///< sign of b_psi: +1 or -1
 
   /// NPS AUV II at 1.8 m/s: pole placement on dr/dt = -a r + b delta_r (a = 0.558 1/s,
-  /// b = -0.154 1/s^2): omega = 0.5 rad/s, zeta = 0.9, integral zero at omega / 5.
+  /// b = -0.154 1/s^2): omega = 0.9 rad/s (retuned on the 6-DOF plant), zeta = 0.9,
+  /// integral zero at omega / 5.
   static BaselineHeadingConfig nps_auv2();
 };
 
