@@ -12,6 +12,7 @@ namespace {
 
 namespace g = core::guidance;
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kMaxSegmentGapM = 0.5;  ///< largest accepted gap between consecutive segments
 
 // Collects the first error with the key it belongs to.
 class Reader {
@@ -303,6 +304,23 @@ ScenarioResult load_scenario_file(const std::string& path) {
     }
     if (arr->empty())
       r.fail("path", "must have at least one segment");
+    // Consecutive segments must join: a gap makes the tracker jump (and is always a typo,
+    // e.g. an arc's start bearing measured from the wrong axis).
+    for (std::size_t i = 1; i < s.path.size() && !r.failed(); ++i) {
+      const g::NedPoint end = g::segment_end(s.path[i - 1]);
+      const g::NedPoint start = g::segment_start(s.path[i]);
+      const double gap =
+          std::hypot(std::hypot(start.north_m - end.north_m, start.east_m - end.east_m),
+                     start.down_m - end.down_m);
+      if (gap > kMaxSegmentGapM) {
+        std::ostringstream what;
+        what.precision(4);
+        what << "starts at (" << start.north_m << ", " << start.east_m << ", " << start.down_m
+             << "), " << gap << " m from the end of path[" << i - 1 << "] at (" << end.north_m
+             << ", " << end.east_m << ", " << end.down_m << "); consecutive segments must join";
+        r.fail("path[" + std::to_string(i) + "]", what.str());
+      }
+    }
     if (s.path.size() > core::guidance::kMaxPathSegments)
       r.fail("path",
              "has more than " + std::to_string(core::guidance::kMaxPathSegments) + " segments");

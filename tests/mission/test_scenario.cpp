@@ -129,6 +129,27 @@ TEST(Scenario, MistakesNameTheFileTheKeyAndTheProblem) {
   }
 }
 
+TEST(Scenario, SegmentsThatDoNotJoinAreRefused) {
+  // A 25 m half circle whose start bearing is 180 deg (south of the centre) instead of
+  // 270 deg (west): it starts 25 sqrt(2) = 35.36 m from the end of the line.
+  const std::string text = std::string(kGood) +
+                           "[[path]]\ntype = \"arc\"\ncentre_north_m = 100\ncentre_east_m = 25\n"
+                           "radius_m = 25\nstart_bearing_deg = 180\nsweep_deg = 180\ndepth_m = 5\n";
+  const ScenarioResult r = load_text(text);
+  CHECK_FALSE(r.ok);
+  CHECK(contains(r.error, "path[1]"));
+  CHECK(contains(r.error, "35.36 m"));
+  const ScenarioResult fixed =
+      load_text(replace(text, "start_bearing_deg = 180", "start_bearing_deg = 270"));
+  CHECK_TRUE(fixed.ok);
+}
+
+TEST(Scenario, LawnmowerShipsAndJoinsUp) {
+  const ScenarioResult r = load_scenario("lawnmower", AUV_SCENARIO_DIR);
+  CHECK_TRUE(r.ok);
+  LONGS_EQUAL(5, static_cast<long>(r.scenario.path.size()));
+}
+
 TEST(Scenario, SyntaxErrorsGiveTheLine) {
   const ScenarioResult r = load_text("name = \"x\"\n[start\nnorth_m = 1\n");
   CHECK_FALSE(r.ok);
