@@ -73,19 +73,14 @@ void BaselineDepth::reset() {
 }
 
 BaselineDepth::Output BaselineDepth::update(const Inputs& in, Real dt_s) {
-  if (!configured_) {
-    return Output{};
+  if (const ControlStatus pre =
+          precheck<7>(configured_, dt_s,
+                      {in.depth_m, in.depth_ref_m, in.depth_ref_rate_mps, in.depth_rate_mps,
+                       in.pitch_rad, in.pitch_rate_rps, in.surge_mps});
+      pre != ControlStatus::kOk) {
+    return held(last_, pre);
   }
   Output out = last_;
-  if (!valid_step(dt_s)) {
-    out.status = ControlStatus::kInvalidTimeStep;
-    return out;
-  }
-  if (!all_finite<7>({in.depth_m, in.depth_ref_m, in.depth_ref_rate_mps, in.depth_rate_mps,
-                      in.pitch_rad, in.pitch_rate_rps, in.surge_mps})) {
-    out.status = ControlStatus::kInvalidInput;
-    return out;
-  }
   const Real ref_rate = limit(in.depth_ref_rate_mps, kMaxDepthRateMps);
   const Real e_z = limit(in.depth_m - in.depth_ref_m, kMaxDepthErrorM);
   const Real e_z_rate = limit(in.depth_rate_mps, kMaxDepthRateMps) - ref_rate;

@@ -52,19 +52,13 @@ void BaselineHeading::reset() {
 }
 
 BaselineHeading::Output BaselineHeading::update(const Inputs& in, Real dt_s) {
-  if (!configured_) {
-    return Output{};
+  if (const ControlStatus pre = precheck<4>(
+          configured_, dt_s,
+          {in.heading_rad, in.heading_ref_rad, in.heading_ref_rate_rps, in.yaw_rate_rps});
+      pre != ControlStatus::kOk) {
+    return held(last_, pre);
   }
   Output out = last_;
-  if (!valid_step(dt_s)) {
-    out.status = ControlStatus::kInvalidTimeStep;
-    return out;
-  }
-  if (!all_finite<4>(
-          {in.heading_rad, in.heading_ref_rad, in.heading_ref_rate_rps, in.yaw_rate_rps})) {
-    out.status = ControlStatus::kInvalidInput;
-    return out;
-  }
   const Real e = math::wrap_pi(math::wrap_pi(in.heading_rad) - math::wrap_pi(in.heading_ref_rad));
   const Real rate_error =
       limit(in.yaw_rate_rps, kMaxRateRps) - limit(in.heading_ref_rate_rps, kMaxRateRps);

@@ -48,18 +48,11 @@ void BaselineSpeed::reset() {
 }
 
 BaselineSpeed::Output BaselineSpeed::update(const Inputs& in, Real dt_s) {
-  if (!configured_) {
-    return Output{};
+  if (const ControlStatus pre = precheck<2>(configured_, dt_s, {in.surge_mps, in.surge_ref_mps});
+      pre != ControlStatus::kOk) {
+    return held(last_, pre);
   }
   Output out = last_;
-  if (!valid_step(dt_s)) {
-    out.status = ControlStatus::kInvalidTimeStep;
-    return out;
-  }
-  if (!all_finite<2>({in.surge_mps, in.surge_ref_mps})) {
-    out.status = ControlStatus::kInvalidInput;
-    return out;
-  }
   const Real error = limit(in.surge_mps, kMaxSpeedMps) - limit(in.surge_ref_mps, kMaxSpeedMps);
   const Real thrust = pid_.update(-error, R(0), R(0), dt_s);
   state_.error_mps = error;

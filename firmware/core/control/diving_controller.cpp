@@ -127,19 +127,13 @@ void DivingController::reset() {
 }
 
 DivingController::Output DivingController::update(const Inputs& in, Real dt_s) {
-  if (!configured_) {
-    return Output{};
+  if (const ControlStatus pre = precheck<6>(configured_, dt_s,
+                                            {in.depth_m, in.depth_ref_m, in.depth_ref_rate_mps,
+                                             in.pitch_rad, in.pitch_rate_rps, in.surge_mps});
+      pre != ControlStatus::kOk) {
+    return held(last_, pre);
   }
   Output out = last_;
-  if (!valid_step(dt_s)) {
-    out.status = ControlStatus::kInvalidTimeStep;
-    return out;
-  }
-  if (!all_finite<6>({in.depth_m, in.depth_ref_m, in.depth_ref_rate_mps, in.pitch_rad,
-                      in.pitch_rate_rps, in.surge_mps})) {
-    out.status = ControlStatus::kInvalidInput;
-    return out;
-  }
   const Config& c = config_;
 
   // Low-speed guard: the model (17) and 1/u^2 in delta_s are taken at u0 >= u_min.

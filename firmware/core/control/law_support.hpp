@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 
+#include "firmware/core/control/control_status.hpp"
 #include "firmware/core/math.hpp"
 #include "firmware/core/rbf_network.hpp"
 
@@ -85,6 +86,28 @@ inline constexpr Real kMaxDepthRateMps = R(100);   ///< |dz_d/dt|
 [[nodiscard]] inline bool valid_step(Real dt_s) {
   return positive(dt_s);
 }
+/// What an update must return before computing anything: kNotConfigured, then
+/// kInvalidTimeStep (dt not finite or not > 0), then kInvalidInput (an input not finite);
+/// kOk when it may go on. Every law starts with it.
+template <std::size_t kCount>
+[[nodiscard]] ControlStatus precheck(bool configured, Real dt_s,
+                                     const std::array<Real, kCount>& inputs) {
+  if (!configured) {
+    return ControlStatus::kNotConfigured;
+  }
+  if (!valid_step(dt_s)) {
+    return ControlStatus::kInvalidTimeStep;
+  }
+  return all_finite<kCount>(inputs) ? ControlStatus::kOk : ControlStatus::kInvalidInput;
+}
+
+/// The previous output with a new status: what a law returns when precheck() fails.
+template <class Output>
+[[nodiscard]] Output held(Output previous, ControlStatus status) {
+  previous.status = status;
+  return previous;
+}
+
 /// Gain factor while an actuator saturates: in [0, 1].
 [[nodiscard]] inline bool valid_scale(Real s) {
   return non_negative(s) && s <= R(1);

@@ -76,18 +76,12 @@ void SpeedController::reset() {
 }
 
 SpeedController::Output SpeedController::update(const Inputs& in, Real dt_s) {
-  if (!configured_) {
-    return Output{};
+  if (const ControlStatus pre =
+          precheck<3>(configured_, dt_s, {in.surge_mps, in.surge_ref_mps, in.surge_ref_accel_mps2});
+      pre != ControlStatus::kOk) {
+    return held(last_, pre);
   }
   Output out = last_;
-  if (!valid_step(dt_s)) {
-    out.status = ControlStatus::kInvalidTimeStep;
-    return out;
-  }
-  if (!all_finite<3>({in.surge_mps, in.surge_ref_mps, in.surge_ref_accel_mps2})) {
-    out.status = ControlStatus::kInvalidInput;
-    return out;
-  }
 
   const Real u = limit(in.surge_mps, kMaxSpeedMps);
   const Real u_ref = limit(in.surge_ref_mps, kMaxSpeedMps);

@@ -113,19 +113,14 @@ void SteeringController::reset() {
 }
 
 SteeringController::Output SteeringController::update(const Inputs& in, Real dt_s) {
-  if (!configured_) {
-    return Output{};
+  if (const ControlStatus pre =
+          precheck<7>(configured_, dt_s,
+                      {in.heading_rad, in.heading_ref_rad, in.heading_ref_rate_rps,
+                       in.heading_ref_accel_rps2, in.yaw_rate_rps, in.surge_mps, in.sway_mps});
+      pre != ControlStatus::kOk) {
+    return held(last_, pre);
   }
   Output out = last_;
-  if (!valid_step(dt_s)) {
-    out.status = ControlStatus::kInvalidTimeStep;
-    return out;
-  }
-  if (!all_finite<7>({in.heading_rad, in.heading_ref_rad, in.heading_ref_rate_rps,
-                      in.heading_ref_accel_rps2, in.yaw_rate_rps, in.surge_mps, in.sway_mps})) {
-    out.status = ControlStatus::kInvalidInput;
-    return out;
-  }
   const Config& c = config_;
 
   const Real r = limit(in.yaw_rate_rps, kMaxRateRps);
