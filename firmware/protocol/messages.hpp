@@ -213,6 +213,69 @@ struct TlmTracking {
   float cross_track_m = 0.0f;     ///< [m]
   float vertical_track_m = 0.0f;  ///< [m]
   float speed_error_mps = 0.0f;   ///< [m/s]
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.cross_track_m);
+    f(m.vertical_track_m);
+    f(m.speed_error_mps);
+  }
+};
+
+struct TlmAdaptive {
+  static constexpr std::uint16_t kId = ids::kTlmAdaptive;
+  float speed_weight_norm = 0.0f;
+  float diving_w1_norm = 0.0f;
+  float diving_w2_norm = 0.0f;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.speed_weight_norm);
+    f(m.diving_w1_norm);
+    f(m.diving_w2_norm);
+  }
+};
+
+struct TlmSteering {
+  static constexpr std::uint16_t kId = ids::kTlmSteering;
+  float b_hat = 0.0f;  ///< [1/s^2] rudder effectiveness estimate
+  float steering_weight_norm = 0.0f;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.b_hat);
+    f(m.steering_weight_norm);
+  }
+};
+
+struct TlmGuidance {
+  static constexpr std::uint16_t kId = ids::kTlmGuidance;
+  float progress_m = 0.0f;       ///< [m] horizontal arc length along the path
+  float depth_desired_m = 0.0f;  ///< [m] z_d, down positive
+  bool complete = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.complete);
+    f(m.progress_m);
+    f(m.depth_desired_m);
+  }
+};
+
+struct TlmHeading {
+  static constexpr std::uint16_t kId = ids::kTlmHeading;
+  float course_desired_rad = 0.0f;   ///< [rad] chi_d
+  float heading_desired_rad = 0.0f;  ///< [rad] psi_d
+  float heading_ref_rad = 0.0f;      ///< [rad] psi_ref
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.course_desired_rad);
+    f(m.heading_desired_rad);
+    f(m.heading_ref_rad);
+  }
+};
+
+struct TlmControl {
+  static constexpr std::uint16_t kId = ids::kTlmControl;
+  float thrust_n = 0.0f;           ///< [N]
+  float pitch_command_rad = 0.0f;  ///< [rad]
+  float surge_ref_mps = 0.0f;      ///< [m/s]
   bool port_saturated = false;
   bool starboard_saturated = false;
   bool rudder_saturated = false;
@@ -223,31 +286,9 @@ struct TlmTracking {
     f(m.starboard_saturated);
     f(m.rudder_saturated);
     f(m.stern_plane_saturated);
-    f(m.cross_track_m);
-    f(m.vertical_track_m);
-    f(m.speed_error_mps);
-  }
-};
-
-struct TlmAdaptive {
-  static constexpr std::uint16_t kId = ids::kTlmAdaptive;
-  float speed_weight_norm = 0.0f;
-  float diving_weight_norm = 0.0f;
-  float steering_weight_norm = 0.0f;
-  template <class Self, class F>
-  static constexpr void visit(Self& m, F&& f) {
-    f(m.speed_weight_norm);
-    f(m.diving_weight_norm);
-    f(m.steering_weight_norm);
-  }
-};
-
-struct TlmSteering {
-  static constexpr std::uint16_t kId = ids::kTlmSteering;
-  float b_hat = 0.0f;  ///< [1/s^2] rudder effectiveness estimate
-  template <class Self, class F>
-  static constexpr void visit(Self& m, F&& f) {
-    f(m.b_hat);
+    f(m.thrust_n);
+    f(m.pitch_command_rad);
+    f(m.surge_ref_mps);
   }
 };
 

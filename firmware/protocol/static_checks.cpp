@@ -13,11 +13,12 @@ constexpr bool all_match() {
 
 static_assert(all_match<CmdMode, CmdPath, CmdParam, CmdAck, Sync, NavPosition, NavDepth,
                         NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity, ActCommand,
-                        NodeStatus, NodeRxErrors, TlmTracking, TlmAdaptive, TlmSteering>(),
+                        NodeStatus, NodeRxErrors, TlmTracking, TlmAdaptive, TlmSteering,
+                        TlmGuidance, TlmHeading, TlmControl>(),
               "a message struct does not match its table entry");
 
-// Every table entry has a struct: 17 structs above, 17 entries.
-static_assert(kMessageCount == 17, "a table message has no typed struct above");
+// Every table entry has a struct: 20 structs above, 20 entries.
+static_assert(kMessageCount == 20, "a table message has no typed struct above");
 
 }  // namespace
 }  // namespace auv::protocol

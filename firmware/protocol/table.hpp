@@ -22,7 +22,7 @@ namespace auv::protocol {
 
 /// Goes into every frame's data id (so into every CRC): peers of different versions reject
 /// each other's frames as bad CRC instead of misreading them.
-inline constexpr std::uint8_t kProtocolVersion = 1;
+inline constexpr std::uint8_t kProtocolVersion = 2;
 
 namespace ids {
 inline constexpr std::uint16_t kCmdMode = 0x040;
@@ -42,6 +42,9 @@ inline constexpr std::uint16_t kNodeRxErrors = 0x201;
 inline constexpr std::uint16_t kTlmTracking = 0x300;
 inline constexpr std::uint16_t kTlmAdaptive = 0x301;
 inline constexpr std::uint16_t kTlmSteering = 0x302;
+inline constexpr std::uint16_t kTlmGuidance = 0x303;
+inline constexpr std::uint16_t kTlmHeading = 0x304;
+inline constexpr std::uint16_t kTlmControl = 0x305;
 }  // namespace ids
 
 namespace table_detail {
@@ -173,21 +176,37 @@ inline constexpr auto kNodeRxErrors = std::to_array<Signal>({
     integer("unknown_id",       56, 8, 0, 255, "", "Frames with an id not in the table (saturates)"),
 });
 inline constexpr auto kTlmTracking = std::to_array<Signal>({
+    scaled("cross_track_m",    12, 18, kS, 0.001, 0, -131.071, 131.071, "m",   "Signed cross-track error e_y (> 0: starboard of the path)"),
+    scaled("vertical_track_m", 30, 17, kS, 0.001, 0, -65.535,  65.535,  "m",   "Signed vertical-track error z - z_d"),
+    scaled("speed_error_mps",  47, 17, kS, 1e-4,  0, -6.5535,  6.5535,  "m/s", "Surge speed error u - u_d"),
+});
+inline constexpr auto kTlmAdaptive = std::to_array<Signal>({
+    scaled("speed_weight_norm",  16, 16, kU, 1e-4, 0, 0, 6.5535, "", "|W| of the speed controller's network"),
+    scaled("diving_w1_norm",     32, 16, kU, 1e-4, 0, 0, 6.5535, "", "|W1| of the diving controller's first network"),
+    scaled("diving_w2_norm",     48, 16, kU, 1e-4, 0, 0, 6.5535, "", "|W2| of the diving controller's second network"),
+});
+inline constexpr auto kTlmSteering = std::to_array<Signal>({
+    scaled("b_hat",                16, 32, kS, 1e-7, 0, -200, 200,  "1/s^2", "Steering: adaptive rudder effectiveness estimate"),
+    scaled("steering_weight_norm", 48, 16, kU, 1e-4, 0, 0, 6.5535, "",      "|W| of the steering controller's network"),
+});
+inline constexpr auto kTlmGuidance = std::to_array<Signal>({
+    flag("complete", 12, "1: the end of the path was reached"),
+    scaled("progress_m",      16, 24, kS, 0.001, 0,   -8388.607, 8388.607, "m", "Progress along the path (horizontal arc length)"),
+    scaled("depth_desired_m", 40, 24, kU, 0.001, -10, -10,       11000,    "m", "Desired depth z_d at the closest path point"),
+});
+inline constexpr auto kTlmHeading = std::to_array<Signal>({
+    scaled("course_desired_rad",  16, 16, kS, 1e-4, 0, -3.1416, 3.1416, "rad", "LOS desired course chi_d"),
+    scaled("heading_desired_rad", 32, 16, kS, 1e-4, 0, -3.1416, 3.1416, "rad", "Desired heading psi_d = chi_d - crab"),
+    scaled("heading_ref_rad",     48, 16, kS, 1e-4, 0, -3.1416, 3.1416, "rad", "Heading reference psi_ref (reference model output)"),
+});
+inline constexpr auto kTlmControl = std::to_array<Signal>({
     flag("port_saturated",        12, "1: port rpm was limited this tick"),
     flag("starboard_saturated",   13, "1: starboard rpm was limited this tick"),
     flag("rudder_saturated",      14, "1: rudder was limited this tick"),
     flag("stern_plane_saturated", 15, "1: stern plane was limited this tick"),
-    scaled("cross_track_m",    16, 16, kS, 0.01,  0, -327.67, 327.67, "m",   "Signed cross-track error"),
-    scaled("vertical_track_m", 32, 16, kS, 0.01,  0, -327.67, 327.67, "m",   "Signed vertical-track error"),
-    scaled("speed_error_mps",  48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge speed error u - u_d"),
-});
-inline constexpr auto kTlmAdaptive = std::to_array<Signal>({
-    scaled("speed_weight_norm",    16, 16, kU, 1e-4, 0, 0, 6.5535, "", "|W| of the speed controller's network"),
-    scaled("diving_weight_norm",   32, 16, kU, 1e-4, 0, 0, 6.5535, "", "Weight norm of the diving controller's networks"),
-    scaled("steering_weight_norm", 48, 16, kU, 1e-4, 0, 0, 6.5535, "", "|W| of the steering controller's network"),
-});
-inline constexpr auto kTlmSteering = std::to_array<Signal>({
-    scaled("b_hat", 16, 32, kS, 1e-7, 0, -200, 200, "1/s^2", "Steering: adaptive rudder effectiveness estimate"),
+    scaled("thrust_n",          16, 16, kS, 0.1,   0, -3276.7, 3276.7, "N",   "Total thrust the speed law asks for"),
+    scaled("pitch_command_rad", 32, 16, kS, 1e-4,  0, -1.5708, 1.5708, "rad", "Pitch command of the diving law"),
+    scaled("surge_ref_mps",     48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge reference u_d"),
 });
 
 }  // namespace table_detail
@@ -224,11 +243,17 @@ inline constexpr auto kMessages = std::to_array<Message>({
     {ids::kNodeRxErrors, "NODE_RX_ERRORS", 8, Node::Autopilot, Node::Sim, 1000,
      table_detail::kNodeRxErrors, "Receive-side rejection counts since start"},
     {ids::kTlmTracking, "TLM_TRACKING", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmTracking, "Path-following errors and actuator saturation"},
+     table_detail::kTlmTracking, "Path-following errors"},
     {ids::kTlmAdaptive, "TLM_ADAPTIVE", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmAdaptive, "Weight norms of the three adaptive networks"},
-    {ids::kTlmSteering, "TLM_STEERING", 6, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmSteering, "Steering controller's adaptive gain"},
+     table_detail::kTlmAdaptive, "Weight norms of the speed and diving networks"},
+    {ids::kTlmSteering, "TLM_STEERING", 8, Node::Autopilot, Node::Sim, 100,
+     table_detail::kTlmSteering, "Steering controller's adaptive gain and weight norm"},
+    {ids::kTlmGuidance, "TLM_GUIDANCE", 8, Node::Autopilot, Node::Sim, 100,
+     table_detail::kTlmGuidance, "Path progress, completion and desired depth"},
+    {ids::kTlmHeading, "TLM_HEADING", 8, Node::Autopilot, Node::Sim, 100,
+     table_detail::kTlmHeading, "Guidance angles: desired course, desired heading, reference"},
+    {ids::kTlmControl, "TLM_CONTROL", 8, Node::Autopilot, Node::Sim, 100,
+     table_detail::kTlmControl, "Control-law outputs and actuator saturation"},
 });
 
 inline constexpr std::size_t kMessageCount = kMessages.size();

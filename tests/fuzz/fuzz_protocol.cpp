@@ -105,7 +105,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     exercise_all<CmdMode, CmdPath, CmdParam, CmdAck, Sync, NavPosition, NavDepth, NavAttitude,
                  NavBodyVelocity, NavBodyRates, NavGroundVelocity, ActCommand, NodeStatus,
-                 NodeRxErrors, TlmTracking, TlmAdaptive, TlmSteering>(frame, stateless);
+                 NodeRxErrors, TlmTracking, TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading,
+                 TlmControl>(frame, stateless);
   }
   return 0;
 }

@@ -43,8 +43,11 @@ int main() {
   print(NavGroundVelocity{0.25f, -1.5f, 0.001f, true}, 11);
   print(NodeStatus{NodeMode::Run, 0x05, 1234, 56789, 3}, 12);
   print(NodeRxErrors{1, 2, 3, 4, 5, 6}, 13);
-  print(TlmTracking{1.23f, -0.45f, 0.012f, true, false, false, true}, 14);
+  print(TlmTracking{1.234f, -0.456f, 0.0123f}, 14);
   print(TlmAdaptive{1.5f, 0.25f, 1.2345f}, 15);
-  print(TlmSteering{-0.1234567f}, 0);
+  print(TlmSteering{-0.1234567f, 0.0352f}, 0);
+  print(TlmGuidance{123.456f, 20.5f, true}, 1);
+  print(TlmHeading{-1.5708f, 0.25f, 3.1416f}, 2);
+  print(TlmControl{525.4f, -0.0587f, 1.8f, true, true, false, true}, 3);
   return failures == 0 ? 0 : 1;
 }

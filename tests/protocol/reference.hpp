@@ -44,10 +44,10 @@ inline std::uint8_t crc8(std::initializer_list<std::uint8_t> bytes, std::uint8_t
   return static_cast<std::uint8_t>(crc ^ xor_out);
 }
 
-/// E2E CRC of a frame as the protocol defines it, from first principles: data id 0x1000 +
-/// id (protocol version 1), low byte then high byte, then bytes 1..dlc-1; init 0, no xor.
+/// E2E CRC of a frame as the protocol defines it, from first principles: data id 0x2000 +
+/// id (protocol version 2), low byte then high byte, then bytes 1..dlc-1; init 0, no xor.
 inline std::uint8_t e2e_crc(const auv::protocol::CanFrame& frame) {
-  const unsigned data_id = 0x1000u + frame.id;
+  const unsigned data_id = 0x2000u + frame.id;
   unsigned crc = 0;
   auto feed = [&crc](unsigned byte) {
     for (int bit = 7; bit >= 0; --bit) {

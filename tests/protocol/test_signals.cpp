@@ -203,48 +203,92 @@ TEST(Signals, NodeRxErrorsByteCounters) {
   }
 }
 
-TEST(Signals, TlmTrackingErrorsAndSaturationFlags) {
-  check(&TlmTracking::port_saturated, true, Field{12, 1, false}, 1);
-  check(&TlmTracking::starboard_saturated, true, Field{13, 1, false}, 1);
-  check(&TlmTracking::rudder_saturated, true, Field{14, 1, false}, 1);
-  check(&TlmTracking::stern_plane_saturated, true, Field{15, 1, false}, 1);
-  constexpr Field cross{16, 16, true};
-  constexpr Field vertical{32, 16, true};
-  constexpr Field speed{48, 16, true};
-  // 1 cm per step: 327.67 m -> 32767.
-  check(&TlmTracking::cross_track_m, -327.67f, cross, -32767, 5e-3);
-  check(&TlmTracking::cross_track_m, 327.67f, cross, 32767, 5e-3);
-  check(&TlmTracking::cross_track_m, -327.66f, cross, -32766, 5e-3);
-  check(&TlmTracking::vertical_track_m, -327.67f, vertical, -32767, 5e-3);
-  check(&TlmTracking::vertical_track_m, 327.67f, vertical, 32767, 5e-3);
-  check(&TlmTracking::vertical_track_m, -327.66f, vertical, -32766, 5e-3);
-  check(&TlmTracking::speed_error_mps, -32.767f, speed, -32767, 5e-4);
-  check(&TlmTracking::speed_error_mps, 32.767f, speed, 32767, 5e-4);
-  check(&TlmTracking::speed_error_mps, -32.766f, speed, -32766, 5e-4);
+TEST(Signals, TlmTrackingErrorsAtOneMillimetre) {
+  constexpr Field cross{12, 18, true};
+  constexpr Field vertical{30, 17, true};
+  constexpr Field speed{47, 17, true};
+  // 1 mm per step: 131.071 m -> 131071 (s18), 65.535 m -> 65535 (s17).
+  check(&TlmTracking::cross_track_m, -131.071f, cross, -131071, 5e-4);
+  check(&TlmTracking::cross_track_m, 131.071f, cross, 131071, 5e-4);
+  check(&TlmTracking::cross_track_m, -131.07f, cross, -131070, 5e-4);
+  check(&TlmTracking::vertical_track_m, -65.535f, vertical, -65535, 5e-4);
+  check(&TlmTracking::vertical_track_m, 65.535f, vertical, 65535, 5e-4);
+  check(&TlmTracking::vertical_track_m, -65.534f, vertical, -65534, 5e-4);
+  // 0.1 mm/s per step.
+  check(&TlmTracking::speed_error_mps, -6.5535f, speed, -65535, 5e-5);
+  check(&TlmTracking::speed_error_mps, 6.5535f, speed, 65535, 5e-5);
+  check(&TlmTracking::speed_error_mps, -6.5534f, speed, -65534, 5e-5);
 }
 
 TEST(Signals, TlmAdaptiveWeightNorms) {
   constexpr Field speed{16, 16, false};
-  constexpr Field diving{32, 16, false};
-  constexpr Field steering{48, 16, false};
+  constexpr Field w1{32, 16, false};
+  constexpr Field w2{48, 16, false};
   check(&TlmAdaptive::speed_weight_norm, 0.0f, speed, 0, 5e-5);
   check(&TlmAdaptive::speed_weight_norm, 6.5535f, speed, 65535, 5e-5);
   check(&TlmAdaptive::speed_weight_norm, 0.0001f, speed, 1, 5e-5);
-  check(&TlmAdaptive::diving_weight_norm, 0.0f, diving, 0, 5e-5);
-  check(&TlmAdaptive::diving_weight_norm, 6.5535f, diving, 65535, 5e-5);
-  check(&TlmAdaptive::diving_weight_norm, 0.0001f, diving, 1, 5e-5);
-  check(&TlmAdaptive::steering_weight_norm, 0.0f, steering, 0, 5e-5);
-  check(&TlmAdaptive::steering_weight_norm, 6.5535f, steering, 65535, 5e-5);
-  check(&TlmAdaptive::steering_weight_norm, 0.0001f, steering, 1, 5e-5);
+  check(&TlmAdaptive::diving_w1_norm, 0.0f, w1, 0, 5e-5);
+  check(&TlmAdaptive::diving_w1_norm, 6.5535f, w1, 65535, 5e-5);
+  check(&TlmAdaptive::diving_w1_norm, 0.0001f, w1, 1, 5e-5);
+  check(&TlmAdaptive::diving_w2_norm, 0.0f, w2, 0, 5e-5);
+  check(&TlmAdaptive::diving_w2_norm, 6.5535f, w2, 65535, 5e-5);
+  check(&TlmAdaptive::diving_w2_norm, 0.0001f, w2, 1, 5e-5);
 }
 
-TEST(Signals, TlmSteeringBHat) {
+TEST(Signals, TlmSteeringBHatAndWeightNorm) {
   constexpr Field b_hat{16, 32, true};
   check(&TlmSteering::b_hat, -200.0f, b_hat, -2000000000, 5e-8);
   check(&TlmSteering::b_hat, 200.0f, b_hat, 2000000000, 5e-8);
   // One step (1e-7) above the minimum is below float's resolution at 200, so the step is
   // shown at zero, where the float can carry it.
   check(&TlmSteering::b_hat, 1e-7f, b_hat, 1, 5e-8);
+  constexpr Field steering{48, 16, false};
+  check(&TlmSteering::steering_weight_norm, 0.0f, steering, 0, 5e-5);
+  check(&TlmSteering::steering_weight_norm, 6.5535f, steering, 65535, 5e-5);
+  check(&TlmSteering::steering_weight_norm, 0.0001f, steering, 1, 5e-5);
+}
+
+TEST(Signals, TlmGuidanceProgressCompleteAndDesiredDepth) {
+  check(&TlmGuidance::complete, true, kValid, 1);
+  constexpr Field progress{16, 24, true};
+  check(&TlmGuidance::progress_m, -8388.607f, progress, -8388607, 5e-4);
+  check(&TlmGuidance::progress_m, 8388.607f, progress, 8388607, 5e-4);
+  check(&TlmGuidance::progress_m, -8388.606f, progress, -8388606, 5e-4);
+  // Like NAV_DEPTH: raw = (z + 10 m) / 1 mm.
+  constexpr Field depth{40, 24, false};
+  check(&TlmGuidance::depth_desired_m, -10.0f, depth, 0, 5e-4);
+  check(&TlmGuidance::depth_desired_m, 11000.0f, depth, 11010000, 5e-4);
+  check(&TlmGuidance::depth_desired_m, -9.999f, depth, 1, 5e-4);
+}
+
+TEST(Signals, TlmHeadingAnglesAtOneTenthMilliradian) {
+  const Field fields[] = {{16, 16, true}, {32, 16, true}, {48, 16, true}};
+  float TlmHeading::*members[] = {&TlmHeading::course_desired_rad, &TlmHeading::heading_desired_rad,
+                                  &TlmHeading::heading_ref_rad};
+  for (int i = 0; i < 3; ++i) {
+    check(members[i], -3.1416f, fields[i], -31416, 5e-5);
+    check(members[i], 3.1416f, fields[i], 31416, 5e-5);
+    check(members[i], -3.1415f, fields[i], -31415, 5e-5);
+  }
+}
+
+TEST(Signals, TlmControlOutputsAndSaturationFlags) {
+  check(&TlmControl::port_saturated, true, Field{12, 1, false}, 1);
+  check(&TlmControl::starboard_saturated, true, Field{13, 1, false}, 1);
+  check(&TlmControl::rudder_saturated, true, Field{14, 1, false}, 1);
+  check(&TlmControl::stern_plane_saturated, true, Field{15, 1, false}, 1);
+  constexpr Field thrust{16, 16, true};
+  check(&TlmControl::thrust_n, -3276.7f, thrust, -32767, 5e-2);
+  check(&TlmControl::thrust_n, 3276.7f, thrust, 32767, 5e-2);
+  check(&TlmControl::thrust_n, -3276.6f, thrust, -32766, 5e-2);
+  constexpr Field pitch{32, 16, true};
+  check(&TlmControl::pitch_command_rad, -1.5708f, pitch, -15708, 5e-5);
+  check(&TlmControl::pitch_command_rad, 1.5708f, pitch, 15708, 5e-5);
+  check(&TlmControl::pitch_command_rad, -1.5707f, pitch, -15707, 5e-5);
+  constexpr Field surge{48, 16, true};
+  check(&TlmControl::surge_ref_mps, -32.767f, surge, -32767, 5e-4);
+  check(&TlmControl::surge_ref_mps, 32.767f, surge, 32767, 5e-4);
+  check(&TlmControl::surge_ref_mps, -32.766f, surge, -32766, 5e-4);
 }
 
 TEST(Signals, CmdModeLabelledValues) {

@@ -72,10 +72,11 @@ TEST(BusLoad, FrameLengthsOfClassicBaseFrames) {
   LONGS_EQUAL(55, bus_load::worst_case_frame_bits(0));   // 47 + 8
 }
 
-TEST(BusLoad, MessageSetUsesAboutThreePercentOf500kbit) {
-  // Per 100 ms tick: SYNC (6 B) 115, NAV_DEPTH (5 B) 105, TLM_STEERING (6 B) 115, nine 8-byte
-  // frames 9 * 135 = 1215: 1550 bits -> 15500 bit/s; NODE_RX_ERRORS 135 bit/s once a second.
-  LONGS_EQUAL(15635, bus_load::periodic_worst_case_bits_per_s());
-  // Nominal: 95 + 87 + 95 + 9 * 111 = 1276 per tick -> 12760, + 111.
-  LONGS_EQUAL(12871, bus_load::periodic_nominal_bits_per_s());
+TEST(BusLoad, MessageSetUsesAboutFourPercentOf500kbit) {
+  // Per 100 ms tick: SYNC (6 B) 115, NAV_DEPTH (5 B) 105, thirteen 8-byte frames (ACT, five
+  // NAV, NODE_STATUS, six TLM) 13 * 135 = 1755: 1975 bits -> 19750 bit/s; NODE_RX_ERRORS
+  // 135 bit/s once a second.
+  LONGS_EQUAL(19885, bus_load::periodic_worst_case_bits_per_s());
+  // Nominal: 95 + 87 + 13 * 111 = 1625 per tick -> 16250, + 111.
+  LONGS_EQUAL(16361, bus_load::periodic_nominal_bits_per_s());
 }
