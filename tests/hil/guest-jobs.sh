@@ -1,0 +1,107 @@
+# The runs inside the HIL VM, sourced by /init after vcan0 is up and /hil/config.sh is read.
+# Each run leaves /out/NAME/: candump.log, the programs' stdout/stderr, run.env (exit codes,
+# wall time from /proc/uptime) and, for mission runs, auv-sim's log.csv and summary.json.
+# The host (tests/hil/check) judges the results; here nothing is decided, only recorded.
+#
+# Settings from config.sh (written by tests/hil/run):
+#   HIL_RUNS          which runs, in order (selftest inprocess lockstep navcut realtime)
+#   HIL_SIM_OPTS      auv-sim mission options shared with the host reference run
+#   HIL_SIM_BUS       auv-sim options that put it on vcan0
+#   HIL_FW_SYNC       auv-fw options for lockstep;  HIL_FW_RT: for real time
+#   HIL_NAVCUT_OPTS   auv-sim options that cut navigation
+#   HIL_RT_SIM_OPTS   auv-sim options of the real-time run
+#   HIL_LIMIT_S       the longest any one run may take (busybox timeout)
+
+# run_env DIR KEY=VALUE...: append to DIR/run.env.
+run_env() { d=$1; shift; for kv in "$@"; do echo "$kv" >>"$d/run.env"; done; }
+
+bus_log_start() {
+  candump -L -r 4194304 vcan0 >"$1/candump.log" 2>"$1/candump.err" &
+  dump_pid=$!
+  # candump must have bound its socket before the first frame; it has no ready signal.
+  sleep 0.3
+}
+bus_log_stop() {
+  # Frames already received must reach the file: give the reader a moment, then SIGINT
+  # (candump stops its loop and exits normally, flushing stdout).
+  sleep 0.3
+  kill -INT "$dump_pid" 2>/dev/null
+  wait "$dump_pid" 2>/dev/null
+}
+
+# fw_start DIR ARGS: auv-fw in the background, its output in DIR.
+fw_start() {
+  /hil/auv-fw $2 >"$1/fw.out" 2>"$1/fw.err" &
+  fw_pid=$!
+  # auv-fw must be listening before the simulator's first SYNC.
+  sleep 0.5
+  kill -0 "$fw_pid" 2>/dev/null || say "warning: auv-fw exited at start ($(cat "$1/fw.err" | head -n 3))"
+}
+# fw_stop DIR: SIGINT (auv-fw prints its statistics and exits), SIGKILL after 10 s.
+fw_stop() {
+  kill -INT "$fw_pid" 2>/dev/null
+  i=0
+  while kill -0 "$fw_pid" 2>/dev/null && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+  if kill -0 "$fw_pid" 2>/dev/null; then
+    say "auv-fw ignored SIGINT; killing it"
+    kill -KILL "$fw_pid"
+  fi
+  wait "$fw_pid"
+  run_env "$1" "fw_rc=$?"
+}
+
+# sim_run DIR ARGS: auv-sim mission in the foreground, bounded by HIL_LIMIT_S.
+sim_run() {
+  t0=$(uptime_s)
+  timeout "$HIL_LIMIT_S" /hil/auv-sim mission $2 --out "$1" >"$1/sim.out" 2>"$1/sim.err"
+  rc=$?
+  t1=$(uptime_s)
+  run_env "$1" "sim_rc=$rc" "sim_start_s=$t0" "sim_end_s=$t1"
+  say "  auv-sim exit $rc after $(echo "$t1 $t0" | awk '{ printf "%.2f", $1 - $2 }') s"
+}
+
+# bus_mission NAME FW_ARGS SIM_ARGS: candump, auv-fw and auv-sim on vcan0.
+bus_mission() {
+  d=/out/$1
+  mkdir -p "$d"
+  say "run $1: auv-fw $2 / auv-sim mission $3"
+  bus_log_start "$d"
+  fw_start "$d" "$2"
+  sim_run "$d" "$3"
+  fw_stop "$d"
+  bus_log_stop
+  say "  $(wc -l <"$d/candump.log") frames on the bus"
+}
+
+# selftest: vcan0 and candump work, independently of the programs under test. cangen sends
+# 100 frames with an incrementing payload; all 100 must be in the log.
+run_selftest() {
+  d=/out/selftest
+  mkdir -p "$d"
+  say "run selftest: cangen -> vcan0 -> candump"
+  bus_log_start "$d"
+  cangen vcan0 -I 7FF -L 8 -D i -g 1 -n 100
+  run_env "$d" "cangen_rc=$?"
+  cansend vcan0 '123#DEADBEEF'
+  run_env "$d" "cansend_rc=$?"
+  bus_log_stop
+  say "  $(wc -l <"$d/candump.log") frames logged (101 sent)"
+}
+
+# inprocess: the simulator's default in-process run, inside the VM. Equal to the host's run
+# means the emulated CPU computes the same floating point; then any difference of the vcan
+# run is the bus's doing.
+run_inprocess() {
+  d=/out/inprocess
+  mkdir -p "$d"
+  say "run inprocess: auv-sim mission $HIL_SIM_OPTS"
+  sim_run "$d" "$HIL_SIM_OPTS"
+}
+
+run_lockstep() { bus_mission lockstep "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS"; }
+run_navcut() { bus_mission navcut "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS $HIL_NAVCUT_OPTS"; }
+run_realtime() { bus_mission realtime "$HIL_FW_RT" "$HIL_RT_SIM_OPTS $HIL_SIM_BUS"; }
+
+for run in $HIL_RUNS; do
+  "run_$run"
+done
