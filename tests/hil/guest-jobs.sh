@@ -74,7 +74,9 @@ bus_mission() {
 }
 
 # selftest: vcan0 and candump work, independently of the programs under test. cangen sends
-# 100 frames with an incrementing payload; all 100 must be in the log.
+# 100 frames with an incrementing payload; all 100 must be in the log. Then an unprivileged
+# user sends one frame (CAN_RAW needs no capability) and tries to take vcan0 down (that needs
+# CAP_NET_ADMIN and must fail): docs/hil.md states both.
 run_selftest() {
   d=/out/selftest
   mkdir -p "$d"
@@ -84,8 +86,12 @@ run_selftest() {
   run_env "$d" "cangen_rc=$?"
   cansend vcan0 '123#DEADBEEF'
   run_env "$d" "cansend_rc=$?"
+  su -s /bin/sh hil -c "cansend vcan0 '124#0000C0DE'" >"$d/user.out" 2>&1
+  run_env "$d" "user_cansend_rc=$?"
+  su -s /bin/sh hil -c "ip link set down vcan0" >>"$d/user.out" 2>&1
+  run_env "$d" "user_link_down_rc=$?"
   bus_log_stop
-  say "  $(wc -l <"$d/candump.log") frames logged (101 sent)"
+  say "  $(wc -l <"$d/candump.log") frames logged (102 sent)"
 }
 
 # inprocess: the simulator's default in-process run, inside the VM. Equal to the host's run
