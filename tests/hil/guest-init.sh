@@ -15,8 +15,9 @@ export HOME=/ TERM=dumb
 mount -t proc proc /proc
 mount -t sysfs sysfs /sys
 mount -t devtmpfs devtmpfs /dev
-mkdir -p /dev/pts /tmp
-mount -t tmpfs tmpfs /tmp
+# No tmpfs on /tmp: the root file system is RAM already, and the scenario files may sit
+# under /tmp (their absolute host path, see build-initramfs).
+mkdir -p /tmp
 
 uptime_s() { cut -d' ' -f1 /proc/uptime; }
 say() { echo "hil: $*"; }
