@@ -92,6 +92,17 @@ run_selftest() {
   run_env "$d" "user_link_down_rc=$?"
   bus_log_stop
   say "  $(wc -l <"$d/candump.log") frames logged (102 sent)"
+  # How fast vcan0 moves frames under emulation, as a yardstick for the lockstep speed:
+  # 20000 frames as fast as cangen can write them (poll on ENOBUFS), candump logging.
+  mkdir -p "$d/flood"
+  bus_log_start "$d/flood"
+  t0=$(uptime_s)
+  cangen vcan0 -I 155 -L 8 -D i -g 0 -p 10 -n 20000
+  t1=$(uptime_s)
+  bus_log_stop
+  run_env "$d" "flood_frames=20000" "flood_start_s=$t0" "flood_end_s=$t1" \
+    "flood_logged=$(wc -l <"$d/flood/candump.log")"
+  say "  flood: 20000 frames in $(echo "$t1 $t0" | awk '{ printf "%.2f", $1 - $2 }') s"
 }
 
 # inprocess: the simulator's default in-process run, inside the VM. Equal to the host's run
