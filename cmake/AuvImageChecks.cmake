@@ -1,0 +1,51 @@
+# auv_check_firmware_image(<image target>
+#     FLASH_BUDGET <bytes> RAM_BUDGET <bytes> STACK_BUDGET <bytes>
+#     CALLGRAPH_TARGETS <targets whose objects are linked into the image...>
+#     REPORT <file> [EXCLUDE_FROM_ALL])
+#
+# After <image target> links, cmake/check_firmware_image.py checks it: no heap (malloc,
+# free, operator new/delete, sbrk), no exception machinery (__cxa_throw,
+# __cxa_allocate_exception, personality routines, _Unwind_*), no RTTI, no unwinding tables
+# (.ARM.exidx, .ARM.extab, .eh_frame, .gcc_except_table with content), flash and static
+# RAM (.data + .bss) within budget, and the worst stack (call graph of -fcallgraph-info=su
+# over -fstack-usage frames) within the reserved stack. It prints the size report and
+# writes it to REPORT. A failed check fails the build; the check target stays out of date
+# (its stamp is written only on success), so the next build fails again. EXCLUDE_FROM_ALL
+# leaves the check out of the default build (for the known-bad images of the tests).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(AUV_IMAGE_CHECK_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/check_firmware_image.py)
+
+# Arguments of check_firmware_image.py shared by the build rule and the tests.
+function(auv_image_check_command out_var target)
+  cmake_parse_arguments(C "" "FLASH_BUDGET;RAM_BUDGET;STACK_BUDGET;REPORT" "CALLGRAPH_TARGETS"
+    ${ARGN})
+  set(cmd ${Python3_EXECUTABLE} ${AUV_IMAGE_CHECK_SCRIPT}
+    --image $<TARGET_FILE:${target}>
+    --nm ${CMAKE_NM} --readelf ${CMAKE_READELF} --objdump ${CMAKE_OBJDUMP}
+    --flash-budget ${C_FLASH_BUDGET} --ram-budget ${C_RAM_BUDGET}
+    --stack-budget ${C_STACK_BUDGET})
+  foreach(t IN LISTS C_CALLGRAPH_TARGETS)
+    list(APPEND cmd --callgraph-dir $<TARGET_PROPERTY:${t},BINARY_DIR>/CMakeFiles/${t}.dir)
+  endforeach()
+  if(C_REPORT)
+    list(APPEND cmd --report ${C_REPORT})
+  endif()
+  set(${out_var} ${cmd} PARENT_SCOPE)
+endfunction()
+
+function(auv_check_firmware_image target)
+  cmake_parse_arguments(X "EXCLUDE_FROM_ALL" "" "" ${ARGN})
+  auv_image_check_command(cmd ${target} ${X_UNPARSED_ARGUMENTS})
+  set(stamp ${CMAKE_CURRENT_BINARY_DIR}/${target}.check.stamp)
+  add_custom_command(OUTPUT ${stamp}
+    COMMAND ${cmd}
+    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+    DEPENDS ${target} ${AUV_IMAGE_CHECK_SCRIPT}
+    COMMENT "Image check of ${target}: heap, exceptions, unwinding tables, budgets, stack"
+    VERBATIM)
+  if(X_EXCLUDE_FROM_ALL)
+    add_custom_target(${target}_check DEPENDS ${stamp})
+  else()
+    add_custom_target(${target}_check ALL DEPENDS ${stamp})
+  endif()
+endfunction()

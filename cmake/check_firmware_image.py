@@ -1,0 +1,354 @@
+#!/usr/bin/env python3
+"""Image check of a linked bare-metal firmware image (cmake/AuvImageChecks.cmake).
+
+Fails (exit 1) when the image
+  * defines a heap or exception symbol: malloc, free, calloc, realloc, sbrk, operator
+    new / delete, __cxa_throw, __cxa_allocate_exception, personality routines, _Unwind_*,
+    or RTTI (typeinfo) objects;
+  * holds unwinding tables: .ARM.exidx, .ARM.extab, .eh_frame, .gcc_except_table with
+    content (the map file names the object that brought each in);
+  * passes its flash or static RAM (.data + .bss) budget;
+  * needs more stack than the linker script reserves: worst call path from the reset
+    handler (frames of -fstack-usage, edges of -fcallgraph-info=su, library functions
+    estimated from their disassembly) plus the worst interrupt handler plus the
+    Cortex-M4F exception frame with FPU state; or has recursion, which has no bound.
+Prints the size report and, with --report, writes it to a file.
+"""
+
+import argparse
+import collections
+import glob
+import os
+import re
+import subprocess
+import sys
+
+# (pattern on the mangled name, what it means)
+FORBIDDEN_SYMBOLS = [
+    (r"^_?(malloc|free|calloc|realloc|memalign|aligned_alloc|posix_memalign|valloc|pvalloc)$",
+     "heap allocation"),
+    (r"^_(malloc|free|calloc|realloc|memalign)_r$", "heap allocation (newlib reentrant)"),
+    (r"^_?sbrk(_r)?$", "heap growth (sbrk)"),
+    (r"^_Zn[wa]", "operator new"),
+    (r"^_Zd[la]", "operator delete"),
+    (r"^__cxa_(throw|allocate_exception|free_exception|begin_catch|end_catch|rethrow|"
+     r"end_cleanup|call_unexpected|get_exception_ptr)$", "C++ exception machinery"),
+    (r"^__gxx_personality_", "C++ exception personality routine"),
+    (r"^__aeabi_unwind_cpp_pr[0-9]$", "ARM EHABI personality routine"),
+    (r"^_Unwind_", "stack unwinder"),
+    (r"^__gcc_personality_", "C exception personality routine"),
+    (r"^_ZTI", "RTTI (typeinfo)"),
+]
+
+UNWIND_SECTIONS = (".ARM.exidx", ".ARM.extab", ".eh_frame", ".eh_frame_hdr",
+                   ".gcc_except_table")
+
+# Cortex-M4F exception entry with a live FPU context: 8 core + 18 FP words [bytes].
+EXCEPTION_FRAME_BYTES = 104
+
+
+def run(cmd):
+    return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+
+
+def symbols(nm, image):
+    """Defined symbols: list of (mangled, demangled)."""
+    plain = run([nm, "--defined-only", image]).splitlines()
+    demangled = run([nm, "--defined-only", "-C", image]).splitlines()
+    out = []
+    for a, b in zip(plain, demangled):
+        pa, pb = a.split(None, 2), b.split(None, 2)
+        if len(pa) == 3:
+            out.append((pa[2], pb[2] if len(pb) == 3 else pa[2]))
+    return out
+
+
+def sections(readelf, image):
+    """Allocated sections: name -> (type, size, flags)."""
+    out = {}
+    for line in run([readelf, "-S", "-W", image]).splitlines():
+        m = re.match(r"\s*\[\s*\d+\]\s+(\S+)\s+(\S+)\s+[0-9a-f]+\s+[0-9a-f]+\s+([0-9a-f]+)\s+"
+                     r"[0-9a-f]+\s+(\S*)\s+\d+\s+\d+\s+\d+", line)
+        if m:
+            name, kind, size, flags = m.group(1), m.group(2), int(m.group(3), 16), m.group(4)
+            if "A" in flags:
+                out[name] = (kind, size, flags)
+    return out
+
+
+def map_contributors(map_file, section):
+    """Input files that put content into an output section, from the linker map."""
+    if not os.path.exists(map_file):
+        return []
+    found, inside = [], False
+    for line in open(map_file, encoding="utf-8", errors="replace"):
+        if re.match(r"^\S", line):
+            inside = line.split()[0] == section
+            continue
+        if inside:
+            m = re.match(r"^\s+\S*\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S.*)$", line)
+            if m and int(m.group(1), 16) > 0:
+                found.append(m.group(2).strip())
+    return found
+
+
+# ---- stack -------------------------------------------------------------------------------
+
+def plain_name(title):
+    # Functions with internal linkage are titled "<file>:<mangled>" in the .ci files.
+    return title.rsplit(":", 1)[-1] if ":" in title and not title.startswith("_") else title
+
+
+def read_callgraphs(dirs):
+    frames, edges = {}, collections.defaultdict(set)
+    node_re = re.compile(r'node: \{ title: "([^"]+)" label: "((?:[^"\\]|\\.)*)"')
+    edge_re = re.compile(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
+    for d in dirs:
+        for path in glob.glob(os.path.join(d, "**", "*.ci"), recursive=True):
+            for line in open(path, encoding="utf-8", errors="replace"):
+                m = node_re.search(line)
+                if m:
+                    size = re.search(r"(\d+) bytes \((\w[\w,]*)\)", m.group(2))
+                    if size:
+                        name = plain_name(m.group(1))
+                        if "dynamic" in size.group(2) and "bounded" not in size.group(2):
+                            frames[name] = max(frames.get(name, 0), int(size.group(1)))
+                            edges[name].add("__dynamic_stack")
+                        else:
+                            frames[name] = max(frames.get(name, 0), int(size.group(1)))
+                    continue
+                m = edge_re.search(line)
+                if m:
+                    edges[plain_name(m.group(1))].add(plain_name(m.group(2)))
+    return frames, edges
+
+
+def disassembly_graph(objdump, image):
+    """Frame estimate (every sp decrement) and direct callees of each function."""
+    frames, edges = {}, collections.defaultdict(set)
+    current = None
+    func_re = re.compile(r"^[0-9a-f]+ <([^>]+)>:$")
+    for line in run([objdump, "-d", "--no-show-raw-insn", image]).splitlines():
+        m = func_re.match(line)
+        if m:
+            current = m.group(1)
+            frames.setdefault(current, 0)
+            continue
+        if current is None or "\t" not in line:
+            continue
+        parts = line.split("\t")
+        if len(parts) < 2:
+            continue
+        op = parts[1].strip()
+        args = parts[2].strip() if len(parts) > 2 else ""
+        if op in ("push", "push.w") or (op.startswith("stmdb") and args.startswith("sp!")):
+            frames[current] += 4 * count_registers(args)
+        elif op == "vpush" or (op.startswith("vstmdb") and args.startswith("sp!")):
+            frames[current] += register_bytes(args)
+        elif op in ("sub", "sub.w", "subw") and re.match(r"sp,\s*(sp,\s*)?#", args):
+            frames[current] += int(re.search(r"#(\d+)", args).group(1))
+        elif op.startswith("str") and re.search(r"\[sp, #-(\d+)\]!", args):
+            frames[current] += int(re.search(r"\[sp, #-(\d+)\]!", args).group(1))
+        elif op in ("bl", "blx", "b", "b.w", "b.n") or re.match(r"^b(eq|ne|cs|cc|mi|pl|hi|ls|ge|lt|gt|le)\.w$", op):
+            target = re.search(r"<([^>+]+)>", args)
+            if target and target.group(1) != current:
+                edges[current].add(target.group(1))
+            elif op == "blx" and not target:
+                edges[current].add("__indirect_call")
+    return frames, edges
+
+
+def count_registers(text):
+    text = text[text.find("{") + 1:text.find("}")]
+    n = 0
+    for item in text.split(","):
+        item = item.strip()
+        m = re.match(r"r(\d+)-r(\d+)", item)
+        n += int(m.group(2)) - int(m.group(1)) + 1 if m else 1
+    return n
+
+
+def register_bytes(text):
+    text = text[text.find("{") + 1:text.find("}")]
+    total = 0
+    for item in text.split(","):
+        item = item.strip()
+        m = re.match(r"([sd])(\d+)(?:-[sd](\d+))?", item)
+        if m:
+            count = int(m.group(3)) - int(m.group(2)) + 1 if m.group(3) else 1
+            total += count * (4 if m.group(1) == "s" else 8)
+    return total
+
+
+class StackAnalysis:
+    def __init__(self, ci_frames, ci_edges, dis_frames, dis_edges, defined):
+        self.frames, self.source = {}, {}
+        for name in defined:
+            if name in ci_frames:
+                self.frames[name], self.source[name] = ci_frames[name], "su"
+            elif name in dis_frames:
+                self.frames[name], self.source[name] = dis_frames[name], "disasm"
+        self.edges = collections.defaultdict(set)
+        for graph in (ci_edges, dis_edges):
+            for a, targets in graph.items():
+                if a in self.frames:
+                    self.edges[a] |= {t for t in targets if t in self.frames or t.startswith("__")}
+        self.constructors = sorted(n for n in self.frames if n.startswith("_GLOBAL__sub_I_"))
+        self.memo, self.cycles, self.indirect = {}, [], set()
+
+    def worst(self, name, stack=()):
+        """(bytes, path) of the deepest call chain from name."""
+        if name in self.memo:
+            return self.memo[name]
+        if name in stack:
+            self.cycles.append(stack[stack.index(name):] + (name,))
+            return (0, (name,))
+        best = (0, ())
+        for callee in sorted(self.edges.get(name, ())):
+            if callee == "__indirect_call":
+                if name == "auv_reset_handler":
+                    for ctor in self.constructors:
+                        best = max(best, self.worst(ctor, stack + (name,)))
+                else:
+                    self.indirect.add(name)
+                continue
+            if callee == "__dynamic_stack":
+                self.indirect.add(name + " (dynamic stack)")
+                continue
+            best = max(best, self.worst(callee, stack + (name,)))
+        result = (self.frames.get(name, 0) + best[0], (name,) + best[1])
+        self.memo[name] = result
+        return result
+
+
+# ---- report ------------------------------------------------------------------------------
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--image", required=True)
+    ap.add_argument("--nm", required=True)
+    ap.add_argument("--readelf", required=True)
+    ap.add_argument("--objdump", required=True)
+    ap.add_argument("--flash-budget", type=int, required=True)
+    ap.add_argument("--ram-budget", type=int, required=True)
+    ap.add_argument("--stack-budget", type=int, required=True)
+    ap.add_argument("--callgraph-dir", action="append", default=[])
+    ap.add_argument("--report")
+    a = ap.parse_args()
+
+    failures, lines = [], []
+    name = os.path.basename(a.image)
+    lines.append(f"Image check: {name}")
+
+    syms = symbols(a.nm, a.image)
+    READABLE.update(dict(syms))
+    bad = []
+    for mangled, readable in syms:
+        for pattern, why in FORBIDDEN_SYMBOLS:
+            if re.search(pattern, mangled):
+                bad.append(f"{readable} ({why})")
+    if bad:
+        failures.append("forbidden symbols linked: " + "; ".join(sorted(set(bad))))
+    lines.append("  forbidden symbols (heap, exceptions, RTTI): " + ("FOUND" if bad else "none"))
+
+    secs = sections(a.readelf, a.image)
+    map_file = os.path.splitext(a.image)[0] + ".map"
+    unwind = [(s, secs[s][1]) for s in UNWIND_SECTIONS if s in secs and secs[s][1] > 0]
+    for s, size in unwind:
+        who = map_contributors(map_file, s)
+        failures.append(f"unwinding table {s} ({size} B) from: " + (", ".join(who) or "?"))
+    lines.append("  unwinding tables: " + (", ".join(f"{s} {n} B" for s, n in unwind) or "none"))
+
+    flash = {s: v[1] for s, v in secs.items() if v[0] != "NOBITS"}
+    # .data (in RAM, its initial values in flash) and everything zero-initialised.
+    ram = {s: v[1] for s, v in secs.items()
+           if s != ".stack" and (v[0] == "NOBITS" or (s.startswith(".data") and "W" in v[2]))}
+    stack_reserved = secs.get(".stack", ("", 0, ""))[1]
+    flash_total, ram_total = sum(flash.values()), sum(ram.values())
+
+    def pct(x, of):
+        return f"{100.0 * x / of:.1f} %" if of else "-"
+
+    def detail(parts):
+        return ", ".join(f"{s} {n}" for s, n in sorted(parts.items(), key=lambda kv: -kv[1]) if n)
+
+    lines.append(f"  flash:      {flash_total:7d} B of {a.flash_budget:7d} B budget "
+                 f"({pct(flash_total, a.flash_budget)})   [{detail(flash)}]")
+    lines.append(f"  static RAM: {ram_total:7d} B of {a.ram_budget:7d} B budget "
+                 f"({pct(ram_total, a.ram_budget)})   [{detail(ram)}]")
+    if flash_total > a.flash_budget:
+        failures.append(f"flash {flash_total} B exceeds the budget of {a.flash_budget} B")
+    if ram_total > a.ram_budget:
+        failures.append(f"static RAM {ram_total} B exceeds the budget of {a.ram_budget} B")
+
+    # Largest RAM objects: where a RAM overrun would be fixed.
+    sized = run([a.nm, "--defined-only", "-C", "-S", "--size-sort", a.image]).splitlines()
+    ram_objects = [l.split(None, 3) for l in sized if len(l.split(None, 3)) == 4
+                   and l.split(None, 3)[2] in "bBdD"]
+    top = ram_objects[-4:][::-1]
+    if top:
+        lines.append("  largest RAM objects: " +
+                     "; ".join(f"{o[3]} {int(o[1], 16)} B" for o in top))
+
+    ci_frames, ci_edges = read_callgraphs(a.callgraph_dir)
+    dis_frames, dis_edges = disassembly_graph(a.objdump, a.image)
+    defined = {m for m, _ in syms}
+    analysis = StackAnalysis(ci_frames, ci_edges, dis_frames, dis_edges, defined)
+    main_bytes, main_path = analysis.worst("auv_reset_handler")
+    handlers = sorted(n for n in analysis.frames
+                      if re.match(r"^auv_\w+_handler$", n) and n != "auv_reset_handler")
+    isr = max((analysis.worst(h) for h in handlers), default=(0, ()))
+    total = main_bytes + isr[0] + EXCEPTION_FRAME_BYTES
+    biggest_frame = max(((f, n) for n, f in analysis.frames.items() if analysis.source[n] == "su"),
+                        default=(0, "-"))
+    estimated = sorted({n for n in main_path + isr[1] if analysis.source.get(n) == "disasm"})
+    lines.append(f"  stack:      {total:7d} B of {stack_reserved:7d} B reserved "
+                 f"({pct(total, stack_reserved)}) = main path {main_bytes} B + interrupt "
+                 f"{isr[0]} B + exception frame {EXCEPTION_FRAME_BYTES} B")
+    lines.append(f"  call depth: {len(main_path)} (worst path: " +
+                 " -> ".join(demangle_short(n) for n in main_path) + ")")
+    lines.append(f"  largest frame (-fstack-usage): {biggest_frame[0]} B in "
+                 f"{demangle_short(biggest_frame[1])}")
+    if estimated:
+        lines.append("  frames estimated from disassembly (library code): " +
+                     ", ".join(estimated))
+    if analysis.indirect:
+        lines.append("  indirect calls not followed: " + ", ".join(sorted(analysis.indirect)))
+    if analysis.cycles:
+        failures.append("recursion (stack has no bound): " +
+                        "; ".join(" -> ".join(c) for c in analysis.cycles))
+    if stack_reserved != a.stack_budget:
+        failures.append(f"the linker script reserves {stack_reserved} B of stack, the budget "
+                        f"says {a.stack_budget} B")
+    if total > stack_reserved:
+        failures.append(f"worst-case stack {total} B exceeds the {stack_reserved} B reserved")
+
+    lines.append("  result: " + ("FAILED" if failures else "ok"))
+    for f in failures:
+        lines.append("  error: " + f)
+    text = "\n".join(lines) + "\n"
+    sys.stdout.write(text)
+    if a.report:
+        with open(a.report, "w", encoding="utf-8") as out:
+            out.write(text)
+    return 1 if failures else 0
+
+
+READABLE = {}
+
+
+def demangle_short(name):
+    """The demangled name without its parameter list (nm -C gave the names)."""
+    text = READABLE.get(name, name)
+    depth, out = 0, []
+    for ch in text:
+        if ch == "(" and depth == 0 and out and not "".join(out).endswith("operator"):
+            break
+        depth += ch == "<"
+        depth -= ch == ">"
+        out.append(ch)
+    return "".join(out).replace("(anonymous namespace)::", "").replace("auv::", "")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,65 @@
+# Cortex-M4F images for the MPS2 AN386 (QEMU mps2-an386), built by the cortex-m4f preset:
+#   auv_fw_m4.elf      the flight image: core + protocol behind board stubs; size budgets
+#   auv_replay_m4.elf  the replay: NavSample log in (semihosting), actuator commands out
+# Both must pass the image check (cmake/AuvImageChecks.cmake): no heap, no exceptions, no
+# unwinding tables, within the budgets. docs/embedded.md explains the numbers.
+include(AuvImageChecks)
+
+set(AUV_M4F_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+
+# Budgets of the flight image (docs/embedded.md: an STM32F4-class vehicle MCU).
+set(AUV_FW_FLASH_BUDGET_BYTES 262144 CACHE STRING "Flight image flash budget [bytes]")
+set(AUV_FW_RAM_BUDGET_BYTES 32768 CACHE STRING "Flight image static RAM (.data + .bss) budget [bytes]")
+set(AUV_FW_STACK_BUDGET_BYTES 8192 CACHE STRING "Main stack reserved by the linker script [bytes]")
+
+# Start-up code and C++ runtime hooks: objects, so that the vector table is always linked.
+add_library(auv_m4_startup OBJECT startup.cpp runtime_stubs.cpp)
+target_include_directories(auv_m4_startup PUBLIC ${PROJECT_SOURCE_DIR})
+auv_firmware_target(auv_m4_startup)
+
+add_library(auv_m4_semihosting OBJECT semihosting.cpp)
+target_include_directories(auv_m4_semihosting PUBLIC ${PROJECT_SOURCE_DIR})
+auv_firmware_target(auv_m4_semihosting)
+
+# auv_m4_image(<target> SOURCES <files...> LIBS <targets...> [LENIENT]): one linked .elf
+# with a map. LENIENT (the known-bad test images only): without the firmware warning and
+# no-exception rules, and with newlib's system stubs so that a heap can link at all.
+function(auv_m4_image target)
+  cmake_parse_arguments(I "LENIENT" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${target} ${I_SOURCES} $<TARGET_OBJECTS:auv_m4_startup>)
+  set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS ${AUV_M4F_LINKER_SCRIPT})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${I_LIBS})
+  target_link_options(${target} PRIVATE -T ${AUV_M4F_LINKER_SCRIPT}
+    -Wl,-Map=$<TARGET_FILE_DIR:${target}>/${target}.map)
+  if(I_LENIENT)
+    target_link_options(${target} PRIVATE --specs=nosys.specs -Wl,--defsym=end=auv_bss_end)
+  else()
+    auv_firmware_target(${target})
+  endif()
+endfunction()
+
+auv_m4_image(auv_fw_m4 SOURCES firmware_main.cpp board_stubs.cpp LIBS auv_core auv_protocol)
+auv_check_firmware_image(auv_fw_m4
+  FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
+  RAM_BUDGET ${AUV_FW_RAM_BUDGET_BYTES}
+  STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES}
+  CALLGRAPH_TARGETS auv_fw_m4 auv_m4_startup auv_core_math auv_core_guidance auv_core_control
+                    auv_core_autopilot auv_protocol
+  REPORT ${CMAKE_BINARY_DIR}/auv_fw_m4.size.txt)
+
+auv_m4_image(auv_replay_m4 SOURCES replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>
+  LIBS auv_core)
+auv_check_firmware_image(auv_replay_m4
+  FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
+  RAM_BUDGET ${AUV_FW_RAM_BUDGET_BYTES}
+  STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES}
+  CALLGRAPH_TARGETS auv_replay_m4 auv_m4_startup auv_m4_semihosting auv_core_math
+                    auv_core_guidance auv_core_control auv_core_autopilot
+  REPORT ${CMAKE_BINARY_DIR}/auv_replay_m4.size.txt)
+
+# The image-check and QEMU replay tests (only where testing is on, see cmake/AuvBareMetalTesting.cmake).
+if(CMAKE_TESTING_ENABLED)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/embedded/baremetal
+    ${CMAKE_BINARY_DIR}/tests/embedded/baremetal)
+endif()

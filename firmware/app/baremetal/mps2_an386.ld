@@ -1,0 +1,92 @@
+/* Linker script: Cortex-M4F images for the Arm MPS2 AN386 FPGA image (and QEMU's
+ * mps2-an386). Code runs from ZBT SSRAM1 at 0 (the vector table must sit at 0: VTOR resets
+ * there), data in ZBT SSRAM2 at 0x20000000. The regions are sized like the vehicle MCU we
+ * budget for (docs/embedded.md): 1 MiB flash, 128 KiB RAM; the tighter budgets are checked
+ * after the link by cmake/check_firmware_image.py.
+ *
+ * RAM layout: a fixed stack at the bottom, then .data and .bss. The stack grows down
+ * towards the start of RAM, so an overflow faults (below RAM) instead of silently
+ * overwriting static data. There is no heap section and no _sbrk: anything that pulls
+ * malloc in fails to link or fails the image check. */
+ENTRY(auv_reset_handler)
+
+MEMORY
+{
+  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 1024K
+  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
+}
+
+/* Main stack, checked against the -fstack-usage worst case (docs/embedded.md). */
+auv_stack_size = 8K;
+
+SECTIONS
+{
+  .isr_vector : ALIGN(4)
+  {
+    KEEP(*(.isr_vector))
+  } > FLASH
+
+  .text : ALIGN(4)
+  {
+    *(.text .text.*)
+    *(.rodata .rodata.*)
+    . = ALIGN(4);
+  } > FLASH
+
+  /* Constructors of objects with static storage (run by the reset handler). */
+  .init_array : ALIGN(4)
+  {
+    auv_init_array_start = .;
+    KEEP(*(SORT(.init_array.*)))
+    KEEP(*(.init_array))
+    auv_init_array_end = .;
+  } > FLASH
+
+  /* Kept, not discarded, so that the image check sees any unwinding table that got in. */
+  .ARM.exidx : ALIGN(4)
+  {
+    __exidx_start = .;
+    *(.ARM.exidx* .gnu.linkonce.armexidx.*)
+    __exidx_end = .;
+  } > FLASH
+  .ARM.extab : ALIGN(4)
+  {
+    *(.ARM.extab* .gnu.linkonce.armextab.*)
+  } > FLASH
+  .eh_frame : ALIGN(4)
+  {
+    KEEP(*(.eh_frame))
+  } > FLASH
+
+  .stack (NOLOAD) : ALIGN(8)
+  {
+    auv_stack_bottom = .;
+    . = . + auv_stack_size;
+    auv_stack_top = .;
+  } > RAM
+
+  .data : ALIGN(4)
+  {
+    auv_data_start = .;
+    *(.data .data.*)
+    . = ALIGN(4);
+    auv_data_end = .;
+  } > RAM AT > FLASH
+  auv_data_load = LOADADDR(.data);
+
+  .bss (NOLOAD) : ALIGN(4)
+  {
+    auv_bss_start = .;
+    *(.bss .bss.*)
+    *(COMMON)
+    . = ALIGN(4);
+    auv_bss_end = .;
+  } > RAM
+
+  /* Destructors never run: the firmware never returns from main. */
+  /DISCARD/ :
+  {
+    *(.fini_array*)
+    *(.comment)
+  }
+}

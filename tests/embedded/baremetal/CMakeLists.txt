@@ -1,0 +1,72 @@
+# Cortex-M4 tests (cortex-m4f preset; added by firmware/app/baremetal/CMakeLists.txt):
+#   m4_replay_matches_host        the recorded paper mission through the autopilot on QEMU
+#                                 mps2-an386, compared with the host build of the same core
+#   m4_image_check_rejects_*      the image check fails on known-bad images, for the reason
+#   m4_build_fails_on_heap_image  ... and so does the build that carries the check
+include(ExternalProject)
+
+set(AUV_NAV_LOG ${PROJECT_SOURCE_DIR}/tests/embedded/data/paper_spiral_nav.bin)
+
+# ---- replay on the emulated target vs the host -----------------------------------------
+find_program(AUV_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+
+# The host half, with the host compiler (this build's toolchain is the cross one).
+find_program(AUV_HOST_CXX NAMES c++ g++ REQUIRED NO_CMAKE_FIND_ROOT_PATH)
+set(host_replay_dir ${CMAKE_BINARY_DIR}/host-replay)
+ExternalProject_Add(auv_host_replay
+  SOURCE_DIR ${PROJECT_SOURCE_DIR}/tests/embedded/host_replay
+  BINARY_DIR ${host_replay_dir}
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${AUV_HOST_CXX}
+             "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"
+  INSTALL_COMMAND ""
+  BUILD_ALWAYS ON
+  BUILD_BYPRODUCTS ${host_replay_dir}/auv-nav-replay)
+
+add_test(NAME m4_replay_matches_host
+  COMMAND ${CMAKE_COMMAND}
+    -DQEMU=${AUV_QEMU_SYSTEM_ARM}
+    -DIMAGE=$<TARGET_FILE:auv_replay_m4>
+    -DNAV=${AUV_NAV_LOG}
+    -DHOST_TOOL=${host_replay_dir}/auv-nav-replay
+    -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/replay_tolerance.txt
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay_m4.txt
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
+set_tests_properties(m4_replay_matches_host PROPERTIES TIMEOUT 180)
+
+# ---- the image check can fail ------------------------------------------------------------
+set(check_args
+  FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
+  RAM_BUDGET ${AUV_FW_RAM_BUDGET_BYTES}
+  STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES})
+
+# auv_bad_image(<name> <source> <expected message regex> [compile options...])
+function(auv_bad_image name source expect)
+  set(target bad_${name}_m4)
+  auv_m4_image(${target} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bad/${source} LENIENT)
+  if(ARGN)
+    target_compile_options(${target} PRIVATE ${ARGN})
+  endif()
+  auv_image_check_command(cmd ${target} ${check_args}
+    CALLGRAPH_TARGETS ${target} auv_m4_startup)
+  list(JOIN cmd "|" cmd_joined)
+  add_test(NAME m4_image_check_rejects_${name}
+    COMMAND ${CMAKE_COMMAND} "-DEXPECT=${expect}" "-DCOMMAND=${cmd_joined}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check_failure.cmake)
+endfunction()
+
+auv_bad_image(malloc bad_malloc.cpp "forbidden symbols linked: .*malloc .heap allocation")
+auv_bad_image(new bad_new.cpp "operator new")
+auv_bad_image(throw bad_throw.cpp "__cxa_throw.*unwinding table" -fexceptions -funwind-tables)
+auv_bad_image(ram bad_ram.cpp "static RAM [0-9]+ B exceeds the budget")
+auv_bad_image(flash bad_flash.cpp "flash [0-9]+ B exceeds the budget")
+auv_bad_image(stack bad_stack.cpp "recursion .*worst-case stack [0-9]+ B exceeds")
+
+# The same check as a build step fails the build (the heap image's check target is not
+# part of the default build; this test asks for it).
+auv_check_firmware_image(bad_malloc_m4 ${check_args}
+  CALLGRAPH_TARGETS bad_malloc_m4 auv_m4_startup EXCLUDE_FROM_ALL)
+add_test(NAME m4_build_fails_on_heap_image
+  COMMAND ${CMAKE_COMMAND} "-DEXPECT=Image check of bad_malloc_m4.*forbidden symbols linked"
+    "-DCOMMAND=${CMAKE_COMMAND}|--build|${CMAKE_BINARY_DIR}|--target|bad_malloc_m4_check"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check_failure.cmake)
+set_tests_properties(m4_build_fails_on_heap_image PROPERTIES RESOURCE_LOCK build_tree)

@@ -1,0 +1,18 @@
+# The host half of the Cortex-M4 replay comparison as a project of its own: the
+# cortex-m4f build (cross compiler throughout) builds it with the host compiler through
+# ExternalProject, from the same firmware/core sources, so that its CTest can compare the
+# target's outputs with the host's without a second build tree by hand.
+cmake_minimum_required(VERSION 3.25)
+project(auv_host_replay LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+set(AUV_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../../..)
+list(APPEND CMAKE_MODULE_PATH ${AUV_ROOT}/cmake)
+include(AuvFirmwareFlags)
+set(PROJECT_SOURCE_DIR ${AUV_ROOT})  # firmware/core's include root
+add_subdirectory(${AUV_ROOT}/firmware/core ${CMAKE_BINARY_DIR}/core)
+
+add_executable(auv-nav-replay nav_replay_host.cpp)
+target_link_libraries(auv-nav-replay PRIVATE auv_core)

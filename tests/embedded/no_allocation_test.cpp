@@ -1,0 +1,141 @@
+// No allocation after start-up: with operator new / delete and the malloc family replaced
+// by counting versions (counting_allocator.cpp), 10,000 autopilot steps per controller
+// configuration, fed the recorded paper-mission NavSamples (over and over, with a reset
+// at each start), together with
+// the protocol work of a tick (NAV frames checked and decoded, ACT frame encoded), must
+// allocate nothing. A plain executable, not CppUTest: its leak detector replaces
+// operator new itself. Exit 0 on success.
+//
+//   no_allocation_test <nav.bin>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <vector>
+
+#include "firmware/app/baremetal/nav_record.hpp"
+#include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/protocol/protocol.hpp"
+#include "tests/embedded/counting_allocator.hpp"
+
+namespace core = auv::core;
+namespace proto = auv::protocol;
+namespace rec = auv::baremetal::nav_record;
+
+namespace {
+
+constexpr int kSteps = 10'000;
+
+// Read before counting starts: the vector and the stream allocate, and may.
+std::vector<core::NavSample> read_log(const char* path) {
+  std::vector<core::NavSample> samples;
+  std::ifstream in(path, std::ios::binary);
+  std::array<std::uint8_t, rec::kHeaderBytes> header{};
+  if (!in.read(reinterpret_cast<char*>(header.data()), header.size())) {
+    return samples;
+  }
+  const rec::Header h = rec::decode_header(header);
+  for (std::uint32_t i = 0; h.ok && i < h.count; ++i) {
+    std::array<std::uint8_t, rec::kRecordBytes> record{};
+    if (!in.read(reinterpret_cast<char*>(record.data()), record.size())) {
+      return {};
+    }
+    samples.push_back(rec::decode(record));
+  }
+  return samples;
+}
+
+// The counters must see an allocation, or a zero below would prove nothing.
+bool hooks_are_live() {
+  auv::test::reset_allocation_counts();
+  int* volatile p = new int(1);
+  delete p;
+  void* (*volatile c_alloc)(std::size_t) = &std::malloc;
+  void (*volatile c_free)(void*) = &std::free;
+  c_free(c_alloc(16));
+  const auv::test::AllocationCounts n = auv::test::allocation_counts();
+  const bool ok = n.news >= 1 && n.deletes >= 1 &&
+                  (!auv::test::malloc_is_counted() || (n.mallocs >= 1 && n.frees >= 1));
+  std::printf("counting hooks: new %zu, delete %zu, malloc %zu, free %zu%s -> %s\n", n.news,
+              n.deletes, n.mallocs, n.frees,
+              auv::test::malloc_is_counted() ? "" : " (malloc owned by the sanitizer)",
+              ok ? "live" : "NOT LIVE");
+  return ok;
+}
+
+// The protocol work of one tick: what the node will do around the step.
+float protocol_tick(const core::NavSample& nav, const core::ActuatorCommand& command,
+                    proto::TxSequencer& tx, proto::RxChecker& rx) {
+  proto::NavPosition position;
+  position.north_m = nav.north_m;
+  position.east_m = nav.east_m;
+  position.valid = nav.valid;
+  const proto::Encoded frame = tx.encode(position);
+  float checksum = 0.0f;
+  if (rx.check(frame.frame) == proto::RxStatus::Ok) {
+    const auto decoded = proto::decode<proto::NavPosition>(frame.frame);
+    checksum += decoded.message.north_m;
+  }
+  proto::ActCommand act;
+  act.port_rpm = command.rpm_port;
+  act.starboard_rpm = command.rpm_stbd;
+  act.rudder_rad = command.rudder_rad;
+  act.stern_plane_rad = command.stern_rad;
+  checksum += static_cast<float>(tx.encode(act).frame.data[0]);
+  return checksum;
+}
+
+bool run(const char* name, core::ControllerKind kind, core::GainPreset gains,
+         const std::vector<core::NavSample>& samples) {
+  // Start-up: configuration and path (allowed to allocate; they do not either).
+  static core::Autopilot autopilot;
+  proto::TxSequencer tx;
+  proto::RxChecker rx;
+  const core::guidance::SegmentResult spiral = core::guidance::make_paper_spiral();
+  if (autopilot.configure(core::AutopilotConfig::make(kind, gains)) != core::AutopilotError::kOk ||
+      autopilot.set_path({&spiral.segment, 1}) != core::AutopilotError::kOk) {
+    std::printf("FAIL %s: start-up refused\n", name);
+    return false;
+  }
+
+  auv::test::reset_allocation_counts();
+  float checksum = 0.0f;
+  int complete_ticks = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k) % samples.size();
+    if (i == 0 && k > 0) {
+      autopilot.reset();  // the log starts over: so does the mission (a run-time reset)
+    }
+    const core::AutopilotOutput out = autopilot.step(samples[i]);
+    checksum += protocol_tick(samples[i], out.command, tx, rx);
+    complete_ticks += out.status == core::AutopilotStatus::kComplete ? 1 : 0;
+  }
+  const auv::test::AllocationCounts n = auv::test::allocation_counts();
+  const bool ok = n.total() == 0;
+  std::printf("%s %s: %d steps + protocol ticks: new %zu, delete %zu, malloc %zu, free %zu "
+              "(%d ticks at the path's end; checksum %.3f)\n",
+              ok ? "ok  " : "FAIL", name, kSteps, n.news, n.deletes, n.mallocs, n.frees,
+              complete_ticks, static_cast<double>(checksum));
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: no_allocation_test <nav.bin>\n");
+    return 2;
+  }
+  const std::vector<core::NavSample> samples = read_log(argv[1]);
+  if (samples.empty()) {
+    std::fprintf(stderr, "error: %s is not a NavSample log\n", argv[1]);
+    return 1;
+  }
+  bool ok = hooks_are_live();
+  ok = run("adaptive/tuned", core::ControllerKind::kAdaptive, core::GainPreset::kTuned, samples) && ok;
+  ok = run("adaptive/paper", core::ControllerKind::kAdaptive, core::GainPreset::kPaper, samples) && ok;
+  ok = run("baseline/tuned", core::ControllerKind::kBaseline, core::GainPreset::kTuned, samples) && ok;
+  std::printf("%s\n", ok ? "no allocation after start-up" : "ALLOCATION AFTER START-UP");
+  return ok ? 0 : 1;
+}
