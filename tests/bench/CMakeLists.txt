@@ -2,3 +2,16 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_plant bench_plant.cpp)
 target_link_libraries(bench_plant PRIVATE auv_plant auv_maneuver benchmark::benchmark_main)
+
+# The autopilot step (issue 5): time per step, and the callgrind instruction count
+# (callgrind_autopilot.sh); both fed the recorded paper mission.
+set(AUV_BENCH_NAV_LOG ${PROJECT_SOURCE_DIR}/tests/embedded/data/paper_spiral_nav.bin)
+add_executable(bench_autopilot bench_autopilot.cpp)
+target_link_libraries(bench_autopilot PRIVATE auv_core benchmark::benchmark_main)
+target_include_directories(bench_autopilot PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_autopilot PRIVATE AUV_NAV_LOG="${AUV_BENCH_NAV_LOG}")
+
+add_executable(autopilot_instructions autopilot_instructions.cpp)
+target_link_libraries(autopilot_instructions PRIVATE auv_core)
+target_include_directories(autopilot_instructions PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(autopilot_instructions PRIVATE AUV_NAV_LOG="${AUV_BENCH_NAV_LOG}")

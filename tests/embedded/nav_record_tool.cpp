@@ -76,9 +76,10 @@ int main(int argc, char** argv) {
                      ? 1
                      : 0;
   }
-  std::printf("%s: %zu samples (%.1f s, completed %s); open-loop replay reproduces the "
-              "mission's commands: %s (%zu ticks differ)\n",
-              argv[1], samples.size(), result.end_time_s, result.completed ? "yes" : "no",
-              differing == 0 ? "yes" : "NO", differing);
+  std::printf(
+      "%s: %zu samples (%.1f s, completed %s); open-loop replay reproduces the "
+      "mission's commands: %s (%zu ticks differ)\n",
+      argv[1], samples.size(), result.end_time_s, result.completed ? "yes" : "no",
+      differing == 0 ? "yes" : "NO", differing);
   return differing == 0 ? 0 : 1;
 }

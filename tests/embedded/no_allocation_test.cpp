@@ -113,10 +113,11 @@ bool run(const char* name, core::ControllerKind kind, core::GainPreset gains,
   }
   const auv::test::AllocationCounts n = auv::test::allocation_counts();
   const bool ok = n.total() == 0;
-  std::printf("%s %s: %d steps + protocol ticks: new %zu, delete %zu, malloc %zu, free %zu "
-              "(%d ticks at the path's end; checksum %.3f)\n",
-              ok ? "ok  " : "FAIL", name, kSteps, n.news, n.deletes, n.mallocs, n.frees,
-              complete_ticks, static_cast<double>(checksum));
+  std::printf(
+      "%s %s: %d steps + protocol ticks: new %zu, delete %zu, malloc %zu, free %zu "
+      "(%d ticks at the path's end; checksum %.3f)\n",
+      ok ? "ok  " : "FAIL", name, kSteps, n.news, n.deletes, n.mallocs, n.frees, complete_ticks,
+      static_cast<double>(checksum));
   return ok;
 }
 
@@ -133,9 +134,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   bool ok = hooks_are_live();
-  ok = run("adaptive/tuned", core::ControllerKind::kAdaptive, core::GainPreset::kTuned, samples) && ok;
-  ok = run("adaptive/paper", core::ControllerKind::kAdaptive, core::GainPreset::kPaper, samples) && ok;
-  ok = run("baseline/tuned", core::ControllerKind::kBaseline, core::GainPreset::kTuned, samples) && ok;
+  ok = run("adaptive/tuned", core::ControllerKind::kAdaptive, core::GainPreset::kTuned, samples) &&
+       ok;
+  ok = run("adaptive/paper", core::ControllerKind::kAdaptive, core::GainPreset::kPaper, samples) &&
+       ok;
+  ok = run("baseline/tuned", core::ControllerKind::kBaseline, core::GainPreset::kTuned, samples) &&
+       ok;
   std::printf("%s\n", ok ? "no allocation after start-up" : "ALLOCATION AFTER START-UP");
   return ok ? 0 : 1;
 }

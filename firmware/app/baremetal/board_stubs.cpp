@@ -1,4 +1,5 @@
-// SysTick as the 10 Hz control clock (Cortex-M4 system timer, ARMv7-M ARM B3.3).
+// The CAN receive ring and SysTick as the 10 Hz control clock (Cortex-M4 system timer,
+// ARMv7-M ARM B3.3).
 #include "firmware/app/baremetal/board_stubs.hpp"
 
 namespace auv::baremetal {
@@ -21,6 +22,29 @@ SysTickRegisters& systick() {
 }
 
 }  // namespace
+
+std::optional<protocol::CanFrame> StubCan::receive() {
+  const std::uint32_t tail = tail_;
+  if (tail == head_) {
+    return std::nullopt;
+  }
+  const protocol::CanFrame frame = rx_[tail % kRxCapacity];
+  __asm volatile("dmb" ::: "memory");  // the slot is read before it is handed back
+  tail_ = tail + 1u;
+  return frame;
+}
+
+bool StubCan::on_receive_interrupt(const protocol::CanFrame& frame) {
+  const std::uint32_t head = head_;
+  if (head - tail_ >= kRxCapacity) {
+    ++rx_overflows_;
+    return false;
+  }
+  rx_[head % kRxCapacity] = frame;
+  __asm volatile("dmb" ::: "memory");  // the slot is written before it is published
+  head_ = head + 1u;
+  return true;
+}
 
 void SysTickClock::start(std::uint32_t core_clock_hz, std::uint32_t rate_hz) {
   std::uint32_t reload = core_clock_hz / rate_hz - 1u;

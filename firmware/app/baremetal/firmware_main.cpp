@@ -86,6 +86,29 @@ extern "C" void auv_systick_handler() noexcept {
   control_clock.on_interrupt();
 }
 
+// CAN receive interrupt (external interrupt 0 on a board with a CAN controller): the
+// controller's receive mailbox, read as registers. The MPS2 has none, so it never fires.
+struct CanMailbox {
+  volatile std::uint32_t id;
+  volatile std::uint32_t dlc;
+  volatile std::uint32_t data_low;
+  volatile std::uint32_t data_high;
+};
+extern "C" void auv_can_rx_handler() noexcept {
+  constexpr std::uintptr_t kMailboxAddress = 0x40006580u;  // as on an STM32F4's CAN1 FIFO0
+  const auto& mailbox = *reinterpret_cast<const CanMailbox*>(kMailboxAddress);
+  proto::CanFrame frame;
+  frame.id = mailbox.id;
+  frame.dlc = static_cast<std::uint8_t>(mailbox.dlc & 0xFu);
+  const std::uint32_t low = mailbox.data_low;
+  const std::uint32_t high = mailbox.data_high;
+  for (std::size_t i = 0; i < 4; ++i) {
+    frame.data[i] = static_cast<std::uint8_t>(low >> (8 * i));
+    frame.data[i + 4] = static_cast<std::uint8_t>(high >> (8 * i));
+  }
+  (void)can.on_receive_interrupt(frame);
+}
+
 extern "C" int auv_app_main() {
   if (!auv::baremetal::setup_replay(autopilot)) {
     auv_default_handler();

@@ -11,7 +11,7 @@ void __cxa_pure_virtual() {
 
 // Destructors of objects with static storage are never registered: the firmware never
 // exits, so there is no atexit list (and no heap for one).
-int __aeabi_atexit(void* /*object*/, void (*/*destructor*/)(void*), void* /*dso*/) {
+int __aeabi_atexit(void* /*object*/, void (* /*destructor*/)(void*), void* /*dso*/) {
   return 0;
 }
 void* __dso_handle = nullptr;

@@ -47,6 +47,7 @@ void auv_usage_fault_handler() noexcept __attribute__((weak, alias("auv_default_
 void auv_svc_handler() noexcept __attribute__((weak, alias("auv_default_handler")));
 void auv_pendsv_handler() noexcept __attribute__((weak, alias("auv_default_handler")));
 void auv_systick_handler() noexcept __attribute__((weak, alias("auv_default_handler")));
+void auv_can_rx_handler() noexcept __attribute__((weak, alias("auv_default_handler")));
 
 [[noreturn]] void auv_reset_handler() {
   // The FPU first: the code below is compiled for hard float and may touch FP registers.
@@ -98,8 +99,8 @@ const Vector vector_table[kSystemVectors + kExternalVectors] = {
     {nullptr},              // reserved
     {auv_pendsv_handler},
     {auv_systick_handler},
-    // external interrupts 0..31
-    {auv_default_handler}, {auv_default_handler}, {auv_default_handler}, {auv_default_handler},
+    // external interrupts 0..31 (0: the CAN receive interrupt of the board stubs)
+    {auv_can_rx_handler},  {auv_default_handler}, {auv_default_handler}, {auv_default_handler},
     {auv_default_handler}, {auv_default_handler}, {auv_default_handler}, {auv_default_handler},
     {auv_default_handler}, {auv_default_handler}, {auv_default_handler}, {auv_default_handler},
     {auv_default_handler}, {auv_default_handler}, {auv_default_handler}, {auv_default_handler},

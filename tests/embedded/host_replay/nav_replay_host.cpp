@@ -155,8 +155,8 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
     identical += std::memcmp(&host[i].values, &target[i].values, sizeof(host[i].values)) == 0;
     status_mismatch += host[i].status != target[i].status;
   }
-  std::printf("replay: %zu ticks, %zu bit-identical, %zu with a different status\n", n,
-              identical, status_mismatch);
+  std::printf("replay: %zu ticks, %zu bit-identical, %zu with a different status\n", n, identical,
+              status_mismatch);
   status = status_mismatch == 0 ? status : 1;
   for (std::size_t c = 0; c < kChannels.size(); ++c) {
     double worst = 0.0;
@@ -171,8 +171,8 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
     }
     const double bound = bounds[kChannels[c]];
     const bool ok = worst <= bound;
-    std::printf("  %-10s max |host - target| = %.3g at tick %zu (bound %.3g): %s\n",
-                kChannels[c], worst, at, bound, ok ? "ok" : "FAIL");
+    std::printf("  %-10s max |host - target| = %.3g at tick %zu (bound %.3g): %s\n", kChannels[c],
+                worst, at, bound, ok ? "ok" : "FAIL");
     status = ok ? status : 1;
   }
   return status;
