@@ -61,15 +61,22 @@ double propeller_thrust_n(const VehicleParams& p, double rpm) {
 double propeller_wash_factor(const VehicleParams& p, double rpm, double u_r_mps) {
   // Healey: prop = 0.012 n / u, Ct = 0.008 L^2 |prop| prop / 2, Ct1 = 0.008 L^2 / 2,
   // epsilon = -1 + sign(n)/sign(u) (sqrt(Ct + 1) - 1) / (sqrt(Ct1 + 1) - 1).
-  // The model is for headway; below kWashMinSpeedMps the factor is held at its value there.
+  // The factor describes the slipstream of a propeller driving the vehicle ahead. A stopped
+  // or reversing propeller, or water arriving from astern, puts no wash over the fins:
+  // epsilon = -1, the published value at n = 0 (the formula itself would make astern rpm
+  // or astern flow *raise* the fin authority, up to 26 times). With headway below
+  // kWashMinSpeedMps the factor is held at its value there (1/u); the forces it scales
+  // carry u or u^2, so they still vanish continuously at u = 0.
+  if (rpm <= 0.0 || u_r_mps <= 0.0) {
+    return -1.0;  // no slipstream over the fins: a stopped or reversing propeller, or flow from
+                  // astern
+  }
   const double u = std::max(u_r_mps, kWashMinSpeedMps);
   const double l2 = p.length_m * p.length_m;
   const double prop = p.prop_advance_m * rpm_to_radps(rpm) / u;
-  const double ct = 0.004 * l2 * std::fabs(prop) * prop;
+  const double ct = 0.004 * l2 * prop * prop;
   const double ct1 = 0.004 * l2;
-  const double ratio = (std::sqrt(std::max(ct + 1.0, 0.0)) - 1.0) / (std::sqrt(ct1 + 1.0) - 1.0);
-  const double sign_n = rpm > 0.0 ? 1.0 : (rpm < 0.0 ? -1.0 : 0.0);
-  return -1.0 + sign_n * ratio;
+  return -1.0 + (std::sqrt(ct + 1.0) - 1.0) / (std::sqrt(ct1 + 1.0) - 1.0);
 }
 
 Vec6 control_forces(const VehicleParams& p, const Vec6& nu_r, const ActuatorState& act) {

@@ -28,7 +28,8 @@ Vec6 cross_flow_drag(const VehicleParams& p, const Vec6& nu_r);
 double propeller_thrust_n(const VehicleParams& p, double rpm);
 
 /// Healey's propeller-wash factor epsilon for an equivalent single shaft at `rpm` and
-/// relative surge speed u_r (guarded at low speed, see kWashMinSpeedMps).
+/// relative surge speed u_r (guarded at low speed, see kWashMinSpeedMps; -1, no wash, for
+/// a stopped or reversing propeller).
 double propeller_wash_factor(const VehicleParams& p, double rpm, double u_r_mps);
 
 }  // namespace auv::sim

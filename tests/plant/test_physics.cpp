@@ -159,12 +159,16 @@ TEST(Physics, StartFromRestWithFullCommandsStaysFinite) {
   CHECK(plant.state().nu(0) > 0.0);
 }
 
-TEST(Physics, ReversePropellersStayFinite) {
+TEST(Physics, ReversePropellersBrakeTheVehicle) {
+  // Crash stop from 1.5 m/s: reverse thrust takes the speed down; the run stays finite.
+  // (Sustained sternway is outside Healey's model, whose coefficients are for headway: a
+  // torpedo hull going astern is directionally unstable, see docs/vehicle-model.md.)
   Plant plant = plant_at_rest();
   run_for(plant, both_props(1500.0), 60.0);
-  run_for(plant, both_props(-1500.0), 120.0);
+  const double u0 = plant.state().nu(0);
+  run_for(plant, both_props(-1500.0), 25.0);  // ~35 s to stop: 6023 kg x 1.5 m/s / ~260 N
   CHECK(plant.finite());
-  CHECK(plant.state().nu(0) < 0.0);
+  CHECK(plant.state().nu(0) < 0.5 * u0);
 }
 
 TEST(Physics, RisingAboveTheSurfaceIsFlagged) {
@@ -209,10 +213,41 @@ TEST(Physics, Rk4ErrorShrinksWithTheFourthPowerOfTheStep) {
   CHECK(ratio > 10.0 && ratio < 22.0);
 }
 
+namespace {
+// Pitch moment of 10 deg of stern plane alone (with minus without) at surge u_r.
+double stern_moment(double u_r, double rpm) {
+  const VehicleParams p = nps_auv2();
+  Vec6 nu_r = Vec6::Zero();
+  nu_r(0) = u_r;
+  ActuatorState with{0.0, 10.0 * kDeg, rpm, rpm};
+  ActuatorState without{0.0, 0.0, rpm, rpm};
+  return control_forces(p, nu_r, with)(4) - control_forces(p, nu_r, without)(4);
+}
+}  // namespace
+
+TEST(Physics, FinAuthorityFromAsternIsNoLargerThanFromAhead) {
+  for (const double u : {0.25, 1.0, 1.8}) {
+    for (const double rpm : {0.0, 1432.4, 2450.0, -1500.0}) {
+      const double ahead = stern_moment(u, rpm);
+      const double astern = stern_moment(-u, rpm);
+      CHECK(std::fabs(astern) <= std::fabs(ahead) + 1e-9);
+      CHECK(ahead < 0.0);   // positive stern plane, headway: nose down
+      CHECK(astern >= 0.0);  // flow from astern reverses the lift
+    }
+  }
+}
+
+TEST(Physics, ReversingThePropellersGivesTheFinsNoExtraAuthority) {
+  // A reversing propeller sends no wash aft over the fins: like a stopped one.
+  DOUBLES_EQUAL(stern_moment(1.8, 0.0), stern_moment(1.8, -2450.0), 1e-9);
+  CHECK(std::fabs(stern_moment(1.8, 1432.4)) > std::fabs(stern_moment(1.8, 0.0)));
+}
+
 TEST(Physics, WashFactorIsZeroAtTheDesignPoint) {
   // prop = 0.012 n / u = 1 gives Ct = Ct1, so epsilon = 0.
   const VehicleParams p = nps_auv2();
   DOUBLES_EQUAL(0.0, propeller_wash_factor(p, 1432.4, healey_steady_speed(1432.4)), 1e-12);
   DOUBLES_EQUAL(-1.0, propeller_wash_factor(p, 0.0, 1.0), 1e-12);
+  DOUBLES_EQUAL(-1.0, propeller_wash_factor(p, -2450.0, 1.8), 1e-12);
   CHECK(std::isfinite(propeller_wash_factor(p, 2450.0, 0.0)));
 }
