@@ -12,8 +12,7 @@ core::AutopilotConfig autopilot_config_for(const Scenario& scenario,
   c.guidance.los.lookahead_factor = static_cast<float>(scenario.lookahead_factor);
   c.guidance.los.integral_enabled = scenario.ilos;
   if (scenario.propeller == "stock") {
-    c.propellers = core::control::PropellerMapConfig::nps_auv2_stock();
-    c.limits.rpm_limit = c.propellers.rpm_max;
+    c.use_propellers(core::control::PropellerMapConfig::nps_auv2_stock());
   }
   return c;
 }

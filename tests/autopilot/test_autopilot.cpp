@@ -71,6 +71,51 @@ TEST(Autopilot, BadConfigurationIsRefusedAndTheOldOneKept) {
   DOUBLES_EQUAL(0.1, ap.config().period_s, 1e-7);
 }
 
+TEST(Autopilot, SetPathBeforeConfigureIsRefused) {
+  Autopilot ap;
+  const auto path = north_line();
+  CHECK(ap.set_path(path) == AutopilotError::kNotConfigured);
+}
+
+TEST(Autopilot, StockPropellersBringTheSpeedLawLimitsDown) {
+  // 1500 rpm: 2 x 4.376e-5 x 1500^2 = 196.9 N in all; a law allowed 525 N would never
+  // notice the propellers saturating.
+  AutopilotConfig c = AutopilotConfig::make(ControllerKind::kAdaptive, GainPreset::kTuned);
+  AutopilotConfig stale = c;
+  stale.propellers = control::PropellerMapConfig::nps_auv2_stock();
+  Autopilot ap;
+  CHECK(ap.configure(stale) == AutopilotError::kThrustAboveMap);
+  c.use_propellers(control::PropellerMapConfig::nps_auv2_stock());
+  DOUBLES_EQUAL(196.9, c.speed.thrust_max_n, 0.2);
+  DOUBLES_EQUAL(-196.9, c.baseline_speed.pid.output_min, 0.2);
+  DOUBLES_EQUAL(1500.0, c.limits.rpm_limit, 0.0);
+  CHECK(ap.configure(c) == AutopilotError::kOk);
+  const auto path = north_line();
+  CHECK(ap.set_path(path) == AutopilotError::kOk);
+  NavSample slow = on_path(R(0), R(0), R(10), R(0));
+  slow.surge_mps = R(0.5);
+  AutopilotOutput out{};
+  for (int k = 0; k < 30; ++k)
+    out = ap.step(slow);
+  DOUBLES_EQUAL(1500.0, out.command.rpm_port, 1e-3);
+  CHECK_TRUE(out.telemetry.thrust_saturated);
+}
+
+TEST(Autopilot, ANewPathInFlightDoesNotStepThePropellers) {
+  Autopilot ap = ready(ControllerKind::kAdaptive);
+  NavSample slow = on_path(R(0), R(0), R(10), R(0));
+  slow.surge_mps = R(0.5);
+  AutopilotOutput before{};
+  for (int k = 0; k < 30; ++k)
+    before = ap.step(slow);
+  CHECK(before.command.rpm_port > R(2000));
+  const auto path = north_line();
+  CHECK(ap.set_path(path) == AutopilotError::kOk);
+  const AutopilotOutput after = ap.step(slow);
+  // The slew limit (2000 rpm/s) goes on from the last command: at most 200 rpm per tick.
+  CHECK(std::fabs(after.command.rpm_port - before.command.rpm_port) <= R(200.01));
+}
+
 TEST(Autopilot, InvalidNavigationHoldsThePreviousCommand) {
   Autopilot ap = ready(ControllerKind::kAdaptive);
   AutopilotOutput good{};

@@ -53,6 +53,14 @@ AutopilotError Autopilot::configure(const AutopilotConfig& config) {
   if (pm.configure(config.propellers) != control::ConfigError::kOk) {
     return AutopilotError::kBadPropellers;
   }
+  // A law allowed more thrust than the propellers give would never see its saturation
+  // (and would not freeze its adaptation): refuse it (AutopilotConfig::use_propellers).
+  const Real thrust_margin = R(1.001) * pm.max_total_thrust_n();
+  if (config.speed.thrust_max_n > thrust_margin || config.speed.thrust_min_n < -thrust_margin ||
+      config.baseline_speed.pid.output_max > thrust_margin ||
+      config.baseline_speed.pid.output_min < -thrust_margin) {
+    return AutopilotError::kThrustAboveMap;
+  }
   config_ = config;
   (void)guidance_.configure(config.guidance);
   (void)speed_.configure(config.speed);
@@ -71,7 +79,7 @@ AutopilotError Autopilot::configure(const AutopilotConfig& config) {
 
 AutopilotError Autopilot::set_path(std::span<const guidance::PathSegment> segments) {
   if (!configured_) {
-    return AutopilotError::kBadGuidance;
+    return AutopilotError::kNotConfigured;
   }
   if (guidance_.set_path(segments) != guidance::GuidanceError::kOk) {
     has_path_ = false;
@@ -80,6 +88,10 @@ AutopilotError Autopilot::set_path(std::span<const guidance::PathSegment> segmen
   has_path_ = true;
   reset();
   return AutopilotError::kOk;
+}
+
+void Autopilot::reset() {
+  reset(last_.command);
 }
 
 void Autopilot::reset(const ActuatorCommand& current) {
@@ -202,10 +214,13 @@ AutopilotOutput Autopilot::step(const NavSample& nav) {
   t.thrust_n = law.thrust_n;
   t.complete = g.complete;
   t.segment_index = static_cast<std::uint8_t>(g.segment_index);
+  // Saturated = at an amplitude limit, the law's or the shaper's, for all three alike
+  // (slewing at the rate limit is not saturation).
   const Real fin_limit = config_.limits.fin_limit_rad;
   t.rudder_saturated = t.rudder_saturated || math::abs(out.command.rudder_rad) >= fin_limit;
   t.stern_saturated = t.stern_saturated || math::abs(out.command.stern_rad) >= fin_limit;
-  t.thrust_saturated = t.thrust_saturated || shaped.rpm_limited;
+  t.thrust_saturated =
+      t.thrust_saturated || math::abs(out.command.rpm_port) >= config_.limits.rpm_limit;
   out.status = g.complete ? AutopilotStatus::kComplete : AutopilotStatus::kOk;
   last_ = out;
   return out;

@@ -32,6 +32,8 @@ enum class [[nodiscard]] AutopilotError : std::uint8_t{
     kBadBaseline,
     kBadPropellers,
     kBadPath,
+    kThrustAboveMap,  ///< a speed law may ask for more thrust than the propellers give
+    kNotConfigured,   ///< set_path before a successful configure
 };
 
 enum class AutopilotStatus : std::uint8_t {
@@ -63,7 +65,7 @@ struct AutopilotTelemetry {
   Real steering_weight_norm = R(0);
   Real steering_b_hat = R(0);
   Real pitch_command_rad = R(0);
-  bool rudder_saturated = false;  ///< at the amplitude limit (law or shaper)
+  bool rudder_saturated = false;  ///< at the amplitude limit (the law's or the shaper's)
   bool stern_saturated = false;
   bool thrust_saturated = false;
   bool complete = false;
@@ -88,9 +90,13 @@ class Autopilot {
   /// One control period. The command is held when the sample is invalid.
   AutopilotOutput step(const NavSample& nav);
 
-  /// Adaptive states, filters and guidance back to their start; the slew limits restart
-  /// from `current` (what the actuators are doing now).
-  void reset(const ActuatorCommand& current = ActuatorCommand{});
+  /// Adaptive states, filters and guidance back to their start; the slew limits go on
+  /// from the last command sent (so a reset or a new path in flight does not step the
+  /// actuators).
+  void reset();
+  /// The same, with the slew limits restarting from `current` (e.g. the failsafe command
+  /// the node has been sending).
+  void reset(const ActuatorCommand& current);
 
   [[nodiscard]] const AutopilotConfig& config() const { return config_; }
   [[nodiscard]] const guidance::Guidance& guidance() const { return guidance_; }

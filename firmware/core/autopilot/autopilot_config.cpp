@@ -6,13 +6,12 @@ namespace auv::core {
 AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset preset) {
   AutopilotConfig c;
   c.controller = controller;
-  c.propellers = control::PropellerMapConfig::nps_auv2();
-  c.limits.rpm_limit = c.propellers.rpm_max;
   c.speed = preset == GainPreset::kPaper ? control::SpeedControllerConfig::paper()
                                          : control::SpeedControllerConfig::tuned();
   c.baseline_speed = control::BaselineSpeedConfig::nps_auv2();
   c.baseline_depth = control::BaselineDepthConfig::nps_auv2();
   c.baseline_heading = control::BaselineHeadingConfig::nps_auv2();
+  c.use_propellers(control::PropellerMapConfig::nps_auv2());
   // The heading reference may not ask for more turn rate than the rudder gives: ~0.07
   // rad/s at 15 deg and 1.4 m/s (docs/vehicle-model.md), so 0.1 rad/s with margin for the
   // transient; the 30 m helix needs 0.06 rad/s.
@@ -25,6 +24,19 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
     c.steering = control::SteeringControllerConfig::tuned();
   }
   return c;
+}
+
+void AutopilotConfig::use_propellers(const control::PropellerMapConfig& map) {
+  propellers = map;
+  limits.rpm_limit = map.rpm_max;
+  control::PropellerMap pm;
+  const Real thrust_max =
+      pm.configure(map) == control::ConfigError::kOk ? pm.max_total_thrust_n() : R(0);
+  speed.thrust_max_n = thrust_max;
+  speed.thrust_min_n = -thrust_max;
+  baseline_speed.pid.output_max = thrust_max;
+  baseline_speed.pid.output_min = -thrust_max;
+  baseline_speed.pid.integral_limit = thrust_max;
 }
 
 }  // namespace auv::core

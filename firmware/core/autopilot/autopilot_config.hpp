@@ -43,6 +43,12 @@ struct AutopilotConfig {
 
   /// A complete configuration for the NPS AUV II with the raised propeller limit.
   static AutopilotConfig make(ControllerKind controller, GainPreset preset);
+
+  /// Uses `map` for the propellers and derives every limit that depends on it: the rpm
+  /// limit of the shaper and the thrust limits of both speed laws (+-all propellers at
+  /// their limit), so that a law saturates, and freezes its adaptation, where the
+  /// propellers do.
+  void use_propellers(const control::PropellerMapConfig& map);
 };
 
 }  // namespace auv::core
