@@ -63,6 +63,21 @@ class Reader {
     return fallback;
   }
 
+  // A non-negative integer (a random seed).
+  std::uint64_t seed(const toml::table& table, const std::string& prefix, const char* key,
+                     std::uint64_t fallback) {
+    const toml::node* node = table.get(key);
+    if (node == nullptr)
+      return fallback;
+    if (node->is_integer()) {
+      const std::int64_t v = *node->value<std::int64_t>();
+      if (v >= 0)
+        return static_cast<std::uint64_t>(v);
+    }
+    fail(prefix + key, "must be a non-negative integer");
+    return fallback;
+  }
+
   bool boolean(const toml::table& table, const std::string& prefix, const char* key,
                bool fallback) {
     const toml::node* node = table.get(key);
@@ -263,13 +278,15 @@ ScenarioResult load_scenario_file(const std::string& path) {
       r.fail("mission.surge_mps", "must be in (0, 3] m/s");
     if (!(s.duration_s > 0))
       r.fail("mission.duration_s", "must be > 0");
+    if (!(s.steady_from_s >= 0 && s.steady_from_s < s.duration_s))
+      r.fail("mission.steady_from_s", "must be in [0, duration_s)");
     if (s.propeller != "paper" && s.propeller != "stock")
       r.fail("mission.propeller", "must be \"paper\" (2450 rpm) or \"stock\" (1500 rpm)");
   }
   if (const toml::table* t = root.get_as<toml::table>("current")) {
     r.known_keys(*t, "current.",
                  {"speed_mps", "direction_deg", "vertical_mps", "varying", "time_constant_s",
-                  "speed_sigma_mps", "direction_sigma_deg", "seed"});
+                  "speed_sigma_mps", "direction_sigma_deg", "max_speed_mps", "seed"});
     CurrentConfig& c = s.current;
     c.speed_mps = r.number(*t, "current.", "speed_mps", 0);
     c.direction_rad = kDeg * r.number(*t, "current.", "direction_deg", 0);
@@ -279,9 +296,16 @@ ScenarioResult load_scenario_file(const std::string& path) {
         r.number(*t, "current.", "time_constant_s", 300);
     c.speed_sigma_mps = r.number(*t, "current.", "speed_sigma_mps", 0.05);
     c.direction_sigma_rad = kDeg * r.number(*t, "current.", "direction_sigma_deg", 10);
-    c.seed = static_cast<std::uint64_t>(r.number(*t, "current.", "seed", 1));
+    c.max_speed_mps = r.number(*t, "current.", "max_speed_mps", std::max(1.0, 2.0 * c.speed_mps));
+    c.seed = r.seed(*t, "current.", "seed", 1);
     if (c.speed_mps < 0)
       r.fail("current.speed_mps", "must be >= 0");
+    if (c.speed_sigma_mps < 0)
+      r.fail("current.speed_sigma_mps", "must be >= 0");
+    if (c.direction_sigma_rad < 0)
+      r.fail("current.direction_sigma_deg", "must be >= 0");
+    if (c.varying && !(c.max_speed_mps >= c.speed_mps))
+      r.fail("current.max_speed_mps", "must be >= current.speed_mps");
     if (!(c.speed_time_constant_s > 0))
       r.fail("current.time_constant_s", "must be > 0");
   }
@@ -324,6 +348,8 @@ ScenarioResult load_scenario_file(const std::string& path) {
     if (s.path.size() > core::guidance::kMaxPathSegments)
       r.fail("path",
              "has more than " + std::to_string(core::guidance::kMaxPathSegments) + " segments");
+  } else if (root.get("path") != nullptr) {
+    r.fail("path", "must be an array of tables: write [[path]] (two brackets) for each segment");
   } else {
     r.fail("path",
            "missing: give the path as [[path]] tables (type = \"line\" | \"arc\" | \"helix\")");

@@ -9,7 +9,8 @@ namespace auv::sim {
 
 OceanCurrent::OceanCurrent(const CurrentConfig& config)
     : config_(config),
-      speed_mps_(config.speed_mps),
+      speed_mps_(config.varying ? std::clamp(config.speed_mps, 0.0, config.max_speed_mps)
+                                : config.speed_mps),
       direction_rad_(config.direction_rad),
       rng_(config.seed) {}
 
