@@ -9,6 +9,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# No fused multiply-add contraction: a run must give the same bits on x86-64, aarch64 and
+# the Cortex-M4 (GCC contracts a*b+c by default where the target has FMA).
+add_compile_options(-ffp-contract=off)
+
 # The host parts (simulator, tests, benchmarks) need Eigen, CLI11 and the rest; a
 # bare-metal cross build turns them off and builds only firmware/ and hal/.
 option(AUV_BUILD_HOST "Build the host simulator, tests and benchmarks" ON)

@@ -1,5 +1,5 @@
-// Track comparison at equal progress: B is interpolated linearly in progress at each of
-// A's samples; only samples where the progress increases are used (in the start-up
+// Track comparison at equal progress: both runs are interpolated linearly in progress on
+// one uniform grid; only samples where the progress increases are used (in the start-up
 // transient the closest point can stand still).
 #include "host_sim/mission/track_compare.hpp"
 
@@ -58,6 +58,22 @@ std::string read_track(const std::string& file, std::vector<TrackPoint>& out) {
 
 }  // namespace
 
+namespace {
+
+// The point of a track at `progress` by linear interpolation; `hint` walks forward.
+TrackPoint at_progress(const std::vector<TrackPoint>& t, double progress, std::size_t& hint) {
+  while (hint + 2 < t.size() && t[hint + 1].progress < progress)
+    ++hint;
+  const TrackPoint& p0 = t[hint];
+  const TrackPoint& p1 = t[hint + 1];
+  const double f = std::clamp((progress - p0.progress) / (p1.progress - p0.progress), 0.0, 1.0);
+  // (1 - f) a + f b is exact at both ends: a run compared with itself gives 0.
+  const auto lerp = [f](double u, double v) { return (1.0 - f) * u + f * v; };
+  return {progress, lerp(p0.x, p1.x), lerp(p0.y, p1.y), lerp(p0.z, p1.z)};
+}
+
+}  // namespace
+
 TrackDifference compare_tracks(const std::string& log_a, const std::string& log_b,
                                double from_progress_m) {
   TrackDifference d;
@@ -68,30 +84,26 @@ TrackDifference compare_tracks(const std::string& log_a, const std::string& log_
     return {false, e};
   d.from_progress_m = std::max({from_progress_m, a.front().progress, b.front().progress});
   d.to_progress_m = std::min(a.back().progress, b.back().progress);
+  if (!(d.to_progress_m > d.from_progress_m))
+    return {false, "the two runs share no progress range"};
+  // Both tracks on one uniform progress grid: the result does not depend on which run is
+  // A, nor on how fast either went.
+  constexpr double kGridM = 0.25;
+  const int n = static_cast<int>(std::floor((d.to_progress_m - d.from_progress_m) / kGridM)) + 1;
   double sum_h2 = 0, sum_z2 = 0;
-  std::size_t j = 0;
-  for (const TrackPoint& p : a) {
-    if (p.progress < d.from_progress_m || p.progress > d.to_progress_m)
-      continue;
-    while (j + 2 < b.size() && b[j + 1].progress < p.progress)
-      ++j;
-    const TrackPoint& b0 = b[j];
-    const TrackPoint& b1 = b[j + 1];
-    const double f = std::clamp((p.progress - b0.progress) / (b1.progress - b0.progress), 0.0, 1.0);
-    // (1 - f) b0 + f b1 is exact at both ends: a run compared with itself gives 0.
-    const auto lerp = [f](double u, double v) { return (1.0 - f) * u + f * v; };
-    const double dx = p.x - lerp(b0.x, b1.x);
-    const double dy = p.y - lerp(b0.y, b1.y);
-    const double dz = p.z - lerp(b0.z, b1.z);
-    const double h = std::hypot(dx, dy);
+  std::size_t ia = 0, ib = 0;
+  for (int i = 0; i < n; ++i) {
+    const double s = d.from_progress_m + i * kGridM;
+    const TrackPoint pa = at_progress(a, s, ia);
+    const TrackPoint pb = at_progress(b, s, ib);
+    const double h = std::hypot(pa.x - pb.x, pa.y - pb.y);
+    const double dz = pa.z - pb.z;
     sum_h2 += h * h;
     sum_z2 += dz * dz;
     d.horizontal_max_m = std::max(d.horizontal_max_m, h);
     d.depth_max_m = std::max(d.depth_max_m, std::fabs(dz));
     ++d.samples;
   }
-  if (d.samples == 0)
-    return {false, "the two runs share no progress range"};
   d.horizontal_rms_m = std::sqrt(sum_h2 / d.samples);
   d.depth_rms_m = std::sqrt(sum_z2 / d.samples);
   d.ok = true;

@@ -84,7 +84,7 @@ TEST(PaperMission, TracksWithAndWithoutCurrentNearlyCoincide) {
   std::remove(a.c_str());
   std::remove(b.c_str());
   CHECK_TRUE(d.ok);
-  CHECK(d.samples > 2000);
+  CHECK(d.samples > 1800);  // a 0.25 m grid over (565 - 100) m of shared progress
   // Each track is within 0.5 m RMS of the path, so together within 1 m of each other.
   CHECK(d.horizontal_rms_m < 1.0);
 }
