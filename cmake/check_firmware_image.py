@@ -64,16 +64,45 @@ def symbols(nm, image):
 
 
 def sections(readelf, image):
-    """Allocated sections: name -> (type, size, flags)."""
+    """Allocated sections: name -> (type, size, flags, address, file offset)."""
     out = {}
     for line in run([readelf, "-S", "-W", image]).splitlines():
-        m = re.match(r"\s*\[\s*\d+\]\s+(\S+)\s+(\S+)\s+[0-9a-f]+\s+[0-9a-f]+\s+([0-9a-f]+)\s+"
+        m = re.match(r"\s*\[\s*\d+\]\s+(\S+)\s+(\S+)\s+([0-9a-f]+)\s+([0-9a-f]+)\s+([0-9a-f]+)\s+"
                      r"[0-9a-f]+\s+(\S*)\s+\d+\s+\d+\s+\d+", line)
         if m:
-            name, kind, size, flags = m.group(1), m.group(2), int(m.group(3), 16), m.group(4)
+            name, kind, flags = m.group(1), m.group(2), m.group(6)
             if "A" in flags:
-                out[name] = (kind, size, flags)
+                out[name] = (kind, int(m.group(5), 16), flags, int(m.group(3), 16),
+                             int(m.group(4), 16))
     return out
+
+
+def virtual_functions(nm, image, secs):
+    """Functions that virtual calls can reach: every entry of every vtable (_ZTV) in the
+    image. An indirect call is taken to reach the deepest of them (sound for virtual
+    dispatch; other function pointers stay "not followed")."""
+    functions = {}
+    for line in run([nm, "--defined-only", image]).splitlines():
+        parts = line.split()
+        if len(parts) == 3 and parts[1] in "TtW":
+            functions[int(parts[0], 16)] = parts[2]
+    blob = open(image, "rb").read()
+    found = set()
+    for line in run([nm, "--defined-only", "-S", image]).splitlines():
+        parts = line.split()
+        if len(parts) != 4 or not parts[3].startswith("_ZTV"):
+            continue
+        addr, size = int(parts[0], 16), int(parts[1], 16)
+        for kind, sec_size, _, base, offset in secs.values():
+            if kind != "NOBITS" and base <= addr < base + sec_size:
+                at = offset + (addr - base)
+                for i in range(0, size, 4):
+                    word = int.from_bytes(blob[at + i:at + i + 4], "little") & ~1
+                    name = functions.get(word)
+                    if name and name != "__cxa_pure_virtual":
+                        found.add(name)
+                break
+    return found
 
 
 def map_contributors(map_file, section):
@@ -181,7 +210,8 @@ def register_bytes(text):
 
 
 class StackAnalysis:
-    def __init__(self, ci_frames, ci_edges, dis_frames, dis_edges, defined):
+    def __init__(self, ci_frames, ci_edges, dis_frames, dis_edges, defined, virtuals):
+        self.virtuals = sorted(v for v in virtuals)
         self.frames, self.source = {}, {}
         for name in defined:
             if name in ci_frames:
@@ -196,28 +226,49 @@ class StackAnalysis:
         self.constructors = sorted(n for n in self.frames if n.startswith("_GLOBAL__sub_I_"))
         self.memo, self.cycles, self.indirect = {}, [], set()
 
-    def worst(self, name, stack=()):
+    def worst(self, name):
         """(bytes, path) of the deepest call chain from name."""
+        return self._worst(name, (), (), False)[:2]
+
+    def _worst(self, name, stack, virtual_edges, via_virtual):
+        # Returns (bytes, path, pruned). stack: the chain above; virtual_edges[i]: whether
+        # the call into stack[i] was a virtual one. A virtual call is taken to reach every
+        # vtable entry (the image's implementations of every interface): sound, but it
+        # closes cycles that the types rule out (a bus send reaching the actuator output's
+        # write), so a cycle through a virtual call is cut, not reported; a result that
+        # needed such a cut depends on the chain and is not memoised. A cycle of direct
+        # calls is recursion and is reported.
         if name in self.memo:
             return self.memo[name]
         if name in stack:
-            self.cycles.append(stack[stack.index(name):] + (name,))
-            return (0, (name,))
-        best = (0, ())
+            at = stack.index(name)
+            if via_virtual or any(virtual_edges[at + 1:]):
+                return (0, (), True)
+            self.cycles.append(stack[at:] + (name,))
+            return (0, (name,), False)
+        chain, edges = stack + (name,), virtual_edges + (via_virtual,)
+        best, pruned = (0, ()), False
         for callee in sorted(self.edges.get(name, ())):
-            if callee == "__indirect_call":
-                if name == "auv_reset_handler":
-                    for ctor in self.constructors:
-                        best = max(best, self.worst(ctor, stack + (name,)))
-                else:
-                    self.indirect.add(name)
-                continue
             if callee == "__dynamic_stack":
                 self.indirect.add(name + " (dynamic stack)")
                 continue
-            best = max(best, self.worst(callee, stack + (name,)))
-        result = (self.frames.get(name, 0) + best[0], (name,) + best[1])
-        self.memo[name] = result
+            if callee == "__indirect_call":
+                if name == "auv_reset_handler":
+                    targets, virtual = self.constructors, False
+                elif self.virtuals:
+                    targets, virtual = self.virtuals, True
+                else:
+                    self.indirect.add(name)
+                    targets, virtual = [], False
+            else:
+                targets, virtual = [callee], False
+            for target in targets:
+                sub = self._worst(target, chain, edges, virtual)
+                pruned = pruned or sub[2]
+                best = max(best, sub[:2])
+        result = (self.frames.get(name, 0) + best[0], (name,) + best[1], pruned)
+        if not pruned:
+            self.memo[name] = result
         return result
 
 
@@ -293,7 +344,8 @@ def main():
     ci_frames, ci_edges = read_callgraphs(a.callgraph_dir)
     dis_frames, dis_edges = disassembly_graph(a.objdump, a.image)
     defined = {m for m, _ in syms}
-    analysis = StackAnalysis(ci_frames, ci_edges, dis_frames, dis_edges, defined)
+    virtuals = virtual_functions(a.nm, a.image, secs)
+    analysis = StackAnalysis(ci_frames, ci_edges, dis_frames, dis_edges, defined, virtuals)
     main_bytes, main_path = analysis.worst("auv_reset_handler")
     handlers = sorted(n for n in analysis.frames
                       if re.match(r"^auv_\w+_handler$", n) and n != "auv_reset_handler")
@@ -312,8 +364,12 @@ def main():
     if estimated:
         lines.append("  frames estimated from disassembly (library code): " +
                      ", ".join(estimated))
+    if virtuals:
+        lines.append(f"  virtual calls: taken to reach any of the {len(virtuals)} vtable entries "
+                     "(" + ", ".join(demangle_short(v) for v in sorted(virtuals)) + ")")
     if analysis.indirect:
-        lines.append("  indirect calls not followed: " + ", ".join(sorted(analysis.indirect)))
+        lines.append("  indirect calls not followed: " +
+                     ", ".join(demangle_short(n) for n in sorted(analysis.indirect)))
     if analysis.cycles:
         failures.append("recursion (stack has no bound): " +
                         "; ".join(" -> ".join(c) for c in analysis.cycles))

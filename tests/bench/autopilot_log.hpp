@@ -1,5 +1,6 @@
 // The recorded paper-mission NavSamples (tests/embedded/data/paper_spiral_nav.bin) for
-// the autopilot benchmarks: real inputs, so the step takes its real branches.
+// the benchmarks and the no-allocation tests: real inputs, so the step takes its real
+// branches.
 #pragma once
 
 #include <array>
@@ -12,10 +13,11 @@
 
 namespace auv::bench {
 
-inline std::vector<core::NavSample> load_paper_log() {
+/// The samples of a log file; empty when it is missing or malformed.
+inline std::vector<core::NavSample> load_nav_log(const char* path) {
   namespace rec = baremetal::nav_record;
   std::vector<core::NavSample> samples;
-  std::ifstream in(AUV_NAV_LOG, std::ios::binary);
+  std::ifstream in(path, std::ios::binary);
   std::array<std::uint8_t, rec::kHeaderBytes> header{};
   if (!in.read(reinterpret_cast<char*>(header.data()), header.size())) {
     return samples;
@@ -30,5 +32,12 @@ inline std::vector<core::NavSample> load_paper_log() {
   }
   return samples;
 }
+
+#ifdef AUV_NAV_LOG
+/// The checked-in paper-mission log (path compiled in by tests/bench/CMakeLists.txt).
+inline std::vector<core::NavSample> load_paper_log() {
+  return load_nav_log(AUV_NAV_LOG);
+}
+#endif
 
 }  // namespace auv::bench

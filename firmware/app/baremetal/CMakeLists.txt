@@ -1,5 +1,5 @@
 # Cortex-M4F images for the MPS2 AN386 (QEMU mps2-an386), built by the cortex-m4f preset:
-#   auv_fw_m4.elf      the flight image: core + protocol behind board stubs; size budgets
+#   auv_fw_m4.elf      the flight image: node + core + protocol on hal/baremetal; budgets
 #   auv_replay_m4.elf  the replay: NavSample log in (semihosting), actuator commands out
 # Both must pass the image check (cmake/AuvImageChecks.cmake): no heap, no exceptions, no
 # unwinding tables, within the budgets. docs/embedded.md explains the numbers.
@@ -39,13 +39,23 @@ function(auv_m4_image target)
   endif()
 endfunction()
 
-auv_m4_image(auv_fw_m4 SOURCES firmware_main.cpp board_stubs.cpp LIBS auv_core auv_protocol)
+# The flight image: the node runtime on the bare-metal hal back ends; before the node
+# existed, the autopilot and the protocol behind board stubs (firmware_main.cpp). hal/ is
+# configured after firmware/, so auv_hal_baremetal is linked by name (it exists whenever
+# the node does: both need the hal interfaces).
+if(TARGET auv_node)
+  auv_m4_image(auv_fw_m4 SOURCES node_main.cpp LIBS auv_node auv_hal_baremetal auv_core auv_protocol)
+  set(fw_callgraph auv_node auv_hal_baremetal)
+else()
+  auv_m4_image(auv_fw_m4 SOURCES firmware_main.cpp board_stubs.cpp LIBS auv_core auv_protocol)
+  set(fw_callgraph)
+endif()
 auv_check_firmware_image(auv_fw_m4
   FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
   RAM_BUDGET ${AUV_FW_RAM_BUDGET_BYTES}
   STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES}
   CALLGRAPH_TARGETS auv_fw_m4 auv_m4_startup auv_core_math auv_core_guidance auv_core_control
-                    auv_core_autopilot auv_protocol
+                    auv_core_autopilot auv_protocol ${fw_callgraph}
   REPORT ${CMAKE_BINARY_DIR}/auv_fw_m4.size.txt)
 
 auv_m4_image(auv_replay_m4 SOURCES replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>

@@ -11,6 +11,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(AUV_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../../..)
 list(APPEND CMAKE_MODULE_PATH ${AUV_ROOT}/cmake)
 include(AuvFirmwareFlags)
+add_compile_options(-ffp-contract=off)  # as the main project (top-level CMakeLists.txt)
 set(PROJECT_SOURCE_DIR ${AUV_ROOT})  # firmware/core's include root
 add_subdirectory(${AUV_ROOT}/firmware/core ${CMAKE_BINARY_DIR}/core)
 

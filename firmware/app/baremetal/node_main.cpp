@@ -1,0 +1,71 @@
+// The flight image with the node runtime: the node (modes, commands, navigation
+// watchdog, failsafe, telemetry) on its own 10 Hz clock (RealtimeTickSource), behind the
+// bare-metal hal back ends: SysTick as the clock, the CAN controller's receive interrupt
+// feeding the bus. It boots on the paper spiral and waits in IDLE for CMD_MODE RUN.
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/app/baremetal/startup.hpp"
+#include "firmware/node/node.hpp"
+#include "firmware/node/path_store.hpp"
+#include "firmware/node/tick_source.hpp"
+#include "hal/baremetal/irq_can_bus.hpp"
+#include "hal/baremetal/systick_clock.hpp"
+
+namespace {
+
+// MPS2 AN386: 25 MHz core clock.
+constexpr std::uint32_t kCoreClock_hz = 25'000'000u;
+
+auv::hal::SysTickClock clock;
+auv::hal::IrqCanBus bus(clock);
+auv::node::Node node(bus, clock);
+auv::node::RealtimeTickSource ticks(node, bus, clock);
+
+// The controller's receive FIFO output registers, as a bxCAN's (STM32F4 CAN1 FIFO 0).
+struct RxFifoMailbox {
+  volatile std::uint32_t identifier;
+  volatile std::uint32_t length;
+  volatile std::uint32_t data_low;
+  volatile std::uint32_t data_high;
+};
+constexpr std::uintptr_t kRxFifoAddress = 0x400065B0u;
+constexpr std::uint32_t kStandardIdShift = 21;
+
+}  // namespace
+
+extern "C" void auv_systick_handler() noexcept {
+  clock.on_interrupt();
+}
+
+// CAN receive interrupt (external interrupt 0). The MPS2 has no CAN controller, so on it
+// this never runs; the image still links and sizes the whole receive path.
+extern "C" void auv_can_rx_handler() noexcept {
+  const auto& fifo = *reinterpret_cast<const RxFifoMailbox*>(kRxFifoAddress);
+  auv::protocol::CanFrame frame;
+  frame.id = fifo.identifier >> kStandardIdShift;
+  frame.dlc = static_cast<std::uint8_t>(fifo.length & 0xFu);
+  const std::uint32_t low = fifo.data_low;
+  const std::uint32_t high = fifo.data_high;
+  for (std::size_t i = 0; i < 4; ++i) {
+    frame.data[i] = static_cast<std::uint8_t>(low >> (8 * i));
+    frame.data[i + 4] = static_cast<std::uint8_t>(high >> (8 * i));
+  }
+  bus.on_receive_interrupt(frame);
+}
+
+extern "C" int auv_app_main() {
+  clock.start(kCoreClock_hz);
+  if (bus.set_filters(auv::node::kNodeFilters) != auv::hal::IoStatus::kOk) {
+    auv_default_handler();
+  }
+  auv::node::NodeConfig config;
+  config.path_id = auv::node::path_id::kPaperSpiral;
+  if (node.boot(config) != auv::node::BootResult::kOk) {
+    auv_default_handler();  // a configuration the autopilot refuses is a build error
+  }
+  ticks.start();
+  for (;;) {
+    (void)ticks.run_one();
+  }
+}
