@@ -1,0 +1,5 @@
+# Tests of hal/: the loopback bus and manual clock, and the SocketCAN back end as far as a
+# machine without CAN allows (frame conversion, error frames, kernel filters, open errors,
+# the monotonic clock). The HIL test exercises SocketCAN on a real vcan0.
+file(GLOB hal_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+auv_add_unit_test(NAME hal_tests SOURCES ${hal_test_sources} LIBS auv_hal_loopback auv_hal_linux)
