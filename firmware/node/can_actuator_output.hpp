@@ -1,0 +1,25 @@
+// hal::ActuatorOutput over CAN: the command as one ACT_COMMAND frame, so the actuator
+// nodes apply one consistent set per tick.
+#pragma once
+
+#include "firmware/node/frame_sender.hpp"
+#include "hal/actuator_output.hpp"
+
+namespace auv::node {
+
+class CanActuatorOutput final : public hal::ActuatorOutput {
+ public:
+  explicit CanActuatorOutput(FrameSender& sender) : sender_(sender) {}
+
+  /// kLater: the frame waits in the sender's backlog.
+  hal::IoStatus write(const core::ActuatorCommand& command) override;
+
+  /// The last command had a value outside the wire's range (limited when encoded).
+  [[nodiscard]] bool last_saturated() const { return last_saturated_; }
+
+ private:
+  FrameSender& sender_;
+  bool last_saturated_ = false;
+};
+
+}  // namespace auv::node

@@ -1,0 +1,83 @@
+// NAV_* frames -> NavReading.
+#include "firmware/node/can_navigation_input.hpp"
+
+#include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/messages.hpp"
+
+namespace auv::node {
+namespace {
+
+namespace p = protocol;
+
+/// Decodes M and hands it to apply; records the part as updated and its validity.
+template <class M, class Apply>
+bool take_part(const p::CanFrame& frame, hal::NavReading& r, std::uint8_t part, Apply apply) {
+  const p::Decoded<M> d = p::decode<M>(frame);
+  if (!d.ok()) {
+    return false;
+  }
+  apply(d.message, r.sample);
+  r.updated = static_cast<std::uint8_t>(r.updated | part);
+  r.valid = d.message.valid ? static_cast<std::uint8_t>(r.valid | part)
+                            : static_cast<std::uint8_t>(r.valid & ~part);
+  return true;
+}
+
+}  // namespace
+
+bool CanNavigationInput::accept(const p::CanFrame& frame) {
+  namespace part = hal::nav_part;
+  switch (frame.id) {
+    case p::ids::kNavPosition:
+      return take_part<p::NavPosition>(frame, reading_, part::kPosition,
+                                       [](const p::NavPosition& m, core::NavSample& s) {
+                                         s.north_m = m.north_m;
+                                         s.east_m = m.east_m;
+                                       });
+    case p::ids::kNavDepth:
+      return take_part<p::NavDepth>(
+          frame, reading_, part::kDepth,
+          [](const p::NavDepth& m, core::NavSample& s) { s.depth_m = m.depth_m; });
+    case p::ids::kNavAttitude:
+      return take_part<p::NavAttitude>(frame, reading_, part::kAttitude,
+                                       [](const p::NavAttitude& m, core::NavSample& s) {
+                                         s.roll_rad = m.roll_rad;
+                                         s.pitch_rad = m.pitch_rad;
+                                         s.yaw_rad = m.yaw_rad;
+                                       });
+    case p::ids::kNavBodyVelocity:
+      return take_part<p::NavBodyVelocity>(frame, reading_, part::kBodyVelocity,
+                                           [](const p::NavBodyVelocity& m, core::NavSample& s) {
+                                             s.surge_mps = m.u_mps;
+                                             s.sway_mps = m.v_mps;
+                                             s.heave_mps = m.w_mps;
+                                           });
+    case p::ids::kNavBodyRates:
+      return take_part<p::NavBodyRates>(frame, reading_, part::kBodyRates,
+                                        [](const p::NavBodyRates& m, core::NavSample& s) {
+                                          s.roll_rate_rps = m.p_rps;
+                                          s.pitch_rate_rps = m.q_rps;
+                                          s.yaw_rate_rps = m.r_rps;
+                                        });
+    case p::ids::kNavGroundVelocity:
+      return take_part<p::NavGroundVelocity>(frame, reading_, part::kGroundVelocity,
+                                             [](const p::NavGroundVelocity& m, core::NavSample& s) {
+                                               s.ground_north_mps = m.north_mps;
+                                               s.ground_east_mps = m.east_mps;
+                                               s.ground_down_mps = m.down_mps;
+                                             });
+    default:
+      return false;
+  }
+}
+
+hal::NavReading CanNavigationInput::take() {
+  hal::NavReading out = reading_;
+  out.sample.valid = out.valid == hal::nav_part::kAll;
+  if (out.complete()) {
+    reading_.updated = 0;
+  }
+  return out;
+}
+
+}  // namespace auv::node

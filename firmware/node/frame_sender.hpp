@@ -1,0 +1,51 @@
+// The node's transmit side: one rolling E2E counter per id (TxSequencer) and a small
+// backlog for frames the bus could not take at once (SocketCAN ENOBUFS), so a full
+// transmit queue delays a frame instead of losing it. Frames leave in the order given.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/tx_sequencer.hpp"
+#include "hal/can_bus.hpp"
+#include "hal/frame_queue.hpp"
+
+namespace auv::node {
+
+struct [[nodiscard]] SendResult {
+  /// kOk: sent. kLater: waiting in the backlog, goes with a later flush(). kError: dropped
+  /// (backlog full, or the bus refused the frame); counted in dropped().
+  hal::IoStatus status = hal::IoStatus::kOk;
+  bool saturated = false;  ///< a value was limited to its signal's range when encoding
+};
+
+class FrameSender {
+ public:
+  /// Frames held back: more than a tick's worth (15), so one bad tick loses nothing.
+  static constexpr std::size_t kBacklogCapacity = 16;
+
+  explicit FrameSender(hal::CanBus& bus) : bus_(bus) {}
+
+  template <protocol::WireMessage M>
+  SendResult send(const M& message) {
+    const protocol::Encoded encoded = sequencer_.encode(message);
+    return {send_frame(encoded.frame), encoded.saturated()};
+  }
+
+  /// Sends the backlog, oldest first, until the bus says kLater.
+  void flush();
+
+  [[nodiscard]] bool has_backlog() const { return !backlog_.empty(); }
+  [[nodiscard]] std::uint32_t dropped() const { return dropped_; }
+
+ private:
+  hal::IoStatus send_frame(const protocol::CanFrame& frame);
+
+  hal::CanBus& bus_;
+  protocol::TxSequencer sequencer_{};
+  hal::FrameQueue<kBacklogCapacity> backlog_{};
+  std::uint32_t dropped_ = 0;
+};
+
+}  // namespace auv::node

@@ -1,0 +1,263 @@
+// The node: command handling, the mode machine and the tick.
+#include "firmware/node/node.hpp"
+
+#include "firmware/node/telemetry_frames.hpp"
+#include "firmware/protocol/codec.hpp"
+
+namespace auv::node {
+namespace {
+
+namespace p = protocol;
+using p::AckResult;
+using p::CommandKind;
+using p::NodeMode;
+
+constexpr core::ActuatorCommand kNeutral{};  // propellers stopped, fins centred
+
+}  // namespace
+
+Node::Node(hal::CanBus& bus, hal::Clock& clock)
+    : bus_(bus), clock_(clock), sender_(bus), actuators_(sender_) {}
+
+BootResult Node::boot(const NodeConfig& config) {
+  if (mode_ != NodeMode::Boot) {
+    return BootResult::kOk;
+  }
+  if (!apply_configuration(config.parameters)) {
+    return BootResult::kBadConfiguration;
+  }
+  if (config.path_id != path_id::kNone) {
+    const auto segments = paths_.find(config.path_id);
+    if (segments.empty() || autopilot_.set_path(segments) != core::AutopilotError::kOk) {
+      return BootResult::kUnknownPath;
+    }
+    path_id_ = config.path_id;
+  }
+  mode_ = NodeMode::Idle;
+  return BootResult::kOk;
+}
+
+bool Node::apply_configuration(const NodeParameters& next) {
+  // configure() is all or nothing; on refusal the old configuration and path stand.
+  if (autopilot_.configure(make_autopilot_config(next)) != core::AutopilotError::kOk) {
+    return false;
+  }
+  params_ = next;
+  output_stage_.configure(autopilot_.config().limits);
+  if (path_id_ != path_id::kNone) {  // configure() forgets the path
+    (void)autopilot_.set_path(paths_.find(path_id_));
+  }
+  return true;
+}
+
+Handled Node::handle(const p::CanFrame& frame) {
+  if (checker_.check(frame) != p::RxStatus::Ok) {
+    return {FrameKind::kRejected, 0};
+  }
+  if (navigation_.accept(frame)) {
+    return {FrameKind::kNavigation, 0};
+  }
+  switch (frame.id) {
+    case p::ids::kCmdMode: {
+      const p::Decoded<p::CmdMode> d = p::decode<p::CmdMode>(frame);
+      on_mode(d.message, d.counter);
+      return {FrameKind::kCommand, 0};
+    }
+    case p::ids::kCmdPath: {
+      const p::Decoded<p::CmdPath> d = p::decode<p::CmdPath>(frame);
+      on_path(d.message, d.counter);
+      return {FrameKind::kCommand, 0};
+    }
+    case p::ids::kCmdParam: {
+      const p::Decoded<p::CmdParam> d = p::decode<p::CmdParam>(frame);
+      on_param(d.message, d.counter);
+      return {FrameKind::kCommand, 0};
+    }
+    case p::ids::kSync:
+      return {FrameKind::kSync, p::decode<p::Sync>(frame).message.tick};
+    default:
+      return {FrameKind::kIgnored, 0};
+  }
+}
+
+void Node::ack(AckResult result, CommandKind kind, std::uint8_t counter, std::uint8_t argument,
+               float value) {
+  p::CmdAck m;
+  m.result = result;
+  m.command = kind;
+  m.command_counter = counter;
+  m.argument = argument;
+  m.value = value;
+  (void)sender_.send(m);  // a dropped ack is counted; the operator repeats the command
+}
+
+void Node::on_mode(const p::CmdMode& m, std::uint8_t counter) {
+  AckResult result = AckResult::Accepted;
+  if (mode_ == NodeMode::Boot) {
+    result = AckResult::RejectedInMode;
+  } else {
+    switch (m.mode) {
+      case p::ModeRequest::Idle:
+        mode_ = NodeMode::Idle;
+        break;
+      case p::ModeRequest::Abort:
+        mode_ = NodeMode::Abort;
+        break;
+      case p::ModeRequest::Run:
+        if (mode_ == NodeMode::Idle && autopilot_.ready()) {
+          // A fresh start of the path: adaptive states, filters and guidance from zero,
+          // the slew limits from the neutral command the actuators hold in IDLE.
+          autopilot_.reset(command_);
+          autopilot_out_ = core::AutopilotOutput{};
+          mode_ = NodeMode::Run;
+        } else if (mode_ == NodeMode::Failsafe && watchdog_.fresh()) {
+          mode_ = NodeMode::Run;  // resume: the autopilot kept its state while frozen
+        } else if (mode_ != NodeMode::Run) {
+          result = AckResult::RejectedInMode;
+        }
+        break;
+    }
+  }
+  ack(result, CommandKind::Mode, counter, static_cast<std::uint8_t>(m.mode), 0.0f);
+}
+
+void Node::on_path(const p::CmdPath& m, std::uint8_t counter) {
+  AckResult result = AckResult::Accepted;
+  const auto segments = paths_.find(m.path_id);
+  if (mode_ != NodeMode::Idle) {
+    result = AckResult::RejectedInMode;
+  } else if (segments.empty()) {
+    result = AckResult::UnknownId;
+  } else if (autopilot_.set_path(segments) != core::AutopilotError::kOk) {
+    result = AckResult::ValueOutOfRange;
+  } else {
+    path_id_ = m.path_id;
+  }
+  ack(result, CommandKind::Path, counter, m.path_id, 0.0f);
+}
+
+void Node::on_param(const p::CmdParam& m, std::uint8_t counter) {
+  AckResult result = AckResult::RejectedInMode;
+  if (mode_ == NodeMode::Idle) {
+    NodeParameters next = params_;
+    result = set_parameter(next, m.param_id, m.value);
+    if (result == AckResult::Accepted && !apply_configuration(next)) {
+      result = AckResult::ValueOutOfRange;
+    }
+  }
+  ack(result, CommandKind::Param, counter, m.param_id, parameter_value(params_, m.param_id));
+}
+
+bool Node::store_uploaded_path(std::span<const core::guidance::PathSegment> segments) {
+  if (mode_ != NodeMode::Idle) {
+    return false;
+  }
+  const bool stored = paths_.store_upload(segments);
+  if (path_id_ == path_id::kUploaded) {
+    // The selected path changed under the autopilot: select it again (or lose it).
+    path_id_ = path_id::kNone;
+    if (stored &&
+        autopilot_.set_path(paths_.find(path_id::kUploaded)) == core::AutopilotError::kOk) {
+      path_id_ = path_id::kUploaded;
+    }
+  }
+  return stored;
+}
+
+core::ActuatorCommand Node::run_tick(const hal::NavReading& reading, NavHealth health,
+                                     hal::Micros node_time_us) {
+  if (health == NavHealth::kLost) {
+    mode_ = NodeMode::Failsafe;
+    return core::failsafe_command(params_.failsafe_stern_rise_rad);
+  }
+  if (health == NavHealth::kHolding) {
+    return command_;  // a reading is late: hold, the watchdog decides when that ends
+  }
+  core::NavSample sample = reading.sample;
+  sample.time_s = static_cast<float>(static_cast<double>(node_time_us) * 1e-6);
+  autopilot_out_ = autopilot_.step(sample);
+  const core::ShapedCommand shaped =
+      output_stage_.shape(autopilot_out_.command, autopilot_.config().period_s);
+  const core::AutopilotTelemetry& t = autopilot_out_.telemetry;
+  limited_ = shaped.rudder_limited || shaped.stern_limited || shaped.rpm_limited ||
+             t.rudder_saturated || t.stern_saturated || t.thrust_saturated;
+  return shaped.command;
+}
+
+void Node::tick(const TickTime& time) {
+  const hal::NavReading reading = navigation_.take();
+  const NavStatus nav =
+      watchdog_.update(time.node_time_us, reading.complete(), reading.sample.valid);
+  limited_ = false;
+  if (mode_ != NodeMode::Boot) {
+    core::ActuatorCommand out = kNeutral;
+    switch (mode_) {
+      case NodeMode::Run:
+        out = run_tick(reading, nav.health, time.node_time_us);
+        break;
+      case NodeMode::Failsafe:
+      case NodeMode::Abort:
+        out = core::failsafe_command(params_.failsafe_stern_rise_rad);
+        break;
+      case NodeMode::Boot:
+      case NodeMode::Idle:
+        break;
+    }
+    if (mode_ != NodeMode::Run) {
+      output_stage_.reset(out);  // RUN's next command slews from what the actuators got
+    }
+    command_ = out;
+    (void)actuators_.write(out);  // kLater: in the backlog; kError: counted, tx-failed bit
+    limited_ = limited_ || actuators_.last_saturated();
+  }
+  send_outputs(time, nav);
+}
+
+std::uint8_t Node::fault_bits(const NavStatus& nav) const {
+  namespace f = p::fault;
+  std::uint8_t bits = 0;
+  const auto set = [&bits](bool condition, std::uint8_t bit) {
+    if (condition) {
+      bits = static_cast<std::uint8_t>(bits | bit);
+    }
+  };
+  set(nav.stale, f::kNavStale);
+  set(nav.invalid, f::kNavInvalid);
+  set(checker_.counters().rejected() != rejected_at_status_, f::kRxErrors);
+  set(stats_.overruns != overruns_at_status_, f::kOverrun);
+  set(bus_.counters().bus_off, f::kBusOff);
+  set(sender_.dropped() != dropped_at_status_, f::kTxFailed);
+  set(limited_, f::kActuatorLimit);
+  set(mode_ == NodeMode::Failsafe || mode_ == NodeMode::Abort, f::kFailsafe);
+  return bits;
+}
+
+void Node::send_outputs(const TickTime& time, const NavStatus& nav) {
+  if (mode_ != NodeMode::Boot) {
+    const TelemetryFrames f = telemetry_frames(autopilot_out_.telemetry);
+    (void)sender_.send(f.tracking);
+    (void)sender_.send(f.adaptive);
+    (void)sender_.send(f.steering);
+    (void)sender_.send(f.guidance);
+    (void)sender_.send(f.heading);
+    (void)sender_.send(f.control);
+    if (time.index % kRxErrorsEveryTicks == 0) {
+      (void)sender_.send(p::rx_errors_message(checker_.counters()));
+    }
+  }
+  // The cycle ends here: everything but the status itself is on its way.
+  stats_.record(clock_.now_us() - time.started_us);
+  fault_bits_ = fault_bits(nav);
+  p::NodeStatus status;
+  status.mode = mode_;
+  status.fault_bits = fault_bits_;
+  status.cycle_time_us = stats_.last_us;
+  status.max_cycle_time_us = stats_.max_us;
+  status.overruns = stats_.overruns;
+  (void)sender_.send(status);  // values above 16 / 8 bits saturate, as documented
+  rejected_at_status_ = checker_.counters().rejected();
+  overruns_at_status_ = stats_.overruns;
+  dropped_at_status_ = sender_.dropped();
+}
+
+}  // namespace auv::node

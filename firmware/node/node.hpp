@@ -1,0 +1,163 @@
+// The firmware node: modes, commands, the navigation watchdog and the 10 Hz tick, between
+// the CAN bus and the autopilot. It only moves data (PX4 style: the laws are in core/); a
+// tick source (tick_source.hpp) decides when handle() and tick() run.
+//
+// Modes (NODE_STATUS.mode):
+//   BOOT      until boot() has applied a configuration; commands are refused
+//   IDLE      neutral outputs (propellers stopped, fins centred); path and parameters may
+//             change; RUN starts the path from its beginning (autopilot reset)
+//   RUN       the autopilot steps on each complete, valid navigation reading; a tick with
+//             an incomplete reading holds the last command
+//   FAILSAFE  entered from RUN when navigation is lost (none for 0.3 s, or invalid):
+//             propellers stop, rudder centred, stern plane to rise (core::failsafe_command).
+//             Left for RUN only by a RUN command after a fresh reading; the autopilot then
+//             resumes where it stopped (path progress and adaptive state kept, see
+//             docs/node.md), its output slewing out of the failsafe command
+//   ABORT     operator's stop: the failsafe outputs until IDLE is commanded
+//
+// Commands are answered at once with CMD_ACK. Each tick sends, in this order: ACT_COMMAND,
+// TLM_TRACKING, TLM_ADAPTIVE, TLM_STEERING, TLM_GUIDANCE, TLM_HEADING, TLM_CONTROL, every
+// tenth tick NODE_RX_ERRORS, and NODE_STATUS last (the bench reads it as "tick done").
+// In BOOT only NODE_STATUS goes out.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/core/autopilot/command_shaper.hpp"
+#include "firmware/node/can_actuator_output.hpp"
+#include "firmware/node/can_navigation_input.hpp"
+#include "firmware/node/cycle_stats.hpp"
+#include "firmware/node/frame_sender.hpp"
+#include "firmware/node/nav_watchdog.hpp"
+#include "firmware/node/node_parameters.hpp"
+#include "firmware/node/path_store.hpp"
+#include "firmware/protocol/enums.hpp"
+#include "firmware/protocol/messages.hpp"
+#include "firmware/protocol/rx_checker.hpp"
+#include "hal/can_bus.hpp"
+#include "hal/clock.hpp"
+
+namespace auv::node {
+
+/// What the node listens to: commands 0x040..0x043, SYNC, the NAV block 0x110..0x117.
+inline constexpr std::array<hal::CanFilter, 3> kNodeFilters{{
+    {0x040, 0x7FC},
+    {0x080, 0x7FF},
+    {0x110, 0x7F8},
+}};
+
+struct NodeConfig {
+  NodeParameters parameters{};
+  std::uint8_t path_id = path_id::kNone;  ///< selected at boot; kNone: wait for CMD_PATH
+};
+
+enum class [[nodiscard]] BootResult : std::uint8_t{
+    kOk = 0,
+    kBadConfiguration,  ///< the autopilot refused the parameters' configuration
+    kUnknownPath,       ///< path_id is not in the store
+};
+
+/// When a tick happens, in the three time bases the node uses.
+struct TickTime {
+  hal::Micros node_time_us = 0;  ///< watchdog time: SYNC tick * period, or the tick deadline
+  std::uint32_t index = 0;       ///< tick number (SYNC's, or the node's own count)
+  hal::Micros started_us = 0;    ///< clock time the tick began (cycle time starts here)
+};
+
+enum class FrameKind : std::uint8_t {
+  kRejected,    ///< the receive checker refused it (counted)
+  kNavigation,  ///< a NAV part, kept for the next tick
+  kCommand,     ///< CMD_MODE / CMD_PATH / CMD_PARAM, executed and answered
+  kSync,        ///< SYNC: in lockstep, run the tick now
+  kIgnored,     ///< a good frame that is not for the node
+};
+
+struct Handled {
+  FrameKind kind = FrameKind::kRejected;
+  std::uint32_t sync_tick = 0;  ///< when kind == kSync
+};
+
+class Node {
+ public:
+  static constexpr hal::Micros kPeriod_us = 100'000;
+  static constexpr hal::Micros kNavTimeout_us = 300'000;
+  static constexpr std::uint32_t kRxErrorsEveryTicks = 10;  ///< NODE_RX_ERRORS at 1 Hz
+
+  /// The clock only measures cycle times.
+  Node(hal::CanBus& bus, hal::Clock& clock);
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  /// BOOT -> IDLE with this configuration; on failure the node stays in BOOT.
+  BootResult boot(const NodeConfig& config);
+
+  /// One received frame: checked, then kept (navigation), executed and answered
+  /// (commands) or reported (SYNC). Never fails: a bad frame is a counter.
+  Handled handle(const protocol::CanFrame& frame);
+
+  /// One tick: watchdog, mode, autopilot, outputs, telemetry, status.
+  void tick(const TickTime& time);
+
+  /// Ticks that missed their deadline, as the tick source saw them.
+  void add_overruns(std::uint32_t missed) { stats_.add_overruns(missed); }
+
+  /// Sends frames the bus could not take earlier.
+  void flush() { sender_.flush(); }
+  [[nodiscard]] bool has_backlog() const { return sender_.has_backlog(); }
+
+  /// The bench's way to fly a path that is not built in (path_id::kUploaded). Only in
+  /// IDLE; false when refused (mode, size, invalid segment).
+  [[nodiscard]] bool store_uploaded_path(std::span<const core::guidance::PathSegment> segments);
+
+  [[nodiscard]] protocol::NodeMode mode() const { return mode_; }
+  [[nodiscard]] const NodeParameters& parameters() const { return params_; }
+  [[nodiscard]] std::uint8_t path() const { return path_id_; }
+  [[nodiscard]] const CycleStats& cycle_stats() const { return stats_; }
+  [[nodiscard]] const protocol::RxCounters& rx_counters() const { return checker_.counters(); }
+  [[nodiscard]] const core::Autopilot& autopilot() const { return autopilot_; }
+  [[nodiscard]] const core::ActuatorCommand& last_command() const { return command_; }
+  [[nodiscard]] std::uint8_t last_fault_bits() const { return fault_bits_; }
+  [[nodiscard]] const NavStatus& nav_status() const { return watchdog_.status(); }
+  [[nodiscard]] std::uint32_t frames_dropped() const { return sender_.dropped(); }
+
+ private:
+  void on_mode(const protocol::CmdMode& m, std::uint8_t counter);
+  void on_path(const protocol::CmdPath& m, std::uint8_t counter);
+  void on_param(const protocol::CmdParam& m, std::uint8_t counter);
+  void ack(protocol::AckResult result, protocol::CommandKind kind, std::uint8_t counter,
+           std::uint8_t argument, float value);
+  /// Applies parameters (and re-selects the path); on refusal nothing changes.
+  [[nodiscard]] bool apply_configuration(const NodeParameters& p);
+  [[nodiscard]] core::ActuatorCommand run_tick(const hal::NavReading& reading, NavHealth health,
+                                               hal::Micros node_time_us);
+  [[nodiscard]] std::uint8_t fault_bits(const NavStatus& nav) const;
+  void send_outputs(const TickTime& time, const NavStatus& nav);
+
+  hal::CanBus& bus_;
+  hal::Clock& clock_;
+  protocol::RxChecker checker_{};
+  FrameSender sender_;
+  CanNavigationInput navigation_{};
+  CanActuatorOutput actuators_;
+  NavWatchdog watchdog_{kNavTimeout_us};
+  core::Autopilot autopilot_{};
+  core::CommandShaper output_stage_{};  ///< slews RUN outputs from whatever was sent before
+  PathStore paths_{};
+  NodeParameters params_{};
+  std::uint8_t path_id_ = path_id::kNone;
+  protocol::NodeMode mode_ = protocol::NodeMode::Boot;
+  core::AutopilotOutput autopilot_out_{};  ///< the last step's output (telemetry source)
+  core::ActuatorCommand command_{};        ///< what went to the actuators last
+  bool limited_ = false;                   ///< this tick's command was limited somewhere
+  CycleStats stats_{};
+  // Counters at the last NODE_STATUS, for the "since the last status" fault bits.
+  std::uint32_t rejected_at_status_ = 0;
+  std::uint32_t overruns_at_status_ = 0;
+  std::uint32_t dropped_at_status_ = 0;
+  std::uint8_t fault_bits_ = 0;
+};
+
+}  // namespace auv::node

@@ -1,0 +1,115 @@
+// Parameter bounds and the autopilot configuration.
+#include "firmware/node/node_parameters.hpp"
+
+#include <cmath>
+
+#include "firmware/core/guidance/los.hpp"
+
+namespace auv::node {
+namespace {
+
+using protocol::AckResult;
+
+constexpr float kSurgeRefMax_mps = 3.0f;  // NPS AUV II top speed 3.08 m/s
+constexpr float kSternRiseMax_rad = 0.349f;
+
+/// A 0 / 1 choice: the value must be exactly one of them.
+bool choice(float value, std::uint8_t& out) {
+  if (value == 0.0f || value == 1.0f) {
+    out = value == 1.0f ? 1 : 0;
+    return true;
+  }
+  return false;
+}
+
+bool within(float value, float low, float high) {
+  return std::isfinite(value) && value >= low && value <= high;
+}
+
+}  // namespace
+
+AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
+  std::uint8_t pick = 0;
+  switch (id) {
+    case param::kController:
+      if (!choice(value, pick)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.controller = pick == 1 ? core::ControllerKind::kBaseline : core::ControllerKind::kAdaptive;
+      return AckResult::Accepted;
+    case param::kGains:
+      if (!choice(value, pick)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.gains = pick == 1 ? core::GainPreset::kTuned : core::GainPreset::kPaper;
+      return AckResult::Accepted;
+    case param::kSurgeRef:
+      if (!(within(value, 0.0f, kSurgeRefMax_mps) && value > 0.0f)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.surge_ref_mps = value;
+      return AckResult::Accepted;
+    case param::kLookaheadFactor:
+      if (!within(value, core::guidance::kLookaheadFactorMin,
+                  core::guidance::kLookaheadFactorMax)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.lookahead_factor = value;
+      return AckResult::Accepted;
+    case param::kIlos:
+      if (!choice(value, pick)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.ilos = pick == 1;
+      return AckResult::Accepted;
+    case param::kPropeller:
+      if (!choice(value, pick)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.propeller = pick == 1 ? PropellerKind::kStock : PropellerKind::kPaper;
+      return AckResult::Accepted;
+    case param::kFailsafeSternRise:
+      if (!within(value, 0.0f, kSternRiseMax_rad)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.failsafe_stern_rise_rad = value;
+      return AckResult::Accepted;
+    default:
+      return AckResult::UnknownId;
+  }
+}
+
+float parameter_value(const NodeParameters& p, std::uint8_t id) {
+  switch (id) {
+    case param::kController:
+      return p.controller == core::ControllerKind::kBaseline ? 1.0f : 0.0f;
+    case param::kGains:
+      return p.gains == core::GainPreset::kTuned ? 1.0f : 0.0f;
+    case param::kSurgeRef:
+      return p.surge_ref_mps;
+    case param::kLookaheadFactor:
+      return p.lookahead_factor;
+    case param::kIlos:
+      return p.ilos ? 1.0f : 0.0f;
+    case param::kPropeller:
+      return p.propeller == PropellerKind::kStock ? 1.0f : 0.0f;
+    case param::kFailsafeSternRise:
+      return p.failsafe_stern_rise_rad;
+    default:
+      return 0.0f;
+  }
+}
+
+core::AutopilotConfig make_autopilot_config(const NodeParameters& p) {
+  core::AutopilotConfig c = core::AutopilotConfig::make(p.controller, p.gains);
+  c.surge_ref_mps = p.surge_ref_mps;
+  c.guidance.los.lookahead_factor = p.lookahead_factor;
+  c.guidance.los.integral_enabled = p.ilos;
+  if (p.propeller == PropellerKind::kStock) {
+    c.propellers = core::control::PropellerMapConfig::nps_auv2_stock();
+    c.limits.rpm_limit = c.propellers.rpm_max;
+  }
+  return c;
+}
+
+}  // namespace auv::node

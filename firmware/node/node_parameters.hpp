@@ -1,0 +1,59 @@
+// The node's parameters: what CMD_PARAM may set, their ids, bounds, and the autopilot
+// configuration they make. The bench builds its in-process configuration through the same
+// function, so both sides fly the same thing.
+//
+// | id | name                       | values                           | default |
+// |----|----------------------------|----------------------------------|---------|
+// | 0  | controller                 | 0 adaptive (ann), 1 baseline     | 0       |
+// | 1  | gains                      | 0 paper, 1 tuned                 | 1       |
+// | 2  | surge_ref_mps              | (0, 3] [m/s]                     | 1.8     |
+// | 3  | lookahead_factor           | [2, 5] (Delta = n L)             | 2       |
+// | 4  | ilos                       | 0 LOS, 1 integral LOS            | 0       |
+// | 5  | propeller                  | 0 paper (2450 rpm), 1 stock (1500 rpm) | 0 |
+// | 6  | failsafe_stern_rise_rad    | [0, 0.349] [rad] (20 deg fin limit) | 0.2618 (15 deg) |
+// Choices are sent as 0.0 / 1.0; anything else is VALUE_OUT_OF_RANGE.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/core/autopilot/autopilot_config.hpp"
+#include "firmware/protocol/enums.hpp"
+
+namespace auv::node {
+
+enum class PropellerKind : std::uint8_t {
+  kPaper = 0,  ///< limit raised to 2450 rpm (the paper's thrust)
+  kStock = 1,  ///< NPS AUV II stock, 1500 rpm
+};
+
+namespace param {
+inline constexpr std::uint8_t kController = 0;
+inline constexpr std::uint8_t kGains = 1;
+inline constexpr std::uint8_t kSurgeRef = 2;
+inline constexpr std::uint8_t kLookaheadFactor = 3;
+inline constexpr std::uint8_t kIlos = 4;
+inline constexpr std::uint8_t kPropeller = 5;
+inline constexpr std::uint8_t kFailsafeSternRise = 6;
+inline constexpr std::uint8_t kCount = 7;
+}  // namespace param
+
+struct NodeParameters {
+  core::ControllerKind controller = core::ControllerKind::kAdaptive;
+  core::GainPreset gains = core::GainPreset::kTuned;
+  float surge_ref_mps = 1.8f;
+  float lookahead_factor = 2.0f;
+  bool ilos = false;
+  PropellerKind propeller = PropellerKind::kPaper;
+  float failsafe_stern_rise_rad = 0.2618f;  ///< the failsafe puts the stern plane to -this
+};
+
+/// Sets one parameter. Accepted: it is set. UnknownId / ValueOutOfRange: nothing changes.
+[[nodiscard]] protocol::AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value);
+
+/// The value of a parameter as CMD_ACK echoes it (0 for an unknown id).
+[[nodiscard]] float parameter_value(const NodeParameters& p, std::uint8_t id);
+
+/// The autopilot configuration of a parameter set (preset, then the overrides).
+[[nodiscard]] core::AutopilotConfig make_autopilot_config(const NodeParameters& p);
+
+}  // namespace auv::node

@@ -1,0 +1,5 @@
+# Tests of firmware/node: modes and commands, the navigation watchdog and failsafe, receive
+# errors, cycle-time statistics and the tick sources, parameters and paths. The node runs
+# on a loopback bus with a manual clock; the test plays the simulator on the other end.
+file(GLOB node_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+auv_add_unit_test(NAME node_tests SOURCES ${node_test_sources} LIBS auv_node auv_hal_loopback)

@@ -1,0 +1,149 @@
+// A node on a loopback bus with a manual clock, and the simulator's end of the bus: send
+// commands and navigation, run ticks, read back what the node sent.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/node/node.hpp"
+#include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/tx_sequencer.hpp"
+#include "hal/loopback/loopback_bus.hpp"
+#include "hal/loopback/manual_clock.hpp"
+
+namespace auv::node::test {
+
+namespace p = protocol;
+
+/// What the node sent during one tick.
+struct TickOutput {
+  std::vector<std::uint32_t> ids;  ///< in the order sent
+  p::ActCommand act{};
+  p::NodeStatus status{};
+  p::TlmGuidance guidance{};
+  p::TlmTracking tracking{};
+  p::NodeRxErrors rx_errors{};
+  bool has_act = false;
+  bool has_status = false;
+  bool has_rx_errors = false;
+};
+
+/// The vehicle at the paper mission's start pose, at rest, every part valid.
+inline core::NavSample start_pose_nav() {
+  const core::guidance::StartPose pose = core::guidance::paper_start_pose();
+  core::NavSample n;
+  n.north_m = pose.position.north_m;
+  n.east_m = pose.position.east_m;
+  n.depth_m = pose.position.down_m;
+  n.yaw_rad = pose.heading_rad;
+  n.valid = true;  // at rest: the speed law asks for full thrust, the ramp shows each step
+  return n;
+}
+
+class NodeBench {
+ public:
+  hal::LoopbackBus bus;
+  hal::ManualClock clock{1'000'000};
+  Node node{bus.b(), clock};
+  p::TxSequencer tx;
+  std::uint32_t tick_index = 0;
+
+  NodeBench() { (void)bus.b().set_filters(kNodeFilters); }
+
+  void boot(std::uint8_t path = path_id::kPaperSpiral) {
+    NodeConfig c;
+    c.path_id = path;
+    (void)node.boot(c);
+  }
+
+  template <class M>
+  void send(const M& m) {
+    (void)bus.a().send(tx.encode(m).frame);
+  }
+  void send_frame(const p::CanFrame& f) { (void)bus.a().send(f); }
+
+  /// The node handles everything sent to it so far.
+  void deliver() {
+    p::CanFrame f;
+    while (bus.b().receive(f, 0) == hal::IoStatus::kOk) {
+      (void)node.handle(f);
+    }
+  }
+
+  /// Sends a command, lets the node handle it, returns its ack (result Accepted and command
+  /// kind Mode with counter 15 when none came, which no test expects).
+  template <class M>
+  p::CmdAck command(const M& m) {
+    send(m);
+    deliver();
+    p::CmdAck ack{};
+    ack.command_counter = 15;
+    p::CanFrame f;
+    while (bus.a().receive(f, 0) == hal::IoStatus::kOk) {
+      if (f.id == p::ids::kCmdAck) {
+        ack = p::decode<p::CmdAck>(f).message;
+      }
+    }
+    return ack;
+  }
+
+  void send_nav(const core::NavSample& n) {
+    send(p::NavPosition{n.north_m, n.east_m, n.valid});
+    send(p::NavDepth{n.depth_m, n.valid});
+    send(p::NavAttitude{n.roll_rad, n.pitch_rad, n.yaw_rad, n.valid});
+    send(p::NavBodyVelocity{n.surge_mps, n.sway_mps, n.heave_mps, n.valid});
+    send(p::NavBodyRates{n.roll_rate_rps, n.pitch_rate_rps, n.yaw_rate_rps, n.valid});
+    send(p::NavGroundVelocity{n.ground_north_mps, n.ground_east_mps, n.ground_down_mps, n.valid});
+  }
+
+  /// One tick at node time tick_index * 100 ms, as a SYNC would start it.
+  TickOutput tick(hal::Micros cycle_us = 0) {
+    deliver();
+    TickTime t;
+    t.node_time_us = static_cast<hal::Micros>(tick_index) * Node::kPeriod_us;
+    t.index = tick_index++;
+    t.started_us = clock.now_us() - cycle_us;
+    node.tick(t);
+    return collect();
+  }
+
+  /// A tick with the start-pose navigation sent first.
+  TickOutput tick_with_nav() {
+    send_nav(start_pose_nav());
+    return tick();
+  }
+
+  TickOutput collect() {
+    TickOutput out;
+    p::CanFrame f;
+    while (bus.a().receive(f, 0) == hal::IoStatus::kOk) {
+      out.ids.push_back(f.id);
+      switch (f.id) {
+        case p::ids::kActCommand:
+          out.act = p::decode<p::ActCommand>(f).message;
+          out.has_act = true;
+          break;
+        case p::ids::kNodeStatus:
+          out.status = p::decode<p::NodeStatus>(f).message;
+          out.has_status = true;
+          break;
+        case p::ids::kTlmGuidance:
+          out.guidance = p::decode<p::TlmGuidance>(f).message;
+          break;
+        case p::ids::kTlmTracking:
+          out.tracking = p::decode<p::TlmTracking>(f).message;
+          break;
+        case p::ids::kNodeRxErrors:
+          out.rx_errors = p::decode<p::NodeRxErrors>(f).message;
+          out.has_rx_errors = true;
+          break;
+        default:
+          break;
+      }
+    }
+    return out;
+  }
+};
+
+}  // namespace auv::node::test

@@ -1,0 +1,96 @@
+// Parameter bounds and the configuration they make; the path store and built-in ids.
+#include <cstdint>
+
+#include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/node/node_parameters.hpp"
+#include "firmware/node/path_store.hpp"
+
+// CppUTest last: its leak-detection macros redefine new.
+#include <CppUTest/TestHarness.h>
+
+using namespace auv;
+using namespace auv::node;
+using p = protocol::AckResult;
+namespace g = core::guidance;
+
+TEST_GROUP(Parameters) {
+  NodeParameters params;
+};
+
+TEST(Parameters, ChoicesAreExactlyZeroOrOne) {
+  CHECK_TRUE(set_parameter(params, param::kIlos, 1.0f) == p::Accepted);
+  CHECK_TRUE(params.ilos);
+  CHECK_TRUE(set_parameter(params, param::kIlos, 0.999f) == p::ValueOutOfRange);
+  CHECK_TRUE(params.ilos);
+  CHECK_TRUE(set_parameter(params, param::kPropeller, 2.0f) == p::ValueOutOfRange);
+}
+
+TEST(Parameters, RangesAreEnforcedAndNothingChangesOnRefusal) {
+  CHECK_TRUE(set_parameter(params, param::kSurgeRef, 0.0f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kSurgeRef, 3.5f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kLookaheadFactor, 1.9f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kFailsafeSternRise, -0.1f) == p::ValueOutOfRange);
+  DOUBLES_EQUAL(1.8, params.surge_ref_mps, 1e-6);
+  CHECK_TRUE(set_parameter(params, param::kLookaheadFactor, 5.0f) == p::Accepted);
+  DOUBLES_EQUAL(5.0, parameter_value(params, param::kLookaheadFactor), 0.0);
+  CHECK_TRUE(set_parameter(params, param::kCount, 1.0f) == p::UnknownId);
+}
+
+TEST(Parameters, EveryParameterReadsBackWhatWasSet) {
+  const float values[param::kCount] = {1.0f, 0.0f, 1.25f, 3.0f, 1.0f, 1.0f, 0.1f};
+  for (std::uint8_t id = 0; id < param::kCount; ++id) {
+    CHECK_TRUE(set_parameter(params, id, values[id]) == p::Accepted);
+    DOUBLES_EQUAL(values[id], parameter_value(params, id), 0.0);
+  }
+}
+
+TEST(Parameters, TheConfigurationFollowsTheParameters) {
+  params.controller = core::ControllerKind::kBaseline;
+  params.surge_ref_mps = 1.5f;
+  params.lookahead_factor = 3.0f;
+  params.ilos = true;
+  params.propeller = PropellerKind::kStock;
+  const core::AutopilotConfig c = make_autopilot_config(params);
+  CHECK_TRUE(c.controller == core::ControllerKind::kBaseline);
+  DOUBLES_EQUAL(1.5, c.surge_ref_mps, 0.0);
+  DOUBLES_EQUAL(3.0, c.guidance.los.lookahead_factor, 0.0);
+  CHECK_TRUE(c.guidance.los.integral_enabled);
+  DOUBLES_EQUAL(1500.0, c.limits.rpm_limit, 0.0);
+  DOUBLES_EQUAL(c.propellers.rpm_max, c.limits.rpm_limit, 0.0);
+}
+
+TEST_GROUP(PathStore) {
+  PathStore store;
+};
+
+TEST(PathStore, ThePaperSpiralIsBuiltIn) {
+  const auto spiral = store.find(path_id::kPaperSpiral);
+  LONGS_EQUAL(1, spiral.size());
+  const g::SegmentResult made = g::make_paper_spiral();
+  LONGS_EQUAL(path_id::kPaperSpiral, builtin_path_id({&made.segment, 1}));
+  CHECK_TRUE(store.find(path_id::kNone).empty());
+  CHECK_TRUE(store.find(2).empty());
+}
+
+TEST(PathStore, OtherPathsAreNotBuiltIn) {
+  g::SegmentResult changed = g::make_paper_spiral();
+  changed.segment.arc.radius_m += 0.001f;
+  LONGS_EQUAL(path_id::kNone, builtin_path_id({&changed.segment, 1}));
+  const g::SegmentResult line = g::make_line({0, 0, 5}, {50, 0, 5});
+  LONGS_EQUAL(path_id::kNone, builtin_path_id({&line.segment, 1}));
+}
+
+TEST(PathStore, TheUploadSlotTakesValidPathsWithinCapacity) {
+  const g::SegmentResult line = g::make_line({0, 0, 5}, {50, 0, 5});
+  CHECK_TRUE(store.store_upload({&line.segment, 1}));
+  LONGS_EQUAL(1, store.find(path_id::kUploaded).size());
+  g::PathSegment bad = line.segment;
+  bad.line.end = bad.line.start;  // zero length
+  CHECK_FALSE(store.store_upload({&bad, 1}));
+  CHECK_TRUE(store.find(path_id::kUploaded).empty());
+  g::PathSegment many[g::kMaxPathSegments + 1];
+  for (auto& s : many) {
+    s = line.segment;
+  }
+  CHECK_FALSE(store.store_upload(many));
+}
