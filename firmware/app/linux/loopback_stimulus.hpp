@@ -1,0 +1,34 @@
+// The stand-in vehicle of `auv-fw --bus loopback`: at rest at the paper mission's start
+// pose, it sends the six NAV frames each tick (and SYNC in lockstep), asks for RUN once, and
+// swallows what the node sends. It lets the firmware's loop, autopilot and real-time
+// behaviour be tried where there is no CAN at all; auv-sim is the real counterpart.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/protocol/tx_sequencer.hpp"
+#include "hal/can_bus.hpp"
+
+namespace auv::app {
+
+class LoopbackStimulus {
+ public:
+  explicit LoopbackStimulus(hal::CanBus& bus) : bus_(bus) {}
+
+  void request_run();
+  void send_navigation();
+  void send_sync(std::uint32_t tick);
+  /// Reads and discards everything the node sent.
+  void drain();
+
+ private:
+  template <class M>
+  void send(const M& message) {
+    (void)bus_.send(sequencer_.encode(message).frame);  // loopback queues hold a tick
+  }
+
+  hal::CanBus& bus_;
+  protocol::TxSequencer sequencer_{};
+};
+
+}  // namespace auv::app

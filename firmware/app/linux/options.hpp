@@ -1,0 +1,37 @@
+// auv-fw's command line. Parsed without allocation: the values point into argv.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/node/node.hpp"
+
+namespace auv::app {
+
+enum class TickMode : std::uint8_t { kSync, kRealtime };
+
+struct Options {
+  const char* bus = "loopback";  ///< "loopback" or a SocketCAN interface (vcan0, can0, ...)
+  TickMode tick = TickMode::kSync;
+  node::NodeConfig node{node::NodeParameters{}, node::path_id::kPaperSpiral};
+  std::uint32_t max_ticks = 0;  ///< stop after this many ticks (0: no limit)
+  double duration_s = 0.0;      ///< stop after this wall time (0: no limit)
+  int priority = 80;            ///< SCHED_FIFO priority in real time
+  bool quiet = false;
+  bool help = false;
+};
+
+struct ParseResult {
+  bool ok = false;
+  char message[160] = {};  ///< what is wrong, when !ok
+};
+
+/// Fills options from argv; defaults for what is not given.
+ParseResult parse_options(int argc, char** argv, Options& options);
+
+/// The --help text.
+void print_usage();
+
+/// --bus loopback: the in-memory bus with the stand-in vehicle.
+[[nodiscard]] bool is_loopback(const Options& o);
+
+}  // namespace auv::app
