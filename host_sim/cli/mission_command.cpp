@@ -1,4 +1,5 @@
-// `auv-sim mission`: options, scenario, the run, log.csv, path.csv, summary.json, plots.
+// `auv-sim mission`: options, scenario, the run over CAN (the firmware node in this process,
+// or auv-fw on a SocketCAN interface), log.csv, node.csv, path.csv, summary.json, plots.
 #include "host_sim/cli/mission_command.hpp"
 
 #include <cmath>
@@ -28,6 +29,10 @@ struct Options {
   std::string out;
   bool plots = true;
   bool quiet = false;
+  std::string bus = "loopback";
+  std::string tick = "sync";
+  double nav_cut_at_s = -1.0;
+  double nav_cut_s = 1.0;
 };
 
 int fail(const std::string& message, int code) {
@@ -55,6 +60,12 @@ int run(Options& o, CLI::App& cmd) {
       return fail("--duration-s must be > 0", 2);
     sc.duration_s = o.duration_s;
   }
+  if (cmd.count("--nav-cut-at-s") > 0 && !(o.nav_cut_at_s >= 0.0 && std::isfinite(o.nav_cut_at_s)))
+    return fail("--nav-cut-at-s must be >= 0", 2);
+  if (!(o.nav_cut_s > 0.0 && std::isfinite(o.nav_cut_s)))
+    return fail("--nav-cut-s must be > 0", 2);
+  if (o.tick == "realtime" && o.bus == "loopback")
+    return fail("--tick realtime needs --bus with a CAN interface (auv-fw on the other side)", 2);
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(o.out, ec);
@@ -65,19 +76,26 @@ int run(Options& o, CLI::App& cmd) {
   mo.controller =
       o.controller == "pid" ? core::ControllerKind::kBaseline : core::ControllerKind::kAdaptive;
   mo.gains = o.gains == "paper" ? core::GainPreset::kPaper : core::GainPreset::kTuned;
+  mo.bus = o.bus;
+  mo.tick = o.tick == "realtime" ? TickSource::kRealtime : TickSource::kSync;
+  mo.nav_cut_at_s = cmd.count("--nav-cut-at-s") > 0 ? o.nav_cut_at_s : -1.0;
+  mo.nav_cut_s = o.nav_cut_s;
 
   // Outputs of an earlier run in DIR must not survive to look like this run's.
-  for (const char* f : {"log.csv", "summary.json", "path.csv"})
+  for (const char* f : {"log.csv", "node.csv", "summary.json", "path.csv"})
     fs::remove(fs::path(o.out) / f, ec);
 
   AtomicFile log((fs::path(o.out) / "log.csv").string());
   if (!log.ok())
     return fail("cannot write in '" + o.out + "'", 2);
   log.stream() << log_header();
+  AtomicFile node_log((fs::path(o.out) / "node.csv").string());
+  node_log.stream() << node_log_header();
   MetricsAccumulator steady(sc.steady_from_s), full(0.0);
   int next_progress_s = 60;
   const MissionResult result = run_mission(sc, mo, [&](const MissionTick& tick) {
     write_log_row(log.stream(), tick);
+    write_node_row(node_log.stream(), tick);
     steady.add(tick);
     full.add(tick);
     if (!o.quiet && tick.time_s >= next_progress_s) {
@@ -92,6 +110,8 @@ int run(Options& o, CLI::App& cmd) {
     return fail(result.error, 1);
   if (!log.commit())
     return fail("writing log.csv failed", 1);
+  if (!node_log.commit())
+    return fail("writing node.csv failed", 1);
 
   AtomicFile path_file((fs::path(o.out) / "path.csv").string());
   write_path_samples(path_file.stream(), sc.path, 0.5);
@@ -114,6 +134,8 @@ int run(Options& o, CLI::App& cmd) {
   if (!summary.commit())
     return fail("writing summary.json failed", 1);
 
+  if (mo.nav_cut_at_s >= 0.0)
+    std::cerr << "auv-sim mission: " << failsafe_report(mo, result) << "\n";
   if (result.surfaced) {
     std::cerr << "auv-sim mission: warning: the vehicle rose above the surface (z < 0) at t = "
               << result.first_surfaced_time_s << " s; the model has no free surface\n";
@@ -143,10 +165,12 @@ std::function<int()> add_mission_command(CLI::App& app) {
   Options& o = *options;
   CLI::App* cmd = app.add_subcommand(
       "mission",
-      "Fly a scenario with the autopilot in the loop (10 Hz control, plant at 100 Hz). "
-      "Writes DIR/log.csv (10 Hz truth, references, errors, commands, telemetry), "
-      "DIR/path.csv, DIR/summary.json and PNG plots. Exit 0 when the path was completed, 3 "
-      "when the time ran out first, 2 for bad input.");
+      "Fly a scenario with the firmware node in the loop over CAN (10 Hz control, plant at "
+      "100 Hz): in this process over an in-memory bus (default), or with auv-fw on a "
+      "SocketCAN interface (--bus vcan0). Writes DIR/log.csv (10 Hz truth, references, "
+      "errors, commands, telemetry: the same bytes either way), DIR/node.csv (the node's "
+      "status per tick), DIR/path.csv, DIR/summary.json and PNG plots. Exit 0 when the path "
+      "was completed, 3 when the time ran out first, 2 for bad input, 1 when the run failed.");
   cmd->add_option("--scenario", o.scenario,
                   "Scenario name (a file in host_sim/scenarios, e.g. paper-spiral) or a path to "
                   "a .toml file")
@@ -166,6 +190,19 @@ std::function<int()> add_mission_command(CLI::App& app) {
   cmd->add_option("--duration-s", o.duration_s,
                   "Longest simulated time [s] (overrides the scenario)");
   cmd->add_option("--out", o.out, "Output directory (created)")->required();
+  cmd->add_option("--bus", o.bus,
+                  "loopback: the firmware node in this process (default); or a SocketCAN "
+                  "interface (vcan0, can0) with auv-fw running on it")
+      ->default_val("loopback");
+  cmd->add_option("--tick", o.tick,
+                  "sync: lockstep, a SYNC frame per tick, bit-reproducible (default); realtime: "
+                  "the wall clock, auv-fw on its own 10 Hz clock (needs --bus IFACE)")
+      ->check(CLI::IsMember({"sync", "realtime"}))
+      ->default_val("sync");
+  cmd->add_option("--nav-cut-at-s", o.nav_cut_at_s,
+                  "Stop sending navigation at this time [s] (the node's watchdog must go to "
+                  "failsafe; the simulator commands RUN once navigation is back)");
+  cmd->add_option("--nav-cut-s", o.nav_cut_s, "Length of the navigation cut [s]")->default_val(1.0);
   cmd->add_flag("!--no-plots", o.plots, "Skip the PNG plots");
   cmd->add_flag("--quiet", o.quiet, "No progress or result line");
   return [options, cmd]() { return run(*options, *cmd); };

@@ -1,9 +1,12 @@
-# Missions: scenarios (TOML), the in-process mission loop, metrics.
+# Missions: scenarios (TOML), the mission loop over CAN (the node in this process over the
+# loopback bus, or auv-fw over SocketCAN), metrics.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(auv_mission STATIC scenario.cpp mission_runner.cpp metrics.cpp mission_output.cpp track_compare.cpp)
+add_library(auv_mission STATIC scenario.cpp mission_runner.cpp metrics.cpp mission_output.cpp
+  track_compare.cpp can_bridge.cpp in_process_firmware.cpp)
 target_include_directories(auv_mission PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(auv_mission PUBLIC auv_plant auv_core PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(auv_mission PUBLIC auv_plant auv_core auv_node auv_hal_loopback auv_hal_linux
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(auv_mission PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
 target_compile_definitions(auv_mission PUBLIC
   AUV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/host_sim/scenarios"

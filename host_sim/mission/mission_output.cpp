@@ -43,6 +43,37 @@ void write_log_row(std::ostream& os, const MissionTick& k) {
   os << line;
 }
 
+const char* node_log_header() {
+  return "t,nav_sent,mode,fault_bits,cycle_time_us,max_cycle_time_us,overruns\n";
+}
+
+void write_node_row(std::ostream& os, const MissionTick& k) {
+  char line[128];
+  std::snprintf(line, sizeof line, "%.1f,%d,%u,%u,%u,%u,%u\n", k.time_s, k.nav_sent ? 1 : 0,
+                static_cast<unsigned>(k.node.mode), static_cast<unsigned>(k.node.fault_bits),
+                k.node.cycle_time_us, k.node.max_cycle_time_us, k.node.overruns);
+  os << line;
+}
+
+std::string failsafe_report(const MissionOptions& o, const MissionResult& r) {
+  char line[256];
+  if (r.failsafe_at_s < 0.0) {
+    std::snprintf(line, sizeof line, "navigation cut at %.1f s for %.1f s: NO failsafe",
+                  o.nav_cut_at_s, o.nav_cut_s);
+    return line;
+  }
+  char resumed[64] = "never RUN again";
+  if (r.resumed_at_s >= 0.0)
+    std::snprintf(resumed, sizeof resumed, "RUN again at %.1f s", r.resumed_at_s);
+  std::snprintf(line, sizeof line,
+                "navigation cut at %.1f s for %.1f s: failsafe at %.1f s (%.1f s after the last "
+                "navigation at %.1f s), %s",
+                o.nav_cut_at_s, o.nav_cut_s, r.failsafe_at_s,
+                r.failsafe_at_s - r.last_nav_before_failsafe_s, r.last_nav_before_failsafe_s,
+                resumed);
+  return line;
+}
+
 void write_path_samples(std::ostream& os, const std::vector<core::guidance::PathSegment>& path,
                         double step_m) {
   namespace g = core::guidance;

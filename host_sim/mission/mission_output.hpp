@@ -1,5 +1,5 @@
-// What `auv-sim mission` writes: DIR/log.csv (10 Hz), DIR/path.csv (the desired path,
-// sampled), DIR/summary.json, and the PNG plots (gnuplot).
+// What `auv-sim mission` writes: DIR/log.csv (10 Hz), DIR/node.csv (the node's status),
+// DIR/path.csv (the desired path, sampled), DIR/summary.json, and the PNG plots (gnuplot).
 #pragma once
 
 #include <ostream>
@@ -15,6 +15,16 @@ namespace auv::sim {
 const char* log_header();
 /// One row of log.csv (fixed formatting: equal runs give equal bytes).
 void write_log_row(std::ostream& os, const MissionTick& tick);
+
+/// The header line of node.csv: the node's status per tick (not reproducible: it holds
+/// measured cycle times).
+const char* node_log_header();
+/// One row of node.csv.
+void write_node_row(std::ostream& os, const MissionTick& tick);
+
+/// One line on the navigation cut: when the failsafe engaged, how long after the last
+/// navigation, and when the node ran again.
+std::string failsafe_report(const MissionOptions& options, const MissionResult& result);
 
 /// Points along the path every ~step_m of horizontal length: "x,y,z" rows.
 void write_path_samples(std::ostream& os, const std::vector<core::guidance::PathSegment>& path,

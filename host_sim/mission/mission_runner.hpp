@@ -1,20 +1,36 @@
 // Flies a scenario: the plant plays the vehicle, a sensor model turns its state into
-// navigation samples, the autopilot turns those into actuator commands, at 10 Hz.
+// navigation, and the firmware node flies it over CAN at 10 Hz: plant -> NAV frames ->
+// bus -> node (decode, autopilot, encode) -> ACT_COMMAND -> plant. The bus is the in-process
+// loopback (the default: the node runs in this process) or a SocketCAN interface with
+// auv-fw on it; both exchange the same frames, so both give the same log.
 #pragma once
 
 #include <functional>
 #include <string>
 
 #include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/node/node_parameters.hpp"
+#include "host_sim/mission/can_bridge.hpp"
 #include "host_sim/mission/scenario.hpp"
 #include "host_sim/plant/plant.hpp"
 
 namespace auv::sim {
 
+enum class TickSource {
+  kSync,      ///< lockstep: SYNC per tick, wait for the node's answer (deterministic)
+  kRealtime,  ///< wall clock: NAV every 100 ms, the latest ACT_COMMAND applied (needs auv-fw)
+};
+
 struct MissionOptions {
   core::ControllerKind controller = core::ControllerKind::kAdaptive;
   core::GainPreset gains = core::GainPreset::kTuned;
-  double step_s = 0.01;  ///< plant RK4 step
+  double step_s = 0.01;          ///< plant RK4 step
+  std::string bus = "loopback";  ///< "loopback" or a SocketCAN interface (vcan0, can0)
+  TickSource tick = TickSource::kSync;
+  double nav_cut_at_s = -1.0;       ///< from this time no NAV frames go out (< 0: never) ...
+  double nav_cut_s = 1.0;           ///< ... for this long
+  double startup_timeout_s = 10.0;  ///< over SocketCAN: how long auv-fw may take to answer
+  double reply_timeout_s = 5.0;     ///< lockstep over SocketCAN: longest wait for one tick
 };
 
 /// Everything known at one tick, for the log and the metrics.
@@ -23,9 +39,11 @@ struct MissionTick {
   PlantState truth;          ///< at time_s, before the command is applied
   double surge_rel_mps = 0;  ///< u relative to the water
   Vec3 current_ned = Vec3::Zero();
-  core::NavSample nav;
-  core::AutopilotOutput autopilot;
+  core::NavSample nav;              ///< as the node received it (wire-quantised)
+  core::AutopilotOutput autopilot;  ///< decoded from ACT_COMMAND and the TLM frames
   bool surfaced = false;
+  bool nav_sent = true;  ///< false inside a navigation cut
+  NodeReport node;       ///< NODE_STATUS of this tick (mode, faults, cycle times)
 };
 
 struct MissionResult {
@@ -36,10 +54,17 @@ struct MissionResult {
   double first_surfaced_time_s = 0.0;
   double end_time_s = 0.0;
   int ticks = 0;
+  // Navigation cut and failsafe (times < 0: did not happen).
+  double last_nav_before_failsafe_s = -1.0;  ///< last tick with NAV frames before it
+  double failsafe_at_s = -1.0;               ///< first tick the node reported FAILSAFE
+  double resumed_at_s = -1.0;                ///< first tick in RUN again after it
+  int failsafe_entries = 0;
 };
 
-/// The autopilot configuration a scenario and options give (also used by the firmware
-/// node so both fly the same thing).
+/// The node's parameters a scenario and options give.
+node::NodeParameters node_parameters_for(const Scenario& scenario, const MissionOptions& options);
+
+/// The autopilot configuration a scenario and options give (the node builds the same).
 core::AutopilotConfig autopilot_config_for(const Scenario& scenario, const MissionOptions& options);
 
 /// The sensor model: exact truth (the 6-DOF state), as the float NavSample of the core.

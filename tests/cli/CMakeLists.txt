@@ -3,3 +3,5 @@ add_test(NAME cli_maneuver
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_maneuver_cli.sh $<TARGET_FILE:auv-sim>)
 add_test(NAME cli_mission
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_mission_cli.sh $<TARGET_FILE:auv-sim>)
+add_test(NAME cli_fw
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fw_cli.sh $<TARGET_FILE:auv-fw>)

@@ -10,7 +10,9 @@ check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; 
 
 "$sim" mission --scenario paper-spiral --current-mps 0.25 --out "$dir/run" --quiet --no-plots
 check "paper mission completes (exit 0)" "[ $? -eq 0 ]"
-for f in log.csv summary.json path.csv; do check "writes $f" "[ -s '$dir/run/$f' ]"; done
+for f in log.csv node.csv summary.json path.csv; do check "writes $f" "[ -s '$dir/run/$f' ]"; done
+check "node.csv: one row per log row" "[ \$(wc -l < '$dir/run/node.csv') -eq \$(wc -l < '$dir/run/log.csv') ]"
+check "node.csv: the node ran (mode 2) every tick" "awk -F, 'NR>1 && \$3!=2{bad=1} END{exit bad}' '$dir/run/node.csv'"
 check "summary names the scenario" "grep -q '\"scenario\": \"paper-spiral\"' '$dir/run/summary.json'"
 check "summary has steady and full" "grep -q '\"steady\"' '$dir/run/summary.json' && grep -q '\"full\"' '$dir/run/summary.json'"
 check "summary says completed" "grep -q '\"completed\": true' '$dir/run/summary.json'"
@@ -37,4 +39,18 @@ check "bad user scenario: names file and key" "grep -q 'mine.toml: start.heading
 "$sim" mission --scenario paper-spiral --controller fuzzy --out "$dir/bad3" >"$dir/out" 2>&1
 check "bad controller: exit 2" "[ $? -eq 2 ]"
 check "bad controller: message" "grep -q -- '--controller' '$dir/out'"
+"$sim" mission --scenario paper-spiral --current-mps 0.25 --out "$dir/again" --quiet --no-plots
+check "the in-process run is reproducible byte for byte" "cmp -s '$dir/run/log.csv' '$dir/again/log.csv'"
+
+"$sim" mission --scenario paper-spiral --duration-s 210 --nav-cut-at-s 200 --out "$dir/cut" --quiet --no-plots 2>"$dir/out"
+check "navigation cut: reports the failsafe 0.3 s after the last navigation" "grep -q 'failsafe at 200.2 s (0.3 s after the last navigation at 199.9 s), RUN again at 201.1 s' '$dir/out'"
+check "navigation cut: node.csv shows FAILSAFE (mode 4)" "grep -q '^200.2,0,4,' '$dir/cut/node.csv'"
+
+"$sim" mission --scenario paper-spiral --bus nocan5 --out "$dir/bad4" >"$dir/out" 2>&1
+check "missing CAN interface: exit 1" "[ $? -eq 1 ]"
+check "missing CAN interface: named, with the remedy" "grep -q \"cannot open CAN interface 'nocan5'\" '$dir/out' && grep -q 'ip link add dev vcan0 type vcan' '$dir/out'"
+
+"$sim" mission --scenario paper-spiral --tick realtime --out "$dir/bad5" >"$dir/out" 2>&1
+check "realtime without a CAN interface: exit 2" "[ $? -eq 2 ]"
+check "realtime without a CAN interface: message" "grep -q -- '--tick realtime needs --bus' '$dir/out'"
 exit $fail

@@ -1,0 +1,197 @@
+// Navigation out, actuator commands and telemetry in.
+#include "host_sim/mission/can_bridge.hpp"
+
+#include <array>
+
+#include "firmware/core/math.hpp"
+#include "firmware/node/can_navigation_input.hpp"
+#include "firmware/node/telemetry_frames.hpp"
+#include "firmware/protocol/codec.hpp"
+
+namespace auv::sim {
+namespace {
+
+namespace p = protocol;
+
+/// The node's frames: CMD_ACK, ACT_COMMAND, NODE_STATUS / NODE_RX_ERRORS, TLM 0x300..0x307.
+constexpr std::array<hal::CanFilter, 4> kSimFilters{{
+    {0x048, 0x7FF},
+    {0x100, 0x7FF},
+    {0x200, 0x7FE},
+    {0x300, 0x7F8},
+}};
+
+struct NavFrames {
+  p::NavPosition position;
+  p::NavDepth depth;
+  p::NavAttitude attitude;
+  p::NavBodyVelocity velocity;
+  p::NavBodyRates rates;
+  p::NavGroundVelocity ground;
+};
+
+NavFrames nav_messages(const core::NavSample& n) {
+  NavFrames f;
+  f.position = {n.north_m, n.east_m, n.valid};
+  f.depth = {n.depth_m, n.valid};
+  f.attitude = {n.roll_rad, n.pitch_rad, n.yaw_rad, n.valid};
+  f.velocity = {n.surge_mps, n.sway_mps, n.heave_mps, n.valid};
+  f.rates = {n.roll_rate_rps, n.pitch_rate_rps, n.yaw_rate_rps, n.valid};
+  f.ground = {n.ground_north_mps, n.ground_east_mps, n.ground_down_mps, n.valid};
+  return f;
+}
+
+}  // namespace
+
+CanBridge::CanBridge(hal::CanBus& bus, hal::Clock& clock) : bus_(bus), clock_(clock) {}
+
+bool CanBridge::listen() {
+  return bus_.set_filters(kSimFilters) == hal::IoStatus::kOk;
+}
+
+template <class M>
+void CanBridge::send(const M& m) {
+  // Over SocketCAN a full transmit queue drains within a frame time: ask again briefly.
+  const p::CanFrame frame = sequencer_.encode(m).frame;
+  for (int i = 0; i < 100 && bus_.send(frame) == hal::IoStatus::kLater; ++i) {
+    clock_.sleep_until(clock_.now_us() + 200);
+  }
+}
+
+void CanBridge::send_navigation(const core::NavSample& nav) {
+  const NavFrames f = nav_messages(nav);
+  send(f.position);
+  send(f.depth);
+  send(f.attitude);
+  send(f.velocity);
+  send(f.rates);
+  send(f.ground);
+}
+
+void CanBridge::send_sync(std::uint32_t tick) {
+  send(p::Sync{tick});
+}
+
+core::NavSample CanBridge::as_received(const core::NavSample& nav) {
+  const NavFrames f = nav_messages(nav);
+  node::CanNavigationInput input;
+  (void)input.accept(p::encode(f.position, 0).frame);
+  (void)input.accept(p::encode(f.depth, 0).frame);
+  (void)input.accept(p::encode(f.attitude, 0).frame);
+  (void)input.accept(p::encode(f.velocity, 0).frame);
+  (void)input.accept(p::encode(f.rates, 0).frame);
+  (void)input.accept(p::encode(f.ground, 0).frame);
+  core::NavSample out = input.take().sample;
+  out.time_s = nav.time_s;
+  return out;
+}
+
+void CanBridge::absorb(const hal::CanFrame& frame, NodeReply& reply) {
+  if (checker_.check(frame) != p::RxStatus::Ok) {
+    return;  // counted in rx_counters()
+  }
+  core::AutopilotTelemetry& t = reply.autopilot.telemetry;
+  switch (frame.id) {
+    case p::ids::kActCommand: {
+      const p::ActCommand m = p::decode<p::ActCommand>(frame).message;
+      reply.autopilot.command = {m.port_rpm, m.starboard_rpm, m.rudder_rad, m.stern_plane_rad};
+      break;
+    }
+    case p::ids::kTlmTracking:
+      node::apply(p::decode<p::TlmTracking>(frame).message, t);
+      break;
+    case p::ids::kTlmAdaptive:
+      node::apply(p::decode<p::TlmAdaptive>(frame).message, t);
+      break;
+    case p::ids::kTlmSteering:
+      node::apply(p::decode<p::TlmSteering>(frame).message, t);
+      break;
+    case p::ids::kTlmGuidance:
+      node::apply(p::decode<p::TlmGuidance>(frame).message, t);
+      reply.autopilot.status =
+          t.complete ? core::AutopilotStatus::kComplete : core::AutopilotStatus::kOk;
+      break;
+    case p::ids::kTlmHeading:
+      node::apply(p::decode<p::TlmHeading>(frame).message, t);
+      break;
+    case p::ids::kTlmControl:
+      node::apply(p::decode<p::TlmControl>(frame).message, t);
+      break;
+    case p::ids::kNodeRxErrors:
+      reply.node.rx_errors = p::decode<p::NodeRxErrors>(frame).message;
+      break;
+    case p::ids::kNodeStatus: {
+      const p::NodeStatus m = p::decode<p::NodeStatus>(frame).message;
+      reply.node.mode = m.mode;
+      reply.node.fault_bits = m.fault_bits;
+      reply.node.cycle_time_us = m.cycle_time_us;
+      reply.node.max_cycle_time_us = m.max_cycle_time_us;
+      reply.node.overruns = m.overruns;
+      reply.status_received = true;
+      break;
+    }
+    case p::ids::kCmdAck:
+      last_ack_ = p::decode<p::CmdAck>(frame).message;
+      ack_seen_ = true;
+      break;
+    default:
+      break;
+  }
+}
+
+template <class M>
+CommandOutcome CanBridge::send_command(const M& m, p::CommandKind kind, int attempts,
+                                       hal::Micros timeout_us) {
+  NodeReply scratch;  // frames of a running node while we wait; not this tick's
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    const std::uint8_t counter = sequencer_.next_counter(M::kId);
+    send(m);
+    const hal::Micros deadline_us = clock_.now_us() + timeout_us;
+    hal::CanFrame frame;
+    while (bus_.receive(frame, deadline_us) == hal::IoStatus::kOk) {
+      ack_seen_ = false;
+      absorb(frame, scratch);
+      if (ack_seen_ && last_ack_.command == kind && last_ack_.command_counter == counter) {
+        return {true, last_ack_.result, last_ack_.value};
+      }
+    }
+  }
+  return {};
+}
+
+CommandOutcome CanBridge::command(const p::CmdMode& m, int attempts, hal::Micros timeout_us) {
+  return send_command(m, p::CommandKind::Mode, attempts, timeout_us);
+}
+CommandOutcome CanBridge::command(const p::CmdPath& m, int attempts, hal::Micros timeout_us) {
+  return send_command(m, p::CommandKind::Path, attempts, timeout_us);
+}
+CommandOutcome CanBridge::command(const p::CmdParam& m, int attempts, hal::Micros timeout_us) {
+  return send_command(m, p::CommandKind::Param, attempts, timeout_us);
+}
+
+bool CanBridge::await_tick(NodeReply& reply, hal::Micros timeout_us) {
+  reply.status_received = false;
+  const hal::Micros deadline_us = clock_.now_us() + timeout_us;
+  hal::CanFrame frame;
+  while (bus_.receive(frame, deadline_us) == hal::IoStatus::kOk) {
+    absorb(frame, reply);
+    if (reply.status_received) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void CanBridge::collect_until(NodeReply& reply, hal::Micros deadline_us) {
+  hal::CanFrame frame;
+  while (clock_.now_us() < deadline_us) {
+    const hal::IoStatus status = bus_.receive(frame, deadline_us);
+    if (status == hal::IoStatus::kOk) {
+      absorb(frame, reply);
+    } else if (status == hal::IoStatus::kError) {
+      clock_.sleep_until(deadline_us);  // the bus failed: do not spin; the caller's watchdog
+    }                                   // (the node's) sees the silence
+  }
+}
+
+}  // namespace auv::sim
