@@ -9,7 +9,7 @@
 #   HIL_SIM_BUS       auv-sim options that put it on vcan0
 #   HIL_FW_SYNC       auv-fw options for lockstep;  HIL_FW_RT: for real time
 #   HIL_NAVCUT_OPTS   auv-sim options that cut navigation
-#   HIL_RT_SIM_OPTS   auv-sim options of the real-time run
+#   HIL_RT_SIM_OPTS   auv-sim options of the real-time run (with --tick realtime)
 #   HIL_LIMIT_S       the longest any one run may take (busybox timeout)
 
 # run_env DIR KEY=VALUE...: append to DIR/run.env.
