@@ -16,8 +16,8 @@ target_link_libraries(autopilot_instructions PRIVATE auv_core)
 target_include_directories(autopilot_instructions PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(autopilot_instructions PRIVATE AUV_NAV_LOG="${AUV_BENCH_NAV_LOG}")
 
-# The node tick (issue 5), once firmware/node and hal/loopback exist.
-if(AUV_EMBEDDED_NODE_TESTS AND TARGET auv_node AND TARGET auv_hal_loopback)
+# The node tick (issue 5): a lockstep tick on the loopback bus.
+if(TARGET auv_node AND TARGET auv_hal_loopback)
   add_executable(bench_node_tick bench_node_tick.cpp)
   target_link_libraries(bench_node_tick PRIVATE auv_node auv_hal_loopback benchmark::benchmark_main)
   target_include_directories(bench_node_tick PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,13 @@
-// auv-nav-record: flies the paper mission on the host (6-DOF plant, in-process autopilot)
-// and writes the NavSample of every tick as a binary log (nav_record.hpp) for the replay
-// on the emulated Cortex-M4. It then replays the log open-loop through a fresh autopilot
-// configured as the target's replay is (replay_setup.hpp) and says whether that gives the
-// closed-loop commands bit for bit, so the log is known to reproduce the mission.
+// auv-nav-record: flies the paper mission on the host (6-DOF plant, the node on the
+// in-process loopback bus) and writes the NavSample of every tick, as the node received it
+// (wire-quantised), as a binary log (nav_record.hpp) for the replay on the emulated
+// Cortex-M4. It then replays the log open-loop through a fresh autopilot configured as the
+// target's replay is (replay_setup.hpp) and checks that this gives the commands the node
+// sent in RUN to within the ACT_COMMAND resolution (the mission sees them decoded from the
+// wire), so the log is known to reproduce the mission.
 //
 //   auv-nav-record <out.bin> [--current-mps 0.25]
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -33,10 +36,12 @@ int main(int argc, char** argv) {
   }
   std::vector<auv::core::NavSample> samples;
   std::vector<auv::core::ActuatorCommand> commands;
+  std::vector<bool> running;
   const auv::sim::MissionResult result =
       auv::sim::run_mission(loaded.scenario, {}, [&](const auv::sim::MissionTick& tick) {
         samples.push_back(tick.nav);
         commands.push_back(tick.autopilot.command);
+        running.push_back(tick.node.mode == auv::protocol::NodeMode::Run);
       });
   if (!result.configured || !result.error.empty()) {
     std::fprintf(stderr, "error: mission failed: %s\n", result.error.c_str());
@@ -67,19 +72,28 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: the replay configuration was refused\n");
     return 1;
   }
-  std::size_t differing = 0;
+  // One ACT_COMMAND step (firmware/protocol/table.hpp): 1 rpm, 2e-4 rad; the decoded
+  // value is within half a step of what the node computed.
+  constexpr float kRpmStep = 1.0f;
+  constexpr float kFinStep = 2e-4f;
+  std::size_t compared = 0, differing = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auv::core::ActuatorCommand c = replay.step(samples[i]).command;
+    if (!running[i]) {
+      continue;
+    }
     const auv::core::ActuatorCommand& m = commands[i];
-    differing += (c.rpm_port != m.rpm_port || c.rpm_stbd != m.rpm_stbd ||
-                  c.rudder_rad != m.rudder_rad || c.stern_rad != m.stern_rad)
-                     ? 1
-                     : 0;
+    ++compared;
+    const bool same = std::fabs(c.rpm_port - m.rpm_port) <= kRpmStep &&
+                      std::fabs(c.rpm_stbd - m.rpm_stbd) <= kRpmStep &&
+                      std::fabs(c.rudder_rad - m.rudder_rad) <= kFinStep &&
+                      std::fabs(c.stern_rad - m.stern_rad) <= kFinStep;
+    differing += same ? 0 : 1;
   }
   std::printf(
-      "%s: %zu samples (%.1f s, completed %s); open-loop replay reproduces the "
-      "mission's commands: %s (%zu ticks differ)\n",
+      "%s: %zu samples (%.1f s, completed %s); the open-loop replay gives the node's "
+      "commands to one wire step: %s (%zu of %zu RUN ticks differ)\n",
       argv[1], samples.size(), result.end_time_s, result.completed ? "yes" : "no",
-      differing == 0 ? "yes" : "NO", differing);
-  return differing == 0 ? 0 : 1;
+      differing == 0 && compared > 0 ? "yes" : "NO", differing, compared);
+  return differing == 0 && compared > 0 ? 0 : 1;
 }

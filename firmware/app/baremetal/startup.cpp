@@ -99,7 +99,7 @@ const Vector vector_table[kSystemVectors + kExternalVectors] = {
     {nullptr},              // reserved
     {auv_pendsv_handler},
     {auv_systick_handler},
-    // external interrupts 0..31 (0: the CAN receive interrupt of the board stubs)
+    // external interrupts 0..31 (0: the CAN receive interrupt, hal/baremetal)
     {auv_can_rx_handler},  {auv_default_handler}, {auv_default_handler}, {auv_default_handler},
     {auv_default_handler}, {auv_default_handler}, {auv_default_handler}, {auv_default_handler},
     {auv_default_handler}, {auv_default_handler}, {auv_default_handler}, {auv_default_handler},
