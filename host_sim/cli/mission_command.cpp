@@ -32,7 +32,7 @@ struct Options {
   std::string bus = "loopback";
   std::string tick = "sync";
   double nav_cut_at_s = -1.0;
-  double nav_cut_s = 1.0;
+  double nav_cut_for_s = 1.0;
 };
 
 int fail(const std::string& message, int code) {
@@ -62,8 +62,8 @@ int run(Options& o, CLI::App& cmd) {
   }
   if (cmd.count("--nav-cut-at-s") > 0 && !(o.nav_cut_at_s >= 0.0 && std::isfinite(o.nav_cut_at_s)))
     return fail("--nav-cut-at-s must be >= 0", 2);
-  if (!(o.nav_cut_s > 0.0 && std::isfinite(o.nav_cut_s)))
-    return fail("--nav-cut-s must be > 0", 2);
+  if (!(o.nav_cut_for_s > 0.0 && std::isfinite(o.nav_cut_for_s)))
+    return fail("--nav-cut-for-s must be > 0", 2);
   if (o.tick == "realtime" && o.bus == "loopback")
     return fail("--tick realtime needs --bus with a CAN interface (auv-fw on the other side)", 2);
   namespace fs = std::filesystem;
@@ -79,7 +79,7 @@ int run(Options& o, CLI::App& cmd) {
   mo.bus = o.bus;
   mo.tick = o.tick == "realtime" ? TickSource::kRealtime : TickSource::kSync;
   mo.nav_cut_at_s = cmd.count("--nav-cut-at-s") > 0 ? o.nav_cut_at_s : -1.0;
-  mo.nav_cut_s = o.nav_cut_s;
+  mo.nav_cut_for_s = o.nav_cut_for_s;
 
   // Outputs of an earlier run in DIR must not survive to look like this run's.
   for (const char* f : {"log.csv", "node.csv", "summary.json", "path.csv"})
@@ -201,8 +201,9 @@ std::function<int()> add_mission_command(CLI::App& app) {
       ->default_val("sync");
   cmd->add_option("--nav-cut-at-s", o.nav_cut_at_s,
                   "Stop sending navigation at this time [s] (the node's watchdog must go to "
-                  "failsafe; the simulator commands RUN once navigation is back)");
-  cmd->add_option("--nav-cut-s", o.nav_cut_s, "Length of the navigation cut [s]")->default_val(1.0);
+                  "failsafe; the simulator commands RUN 1 s after navigation is back)");
+  cmd->add_option("--nav-cut-for-s", o.nav_cut_for_s, "Length of the navigation cut [s]")
+      ->default_val(1.0);
   cmd->add_flag("!--no-plots", o.plots, "Skip the PNG plots");
   cmd->add_flag("--quiet", o.quiet, "No progress or result line");
   return [options, cmd]() { return run(*options, *cmd); };

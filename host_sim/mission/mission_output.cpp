@@ -59,16 +59,17 @@ std::string failsafe_report(const MissionOptions& o, const MissionResult& r) {
   char line[256];
   if (r.failsafe_at_s < 0.0) {
     std::snprintf(line, sizeof line, "navigation cut at %.1f s for %.1f s: NO failsafe",
-                  o.nav_cut_at_s, o.nav_cut_s);
+                  o.nav_cut_at_s, o.nav_cut_for_s);
     return line;
   }
-  char resumed[64] = "never RUN again";
+  char resumed[96] = "never RUN again";
   if (r.resumed_at_s >= 0.0)
-    std::snprintf(resumed, sizeof resumed, "RUN again at %.1f s", r.resumed_at_s);
+    std::snprintf(resumed, sizeof resumed, "RUN command at %.1f s, RUN again at %.1f s",
+                  r.run_command_at_s, r.resumed_at_s);
   std::snprintf(line, sizeof line,
                 "navigation cut at %.1f s for %.1f s: failsafe at %.1f s (%.1f s after the last "
                 "navigation at %.1f s), %s",
-                o.nav_cut_at_s, o.nav_cut_s, r.failsafe_at_s,
+                o.nav_cut_at_s, o.nav_cut_for_s, r.failsafe_at_s,
                 r.failsafe_at_s - r.last_nav_before_failsafe_s, r.last_nav_before_failsafe_s,
                 resumed);
   return line;

@@ -222,7 +222,7 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
   const int steps_per_tick = static_cast<int>(std::lround(kPeriodS / options.step_s));
   const int max_ticks = static_cast<int>(std::lround(scenario.duration_s / kPeriodS));
   const double cut_from_s = options.nav_cut_at_s;
-  const double cut_to_s = options.nav_cut_at_s + options.nav_cut_s;
+  const double cut_to_s = options.nav_cut_at_s + options.nav_cut_for_s;
   hal::Micros deadline_us = clock.now_us() + kPeriodUs;
   double last_nav_s = -1.0;
   bool resume = false;
@@ -238,9 +238,12 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     // Compare with a tolerance of a hundredth of a tick: k * 0.1 is not exact.
     tick.nav_sent =
         !(cut_from_s >= 0.0 && tick.time_s > cut_from_s - 1e-3 && tick.time_s < cut_to_s - 1e-3);
-    if (resume) {
+    if (resume && tick.time_s >= cut_to_s + options.resume_after_s - 1e-3) {
       // The operator: the node is in failsafe with fresh navigation again, so ask for RUN.
       (void)bridge.command(p::CmdMode{p::ModeRequest::Run}, 5, timeout_us);
+      if (result.run_command_at_s < 0.0) {
+        result.run_command_at_s = tick.time_s;
+      }
       resume = false;
     }
     if (tick.nav_sent) {

@@ -27,8 +27,11 @@ struct MissionOptions {
   double step_s = 0.01;          ///< plant RK4 step
   std::string bus = "loopback";  ///< "loopback" or a SocketCAN interface (vcan0, can0)
   TickSource tick = TickSource::kSync;
-  double nav_cut_at_s = -1.0;       ///< from this time no NAV frames go out (< 0: never) ...
-  double nav_cut_s = 1.0;           ///< ... for this long
+  double nav_cut_at_s = -1.0;  ///< from this time no NAV frames go out (< 0: never) ...
+  double nav_cut_for_s = 1.0;  ///< ... for this long
+  /// The operator's reaction: RUN this long after navigation is back and the node reports
+  /// FAILSAFE with fresh navigation (so the latch is visible on the bus first).
+  double resume_after_s = 1.0;
   double startup_timeout_s = 10.0;  ///< over SocketCAN: how long auv-fw may take to answer
   double reply_timeout_s = 5.0;     ///< lockstep over SocketCAN: longest wait for one tick
 };
@@ -58,6 +61,7 @@ struct MissionResult {
   double last_nav_before_failsafe_s = -1.0;  ///< last tick with NAV frames before it
   double failsafe_at_s = -1.0;               ///< first tick the node reported FAILSAFE
   double resumed_at_s = -1.0;                ///< first tick in RUN again after it
+  double run_command_at_s = -1.0;            ///< first tick the operator's RUN went with
   int failsafe_entries = 0;
 };
 

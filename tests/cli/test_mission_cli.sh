@@ -43,7 +43,7 @@ check "bad controller: message" "grep -q -- '--controller' '$dir/out'"
 check "the in-process run is reproducible byte for byte" "cmp -s '$dir/run/log.csv' '$dir/again/log.csv'"
 
 "$sim" mission --scenario paper-spiral --duration-s 210 --nav-cut-at-s 200 --out "$dir/cut" --quiet --no-plots 2>"$dir/out"
-check "navigation cut: reports the failsafe 0.3 s after the last navigation" "grep -q 'failsafe at 200.2 s (0.3 s after the last navigation at 199.9 s), RUN again at 201.1 s' '$dir/out'"
+check "navigation cut: reports the failsafe 0.3 s after the last navigation" "grep -q 'failsafe at 200.2 s (0.3 s after the last navigation at 199.9 s), RUN command at 202.0 s, RUN again at 202.0 s' '$dir/out'"
 check "navigation cut: node.csv shows FAILSAFE (mode 4)" "grep -q '^200.2,0,4,' '$dir/cut/node.csv'"
 
 "$sim" mission --scenario paper-spiral --bus nocan5 --out "$dir/bad4" >"$dir/out" 2>&1

@@ -22,3 +22,13 @@ target_include_directories(protocol_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(protocol_fuzz PRIVATE -g -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=all)
 target_link_options(protocol_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# node_fuzz: random frames into the node's input side (commands, navigation, SYNC),
+# interleaved with ticks; checks its outputs.
+add_executable(node_fuzz fuzz_node.cpp)
+target_link_libraries(node_fuzz PRIVATE auv_node auv_hal_loopback)
+target_include_directories(node_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+# -fno-sanitize=vptr: the firmware classes have no RTTI (see hal/CMakeLists.txt).
+target_compile_options(node_fuzz PRIVATE -g -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=all -fno-sanitize=vptr)
+target_link_options(node_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -69,7 +69,7 @@ TEST(NodeInTheLoop, TheLogHoldsWhatCrossedTheBus) {
 TEST(NodeInTheLoop, ANavigationCutEngagesTheFailsafeWithinThreeTicksAndTheMissionResumes) {
   MissionOptions o;
   o.nav_cut_at_s = 200.0;
-  o.nav_cut_s = 1.0;
+  o.nav_cut_for_s = 1.0;
   std::vector<MissionTick> ticks;
   const MissionResult r =
       run_mission(paper_spiral(0.25), o, [&](const MissionTick& t) { ticks.push_back(t); });
@@ -79,8 +79,10 @@ TEST(NodeInTheLoop, ANavigationCutEngagesTheFailsafeWithinThreeTicksAndTheMissio
   // Within 0.3 s of the last fresh navigation, and not at once (the node holds 2 ticks).
   CHECK(r.failsafe_at_s - r.last_nav_before_failsafe_s <= 0.3 + 1e-6);
   CHECK(r.failsafe_at_s - r.last_nav_before_failsafe_s >= 0.3 - 1e-6);
-  // Navigation is back at 201.0 s; the RUN command goes with the next tick.
-  DOUBLES_EQUAL(201.1, r.resumed_at_s, 1e-6);
+  // Navigation is back at 201.0 s; the operator's RUN goes 1 s later, and only then does the
+  // node leave the failsafe: fresh data alone did not.
+  DOUBLES_EQUAL(202.0, r.run_command_at_s, 1e-6);
+  DOUBLES_EQUAL(202.0, r.resumed_at_s, 1e-6);
   int failsafe_ticks = 0;
   for (const MissionTick& t : ticks) {
     if (t.node.mode != protocol::NodeMode::Failsafe) {
@@ -93,7 +95,7 @@ TEST(NodeInTheLoop, ANavigationCutEngagesTheFailsafeWithinThreeTicksAndTheMissio
     DOUBLES_EQUAL(0.0, t.autopilot.command.rudder_rad, 0.0);
     CHECK(t.autopilot.command.stern_rad < -0.25f);  // stern plane to rise
   }
-  LONGS_EQUAL(9, failsafe_ticks);  // 200.2 .. 201.0 s
+  LONGS_EQUAL(18, failsafe_ticks);  // 200.2 .. 201.9 s
 }
 
 TEST(NodeInTheLoop, APathThatIsNotBuiltInFliesInThisProcess) {
