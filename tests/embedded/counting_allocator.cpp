@@ -5,6 +5,7 @@
 #include "tests/embedded/counting_allocator.hpp"
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 
@@ -67,6 +68,24 @@ void reset_allocation_counts() {
 
 bool malloc_is_counted() {
   return AUV_COUNT_MALLOC != 0;
+}
+
+// The counters must see an allocation, or a zero below would prove nothing.
+bool allocation_hooks_are_live() {
+  reset_allocation_counts();
+  int* volatile p = new int(1);
+  delete p;
+  void* (*volatile c_alloc)(std::size_t) = &std::malloc;
+  void (*volatile c_free)(void*) = &std::free;
+  c_free(c_alloc(16));
+  const AllocationCounts n = allocation_counts();
+  const bool ok =
+      n.news >= 1 && n.deletes >= 1 && (!malloc_is_counted() || (n.mallocs >= 1 && n.frees >= 1));
+  std::printf("counting hooks: new %zu, delete %zu, malloc %zu, free %zu%s -> %s\n", n.news,
+              n.deletes, n.mallocs, n.frees,
+              malloc_is_counted() ? "" : " (malloc owned by the sanitizer)",
+              ok ? "live" : "NOT LIVE");
+  return ok;
 }
 
 }  // namespace auv::test

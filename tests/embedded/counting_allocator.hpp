@@ -22,4 +22,8 @@ void reset_allocation_counts();
 /// False where a sanitizer intercepts malloc itself (then only operator new is counted).
 [[nodiscard]] bool malloc_is_counted();
 
+/// Allocates through new and malloc and says (and prints) whether the counters saw it:
+/// without that, a count of zero would prove nothing.
+[[nodiscard]] bool allocation_hooks_are_live();
+
 }  // namespace auv::test

@@ -9,7 +9,6 @@
 //   no_allocation_test <nav.bin>
 #include <array>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <vector>
 
@@ -44,24 +43,6 @@ std::vector<core::NavSample> read_log(const char* path) {
     samples.push_back(rec::decode(record));
   }
   return samples;
-}
-
-// The counters must see an allocation, or a zero below would prove nothing.
-bool hooks_are_live() {
-  auv::test::reset_allocation_counts();
-  int* volatile p = new int(1);
-  delete p;
-  void* (*volatile c_alloc)(std::size_t) = &std::malloc;
-  void (*volatile c_free)(void*) = &std::free;
-  c_free(c_alloc(16));
-  const auv::test::AllocationCounts n = auv::test::allocation_counts();
-  const bool ok = n.news >= 1 && n.deletes >= 1 &&
-                  (!auv::test::malloc_is_counted() || (n.mallocs >= 1 && n.frees >= 1));
-  std::printf("counting hooks: new %zu, delete %zu, malloc %zu, free %zu%s -> %s\n", n.news,
-              n.deletes, n.mallocs, n.frees,
-              auv::test::malloc_is_counted() ? "" : " (malloc owned by the sanitizer)",
-              ok ? "live" : "NOT LIVE");
-  return ok;
 }
 
 // The protocol work of one tick: what the node will do around the step.
@@ -133,7 +114,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s is not a NavSample log\n", argv[1]);
     return 1;
   }
-  bool ok = hooks_are_live();
+  bool ok = auv::test::allocation_hooks_are_live();
   ok = run("adaptive/tuned", core::ControllerKind::kAdaptive, core::GainPreset::kTuned, samples) &&
        ok;
   ok = run("adaptive/paper", core::ControllerKind::kAdaptive, core::GainPreset::kPaper, samples) &&

@@ -51,8 +51,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s is not a NavSample log\n", argv[1]);
     return 1;
   }
-  auv::node::NodeParameters adaptive;
-  const bool ok = run("node, adaptive/tuned", adaptive, samples);
+  const auv::node::NodeParameters adaptive;
+  bool ok = auv::test::allocation_hooks_are_live();
+  ok = run("node, adaptive/tuned", adaptive, samples) && ok;
   std::printf("%s\n", ok ? "no allocation in the node after start-up" : "NODE ALLOCATES");
   return ok ? 0 : 1;
 }
