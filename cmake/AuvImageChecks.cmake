@@ -12,14 +12,16 @@
 # writes it to REPORT. A failed check fails the build; the check target stays out of date
 # (its stamp is written only on success), so the next build fails again. EXCLUDE_FROM_ALL
 # leaves the check out of the default build (for the known-bad images of the tests).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The system interpreter first (Debian's python3; the script needs only its standard
+# library), not a per-user one that may depend on its shell setup.
+find_program(AUV_PYTHON3 NAMES python3 HINTS /usr/bin REQUIRED)
 set(AUV_IMAGE_CHECK_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/check_firmware_image.py)
 
 # Arguments of check_firmware_image.py shared by the build rule and the tests.
 function(auv_image_check_command out_var target)
   cmake_parse_arguments(C "" "FLASH_BUDGET;RAM_BUDGET;STACK_BUDGET;REPORT" "CALLGRAPH_TARGETS"
     ${ARGN})
-  set(cmd ${Python3_EXECUTABLE} ${AUV_IMAGE_CHECK_SCRIPT}
+  set(cmd ${AUV_PYTHON3} ${AUV_IMAGE_CHECK_SCRIPT}
     --image $<TARGET_FILE:${target}>
     --nm ${CMAKE_NM} --readelf ${CMAKE_READELF} --objdump ${CMAKE_OBJDUMP}
     --flash-budget ${C_FLASH_BUDGET} --ram-budget ${C_RAM_BUDGET}
