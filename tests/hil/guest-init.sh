@@ -53,8 +53,7 @@ ip link add dev vcan0 type vcan || fatal "ip link add vcan0 failed"
 ip link set up vcan0 || fatal "ip link set up vcan0 failed"
 # Generous socket receive buffers so candump, a bystander, cannot drop frames when the
 # emulated CPUs are busy with the two programs under test (it reports drops with -d anyway).
-sysctl -q -w net.core.rmem_default=4194304 net.core.rmem_max=8388608 ||
-  say "warning: could not raise socket receive buffers"
+sysctl -q -w net.core.rmem_max=67108864 || say "warning: could not raise net.core.rmem_max"
 say "vcan0 up at $(uptime_s) s"
 
 . /hil/config.sh

@@ -12,11 +12,20 @@
 #   HIL_RT_SIM_OPTS   auv-sim options of the real-time run (with --tick realtime)
 #   HIL_LIMIT_S       the longest any one run may take (busybox timeout)
 
+# Each sender is pinned to one CPU. vcan hands every frame to netif_rx(), which queues it on
+# the per-CPU backlog of the CPU the sender runs on; a sender that migrates between two
+# sends can have its frames delivered out of order (the selftest's probe shows it). The
+# lockstep protocol relies on each program's frames arriving in the order it sent them
+# (NAV before SYNC; ACT, TLM, NODE_STATUS), as they would on a real bus.
+SIM_CPU="taskset -c 0"
+FW_CPU="taskset -c 1"
+[ "$(nproc)" -ge 2 ] || FW_CPU="taskset -c 0"
+
 # run_env DIR KEY=VALUE...: append to DIR/run.env.
 run_env() { d=$1; shift; for kv in "$@"; do echo "$kv" >>"$d/run.env"; done; }
 
 bus_log_start() {
-  candump -L -r 4194304 vcan0 >"$1/candump.log" 2>"$1/candump.err" &
+  candump -L -r 33554432 vcan0 >"$1/candump.log" 2>"$1/candump.err" &
   dump_pid=$!
   # candump must have bound its socket before the first frame; it has no ready signal.
   sleep 0.3
@@ -31,7 +40,7 @@ bus_log_stop() {
 
 # fw_start DIR ARGS: auv-fw in the background, its output in DIR.
 fw_start() {
-  /hil/auv-fw $2 >"$1/fw.out" 2>"$1/fw.err" &
+  $FW_CPU /hil/auv-fw $2 >"$1/fw.out" 2>"$1/fw.err" &
   fw_pid=$!
   # auv-fw must be listening before the simulator's first SYNC.
   sleep 0.5
@@ -53,7 +62,7 @@ fw_stop() {
 # sim_run DIR ARGS: auv-sim mission in the foreground, bounded by HIL_LIMIT_S.
 sim_run() {
   t0=$(uptime_s)
-  timeout "$HIL_LIMIT_S" /hil/auv-sim mission $2 --out "$1" >"$1/sim.out" 2>"$1/sim.err"
+  timeout "$HIL_LIMIT_S" $SIM_CPU /hil/auv-sim mission $2 --out "$1" >"$1/sim.out" 2>"$1/sim.err"
   rc=$?
   t1=$(uptime_s)
   run_env "$1" "sim_rc=$rc" "sim_start_s=$t0" "sim_end_s=$t1"
@@ -82,7 +91,7 @@ run_selftest() {
   mkdir -p "$d"
   say "run selftest: cangen -> vcan0 -> candump"
   bus_log_start "$d"
-  cangen vcan0 -I 7FF -L 8 -D i -g 1 -n 100
+  $SIM_CPU cangen vcan0 -I 7FF -L 8 -D i -g 1 -n 100
   run_env "$d" "cangen_rc=$?"
   cansend vcan0 '123#DEADBEEF'
   run_env "$d" "cansend_rc=$?"
@@ -92,12 +101,19 @@ run_selftest() {
   run_env "$d" "user_link_down_rc=$?"
   bus_log_stop
   say "  $(wc -l <"$d/candump.log") frames logged (102 sent)"
+  # The reordering probe: 300 frames from a sender that is free to migrate (1 ms apart, so
+  # it sleeps and may wake on the other CPU). Only counted, not judged: it shows why the
+  # programs under test are pinned.
+  mkdir -p "$d/unpinned"
+  bus_log_start "$d/unpinned"
+  cangen vcan0 -I 7FE -L 8 -D i -g 1 -n 300
+  bus_log_stop
   # How fast vcan0 moves frames under emulation, as a yardstick for the lockstep speed:
   # 20000 frames as fast as cangen can write them (poll on ENOBUFS), candump logging.
   mkdir -p "$d/flood"
   bus_log_start "$d/flood"
   t0=$(uptime_s)
-  cangen vcan0 -I 155 -L 8 -D i -g 0 -p 10 -n 20000
+  $SIM_CPU cangen vcan0 -I 155 -L 8 -D i -g 0 -p 10 -n 20000
   t1=$(uptime_s)
   bus_log_stop
   run_env "$d" "flood_frames=20000" "flood_start_s=$t0" "flood_end_s=$t1" \
