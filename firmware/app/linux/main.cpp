@@ -35,7 +35,7 @@ void install_signal_handlers() {
   (void)sigaction(SIGTERM, &action, nullptr);
 }
 
-// Static storage: 80 KB each, outside the stack, locked by mlockall with the rest.
+// Static storage: about 85 KB each, outside the stack, locked by mlockall with the rest.
 app::LatencyHistogram g_cycle_us;
 app::LatencyHistogram g_lateness_us;
 
