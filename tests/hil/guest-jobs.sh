@@ -14,7 +14,7 @@
 
 # Each sender is pinned to one CPU. vcan hands every frame to netif_rx(), which queues it on
 # the per-CPU backlog of the CPU the sender runs on; a sender that migrates between two
-# sends can have its frames delivered out of order (the selftest's probe shows it). The
+# sends can have its frames delivered out of order (the selftest counts it unpinned). The
 # lockstep protocol relies on each program's frames arriving in the order it sent them
 # (NAV before SYNC; ACT, TLM, NODE_STATUS), as they would on a real bus.
 SIM_CPU="taskset -c 0"
