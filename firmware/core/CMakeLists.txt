@@ -33,3 +33,9 @@ auv_core_part(auv_core_autopilot ${CMAKE_CURRENT_SOURCE_DIR}/autopilot
 add_library(auv_core INTERFACE)
 target_link_libraries(auv_core INTERFACE auv_core_autopilot auv_core_guidance auv_core_control
   auv_core_math)
+
+# Q-format fixed-point numbers and their maths (firmware/core/fixed/, docs/fixed-point.md):
+# no Real, one build for every variant of the core.
+add_library(auv_core_fixed STATIC fixed/q_math_kernels.cpp)
+target_include_directories(auv_core_fixed PUBLIC ${PROJECT_SOURCE_DIR})
+auv_firmware_target(auv_core_fixed)

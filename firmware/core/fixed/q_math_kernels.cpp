@@ -1,0 +1,111 @@
+// Integer kernels of the fixed-point maths: exp2, sin/cos, atan, sqrt.
+#include "firmware/core/fixed/q_math_kernels.hpp"
+
+#include <initializer_list>
+
+#include "firmware/core/fixed/q_format.hpp"
+
+namespace auv::core::fixed::detail {
+
+namespace {
+
+/// a * b / 2^30, rounded (a, b in Q.30, |a b| < 2^62).
+std::int64_t mul_q30(std::int64_t a, std::int64_t b) {
+  return round_shift(a * b, 30);
+}
+
+/// value / divisor rounded to nearest, ties away from zero (divisor > 0).
+std::int64_t div_small(std::int64_t value, std::int64_t divisor) {
+  const std::int64_t half = divisor / 2;
+  return value >= 0 ? (value + half) / divisor : -((-value + half) / divisor);
+}
+
+// 2^(j/8) in Q.31, j = 0..7: round(2^(j/8) 2^31).
+constexpr std::uint32_t kExp2EighthsQ31[8] = {2147483648u, 2341847524u, 2553802834u, 2784941738u,
+                                              3037000500u, 3311872529u, 3611622603u, 3938502376u};
+constexpr std::uint64_t kLn2Q32 = 2977044472u;  // round(ln 2 2^32)
+
+// 1 / (2k + 1) in Q.30, k = 0..6: the odd series of atan.
+constexpr std::int64_t kAtanSeriesQ30[7] = {1073741824, 357913941, 214748365, 153391689,
+                                            119304647,  97612893,  82595525};
+constexpr std::int64_t kTanPiOver12Q30 = 287708255;  // round(tan(pi/12) 2^30)
+constexpr std::int64_t kSqrt3Q30 = 1859775393;       // round(sqrt(3) 2^30)
+constexpr std::int64_t kPiOver6Q30 = 562209904;      // round(pi/6 2^30)
+
+}  // namespace
+
+std::uint32_t exp2_fraction_q30(std::uint32_t f_q32) {
+  // 2^f = 2^(j/8) e^y, j the top three bits of f, y = (rest of f) ln 2 < ln(2) / 8 = 0.087:
+  // the Taylor series to y^5 leaves y^6 / 720 < 6e-10 (below 2^-30).
+  const std::uint32_t j = f_q32 >> 29;
+  const std::uint64_t rest_q32 = f_q32 & 0x1FFFFFFFu;
+  const std::uint64_t y_q32 = (rest_q32 * kLn2Q32 + (std::uint64_t{1} << 31)) >> 32;
+  constexpr std::uint64_t kOne = std::uint64_t{1} << 32;
+  // Horner on 1 + y (1 + y/2 (1 + y/3 (1 + y/4 (1 + y/5)))), all in Q.32.
+  std::uint64_t acc = kOne + (y_q32 + 2) / 5;
+  for (const std::uint64_t k : {4u, 3u, 2u, 1u}) {
+    const std::uint64_t term = (y_q32 * acc + (std::uint64_t{1} << 31)) >> 32;
+    acc = kOne + (term + k / 2) / k;
+  }
+  // Table (Q.31, < 2^32) times e^y (Q.32 -> Q.30, < 2^31): < 2^63, then Q.61 -> Q.30.
+  const std::uint64_t ey_q30 = (acc + 2) >> 2;
+  const std::uint64_t product = std::uint64_t{kExp2EighthsQ31[j]} * ey_q30;
+  return static_cast<std::uint32_t>((product + (std::uint64_t{1} << 30)) >> 31);
+}
+
+SinCos sincos_q30(std::int32_t r_q30) {
+  const std::int64_t r = r_q30;
+  const std::int64_t r2 = mul_q30(r, r);
+  // sin r = r (1 - r^2/(2 3) (1 - r^2/(4 5) (1 - r^2/(6 7) (1 - r^2/(8 9))))): to r^9 / 9!,
+  // leaving r^11 / 11! < 2e-9 at pi/4. cos to r^10 / 10!, leaving < 2e-10.
+  std::int64_t s = kOneQ30;
+  for (const std::int64_t d : {72, 42, 20, 6}) {
+    s = kOneQ30 - div_small(mul_q30(r2, s), d);
+  }
+  std::int64_t c = kOneQ30;
+  for (const std::int64_t d : {90, 56, 30, 12, 2}) {
+    c = kOneQ30 - div_small(mul_q30(r2, c), d);
+  }
+  return {static_cast<std::int32_t>(mul_q30(r, s)), static_cast<std::int32_t>(c)};
+}
+
+std::int32_t atan_unit_q30(std::int64_t t_q30) {
+  // Above tan(pi/12): atan(t) = pi/6 + atan((sqrt(3) t - 1) / (t + sqrt(3))), whose argument
+  // is within +-tan(pi/12) = 0.268; there the odd series to u^13 / 13 leaves < 2e-10.
+  std::int64_t u = t_q30;
+  std::int64_t base = 0;
+  if (t_q30 > kTanPiOver12Q30) {
+    const std::int64_t numerator = mul_q30(t_q30, kSqrt3Q30) - kOneQ30;
+    u = divide_rounded(numerator * kOneQ30, t_q30 + kSqrt3Q30);
+    base = kPiOver6Q30;
+  }
+  const std::int64_t u2 = mul_q30(u, u);
+  std::int64_t p = kAtanSeriesQ30[6];
+  for (int k = 5; k >= 0; --k) {
+    p = kAtanSeriesQ30[k] - mul_q30(u2, p);
+  }
+  return static_cast<std::int32_t>(base + mul_q30(u, p));
+}
+
+std::uint64_t isqrt_rounded(std::uint64_t n) {
+  // Digit by digit, two bits per step: bounded time (32 steps), no division.
+  std::uint64_t remainder = n;
+  std::uint64_t root = 0;
+  std::uint64_t bit = std::uint64_t{1} << 62;
+  while (bit > remainder) {
+    bit >>= 2;
+  }
+  while (bit != 0) {
+    if (remainder >= root + bit) {
+      remainder -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
+    }
+    bit >>= 2;
+  }
+  // root = floor(sqrt(n)), remainder = n - root^2; round up when n > (root + 1/2)^2.
+  return remainder > root ? root + 1 : root;
+}
+
+}  // namespace auv::core::fixed::detail
