@@ -1,7 +1,9 @@
 // Maths facade: out-of-line helpers.
 #include "firmware/core/math.hpp"
 
-namespace auv::core::math {
+namespace auv::core::inline AUV_CORE_VARIANT::math {
+
+#if !defined(AUV_CORE_FIXED)
 
 Real wrap_pi(Real angle_rad) {
   // One remainder instead of loops: bounded time for any finite input.
@@ -12,4 +14,6 @@ Real wrap_pi(Real angle_rad) {
   return wrapped - kPi;
 }
 
-}  // namespace auv::core::math
+#endif
+
+}  // namespace auv::core::inline AUV_CORE_VARIANT::math

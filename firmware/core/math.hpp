@@ -1,65 +1,16 @@
 // The maths facade of the controller core: every transcendental and helper the laws
 // use goes through here, so that a fixed-point build can provide its own versions.
+//
+// Both builds give the same set (math_float.hpp, fixed/math_fixed.hpp):
+//   kPi, kTwoPi; sin, cos, atan, atan2, sqrt, exp, hypot, abs, is_finite; min, max, clamp,
+//   square, sign, wrap_pi, safe_div; mul<To>(a, b), div<To>(a, b): a product / quotient whose
+//   result is a SmallReal or LargeReal quantity (in float plainly a * b, a / b).
 #pragma once
-
-#include <cmath>
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core::math {
-
-inline constexpr Real kPi = R(3.14159265358979323846);
-inline constexpr Real kTwoPi = R(6.28318530717958647692);
-
-inline Real sin(Real x) {
-  return std::sin(x);
-}
-inline Real cos(Real x) {
-  return std::cos(x);
-}
-inline Real atan(Real x) {
-  return std::atan(x);
-}
-inline Real atan2(Real y, Real x) {
-  return std::atan2(y, x);
-}
-inline Real sqrt(Real x) {
-  return std::sqrt(x);
-}
-inline Real exp(Real x) {
-  return std::exp(x);
-}
-inline Real abs(Real x) {
-  return std::fabs(x);
-}
-inline bool is_finite(Real x) {
-  return std::isfinite(x);
-}
-
-constexpr Real min(Real a, Real b) {
-  return a < b ? a : b;
-}
-constexpr Real max(Real a, Real b) {
-  return a > b ? a : b;
-}
-constexpr Real clamp(Real x, Real lo, Real hi) {
-  return x < lo ? lo : (x > hi ? hi : x);
-}
-constexpr Real square(Real x) {
-  return x * x;
-}
-
-/// -1, 0 or +1.
-constexpr Real sign(Real x) {
-  return x > R(0) ? R(1) : (x < R(0) ? R(-1) : R(0));
-}
-
-/// Wraps an angle [rad] into (-pi, pi].
-Real wrap_pi(Real angle_rad);
-
-/// a / b, or `fallback` when |b| < `tiny` (the guarded division of the laws).
-constexpr Real safe_div(Real a, Real b, Real tiny, Real fallback) {
-  return (b > tiny || b < -tiny) ? a / b : fallback;
-}
-
-}  // namespace auv::core::math
+#if defined(AUV_CORE_FIXED)
+#include "firmware/core/fixed/math_fixed.hpp"
+#else
+#include "firmware/core/math_float.hpp"
+#endif

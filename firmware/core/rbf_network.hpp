@@ -8,6 +8,10 @@
 // paper's assumption |W| < w0), so the weights stay bounded whatever the signal does.
 // With one width b0 for every input this is exactly eq. 53; a width per input lets inputs
 // of different units share one network.
+//
+// The weights are FineReal (real.hpp): in the fixed-point build an adaptation step
+// gamma Phi e dt near convergence is ~1e-6, below one LSB of Real, so weights and increments
+// are held in the finer format (float: all float, the same operations).
 #pragma once
 
 #include <array>
@@ -16,7 +20,7 @@
 #include "firmware/core/math.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 template <std::size_t kInputs, std::size_t kNodes>
 class RbfNetwork {
@@ -25,7 +29,7 @@ class RbfNetwork {
 
   using Input = std::array<Real, kInputs>;
   using Basis = std::array<Real, kNodes>;
-  using Weights = std::array<Real, kNodes>;
+  using Weights = std::array<FineReal, kNodes>;
 
   struct Config {
     std::array<Input, kNodes> centres{};  ///< c_i, in the units of the inputs
@@ -70,7 +74,7 @@ class RbfNetwork {
   [[nodiscard]] Real output(const Basis& phi) const {
     Real sum = R(0);
     for (std::size_t i = 0; i < kNodes; ++i) {
-      sum += weights_[i] * phi[i];
+      sum += math::mul<Real>(weights_[i], phi[i]);
     }
     return sum;
   }
@@ -79,9 +83,10 @@ class RbfNetwork {
   /// then projection onto |W| <= weight_bound.
   void adapt(const Basis& phi, Real signal, Real gain, Real leakage, Real dt_s) {
     for (std::size_t i = 0; i < kNodes; ++i) {
-      const Real rate =
-          gain * (phi[i] * signal - leakage * (weights_[i] - config_.initial_weights[i]));
-      weights_[i] += rate * dt_s;
+      const FineReal rate = math::mul<FineReal>(
+          gain, math::mul<FineReal>(phi[i], signal) -
+                    math::mul<FineReal>(leakage, weights_[i] - config_.initial_weights[i]));
+      weights_[i] += math::mul<FineReal>(rate, dt_s);
     }
     project();
   }
@@ -91,21 +96,21 @@ class RbfNetwork {
   [[nodiscard]] const Config& config() const { return config_; }
 
  private:
-  [[nodiscard]] Real weight_norm2() const {
-    Real sum = R(0);
-    for (const Real w : weights_) {
-      sum += w * w;
+  [[nodiscard]] FineReal weight_norm2() const {
+    FineReal sum = RF(0);
+    for (const FineReal w : weights_) {
+      sum += math::mul<FineReal>(w, w);
     }
     return sum;
   }
 
   void project() {
-    const Real norm2 = weight_norm2();
+    const FineReal norm2 = weight_norm2();
     const Real bound = config_.weight_bound;
-    if (bound > R(0) && norm2 > bound * bound) {
+    if (bound > R(0) && norm2 > math::mul<FineReal>(bound, bound)) {
       const Real scale = bound / math::sqrt(norm2);
-      for (Real& w : weights_) {
-        w *= scale;
+      for (FineReal& w : weights_) {
+        w = math::mul<FineReal>(w, scale);
       }
     }
   }
@@ -146,4 +151,4 @@ template <std::size_t kInputs, std::size_t kNodes>
   return true;
 }
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

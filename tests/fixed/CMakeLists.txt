@@ -1,5 +1,13 @@
 # The fixed-point core (issue 6, docs/fixed-point.md).
+#   float_digest   bit-exact digest of the float core on the recorded paper mission: the
+#                  fixed-point work must leave it unchanged (run by hand, see the doc)
+set(AUV_FIXED_NAV_LOG ${PROJECT_SOURCE_DIR}/tests/embedded/data/paper_spiral_nav.bin)
+
+add_executable(float_digest float_digest.cpp)
+target_link_libraries(float_digest PRIVATE auv_core)
+target_include_directories(float_digest PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Q-format arithmetic and maths against 128-bit and float references (worst errors printed).
 auv_add_unit_test(NAME fixed_math_tests SOURCES test_q_format.cpp test_q_math.cpp
   LIBS auv_core_fixed)
+

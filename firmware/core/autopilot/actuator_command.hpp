@@ -5,7 +5,7 @@
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 struct ActuatorCommand {
   Real rpm_port = R(0);
@@ -20,4 +20,4 @@ constexpr ActuatorCommand failsafe_command(Real stern_rise_rad) {
   return ActuatorCommand{R(0), R(0), R(0), -stern_rise_rad};
 }
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

@@ -3,7 +3,7 @@
 
 #include "firmware/core/math.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 namespace {
 
 bool finite(const NavSample& n) {
@@ -226,4 +226,4 @@ AutopilotOutput Autopilot::step(const NavSample& nav) {
   return out;
 }
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

@@ -19,7 +19,7 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 enum class [[nodiscard]] AutopilotError : std::uint8_t{
     kOk = 0,
@@ -131,4 +131,4 @@ class Autopilot {
   bool has_path_ = false;
 };
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

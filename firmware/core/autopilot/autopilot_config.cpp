@@ -1,7 +1,7 @@
 // Autopilot presets.
 #include "firmware/core/autopilot/autopilot_config.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset preset) {
   AutopilotConfig c;
@@ -26,6 +26,17 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   return c;
 }
 
+AutopilotConfig make_autopilot_config(const AutopilotSetup& setup) {
+  AutopilotConfig c = AutopilotConfig::make(setup.controller, setup.gains);
+  c.surge_ref_mps = setup.surge_ref_mps;
+  c.guidance.los.lookahead_factor = setup.lookahead_factor;
+  c.guidance.los.integral_enabled = setup.ilos;
+  if (setup.stock_propellers) {
+    c.use_propellers(control::PropellerMapConfig::nps_auv2_stock());
+  }
+  return c;
+}
+
 void AutopilotConfig::use_propellers(const control::PropellerMapConfig& map) {
   propellers = map;
   limits.rpm_limit = map.rpm_max;
@@ -39,4 +50,4 @@ void AutopilotConfig::use_propellers(const control::PropellerMapConfig& map) {
   baseline_speed.pid.integral_limit = thrust_max;
 }
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

@@ -15,7 +15,7 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 enum class ControllerKind : std::uint8_t {
   kAdaptive = 0,  ///< the paper's three adaptive RBF controllers
@@ -51,4 +51,19 @@ struct AutopilotConfig {
   void use_propellers(const control::PropellerMapConfig& map);
 };
 
-}  // namespace auv::core
+/// What a mission chooses, the rest being the preset: the node's parameters and the
+/// simulator's scenario come down to this. Plain values, so that a float program can hand
+/// it to the fixed-point core (fixed/fixed_core_autopilot.hpp).
+struct AutopilotSetup {
+  ControllerKind controller = ControllerKind::kAdaptive;
+  GainPreset gains = GainPreset::kTuned;
+  Real surge_ref_mps = R(1.8);    ///< u_d through the water
+  Real lookahead_factor = R(2);   ///< n, Delta = n L
+  bool ilos = false;              ///< integral LOS
+  bool stock_propellers = false;  ///< the published 1500 rpm limit instead of 2450
+};
+
+/// The preset of the setup's controller and gains with its overrides applied.
+[[nodiscard]] AutopilotConfig make_autopilot_config(const AutopilotSetup& setup);
+
+}  // namespace auv::core::inline AUV_CORE_VARIANT

@@ -3,7 +3,7 @@
 
 #include "firmware/core/math.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 namespace {
 
 struct Limited {
@@ -36,4 +36,4 @@ ShapedCommand CommandShaper::shape(const ActuatorCommand& wanted, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

@@ -5,7 +5,7 @@
 #include "firmware/core/autopilot/actuator_command.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 struct CommandLimits {
   Real fin_limit_rad = R(0.3490658503988659);       ///< 20 deg
@@ -35,4 +35,4 @@ class CommandShaper {
   ActuatorCommand last_{};
 };
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

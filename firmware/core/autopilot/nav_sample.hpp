@@ -8,7 +8,7 @@
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 struct NavSample {
   Real time_s = R(0);
@@ -30,4 +30,4 @@ struct NavSample {
   bool valid = false;
 };
 
-}  // namespace auv::core
+}  // namespace auv::core::inline AUV_CORE_VARIANT

@@ -5,14 +5,16 @@
 #include "firmware/core/control/nps_auv2_nominal.hpp"
 #include "firmware/core/math.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 BaselineDepthConfig BaselineDepthConfig::nps_auv2() {
   const NpsAuv2Nominal n = nps_auv2_nominal();
   const Real u = n.design_speed_mps;
-  const Real damping = -n.pitch_damping_nms_per_mps * u / n.pitch_inertia_kgm2;  // ~0.99
-  const Real restoring = n.restoring_moment_nm / n.pitch_inertia_kgm2;           // ~0.065
-  const Real b = math::abs(n.stern_moment_nm_per_rad_mps2) * u * u / n.pitch_inertia_kgm2;
+  const Real damping = math::div<Real>(math::mul<LargeReal>(-n.pitch_damping_nms_per_mps, u),
+                                       n.pitch_inertia_kgm2);                           // ~0.99
+  const Real restoring = math::div<Real>(n.restoring_moment_nm, n.pitch_inertia_kgm2);  // ~0.065
+  const Real b =
+      math::div<Real>(math::abs(n.stern_moment_nm_per_rad_mps2) * u * u, n.pitch_inertia_kgm2);
   const Real omega = R(0.7);
   const Real zeta = R(0.85);
   const Real omega_z = R(0.18);
@@ -107,4 +109,4 @@ BaselineDepth::Output BaselineDepth::update(const Inputs& in, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

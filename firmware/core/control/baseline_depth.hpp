@@ -15,7 +15,7 @@
 #include "firmware/core/control/pid.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct BaselineDepthConfig {
   PidConfig depth_pid{};                  ///< e_z [m] -> theta_c [rad]; limits = +-theta_max
@@ -80,4 +80,4 @@ class BaselineDepth {
   bool configured_ = false;
 };
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

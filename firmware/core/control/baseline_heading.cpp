@@ -5,13 +5,15 @@
 #include "firmware/core/control/nps_auv2_nominal.hpp"
 #include "firmware/core/math.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 BaselineHeadingConfig BaselineHeadingConfig::nps_auv2() {
   const NpsAuv2Nominal n = nps_auv2_nominal();
   const Real u = n.design_speed_mps;
-  const Real damping = -n.yaw_damping_nms_per_mps * u / n.yaw_inertia_kgm2;  // a > 0
-  const Real b = math::abs(n.rudder_moment_nm_per_rad_mps2) * u * u / n.yaw_inertia_kgm2;
+  const Real damping =
+      math::div<Real>(-n.yaw_damping_nms_per_mps * u, n.yaw_inertia_kgm2);  // a > 0
+  const Real b =
+      math::div<Real>(math::abs(n.rudder_moment_nm_per_rad_mps2) * u * u, n.yaw_inertia_kgm2);
   // 0.5 rad/s on the reduced model limit-cycled on the 6-DOF plant (sway-yaw coupling:
   // 2.25 m RMS cross-track on the spiral, rudder saturated 17 %); 0.9 rad/s is the
   // bandwidth retuned on the 6-DOF plant (docs/autopilot.md).
@@ -75,4 +77,4 @@ BaselineHeading::Output BaselineHeading::update(const Inputs& in, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

@@ -14,7 +14,7 @@
 #include "firmware/core/control/pid.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct BaselineHeadingConfig {
   PidConfig pid{};  ///< on e [rad] -> |rudder| [rad]; limits = +-rudder limit
@@ -68,4 +68,4 @@ class BaselineHeading {
   bool configured_ = false;
 };
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

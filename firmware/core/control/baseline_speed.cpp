@@ -6,7 +6,7 @@
 #include "firmware/core/control/propeller_map.hpp"
 #include "firmware/core/math.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 BaselineSpeedConfig BaselineSpeedConfig::nps_auv2() {
   const NpsAuv2Nominal n = nps_auv2_nominal();
@@ -64,4 +64,4 @@ BaselineSpeed::Output BaselineSpeed::update(const Inputs& in, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

@@ -8,7 +8,7 @@
 #include "firmware/core/control/pid.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct BaselineSpeedConfig {
   PidConfig pid{};  ///< on u_d - u [m/s] -> thrust [N]; limits = thrust limits; kd unused
@@ -57,4 +57,4 @@ class BaselineSpeed {
   bool configured_ = false;
 };
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

@@ -1,7 +1,7 @@
 // First-order command filter (backward Euler).
 #include "firmware/core/control/command_filter.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 CommandFilter::Output CommandFilter::update(Real input, Real dt_s) {
   if (!started_) {
@@ -17,4 +17,4 @@ CommandFilter::Output CommandFilter::update(Real input, Real dt_s) {
   return state_;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

@@ -12,7 +12,7 @@
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 class CommandFilter {
  public:
@@ -44,4 +44,4 @@ class CommandFilter {
   bool started_ = false;
 };
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

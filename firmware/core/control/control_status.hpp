@@ -3,7 +3,9 @@
 
 #include <cstdint>
 
-namespace auv::core::control {
+#include "firmware/core/variant.hpp"
+
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 /// What one `update` did. Anything but kOk means the law held its previous output and did
 /// not touch its adaptive state.
@@ -25,4 +27,4 @@ enum class [[nodiscard]] ConfigError : std::uint8_t{
     kBadSpeedGuard,  ///< low-speed guard not > 0
 };
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

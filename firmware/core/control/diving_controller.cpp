@@ -5,7 +5,7 @@
 #include "firmware/core/control/nps_auv2_nominal.hpp"
 #include "firmware/core/math.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 namespace {
 
@@ -22,8 +22,8 @@ DivingControllerConfig::Network::Config pitch_plane_network(Real weight_bound) {
 DivingControllerConfig nps_common() {
   const NpsAuv2Nominal nominal = nps_auv2_nominal();
   DivingControllerConfig c;
-  c.b_per_kgm2 = R(1) / nominal.pitch_inertia_kgm2;
-  c.stern_moment_nm_per_rad_mps2 = nominal.stern_moment_nm_per_rad_mps2;
+  c.b_per_kgm2 = math::div<SmallReal>(R(1), nominal.pitch_inertia_kgm2);
+  c.stern_moment_nm_per_rad_mps2 = LargeReal(nominal.stern_moment_nm_per_rad_mps2);
   c.filter_time_constant_s = R(0.2);  // 2 T
   c.pitch_limit_rad = R(0.35);        // 20 deg: the diving envelope of the vehicle
   c.pitch_rate_limit_rps = R(0.1);    // above what full plane holds at 1.8 m/s (~0.07)
@@ -82,7 +82,7 @@ ConfigError validate(const DivingControllerConfig& c) {
     return ConfigError::kBadGain;
   }
   if (!positive(c.b_per_kgm2) || !math::is_finite(c.stern_moment_nm_per_rad_mps2) ||
-      c.stern_moment_nm_per_rad_mps2 == R(0)) {
+      c.stern_moment_nm_per_rad_mps2 == RL(0)) {
     return ConfigError::kBadPlantData;
   }
   if (!positive(c.pitch_limit_rad) || !positive(c.pitch_rate_limit_rps) ||
@@ -178,9 +178,13 @@ DivingController::Output DivingController::update(const Inputs& in, Real dt_s) {
 
   // Step 3 (eqs. 35-38): pitching moment, then the stern plane (eq. 16).
   const Real z3 = zeta3 - alpha2;
-  const Real moment =
-      (c.k23_per_s2 * v2 + c.c3_per_s * z3 - u0 * fq_hat - alpha2_f.rate) / (u0 * c.b_per_kgm2);
-  const Real stern_unsat = moment / (c.stern_moment_nm_per_rad_mps2 * u0 * u0);
+  // u0 b ~ 4e-5 (SmallReal), M_Ty up to ~1e6 and M_ds u0^2 up to 1.3e6 N m (LargeReal).
+  const Real virtual_accel = c.k23_per_s2 * v2 + c.c3_per_s * z3 - u0 * fq_hat - alpha2_f.rate;
+  const LargeReal moment =
+      math::div<LargeReal>(virtual_accel, math::mul<SmallReal>(u0, c.b_per_kgm2));
+  const LargeReal plane_moment_per_rad =
+      math::mul<LargeReal>(math::mul<LargeReal>(c.stern_moment_nm_per_rad_mps2, u0), u0);
+  const Real stern_unsat = math::div<Real>(moment, plane_moment_per_rad);
   const Real stern = math::clamp(stern_unsat, -c.stern_limit_rad, c.stern_limit_rad);
   const bool saturated = stern != stern_unsat;
 
@@ -229,4 +233,4 @@ DivingController::Output DivingController::update(const Inputs& in, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

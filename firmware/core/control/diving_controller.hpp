@@ -26,6 +26,10 @@
 // Z3^2/(2 k12 k23) + network terms; the paper's (and PAPER_NOTES') design is k12 = k23 = 1.
 // Adaptation is multiplied by `saturated_adaptation_scale` (0: frozen) while the stern
 // plane saturates (both networks) or alpha1 is clamped (W1), and frozen below u_min.
+//
+// b ~ 2e-5 is a SmallReal, M_ds, M_Ty and M_ds u0^2 are LargeReal (real.hpp): the
+// fixed-point build holds each in its own format and forms u0 b, M_Ty = num / (u0 b) and
+// M_Ty / (M_ds u0^2) with one rounding each into the format of the result.
 #pragma once
 
 #include "firmware/core/control/command_filter.hpp"
@@ -33,31 +37,31 @@
 #include "firmware/core/rbf_network.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct DivingControllerConfig {
   /// Inputs of both networks: [pitch theta [rad], pitch rate q [rad/s]].
   using Network = RbfNetwork<2, 15>;
 
-  Real c1_per_s = R(0);                      ///< c1 > 0
-  Real c2_per_s = R(0);                      ///< c2 > 0
-  Real c3_per_s = R(0);                      ///< c3 > 0
-  Real k12_per_s2 = R(1);                    ///< weight of Z1 in alpha2 (paper: 1) > 0
-  Real k23_per_s2 = R(1);                    ///< weight of Z2 in M_Ty (paper: 1) > 0
-  Real gamma1 = R(0);                        ///< Gamma1 >= 0 [1/s^2]: dW1/dt per Z1
-  Real gamma2 = R(0);                        ///< Gamma2 >= 0 [rad/(m s)]: dW2/dt per Z3
-  Real sigma1 = R(0);                        ///< sigma1 >= 0: leakage of W1
-  Real sigma3 = R(0);                        ///< sigma3 >= 0: leakage of W2
-  Real b_per_kgm2 = R(0);                    ///< b = 1/(I_y - M_qdot) [1/(kg m^2)] > 0
-  Real stern_moment_nm_per_rad_mps2 = R(0);  ///< M_ds [N m/(rad (m/s)^2)], != 0 (NPS: < 0)
-  Real filter_time_constant_s = R(0.2);      ///< tau of the command filters (>= 2 T)
-  Real pitch_limit_rad = R(0);               ///< |theta_d| = |alpha1| / u0 bound > 0
-  Real pitch_rate_limit_rps = R(0);          ///< |q_d| = |alpha2| / u0 bound > 0
-  Real stern_limit_rad = R(0);               ///< |delta_s| bound > 0
-  Real min_speed_mps = R(0);                 ///< u_min of the low-speed guard > 0
-  Real saturated_adaptation_scale = R(0);    ///< gain factor while saturated, in [0, 1]
-  Network::Config disturbance_network{};     ///< W1: dz_1 [m/s]
-  Network::Config pitch_network{};           ///< W2: f_q [rad/s^2]
+  Real c1_per_s = R(0);                            ///< c1 > 0
+  Real c2_per_s = R(0);                            ///< c2 > 0
+  Real c3_per_s = R(0);                            ///< c3 > 0
+  Real k12_per_s2 = R(1);                          ///< weight of Z1 in alpha2 (paper: 1) > 0
+  Real k23_per_s2 = R(1);                          ///< weight of Z2 in M_Ty (paper: 1) > 0
+  Real gamma1 = R(0);                              ///< Gamma1 >= 0 [1/s^2]: dW1/dt per Z1
+  Real gamma2 = R(0);                              ///< Gamma2 >= 0 [rad/(m s)]: dW2/dt per Z3
+  Real sigma1 = R(0);                              ///< sigma1 >= 0: leakage of W1
+  Real sigma3 = R(0);                              ///< sigma3 >= 0: leakage of W2
+  SmallReal b_per_kgm2 = RS(0);                    ///< b = 1/(I_y - M_qdot) [1/(kg m^2)] > 0
+  LargeReal stern_moment_nm_per_rad_mps2 = RL(0);  ///< M_ds [N m/(rad (m/s)^2)], != 0 (NPS: < 0)
+  Real filter_time_constant_s = R(0.2);            ///< tau of the command filters (>= 2 T)
+  Real pitch_limit_rad = R(0);                     ///< |theta_d| = |alpha1| / u0 bound > 0
+  Real pitch_rate_limit_rps = R(0);                ///< |q_d| = |alpha2| / u0 bound > 0
+  Real stern_limit_rad = R(0);                     ///< |delta_s| bound > 0
+  Real min_speed_mps = R(0);                       ///< u_min of the low-speed guard > 0
+  Real saturated_adaptation_scale = R(0);          ///< gain factor while saturated, in [0, 1]
+  Network::Config disturbance_network{};           ///< W1: dz_1 [m/s]
+  Network::Config pitch_network{};                 ///< W2: f_q [rad/s^2]
 
   /// The paper's gains (Sec. 4, printed under "steering", PAPER_NOTES section 3):
   /// c = (5, 12, 10), Gamma1 = Gamma2 = 1.5, sigma1 = sigma3 = 0.5, k12 = k23 = 1, W0 = 0;
@@ -103,15 +107,15 @@ class DivingController {
     Real fq_hat_rps2 = R(0);             ///< W2^T Phi (estimate of f_q)
     Real w1_norm = R(0);
     Real w2_norm = R(0);
-    Real moment_cmd_nm = R(0);      ///< M_Ty
-    Real stern_unsat_rad = R(0);    ///< delta_s before the limit
-    Real stern_rad = R(0);          ///< delta_s applied
-    Real adaptation_scale1 = R(0);  ///< factor on Gamma1 this step (0 = frozen)
-    Real adaptation_scale2 = R(0);  ///< factor on Gamma2 this step
-    bool saturated = false;         ///< stern plane at its limit
-    bool alpha1_limited = false;    ///< pitch command clamped
-    bool alpha2_limited = false;    ///< pitch-rate command clamped
-    bool low_speed = false;         ///< u < u_min: guard active, adaptation frozen
+    LargeReal moment_cmd_nm = RL(0);  ///< M_Ty
+    Real stern_unsat_rad = R(0);      ///< delta_s before the limit
+    Real stern_rad = R(0);            ///< delta_s applied
+    Real adaptation_scale1 = R(0);    ///< factor on Gamma1 this step (0 = frozen)
+    Real adaptation_scale2 = R(0);    ///< factor on Gamma2 this step
+    bool saturated = false;           ///< stern plane at its limit
+    bool alpha1_limited = false;      ///< pitch command clamped
+    bool alpha2_limited = false;      ///< pitch-rate command clamped
+    bool low_speed = false;           ///< u < u_min: guard active, adaptation frozen
   };
 
   DivingController() = default;
@@ -141,4 +145,4 @@ class DivingController {
 
 [[nodiscard]] ConfigError validate(const DivingControllerConfig& config);
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

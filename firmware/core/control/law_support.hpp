@@ -10,7 +10,7 @@
 #include "firmware/core/math.hpp"
 #include "firmware/core/rbf_network.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 /// A grid network: centres evenly spaced over [lo, hi] per input, one width per input,
 /// weights bounded by `weight_bound`, W0 = 0. When the grid does not match kNodes the
@@ -74,13 +74,15 @@ inline constexpr Real kMaxDepthRateMps = R(100);   ///< |dz_d/dt|
   return math::clamp(x, -bound, bound);
 }
 
-/// Finite and >= 0.
-[[nodiscard]] inline bool non_negative(Real x) {
-  return math::is_finite(x) && x >= R(0);
+/// Finite and >= 0 (any of Real, SmallReal, LargeReal).
+template <class T>
+[[nodiscard]] bool non_negative(T x) {
+  return math::is_finite(x) && x >= T{};
 }
-/// Finite and > 0.
-[[nodiscard]] inline bool positive(Real x) {
-  return math::is_finite(x) && x > R(0);
+/// Finite and > 0 (any of Real, SmallReal, LargeReal).
+template <class T>
+[[nodiscard]] bool positive(T x) {
+  return math::is_finite(x) && x > T{};
 }
 /// A usable control period: finite and > 0.
 [[nodiscard]] inline bool valid_step(Real dt_s) {
@@ -113,4 +115,4 @@ template <class Output>
   return non_negative(s) && s <= R(1);
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

@@ -4,7 +4,7 @@
 #include "firmware/core/control/law_support.hpp"
 #include "firmware/core/math.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 ConfigError validate(const PidConfig& c) {
   if (!non_negative(c.kp) || !non_negative(c.ki) || !non_negative(c.kd) ||
@@ -51,4 +51,4 @@ Real Pid::update(Real error, Real error_rate, Real feedforward, Real dt_s) {
   return state_.output;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

@@ -14,7 +14,7 @@
 #include "firmware/core/control/control_status.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct PidConfig {
   Real kp = R(0);              ///< [out / error]
@@ -59,4 +59,4 @@ class Pid {
   bool configured_ = false;
 };
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

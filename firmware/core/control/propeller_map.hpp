@@ -8,6 +8,10 @@
 // NPS AUV II (Healey): T_total = 1/2 rho L^2 Cd0 (0.012 n_rad)^2, n_rad = n_rpm 2 pi / 60,
 // i.e. 8.753e-5 N/rpm^2 for the pair, 4.376e-5 per propeller: 1432.4 rpm gives 179.6 N,
 // the drag at 1.8 m/s.
+//
+// k_T (~4e-5) is a SmallReal and n^2 (up to 6e6) a LargeReal (real.hpp): in the fixed-point
+// build neither fits Real, so T / (count k_T) is formed as a LargeReal before its square
+// root and k_T n |n| as (k_T n) |n|, whose first factor is a SmallReal below 0.5.
 #pragma once
 
 #include <cstdint>
@@ -15,12 +19,12 @@
 #include "firmware/core/control/control_status.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct PropellerMapConfig {
-  Real thrust_coeff_n_per_rpm2 = R(0);  ///< k_T of ONE propeller [N/rpm^2], > 0
-  Real rpm_max = R(0);                  ///< |n| limit of each propeller [rpm], > 0
-  std::uint8_t count = 2;               ///< identical propellers sharing the thrust, >= 1
+  SmallReal thrust_coeff_n_per_rpm2 = RS(0);  ///< k_T of ONE propeller [N/rpm^2], > 0
+  Real rpm_max = R(0);                        ///< |n| limit of each propeller [rpm], > 0
+  std::uint8_t count = 2;                     ///< identical propellers sharing the thrust, >= 1
 
   /// NPS AUV II hydrodynamics, two propellers, the project's raised limit of 2450 rpm
   /// (top speed ~3.08 m/s, the paper's figure; 525.4 N total).
@@ -47,7 +51,7 @@ class PropellerMap {
 
  private:
   PropellerMapConfig config_{};
-  Real total_coeff_ = R(0);  ///< count k_T
+  SmallReal total_coeff_ = RS(0);  ///< count k_T
 };
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

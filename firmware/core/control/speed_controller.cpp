@@ -6,7 +6,7 @@
 #include "firmware/core/control/propeller_map.hpp"
 #include "firmware/core/math.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 SpeedControllerConfig SpeedControllerConfig::paper() {
   SpeedControllerConfig c;
@@ -117,4 +117,4 @@ SpeedController::Output SpeedController::update(const Inputs& in, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

@@ -20,7 +20,7 @@
 #include "firmware/core/rbf_network.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct SpeedControllerConfig {
   /// Input: surge speed u [m/s].
@@ -97,4 +97,4 @@ class SpeedController {
 
 [[nodiscard]] ConfigError validate(const SpeedControllerConfig& config);
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

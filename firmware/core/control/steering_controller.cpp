@@ -5,7 +5,7 @@
 #include "firmware/core/control/nps_auv2_nominal.hpp"
 #include "firmware/core/math.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 namespace {
 
@@ -13,7 +13,8 @@ SteeringControllerConfig nps_common() {
   const NpsAuv2Nominal n = nps_auv2_nominal();
   const Real u_ref = n.design_speed_mps;
   // b_psi = N_dr u^2 / (I_z - N_rdot) = -0.154 1/s^2 per rad at 1.8 m/s.
-  const Real b_nominal = n.rudder_moment_nm_per_rad_mps2 * u_ref * u_ref / n.yaw_inertia_kgm2;
+  const Real b_nominal =
+      math::div<Real>(n.rudder_moment_nm_per_rad_mps2 * u_ref * u_ref, n.yaw_inertia_kgm2);
   SteeringControllerConfig c;
   c.b_ref_speed_mps = u_ref;
   c.scale_b_with_speed2 = true;
@@ -103,11 +104,11 @@ ConfigError SteeringController::configure(const Config& config) {
 
 void SteeringController::reset() {
   network_.reset();
-  b_hat_ = config_.b_initial_rps2_per_rad;
+  b_hat_ = FineReal(config_.b_initial_rps2_per_rad);
   state_ = State{};
   state_.weight_norm = network_.weight_norm();
-  state_.b_hat_rps2_per_rad = b_hat_;
-  state_.b_effective_rps2_per_rad = b_hat_;
+  state_.b_hat_rps2_per_rad = Real(b_hat_);
+  state_.b_effective_rps2_per_rad = Real(b_hat_);
   last_ = Output{};
   last_.status = configured_ ? ControlStatus::kOk : ControlStatus::kNotConfigured;
 }
@@ -140,7 +141,7 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   const Real u0 = math::max(surge, c.min_speed_mps);
   const Real speed_ratio = u0 / c.b_ref_speed_mps;
   const Real rho = c.scale_b_with_speed2 ? speed_ratio * speed_ratio : R(1);
-  const Real b_eff = b_hat_ * rho;
+  const Real b_eff = math::mul<Real>(b_hat_, rho);
 
   const auto phi = network_.basis({r, sway});
   const Real f_hat = network_.output(phi);                                  // eq. 53
@@ -155,8 +156,9 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   const Real scale = low_speed ? R(0) : (saturated ? c.saturated_adaptation_scale : R(1));
   if (scale > R(0)) {
     network_.adapt(phi, ps, c.gamma1 * scale, R(0), dt_s);
-    const Real b_rate = c.gamma2 * scale * rho * rudder * ps;
-    b_hat_ = math::clamp(b_hat_ + b_rate * dt_s, c.b_min_rps2_per_rad, c.b_max_rps2_per_rad);
+    const FineReal b_rate = math::mul<FineReal>(c.gamma2 * scale * rho * rudder, ps);
+    b_hat_ = math::clamp(b_hat_ + math::mul<FineReal>(b_rate, dt_s), FineReal(c.b_min_rps2_per_rad),
+                         FineReal(c.b_max_rps2_per_rad));
   }
 
   state_.heading_error_rad = e;
@@ -165,7 +167,7 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   state_.robust_term_rps2 = nu;
   state_.f_hat_rps2 = f_hat;
   state_.weight_norm = network_.weight_norm();
-  state_.b_hat_rps2_per_rad = b_hat_;
+  state_.b_hat_rps2_per_rad = Real(b_hat_);
   state_.b_effective_rps2_per_rad = b_eff;
   state_.rudder_unsat_rad = rudder_unsat;
   state_.rudder_rad = rudder;
@@ -180,4 +182,4 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   return out;
 }
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

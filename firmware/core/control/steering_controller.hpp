@@ -28,7 +28,7 @@
 #include "firmware/core/rbf_network.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::control {
+namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct SteeringControllerConfig {
   /// Inputs: [yaw rate r [rad/s], sway speed v [m/s]], the states f_psi depends on.
@@ -110,8 +110,8 @@ class SteeringController {
  private:
   Config config_{};
   Config::Network network_{};
-  Real p_ = R(0);      ///< P = Q / (2K)
-  Real b_hat_ = R(0);  ///< at u_ref
+  Real p_ = R(0);           ///< P = Q / (2K)
+  FineReal b_hat_ = RF(0);  ///< at u_ref (adapted in steps far below Real's LSB)
   State state_{};
   Output last_{};
   bool configured_ = false;
@@ -119,4 +119,4 @@ class SteeringController {
 
 [[nodiscard]] ConfigError validate(const SteeringControllerConfig& config);
 
-}  // namespace auv::core::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT::control

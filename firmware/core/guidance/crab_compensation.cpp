@@ -3,7 +3,7 @@
 
 #include "firmware/core/math.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 namespace m = auv::core::math;
 
@@ -32,7 +32,7 @@ CrabConfigError CrabEstimator::configure(const CrabConfig& config) {
 CrabOutput CrabEstimator::update(Real ground_north_mps, Real ground_east_mps, Real heading_rad,
                                  Real dt_s) {
   CrabOutput out;
-  out.ground_speed_mps = m::sqrt(m::square(ground_north_mps) + m::square(ground_east_mps));
+  out.ground_speed_mps = m::hypot(ground_north_mps, ground_east_mps);
   out.valid = config_.enabled && out.ground_speed_mps >= config_.min_ground_speed_mps &&
               out.ground_speed_mps > R(0);
   if (out.ground_speed_mps > R(0)) {
@@ -62,4 +62,4 @@ CrabOutput CrabEstimator::update(Real ground_north_mps, Real ground_east_mps, Re
   return out;
 }
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

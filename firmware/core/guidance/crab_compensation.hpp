@@ -17,7 +17,7 @@
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 struct CrabConfig {
   bool enabled = true;                 ///< false: beta_hat = 0 (LOS steers the heading)
@@ -66,4 +66,4 @@ class CrabEstimator {
   bool was_valid_ = false;
 };
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

@@ -3,7 +3,7 @@
 
 #include "firmware/core/math.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 namespace m = auv::core::math;
 
@@ -149,4 +149,4 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

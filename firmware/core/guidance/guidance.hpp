@@ -26,7 +26,7 @@
 #include "firmware/core/guidance/reference_model.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 inline constexpr std::size_t kMaxPathSegments = 32;
 
@@ -136,4 +136,4 @@ class Guidance {
   GuidanceOutput last_{};
 };
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

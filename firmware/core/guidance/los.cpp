@@ -3,7 +3,7 @@
 
 #include "firmware/core/math.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 namespace m = auv::core::math;
 
@@ -64,4 +64,4 @@ LosOutput LosGuidance::update(Real alpha_rad, Real cross_track_m, Real dt_s) {
   return out;
 }
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

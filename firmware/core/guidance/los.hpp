@@ -16,7 +16,7 @@
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 inline constexpr Real kLookaheadFactorMin = R(2);  ///< paper: n = 2 ~ 5
 inline constexpr Real kLookaheadFactorMax = R(5);
@@ -73,4 +73,4 @@ class LosGuidance {
   Real integral_m_ = R(0);
 };
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

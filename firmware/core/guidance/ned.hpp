@@ -3,7 +3,7 @@
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 struct NedPoint {
   Real north_m = R(0);
@@ -11,4 +11,4 @@ struct NedPoint {
   Real down_m = R(0);  ///< depth, positive down
 };
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

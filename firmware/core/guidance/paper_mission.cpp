@@ -1,7 +1,7 @@
 // The paper's spiral mission as a helix segment and a start pose.
 #include "firmware/core/guidance/paper_mission.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 HelixSpec paper_spiral_spec() {
   HelixSpec spec;
@@ -27,4 +27,4 @@ StartPose paper_start_pose() {
   return pose;
 }
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

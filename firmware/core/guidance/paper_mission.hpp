@@ -9,7 +9,7 @@
 #include "firmware/core/math.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 inline constexpr Real kPaperSpiralRadius_m = R(30);
 inline constexpr Real kPaperSpiralStartBearing_rad = R(0.5) * math::kPi;
@@ -32,4 +32,4 @@ struct StartPose {
 /// (0, 35, 0.5) m, heading 90 deg.
 [[nodiscard]] StartPose paper_start_pose();
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

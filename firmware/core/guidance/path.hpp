@@ -12,7 +12,7 @@
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 template <std::size_t kCapacity>
 class Path {
@@ -65,4 +65,4 @@ class Path {
   std::size_t count_ = 0;
 };
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

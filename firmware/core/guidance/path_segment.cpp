@@ -3,7 +3,7 @@
 
 #include "firmware/core/math.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 namespace m = auv::core::math;
 
@@ -39,8 +39,8 @@ bool valid_direction(TurnDirection direction) {
 }
 
 Real line_length_m(const LineGeometry& line) {
-  return m::sqrt(m::square(line.end.north_m - line.start.north_m) +
-                 m::square(line.end.east_m - line.start.east_m));
+  // hypot: a 150 m leg squared would overflow the fixed-point Real (float: the same sum).
+  return m::hypot(line.end.north_m - line.start.north_m, line.end.east_m - line.start.east_m);
 }
 
 /// dz/ds of a helix [m/m]: depth change per turn over the horizontal length of a turn.
@@ -82,7 +82,7 @@ SegmentQuery query_line(const LineGeometry& line, const NedPoint& p) {
   SegmentQuery q;
   const Real dn = line.end.north_m - line.start.north_m;
   const Real de = line.end.east_m - line.start.east_m;
-  const Real length_m = m::sqrt(m::square(dn) + m::square(de));
+  const Real length_m = m::hypot(dn, de);
   const Real cos_a = dn / length_m;
   const Real sin_a = de / length_m;
   const Real rel_n = p.north_m - line.start.north_m;
@@ -110,7 +110,7 @@ SegmentQuery query_arc(const ArcGeometry& arc, const NedPoint& p, const ArcHint&
   const Real dir = turn_sign(arc.direction);
   const Real rel_n = p.north_m - arc.centre_north_m;
   const Real rel_e = p.east_m - arc.centre_east_m;
-  const Real rho_m = m::sqrt(m::square(rel_n) + m::square(rel_e));
+  const Real rho_m = m::hypot(rel_n, rel_e);
 
   Real cos_phi = R(1);
   Real sin_phi = R(0);
@@ -259,4 +259,4 @@ SegmentQuery query_segment(const PathSegment& segment, const NedPoint& position,
   return SegmentQuery{};
 }
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

@@ -21,7 +21,7 @@
 #include "firmware/core/guidance/ned.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 /// Why a segment or a path was refused. Every factory and `Path::add` returns one.
 enum class PathError : std::uint8_t {
@@ -135,4 +135,4 @@ struct SegmentQuery {
 [[nodiscard]] SegmentQuery query_segment(const PathSegment& segment, const NedPoint& position,
                                          const ArcHint& hint);
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

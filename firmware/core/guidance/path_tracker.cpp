@@ -3,7 +3,7 @@
 
 #include "firmware/core/math.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 namespace m = auv::core::math;
 
@@ -60,4 +60,4 @@ TrackResult PathTracker::update(std::span<const PathSegment> path, const NedPoin
   return result;
 }
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

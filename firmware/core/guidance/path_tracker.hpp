@@ -16,7 +16,7 @@
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 enum class TrackStatus : std::uint8_t {
   kOk = 0,
@@ -54,4 +54,4 @@ class PathTracker {
   bool complete_ = false;
 };
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance

@@ -24,7 +24,7 @@
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core::guidance {
+namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 struct ReferenceModelConfig {
   Real natural_frequency_rps = R(0.5);  ///< omega > 0 [rad/s]
@@ -74,4 +74,4 @@ class HeadingReferenceModel {
   ReferenceOutput output_{};
 };
 
-}  // namespace auv::core::guidance
+}  // namespace auv::core::inline AUV_CORE_VARIANT::guidance
