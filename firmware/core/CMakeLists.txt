@@ -65,3 +65,14 @@ add_library(auv_core_fx INTERFACE)
 target_link_libraries(auv_core_fx INTERFACE auv_core_fx_autopilot auv_core_fx_guidance
   auv_core_fx_control auv_core_fx_math auv_core_fixed)
 
+# The fixed-point core for float programs (fixed/fixed_core_autopilot.hpp, host side):
+# the bridge compiled for fixed point, the wrapper for float, linked into one library.
+# LINK_ONLY keeps AUV_CORE_FIXED away from the wrapper's float source.
+add_library(auv_core_fx_bridge OBJECT fixed/fixed_core_bridge.cpp)
+target_link_libraries(auv_core_fx_bridge PUBLIC auv_core_fx)
+auv_firmware_target(auv_core_fx_bridge)
+add_library(auv_core_fixed_autopilot STATIC fixed/fixed_core_autopilot.cpp
+  $<TARGET_OBJECTS:auv_core_fx_bridge>)
+target_include_directories(auv_core_fixed_autopilot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(auv_core_fixed_autopilot PUBLIC auv_core PRIVATE $<LINK_ONLY:auv_core_fx>)
+auv_firmware_target(auv_core_fixed_autopilot)

@@ -11,3 +11,8 @@ target_include_directories(float_digest PRIVATE ${PROJECT_SOURCE_DIR})
 auv_add_unit_test(NAME fixed_math_tests SOURCES test_q_format.cpp test_q_math.cpp
   LIBS auv_core_fixed)
 
+# The fixed-point core against the float core (open loop on the recorded mission), both
+# builds in one program.
+auv_add_unit_test(NAME fixed_core_tests SOURCES test_fixed_core.cpp
+  LIBS auv_core_fixed_autopilot auv_core)
+target_compile_definitions(fixed_core_tests PRIVATE AUV_FIXED_NAV_LOG="${AUV_FIXED_NAV_LOG}")

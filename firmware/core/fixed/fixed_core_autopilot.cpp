@@ -1,0 +1,79 @@
+// The float side of the boundary: float structs <-> records.
+#include "firmware/core/fixed/fixed_core_autopilot.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace auv::core::inline AUV_CORE_VARIANT {
+
+namespace {
+
+// A field added to one of these structs must be added to boundary.hpp as well.
+static_assert(sizeof(NavSample) == 16 * 4 + 4, "NavSample changed: update boundary.hpp");
+static_assert(sizeof(guidance::PathSegment) == 60, "PathSegment changed: update boundary.hpp");
+static_assert(sizeof(AutopilotOutput) == 108, "AutopilotOutput changed: update boundary.hpp");
+
+}  // namespace
+
+FixedCoreAutopilot::FixedCoreAutopilot() {
+  boundary::fixed_construct(storage_);
+}
+
+AutopilotError FixedCoreAutopilot::configure(const AutopilotSetup& setup) {
+  boundary::Setup s;
+  s.controller = static_cast<std::uint8_t>(setup.controller);
+  s.gains = static_cast<std::uint8_t>(setup.gains);
+  s.surge_ref_mps = setup.surge_ref_mps;
+  s.lookahead_factor = setup.lookahead_factor;
+  s.ilos = setup.ilos;
+  s.stock_propellers = setup.stock_propellers;
+  return static_cast<AutopilotError>(boundary::fixed_configure(storage_, s));
+}
+
+AutopilotError FixedCoreAutopilot::set_path(std::span<const guidance::PathSegment> segments) {
+  std::array<boundary::Segment, guidance::kMaxPathSegments> records{};
+  if (segments.size() > records.size()) {
+    return AutopilotError::kBadPath;
+  }
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    guidance::PathSegment s = segments[i];
+    records[i].kind = static_cast<std::uint8_t>(s.kind);
+    records[i].direction = static_cast<std::uint8_t>(s.arc.direction);
+    std::size_t k = 0;
+    boundary::visit_segment(s, [&](Real& v) { records[i].values[k++] = v; });
+  }
+  return static_cast<AutopilotError>(boundary::fixed_set_path(
+      storage_, std::span<const boundary::Segment>(records.data(), segments.size())));
+}
+
+AutopilotOutput FixedCoreAutopilot::step(const NavSample& nav) {
+  boundary::Nav record;
+  NavSample copy = nav;
+  bool finite = true;
+  std::size_t k = 0;
+  boundary::visit_nav(copy, [&](Real& v) {
+    finite = finite && std::isfinite(v);
+    record.values[k++] = v;
+  });
+  record.valid = nav.valid && finite;
+  boundary::Output out;
+  boundary::fixed_step(storage_, record, out);
+  AutopilotOutput result;
+  k = 0;
+  boundary::visit_output(result, [&](Real& v) { v = out.values[k++]; });
+  k = 0;
+  boundary::visit_output_flags(result, [&](bool& v) { v = out.flags[k++]; });
+  result.telemetry.segment_index = out.segment_index;
+  result.status = static_cast<AutopilotStatus>(out.status);
+  return result;
+}
+
+void FixedCoreAutopilot::reset() {
+  boundary::fixed_reset(storage_);
+}
+
+bool FixedCoreAutopilot::ready() const {
+  return boundary::fixed_ready(storage_);
+}
+
+}  // namespace auv::core::inline AUV_CORE_VARIANT

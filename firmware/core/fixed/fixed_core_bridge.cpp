@@ -1,0 +1,95 @@
+// The fixed-point side of the boundary: records -> fixed-point structs -> Autopilot -> records.
+// Compiled with AUV_CORE_FIXED only (firmware/core/CMakeLists.txt).
+#include "firmware/core/fixed/fixed_core_bridge.hpp"
+
+#include <array>
+#include <new>
+#include <type_traits>
+
+#include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/core/fixed/q_convert.hpp"
+
+#if !defined(AUV_CORE_FIXED)
+#error "fixed_core_bridge.cpp is the fixed-point side: compile it with AUV_CORE_FIXED"
+#endif
+
+namespace auv::core::boundary {
+
+namespace {
+
+static_assert(sizeof(Autopilot) <= kFixedAutopilotBytes && alignof(Autopilot) <= 8,
+              "kFixedAutopilotBytes is too small for the fixed-point Autopilot");
+static_assert(std::is_trivially_destructible_v<Autopilot>, "the storage is never destroyed");
+static_assert(count_fields<NavSample>([](auto& s, auto&& f) { visit_nav(s, f); }) == kNavValues);
+static_assert(count_fields<guidance::PathSegment>([](auto& s, auto&& f) { visit_segment(s, f); }) ==
+              kSegmentValues);
+static_assert(count_fields<AutopilotOutput>([](auto& s, auto&& f) { visit_output(s, f); }) ==
+              kOutputValues);
+
+Autopilot& autopilot(FixedAutopilotStorage& storage) {
+  return *std::launder(reinterpret_cast<Autopilot*>(storage.bytes));
+}
+const Autopilot& autopilot(const FixedAutopilotStorage& storage) {
+  return *std::launder(reinterpret_cast<const Autopilot*>(storage.bytes));
+}
+
+Real real(float v) {
+  return fixed::from_float<Real>(v);
+}
+
+}  // namespace
+
+void fixed_construct(FixedAutopilotStorage& storage) {
+  new (storage.bytes) Autopilot();
+}
+
+std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const Setup& s) {
+  AutopilotSetup setup;
+  setup.controller = static_cast<ControllerKind>(s.controller);
+  setup.gains = static_cast<GainPreset>(s.gains);
+  setup.surge_ref_mps = real(s.surge_ref_mps);
+  setup.lookahead_factor = real(s.lookahead_factor);
+  setup.ilos = s.ilos;
+  setup.stock_propellers = s.stock_propellers;
+  return static_cast<std::uint8_t>(autopilot(storage).configure(make_autopilot_config(setup)));
+}
+
+std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments) {
+  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
+  if (segments.size() > path.size()) {
+    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
+  }
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    guidance::PathSegment& p = path[i];
+    p.kind = static_cast<guidance::SegmentKind>(segments[i].kind);
+    p.arc.direction = static_cast<guidance::TurnDirection>(segments[i].direction);
+    std::size_t k = 0;
+    visit_segment(p, [&](Real& v) { v = real(segments[i].values[k++]); });
+  }
+  return static_cast<std::uint8_t>(autopilot(storage).set_path(
+      std::span<const guidance::PathSegment>(path.data(), segments.size())));
+}
+
+void fixed_step(FixedAutopilotStorage& storage, const Nav& nav, Output& out) {
+  NavSample sample;
+  std::size_t k = 0;
+  visit_nav(sample, [&](Real& v) { v = real(nav.values[k++]); });
+  sample.valid = nav.valid;
+  AutopilotOutput result = autopilot(storage).step(sample);
+  k = 0;
+  visit_output(result, [&](Real& v) { out.values[k++] = fixed::to_float(v); });
+  k = 0;
+  visit_output_flags(result, [&](bool& v) { out.flags[k++] = v; });
+  out.segment_index = result.telemetry.segment_index;
+  out.status = static_cast<std::uint8_t>(result.status);
+}
+
+void fixed_reset(FixedAutopilotStorage& storage) {
+  autopilot(storage).reset();
+}
+
+bool fixed_ready(const FixedAutopilotStorage& storage) {
+  return autopilot(storage).ready();
+}
+
+}  // namespace auv::core::boundary

@@ -1,0 +1,37 @@
+// The fixed-point autopilot behind a float-free, variant-free interface (boundary.hpp
+// records), implemented in fixed_core_bridge.cpp, which is compiled for fixed point: a float
+// program reaches auv::core::fx::Autopilot through these functions only, so it never sees
+// the fixed-point declarations (and cannot confuse core::Autopilot of one build with the
+// other's). FixedCoreAutopilot (fixed_core_autopilot.hpp) wraps them for float code.
+//
+// The autopilot lives in caller-provided storage (no heap): construct once, then configure,
+// set_path, step, as core::Autopilot.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "firmware/core/fixed/boundary.hpp"
+
+namespace auv::core::boundary {
+
+/// Bytes of a fixed-point Autopilot (checked against its sizeof in fixed_core_bridge.cpp).
+inline constexpr std::size_t kFixedAutopilotBytes = 5712;
+
+struct FixedAutopilotStorage {
+  alignas(8) std::byte bytes[kFixedAutopilotBytes];
+};
+
+/// Constructs a fixed-point Autopilot in `storage` (trivially destructible: no destroy).
+void fixed_construct(FixedAutopilotStorage& storage);
+/// AutopilotError of configure(make_autopilot_config(setup)), as its underlying value.
+std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const Setup& setup);
+/// AutopilotError of set_path.
+std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments);
+/// One step: the record converted in, the output converted out.
+void fixed_step(FixedAutopilotStorage& storage, const Nav& nav, Output& out);
+void fixed_reset(FixedAutopilotStorage& storage);
+[[nodiscard]] bool fixed_ready(const FixedAutopilotStorage& storage);
+
+}  // namespace auv::core::boundary
