@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <memory>
 
 #include "firmware/core/math.hpp"
 #include "firmware/node/path_store.hpp"
@@ -19,33 +18,6 @@ namespace p = protocol;
 
 constexpr double kPeriodS = 0.1;
 constexpr hal::Micros kPeriodUs = 100'000;
-
-/// The bus to the node: in this process, or SocketCAN with auv-fw behind it.
-struct Link {
-  std::unique_ptr<InProcessFirmware> in_process;
-  std::unique_ptr<hal::SocketCanBus> socketcan;
-  hal::CanBus* bus = nullptr;
-  std::string error;
-};
-
-Link open_link(const MissionOptions& o) {
-  Link link;
-  if (o.bus == "loopback") {
-    link.in_process = std::make_unique<InProcessFirmware>();
-    link.bus = link.in_process.get();
-    return link;
-  }
-  link.socketcan = std::make_unique<hal::SocketCanBus>();
-  const hal::SocketCanBus::OpenResult r = link.socketcan->open(o.bus.c_str());
-  if (!r.ok()) {
-    link.error = "cannot open CAN interface '" + o.bus +
-                 "': " + hal::SocketCanBus::describe(r.error) + " (" +
-                 std::strerror(r.errno_value) + ")";
-    return link;
-  }
-  link.bus = link.socketcan.get();
-  return link;
-}
 
 const char* ack_name(p::AckResult r) {
   switch (r) {
@@ -119,8 +91,150 @@ core::NavSample navigation_from_truth(const PlantState& truth, const Vec3& curre
   return n;
 }
 
+namespace {
+
+constexpr const char* kNotBuiltIn =
+    "the scenario's path is not built into auv-fw (built in: 1 paper-spiral); fly it in one "
+    "process (--bus loopback)";
+
+/// Attempts and timeouts matter over SocketCAN only (in-process answers are immediate).
+constexpr hal::Micros kCommandTimeoutUs = 200'000;
+
+/// The session before the first tick; returns what went wrong, or "".
+///   1. CMD_MODE IDLE, repeated until auv-fw answers (it may start after us);
+///   2. lockstep: one tick in IDLE (NAV + SYNC 0). It also lines up the node's counter
+///      checks with this run's streams: a long-running auv-fw rejects the first frame of
+///      each restarted stream, here, so a second run flies exactly like the first;
+///   3. every parameter, the path, CMD_MODE RUN.
+std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
+                          const Scenario& scenario, const MissionOptions& options,
+                          std::uint8_t path_id, const core::NavSample& start_nav) {
+  const bool lockstep = options.tick == TickSource::kSync;
+  const int first_attempts =
+      std::max(1, static_cast<int>(std::lround(options.startup_timeout_s / 0.2)));
+  std::string problem =
+      expect_accepted(bridge, p::CmdMode{p::ModeRequest::Idle}, first_attempts, kCommandTimeoutUs,
+                      "the IDLE command (is auv-fw running on " + options.bus + "?)");
+  if (!problem.empty()) {
+    return problem;
+  }
+  if (lockstep) {
+    NodeReply reply;
+    if (real_bus) {
+      bridge.collect_until(reply, clock.now_us() + 250'000);  // a node on its own clock talks
+      if (reply.status_received) {
+        return "auv-fw ticks on its own clock (--tick realtime) but this run is lockstep: start "
+               "it with --tick sync, or run this with --tick realtime";
+      }
+    }
+    for (int attempt = 0; attempt < 3 && !reply.status_received; ++attempt) {
+      bridge.send_navigation(start_nav);
+      bridge.send_sync(0);
+      (void)bridge.await_tick(reply, kCommandTimeoutUs * 5);
+    }
+    if (!reply.status_received) {
+      return "the firmware did not answer SYNC (is auv-fw running with --tick sync?)";
+    }
+  }
+  const node::NodeParameters parameters = node_parameters_for(scenario, options);
+  for (std::uint8_t id = 0; id < node::param::kCount; ++id) {
+    problem = expect_accepted(bridge, p::CmdParam{id, node::parameter_value(parameters, id)}, 5,
+                              kCommandTimeoutUs, "parameter " + std::to_string(id));
+    if (!problem.empty()) {
+      return problem;
+    }
+  }
+  problem = expect_accepted(bridge, p::CmdPath{path_id}, 5, kCommandTimeoutUs,
+                            "path " + std::to_string(path_id));
+  if (!problem.empty()) {
+    return problem;
+  }
+  return expect_accepted(bridge, p::CmdMode{p::ModeRequest::Run}, 5, kCommandTimeoutUs,
+                         "the RUN command");
+}
+
+/// Failsafe bookkeeping and the operator's RUN after a navigation cut.
+class Operator {
+ public:
+  explicit Operator(const MissionOptions& o)
+      : cut_from_s_(o.nav_cut_at_s),
+        cut_to_s_(o.nav_cut_at_s + o.nav_cut_for_s),
+        resume_after_s_(o.resume_after_s) {}
+
+  /// Inside the cut no NAV frames go out. k * 0.1 is not exact: a hundredth of a tick.
+  [[nodiscard]] bool sends_navigation(double t_s) const {
+    return !(cut_from_s_ >= 0.0 && t_s > cut_from_s_ - 1e-3 && t_s < cut_to_s_ - 1e-3);
+  }
+
+  /// Before a tick's frames: RUN, once the node waits in failsafe with fresh navigation.
+  void before_tick(double t_s, CanBridge& bridge, MissionResult& result) {
+    if (resume_ && t_s >= cut_to_s_ + resume_after_s_ - 1e-3) {
+      (void)bridge.command(p::CmdMode{p::ModeRequest::Run}, 5, kCommandTimeoutUs);
+      if (result.run_command_at_s < 0.0) {
+        result.run_command_at_s = t_s;
+      }
+      resume_ = false;
+    }
+  }
+
+  /// After the node's answer.
+  void after_tick(double t_s, bool nav_sent, const NodeReport& node, MissionResult& result) {
+    if (nav_sent) {
+      last_nav_s_ = t_s;
+    }
+    if (node.mode == p::NodeMode::Failsafe && previous_ != p::NodeMode::Failsafe) {
+      ++result.failsafe_entries;
+      if (result.failsafe_at_s < 0.0) {
+        result.failsafe_at_s = t_s;
+        result.last_nav_before_failsafe_s = last_nav_s_;
+      }
+    }
+    if (node.mode == p::NodeMode::Run && previous_ == p::NodeMode::Failsafe &&
+        result.resumed_at_s < 0.0) {
+      result.resumed_at_s = t_s;
+    }
+    constexpr std::uint8_t kNavFaults = p::fault::kNavStale | p::fault::kNavInvalid;
+    resume_ = node.mode == p::NodeMode::Failsafe && (node.fault_bits & kNavFaults) == 0;
+    previous_ = node.mode;
+  }
+
+ private:
+  double cut_from_s_;
+  double cut_to_s_;
+  double resume_after_s_;
+  double last_nav_s_ = -1.0;
+  bool resume_ = false;
+  p::NodeMode previous_ = p::NodeMode::Run;
+};
+
+}  // namespace
+
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick) {
+  if (options.bus == "loopback") {
+    InProcessFirmware firmware;
+    return run_mission_on(firmware, &firmware.node(), scenario, options, on_tick);
+  }
+  if (node::builtin_path_id(scenario.path) == node::path_id::kNone) {
+    MissionResult result;  // refused before the bus is even opened: no interface will help
+    result.error = kNotBuiltIn;
+    return result;
+  }
+  hal::SocketCanBus socketcan;
+  const hal::SocketCanBus::OpenResult r = socketcan.open(options.bus.c_str());
+  if (!r.ok()) {
+    MissionResult result;
+    result.error = "cannot open CAN interface '" + options.bus +
+                   "': " + hal::SocketCanBus::describe(r.error) + " (" +
+                   std::strerror(r.errno_value) + ")";
+    return result;
+  }
+  return run_mission_on(socketcan, nullptr, scenario, options, on_tick);
+}
+
+MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Scenario& scenario,
+                             const MissionOptions& options,
+                             const std::function<void(const MissionTick&)>& on_tick) {
   MissionResult result;
   {
     // The node does the same checks; here they give the run's error messages.
@@ -135,24 +249,17 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     }
   }
   const bool lockstep = options.tick == TickSource::kSync;
-  if (!lockstep && options.bus == "loopback") {
+  if (!lockstep && local_node != nullptr) {
     result.error = "--tick realtime needs a CAN interface with auv-fw on it (--bus vcan0)";
     return result;
   }
   std::uint8_t path_id = node::builtin_path_id(scenario.path);
-  if (path_id == node::path_id::kNone && options.bus != "loopback") {
-    result.error =
-        "the scenario's path is not built into auv-fw (built in: 1 paper-spiral); fly it in "
-        "one process (--bus loopback)";
-    return result;
-  }
-  Link link = open_link(options);
-  if (link.bus == nullptr) {
-    result.error = link.error;
-    return result;
-  }
   if (path_id == node::path_id::kNone) {
-    if (!link.in_process->node().store_uploaded_path(scenario.path)) {
+    if (local_node == nullptr) {
+      result.error = kNotBuiltIn;
+      return result;
+    }
+    if (!local_node->store_uploaded_path(scenario.path)) {
       result.error = "the node refused the scenario's path";
       return result;
     }
@@ -160,16 +267,11 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
   }
 
   hal::LinuxClock clock;
-  CanBridge bridge(*link.bus, clock);
+  CanBridge bridge(bus, clock);
   if (!bridge.listen()) {
     result.error = "the bus refused the simulator's receive filters";
     return result;
   }
-  // Attempts and timeouts matter over SocketCAN only (in-process answers are immediate).
-  const hal::Micros timeout_us = 200'000;
-  const int first_attempts =
-      std::max(1, static_cast<int>(std::lround(options.startup_timeout_s / 0.2)));
-  const hal::Micros reply_timeout_us = static_cast<hal::Micros>(options.reply_timeout_s * 1e6);
 
   PlantConfig plant_config;
   plant_config.step_s = options.step_s;
@@ -183,50 +285,20 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
   plant.reset(start);
   OceanCurrent current(scenario.current);
 
-  // The session: any node to IDLE; in lockstep one tick in IDLE, which also lines up the
-  // node's counter checks with this run's streams (a long-running auv-fw rejects the first
-  // frame of each restarted stream); then parameters, path, RUN.
-  std::string problem =
-      expect_accepted(bridge, p::CmdMode{p::ModeRequest::Idle}, first_attempts, timeout_us,
-                      "the IDLE command (is auv-fw running on " + options.bus + "?)");
-  NodeReply reply;
-  if (problem.empty() && lockstep) {
-    for (int attempt = 0; attempt < 3 && !reply.status_received; ++attempt) {
-      bridge.send_navigation(navigation_from_truth(plant.state(), current.velocity_ned()));
-      bridge.send_sync(0);
-      (void)bridge.await_tick(reply, timeout_us * 5);
-    }
-    if (!reply.status_received) {
-      problem = "the firmware did not answer SYNC (is auv-fw running with --tick sync?)";
-    }
-  }
-  const node::NodeParameters parameters = node_parameters_for(scenario, options);
-  for (std::uint8_t id = 0; id < node::param::kCount && problem.empty(); ++id) {
-    problem = expect_accepted(bridge, p::CmdParam{id, node::parameter_value(parameters, id)}, 5,
-                              timeout_us, "parameter " + std::to_string(id));
-  }
-  if (problem.empty()) {
-    problem = expect_accepted(bridge, p::CmdPath{path_id}, 5, timeout_us,
-                              "path " + std::to_string(path_id));
-  }
-  if (problem.empty()) {
-    problem =
-        expect_accepted(bridge, p::CmdMode{p::ModeRequest::Run}, 5, timeout_us, "the RUN command");
-  }
-  if (!problem.empty()) {
-    result.error = problem;
+  result.error = start_session(bridge, clock, local_node == nullptr, scenario, options, path_id,
+                               navigation_from_truth(plant.state(), current.velocity_ned()));
+  if (!result.error.empty()) {
     return result;
   }
   result.configured = true;
 
   const int steps_per_tick = static_cast<int>(std::lround(kPeriodS / options.step_s));
   const int max_ticks = static_cast<int>(std::lround(scenario.duration_s / kPeriodS));
-  const double cut_from_s = options.nav_cut_at_s;
-  const double cut_to_s = options.nav_cut_at_s + options.nav_cut_for_s;
+  const hal::Micros reply_timeout_us = static_cast<hal::Micros>(options.reply_timeout_s * 1e6);
   hal::Micros deadline_us = clock.now_us() + kPeriodUs;
-  double last_nav_s = -1.0;
-  bool resume = false;
-  p::NodeMode previous_mode = p::NodeMode::Run;
+  Operator op(options);
+  NodeReply reply;
+  bool heard = false;  // real time: any NODE_STATUS yet
   for (int k = 0; k <= max_ticks; ++k) {
     MissionTick tick;
     tick.time_s = k * kPeriodS;
@@ -235,20 +307,10 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     tick.current_ned = current.velocity_ned();
     tick.surge_rel_mps = relative_velocity(tick.truth, tick.current_ned)(0);
     const core::NavSample nav = navigation_from_truth(tick.truth, tick.current_ned);
-    // Compare with a tolerance of a hundredth of a tick: k * 0.1 is not exact.
-    tick.nav_sent =
-        !(cut_from_s >= 0.0 && tick.time_s > cut_from_s - 1e-3 && tick.time_s < cut_to_s - 1e-3);
-    if (resume && tick.time_s >= cut_to_s + options.resume_after_s - 1e-3) {
-      // The operator: the node is in failsafe with fresh navigation again, so ask for RUN.
-      (void)bridge.command(p::CmdMode{p::ModeRequest::Run}, 5, timeout_us);
-      if (result.run_command_at_s < 0.0) {
-        result.run_command_at_s = tick.time_s;
-      }
-      resume = false;
-    }
+    tick.nav_sent = op.sends_navigation(tick.time_s);
+    op.before_tick(tick.time_s, bridge, result);
     if (tick.nav_sent) {
       bridge.send_navigation(nav);
-      last_nav_s = tick.time_s;
     }
     if (lockstep) {
       bridge.send_sync(static_cast<std::uint32_t>(k + 1));
@@ -260,6 +322,13 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     } else {
       bridge.collect_until(reply, deadline_us);
       deadline_us += kPeriodUs;
+      heard = heard || reply.status_received;
+      if (!heard && k == 10) {
+        result.error =
+            "no NODE_STATUS from the firmware for 1 s: is auv-fw running with --tick "
+            "realtime?";
+        break;
+      }
     }
     tick.nav = CanBridge::as_received(nav);
     tick.autopilot = reply.autopilot;
@@ -267,22 +336,7 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     t.heading_error_rad = core::math::wrap_pi(tick.nav.yaw_rad - t.heading_ref_rad);
     tick.node = reply.node;
     tick.surfaced = plant.surfaced();
-
-    const p::NodeMode mode = reply.node.mode;
-    if (mode == p::NodeMode::Failsafe && previous_mode != p::NodeMode::Failsafe) {
-      ++result.failsafe_entries;
-      if (result.failsafe_at_s < 0.0) {
-        result.failsafe_at_s = tick.time_s;
-        result.last_nav_before_failsafe_s = last_nav_s;
-      }
-    }
-    if (mode == p::NodeMode::Run && previous_mode == p::NodeMode::Failsafe &&
-        result.resumed_at_s < 0.0) {
-      result.resumed_at_s = tick.time_s;
-    }
-    constexpr std::uint8_t kNavFaults = p::fault::kNavStale | p::fault::kNavInvalid;
-    resume = mode == p::NodeMode::Failsafe && (reply.node.fault_bits & kNavFaults) == 0;
-    previous_mode = mode;
+    op.after_tick(tick.time_s, tick.nav_sent, reply.node, result);
 
     on_tick(tick);
     ++result.ticks;
@@ -303,7 +357,7 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
                   steps_per_tick);
   }
   // Leave the node idle (propellers stopped); it does not change the run.
-  (void)bridge.command(p::CmdMode{p::ModeRequest::Idle}, 2, timeout_us);
+  (void)bridge.command(p::CmdMode{p::ModeRequest::Idle}, 2, kCommandTimeoutUs);
   result.surfaced = plant.surfaced();
   result.first_surfaced_time_s = plant.first_surfaced_time_s();
   return result;

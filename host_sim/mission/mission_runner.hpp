@@ -9,6 +9,7 @@
 #include <string>
 
 #include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/node/node.hpp"
 #include "firmware/node/node_parameters.hpp"
 #include "host_sim/mission/can_bridge.hpp"
 #include "host_sim/mission/scenario.hpp"
@@ -75,7 +76,15 @@ core::AutopilotConfig autopilot_config_for(const Scenario& scenario, const Missi
 core::NavSample navigation_from_truth(const PlantState& truth, const Vec3& current_ned);
 
 /// Runs until the path is complete or the scenario's duration; `on_tick` sees every tick.
+/// The bus is options.bus: "loopback" (a node in this process) or a SocketCAN interface.
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick);
+
+/// The same over a bus the caller holds: local_node is the node behind it when it runs in
+/// this process (it takes a path that is not built in), nullptr for a real bus. A bus and
+/// its node may fly several missions one after the other; each flies as on a fresh node.
+MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Scenario& scenario,
+                             const MissionOptions& options,
+                             const std::function<void(const MissionTick&)>& on_tick);
 
 }  // namespace auv::sim

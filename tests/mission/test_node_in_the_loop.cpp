@@ -11,6 +11,7 @@
 
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/protocol/enums.hpp"
+#include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_output.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario.hpp"
@@ -64,6 +65,28 @@ TEST(NodeInTheLoop, TheLogHoldsWhatCrossedTheBus) {
     CHECK_TRUE(on_grid(t.autopilot.command.rudder_rad, 2e-4));
     CHECK_TRUE(t.node.mode == protocol::NodeMode::Run);
   }
+}
+
+TEST(NodeInTheLoop, ASecondMissionOnTheSameNodeFliesLikeTheFirst) {
+  // As a long-running auv-fw sees it: the simulator restarts its frame counters, the node
+  // rejects the first frame of each stream once (in the session's IDLE tick) and then the
+  // mission flies exactly as on a fresh node.
+  Scenario s = paper_spiral(0.25);
+  s.duration_s = 60.0;
+  const auto fly_on = [&](InProcessFirmware& fw) {
+    std::ostringstream log;
+    (void)run_mission_on(fw, &fw.node(), s, MissionOptions{},
+                         [&](const MissionTick& t) { write_log_row(log, t); });
+    return log.str();
+  };
+  InProcessFirmware reused;
+  const std::string first = fly_on(reused);
+  const std::string second = fly_on(reused);
+  InProcessFirmware fresh;
+  CHECK(first.size() > 50000);
+  CHECK_TRUE(first == second);
+  CHECK_TRUE(first == fly_on(fresh));
+  CHECK(reused.node().rx_counters().skipped_counter > 0);
 }
 
 TEST(NodeInTheLoop, ANavigationCutEngagesTheFailsafeWithinThreeTicksAndTheMissionResumes) {
