@@ -84,7 +84,7 @@ RealtimeTick RealtimeTickSource::run_one() {
   const hal::Micros end_us = clock_.now_us();
   r.cycle_us = end_us - woke_us;
   deadline_us_ += period_us_;
-  while (deadline_us_ <= end_us) {  // missed: skip, do not catch up
+  while (deadline_us_ <= end_us) {  // missed: skip them, no burst to make up
     deadline_us_ += period_us_;
     ++r.missed;
   }

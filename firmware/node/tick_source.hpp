@@ -4,7 +4,7 @@
 //           tick * 100 ms), so a run is deterministic and as fast as both sides compute.
 // realtime  the node's own 10 Hz clock: absolute deadlines (next = previous + 100 ms),
 //           frames handled while waiting, a deadline missed by more than a period counted
-//           as an overrun and skipped (no catch-up burst), node time = the deadline.
+//           as an overrun and skipped (no burst to make up for them), node time = the deadline.
 // Both use only hal interfaces; the Linux executable and the in-process bench share them.
 #pragma once
 
