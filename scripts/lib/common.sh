@@ -14,8 +14,10 @@ ensure_apt_packages() {
   local sudo=""
   if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
   export DEBIAN_FRONTEND=noninteractive
-  $sudo apt-get update -qq || { echo "error: apt-get update failed" >&2; return 1; }
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null ||
+  # Wait for another apt/dpkg (e.g. a parallel install) instead of failing at once.
+  local lock=(-o DPkg::Lock::Timeout=300)
+  $sudo apt-get "${lock[@]}" update -qq || { echo "error: apt-get update failed" >&2; return 1; }
+  $sudo apt-get "${lock[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null ||
     { echo "error: apt-get install ${missing[*]} failed" >&2; return 1; }
 }
 
