@@ -19,7 +19,8 @@ set(AUV_IMAGE_CHECK_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/check_firmware_image.py)
 
 # Arguments of check_firmware_image.py shared by the build rule and the tests.
 function(auv_image_check_command out_var target)
-  cmake_parse_arguments(C "" "FLASH_BUDGET;RAM_BUDGET;STACK_BUDGET;REPORT" "CALLGRAPH_TARGETS"
+  cmake_parse_arguments(C "FORBID_SOFT_FLOAT"
+    "FLASH_BUDGET;RAM_BUDGET;STACK_BUDGET;REPORT;EXCEPTION_FRAME_BYTES" "CALLGRAPH_TARGETS"
     ${ARGN})
   set(cmd ${AUV_PYTHON3} ${AUV_IMAGE_CHECK_SCRIPT}
     --image $<TARGET_FILE:${target}>
@@ -31,6 +32,12 @@ function(auv_image_check_command out_var target)
   endforeach()
   if(C_REPORT)
     list(APPEND cmd --report ${C_REPORT})
+  endif()
+  if(C_FORBID_SOFT_FLOAT)
+    list(APPEND cmd --forbid-soft-float)
+  endif()
+  if(C_EXCEPTION_FRAME_BYTES)
+    list(APPEND cmd --exception-frame-bytes ${C_EXCEPTION_FRAME_BYTES})
   endif()
   set(${out_var} ${cmd} PARENT_SCOPE)
 endfunction()

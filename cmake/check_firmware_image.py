@@ -11,7 +11,11 @@ Fails (exit 1) when the image
   * needs more stack than the linker script reserves: worst call path from the reset
     handler (frames of -fstack-usage, edges of -fcallgraph-info=su, library functions
     estimated from their disassembly) plus the worst interrupt handler plus the
-    Cortex-M4F exception frame with FPU state; or has recursion, which has no bound.
+    exception frame (Cortex-M4F with FPU state by default, --exception-frame-bytes); or has
+    recursion, which has no bound;
+  * with --forbid-soft-float (the fixed-point core on a Cortex-M3): links a soft-float
+    helper of libgcc (__aeabi_f*, __aeabi_d*, __addsf3, __floatsisf, ...) or a float
+    function of libm (sinf, sqrt, ...); the report names the functions that call them.
 Prints the size report and, with --report, writes it to a file.
 """
 
@@ -38,6 +42,26 @@ FORBIDDEN_SYMBOLS = [
     (r"^_Unwind_", "stack unwinder"),
     (r"^__gcc_personality_", "C exception personality routine"),
     (r"^_ZTI", "RTTI (typeinfo)"),
+]
+
+# Floating point done in software: libgcc's helpers (the ARM EABI names and the generic
+# ones) and libm's functions on float or double. A core that computes in fixed point links
+# none of them.
+SOFT_FLOAT_SYMBOLS = [
+    (r"^__aeabi_(f|d)(add|sub|rsub|mul|div|neg|cmp|cmpeq|cmplt|cmple|cmpge|cmpgt|cmpun)$",
+     "soft-float arithmetic (EABI)"),
+    (r"^__aeabi_c(f|d)(cmpeq|cmple|rcmple)$", "soft-float comparison (EABI)"),
+    (r"^__aeabi_(f2d|d2f|f2h|d2h|h2f|f2iz|f2uiz|d2iz|d2uiz|f2lz|f2ulz|d2lz|d2ulz)$",
+     "soft-float conversion (EABI)"),
+    (r"^__aeabi_(i2f|ui2f|l2f|ul2f|i2d|ui2d|l2d|ul2d)$", "integer to float conversion (EABI)"),
+    (r"^__(add|sub|mul|div|neg)(s|d|t)f3$", "soft-float arithmetic"),
+    (r"^__(eq|ne|lt|le|gt|ge|unord|cmp)(s|d)f2$", "soft-float comparison"),
+    (r"^__(extendsfdf2|truncdfsf2|fix(uns)?(s|d)f(s|d|t)i|float(un)?(s|d|t)i(s|d)f)$",
+     "soft-float conversion"),
+    (r"^__(powi|mul|div)(s|d)(f2|c3)$", "soft-float library routine"),
+    (r"^(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|exp2|expm1|log|log2|log10|"
+     r"log1p|pow|sqrt|cbrt|hypot|fmod|remainder|floor|ceil|round|lround|trunc|frexp|ldexp|"
+     r"modf|fabs|copysign|nearbyint|rint|__ieee754_\w+)f?$", "floating-point libm function"),
 ]
 
 UNWIND_SECTIONS = (".ARM.exidx", ".ARM.extab", ".eh_frame", ".eh_frame_hdr",
@@ -284,6 +308,11 @@ def main():
     ap.add_argument("--ram-budget", type=int, required=True)
     ap.add_argument("--stack-budget", type=int, required=True)
     ap.add_argument("--callgraph-dir", action="append", default=[])
+    ap.add_argument("--forbid-soft-float", action="store_true",
+                    help="fail when a soft-float helper or a float libm function is linked")
+    ap.add_argument("--exception-frame-bytes", type=int, default=EXCEPTION_FRAME_BYTES,
+                    help="stack of one exception entry (104: Cortex-M4F with FPU state; "
+                         "32: Cortex-M3)")
     ap.add_argument("--report")
     a = ap.parse_args()
 
@@ -301,6 +330,8 @@ def main():
     if bad:
         failures.append("forbidden symbols linked: " + "; ".join(sorted(set(bad))))
     lines.append("  forbidden symbols (heap, exceptions, RTTI): " + ("FOUND" if bad else "none"))
+    soft_float = sorted({m for m, _ in syms
+                         for pattern, _ in SOFT_FLOAT_SYMBOLS if re.search(pattern, m)})
 
     secs = sections(a.readelf, a.image)
     map_file = os.path.splitext(a.image)[0] + ".map"
@@ -343,6 +374,24 @@ def main():
 
     ci_frames, ci_edges = read_callgraphs(a.callgraph_dir)
     dis_frames, dis_edges = disassembly_graph(a.objdump, a.image)
+    if a.forbid_soft_float:
+        # Who calls them: the place in the code to fix (helpers calling helpers left out).
+        callers = collections.defaultdict(set)
+        for caller, callees in dis_edges.items():
+            if caller not in soft_float:
+                for callee in callees & set(soft_float):
+                    callers[callee].add(demangle_short(caller))
+        if soft_float:
+            described = []
+            for helper in soft_float:
+                # Our functions first (the place to fix), library internals after.
+                who = sorted(callers.get(helper, ()), key=lambda n: (n.startswith("_"), n))
+                shown = ", ".join(who[:3]) + (f" and {len(who) - 3} more" if len(who) > 3 else "")
+                described.append(f"{helper}" + (f" (called from {shown})" if who else ""))
+            failures.append(f"soft-float helpers linked ({len(soft_float)}): " +
+                            "; ".join(described))
+        lines.append("  soft-float helpers and float libm functions: " +
+                     (f"FOUND ({len(soft_float)})" if soft_float else "none"))
     defined = {m for m, _ in syms}
     virtuals = virtual_functions(a.nm, a.image, secs)
     analysis = StackAnalysis(ci_frames, ci_edges, dis_frames, dis_edges, defined, virtuals)
@@ -350,13 +399,13 @@ def main():
     handlers = sorted(n for n in analysis.frames
                       if re.match(r"^auv_\w+_handler$", n) and n != "auv_reset_handler")
     isr = max((analysis.worst(h) for h in handlers), default=(0, ()))
-    total = main_bytes + isr[0] + EXCEPTION_FRAME_BYTES
+    total = main_bytes + isr[0] + a.exception_frame_bytes
     biggest_frame = max(((f, n) for n, f in analysis.frames.items() if analysis.source[n] == "su"),
                         default=(0, "-"))
     estimated = sorted({n for n in main_path + isr[1] if analysis.source.get(n) == "disasm"})
     lines.append(f"  stack:      {total:7d} B of {stack_reserved:7d} B reserved "
                  f"({pct(total, stack_reserved)}) = main path {main_bytes} B + interrupt "
-                 f"{isr[0]} B + exception frame {EXCEPTION_FRAME_BYTES} B")
+                 f"{isr[0]} B + exception frame {a.exception_frame_bytes} B")
     lines.append(f"  call depth: {len(main_path)} (worst path: " +
                  " -> ".join(demangle_short(n) for n in main_path) + ")")
     lines.append(f"  largest frame (-fstack-usage): {biggest_frame[0]} B in "

@@ -76,3 +76,9 @@ add_library(auv_core_fixed_autopilot STATIC fixed/fixed_core_autopilot.cpp
 target_include_directories(auv_core_fixed_autopilot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(auv_core_fixed_autopilot PUBLIC auv_core PRIVATE $<LINK_ONLY:auv_core_fx>)
 auv_firmware_target(auv_core_fixed_autopilot)
+
+# The fixed-point core's Cortex-M3 images and checks (cortex-m3 preset).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND AUV_FIXED_CORE_M3_IMAGES)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fixed/cortex_m3
+    ${CMAKE_BINARY_DIR}/tests/fixed/cortex_m3)
+endif()

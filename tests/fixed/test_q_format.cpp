@@ -209,3 +209,27 @@ TEST(QFormat, IntegersSaturate) {
   CHECK_EQUAL(kMaxRaw, SmallQ(1).raw());  // 1 is beyond +-0.5
   CHECK_EQUAL(7 << 8, LargeQ(std::size_t{7}).raw());
 }
+
+TEST(QFormat, SixtyFourByThirtyTwoDivisionMatchesTheNativeOne) {
+  using auv::core::fixed::divide_64_by_32;
+  std::mt19937_64 rng(10);
+  for (int i = 0; i < 1000000; ++i) {
+    // Divisors of every bit length (small ones and those with the top bit set included).
+    const int bits = 1 + static_cast<int>(rng() % 32);
+    auto d = static_cast<std::uint32_t>(rng() & ((std::uint64_t{1} << bits) - 1u));
+    if (d == 0) {
+      d = 1;
+    }
+    // A numerator whose quotient fits 32 bits: n < d 2^32.
+    const std::uint64_t n = rng() % ((static_cast<std::uint64_t>(d) << 32) | 0xFFFFFFFFu);
+    if ((n >> 32) >= d) {
+      continue;
+    }
+    const auto qr = divide_64_by_32(n, d);
+    CHECK_EQUAL(n / d, qr.quotient);
+    CHECK_EQUAL(n % d, qr.remainder);
+  }
+  const auto edge = divide_64_by_32(0xFFFFFFFEFFFFFFFFull, 0xFFFFFFFFu);
+  CHECK_EQUAL(0xFFFFFFFFu, edge.quotient);
+  CHECK_EQUAL(0xFFFFFFFEu, edge.remainder);
+}

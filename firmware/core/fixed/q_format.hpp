@@ -78,24 +78,63 @@ template <std::integral I>
   return shift >= 0 ? saturating_shift_left(value, shift) : saturate(round_shift(value, -shift));
 }
 
+/// Quotient and remainder of a 64-bit by a 32-bit unsigned division whose quotient fits
+/// 32 bits (n / 2^32 < d): two 32-bit hardware divisions on 16-bit digits, normalised so
+/// that each estimate is at most 2 too large (Knuth's algorithm D, base 2^16). Written out
+/// so that no 64-bit division helper of the C library is linked (__aeabi_uldivmod on ARM).
+struct Division32 {
+  std::uint32_t quotient;
+  std::uint32_t remainder;
+};
+[[nodiscard]] constexpr Division32 divide_64_by_32(std::uint64_t n, std::uint32_t d) {
+  const int s = __builtin_clz(d);  // d != 0; normalise so the top bit of d is set
+  const std::uint32_t v = d << s;
+  const std::uint64_t u = n << s;  // no bit is lost: n < d 2^32
+  const auto u_high = static_cast<std::uint32_t>(s == 0 ? n >> 32 : (n >> (32 - s)));
+  const auto u_low = static_cast<std::uint32_t>(u);
+  const std::uint32_t v1 = v >> 16;
+  const std::uint32_t v0 = v & 0xFFFFu;
+  // One 16-bit digit of the quotient from a 48-bit partial remainder (high 32 bits + digit).
+  auto digit = [v, v1, v0](std::uint32_t high, std::uint32_t next16) {
+    std::uint64_t q = high / v1;
+    std::uint64_t r = high - q * v1;
+    while (q > 0xFFFFu || q * v0 > ((r << 16) | next16)) {
+      --q;
+      r += v1;
+      if (r > 0xFFFFu) {
+        break;
+      }
+    }
+    const std::uint64_t partial = ((std::uint64_t{high} << 16) | next16) - q * v;
+    return Division32{static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(partial)};
+  };
+  const Division32 q1 = digit(u_high, u_low >> 16);
+  const Division32 q0 = digit(q1.remainder, u_low & 0xFFFFu);
+  return {(q1.quotient << 16) | q0.quotient, q0.remainder >> s};
+}
+
 /// numerator / denominator rounded to nearest (ties away from zero), saturated; a zero
-/// denominator gives the saturated value of the numerator's sign.
+/// denominator gives the saturated value of the numerator's sign. |denominator| < 2^32.
 [[nodiscard]] constexpr std::int32_t divide_rounded(std::int64_t numerator,
                                                     std::int64_t denominator) {
   if (denominator == 0) {
     return numerator > 0 ? kMaxRaw : (numerator < 0 ? kMinRaw : 0);
   }
   const bool negative = (numerator < 0) != (denominator < 0);
+  const std::int32_t saturated = negative ? kMinRaw : kMaxRaw;
   const std::uint64_t n = numerator < 0 ? 0u - static_cast<std::uint64_t>(numerator)
                                         : static_cast<std::uint64_t>(numerator);
-  const std::uint64_t d = denominator < 0 ? 0u - static_cast<std::uint64_t>(denominator)
-                                          : static_cast<std::uint64_t>(denominator);
-  std::uint64_t q = n / d;
-  if (n % d >= d - n % d) {  // remainder >= d / 2, without overflow
+  const auto d = static_cast<std::uint32_t>(denominator < 0 ? -denominator : denominator);
+  if ((n >> 32) >= d) {
+    return saturated;  // the quotient needs more than 32 bits
+  }
+  const Division32 qr = divide_64_by_32(n, d);
+  std::uint64_t q = qr.quotient;
+  if (qr.remainder >= d - qr.remainder) {  // remainder >= d / 2, without overflow
     ++q;
   }
   if (q > static_cast<std::uint64_t>(kMaxRaw)) {
-    return negative ? kMinRaw : kMaxRaw;
+    return saturated;
   }
   const auto magnitude = static_cast<std::int32_t>(q);
   return negative ? -magnitude : magnitude;

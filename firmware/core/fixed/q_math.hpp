@@ -156,19 +156,27 @@ template <int kFrac>
 }
 
 /// The angle wrapped into (-pi, pi] (pi: round(pi 2^kFrac) raw, the facade's kPi), the float
-/// facade's algorithm: fmod(x + pi, 2 pi), moved into (0, 2 pi], minus pi; the remainder is
-/// taken with 2 pi to 2^-(kFrac + 30), so a large angle keeps its accuracy.
+/// facade's algorithm: fmod(x + pi, 2 pi), moved into (0, 2 pi], minus pi. The remainder is
+/// taken against 2 pi to 2^-(kFrac + 30), so a large angle keeps its accuracy, and without a
+/// division: the turn count comes from a product with 1/(2 pi), corrected by one turn.
 template <int kFrac>
 [[nodiscard]] constexpr Q<kFrac> wrap_pi(Q<kFrac> x) {
   static_assert(kFrac <= 30, "2 pi is held in Q(kFrac + 30)");
   constexpr int kExtra = 30;
-  constexpr std::int64_t kPeriod =
+  constexpr auto kPeriod =
       static_cast<std::int64_t>(round_shift_unsigned(detail::kTwoPiQ61, 61 - kFrac - kExtra));
   constexpr auto kPiRaw = static_cast<std::int64_t>(
       round_shift_unsigned(detail::kTwoPiQ61, 61 - kFrac + 1));  // round(pi 2^kFrac)
-  std::int64_t w = ((std::int64_t{x.raw()} + kPiRaw) * (std::int64_t{1} << kExtra)) % kPeriod;
-  if (w <= 0) {
+  const std::int64_t shifted = std::int64_t{x.raw()} + kPiRaw;   // |.| < 2^31.01
+  const std::int64_t turns = (shifted * detail::kInverseTwoPiQ32) >> (kFrac + 32);  // floor
+  std::int64_t w = shifted * (std::int64_t{1} << kExtra) - turns * kPeriod;
+  if (w < 0) {
     w += kPeriod;
+  } else if (w >= kPeriod) {
+    w -= kPeriod;
+  }
+  if (w == 0) {
+    w = kPeriod;  // (0, 2 pi], as the float facade
   }
   std::int64_t r = round_shift(w, kExtra) - kPiRaw;
   // w in (0, 2 pi] rounds onto [-pi, pi + 1 LSB]: both ends are the angle pi.

@@ -14,10 +14,12 @@ std::int64_t mul_q30(std::int64_t a, std::int64_t b) {
   return round_shift(a * b, 30);
 }
 
-/// value / divisor rounded to nearest, ties away from zero (divisor > 0).
-std::int64_t div_small(std::int64_t value, std::int64_t divisor) {
-  const std::int64_t half = divisor / 2;
-  return value >= 0 ? (value + half) / divisor : -((-value + half) / divisor);
+/// value / divisor rounded to nearest, ties away from zero (|value| < 2^31, divisor > 0):
+/// a 32-bit division (the hardware's), not a 64-bit one (a library call on ARM).
+std::int64_t div_small(std::int64_t value, std::int32_t divisor) {
+  const auto v = static_cast<std::int32_t>(value);
+  const std::int32_t half = divisor / 2;
+  return v >= 0 ? (v + half) / divisor : -((-v + half) / divisor);
 }
 
 // 2^(j/8) in Q.31, j = 0..7: round(2^(j/8) 2^31).
@@ -42,10 +44,11 @@ std::uint32_t exp2_fraction_q30(std::uint32_t f_q32) {
   const std::uint64_t y_q32 = (rest_q32 * kLn2Q32 + (std::uint64_t{1} << 31)) >> 32;
   constexpr std::uint64_t kOne = std::uint64_t{1} << 32;
   // Horner on 1 + y (1 + y/2 (1 + y/3 (1 + y/4 (1 + y/5)))), all in Q.32.
-  std::uint64_t acc = kOne + (y_q32 + 2) / 5;
-  for (const std::uint64_t k : {4u, 3u, 2u, 1u}) {
-    const std::uint64_t term = (y_q32 * acc + (std::uint64_t{1} << 31)) >> 32;
-    acc = kOne + (term + k / 2) / k;
+  // Every term is below 2^29: 32-bit divisions.
+  std::uint64_t acc = kOne + (static_cast<std::uint32_t>(y_q32) + 2u) / 5u;
+  for (const std::uint32_t k : {4u, 3u, 2u, 1u}) {
+    const auto term = static_cast<std::uint32_t>((y_q32 * acc + (std::uint64_t{1} << 31)) >> 32);
+    acc = kOne + (term + k / 2u) / k;
   }
   // Table (Q.31, < 2^32) times e^y (Q.32 -> Q.30, < 2^31): < 2^63, then Q.61 -> Q.30.
   const std::uint64_t ey_q30 = (acc + 2) >> 2;
@@ -59,11 +62,11 @@ SinCos sincos_q30(std::int32_t r_q30) {
   // sin r = r (1 - r^2/(2 3) (1 - r^2/(4 5) (1 - r^2/(6 7) (1 - r^2/(8 9))))): to r^9 / 9!,
   // leaving r^11 / 11! < 2e-9 at pi/4. cos to r^10 / 10!, leaving < 2e-10.
   std::int64_t s = kOneQ30;
-  for (const std::int64_t d : {72, 42, 20, 6}) {
+  for (const std::int32_t d : {72, 42, 20, 6}) {
     s = kOneQ30 - div_small(mul_q30(r2, s), d);
   }
   std::int64_t c = kOneQ30;
-  for (const std::int64_t d : {90, 56, 30, 12, 2}) {
+  for (const std::int32_t d : {90, 56, 30, 12, 2}) {
     c = kOneQ30 - div_small(mul_q30(r2, c), d);
   }
   return {static_cast<std::int32_t>(mul_q30(r, s)), static_cast<std::int32_t>(c)};

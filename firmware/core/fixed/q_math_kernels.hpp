@@ -16,6 +16,7 @@ inline constexpr std::int64_t kHalfPiQ30 = 1686629713;             ///< round(pi
 inline constexpr std::int64_t kLog2eQ32 = 6196328019;              ///< round(log2(e) 2^32)
 inline constexpr std::int64_t kTwoOverPiQ32 = 2734261102;          ///< round(2/pi 2^32)
 inline constexpr std::uint64_t kTwoPiQ61 = 14488038916154245685u;  ///< round(2 pi 2^61)
+inline constexpr std::int64_t kInverseTwoPiQ32 = 683565276;        ///< round(2^32 / (2 pi))
 
 /// 2^f for f = f_q32 / 2^32 in [0, 1): a value in [2^30, 2^31) (Q.30).
 [[nodiscard]] std::uint32_t exp2_fraction_q30(std::uint32_t f_q32);

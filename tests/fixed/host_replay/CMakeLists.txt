@@ -1,0 +1,19 @@
+# The host twin of the fixed-point core's Cortex-M3 replay as a project of its own: the
+# cortex-m3 build (cross compiler throughout) builds it with the host compiler through
+# ExternalProject, from the same firmware/core sources (tests/fixed/cortex_m3).
+cmake_minimum_required(VERSION 3.25)
+project(auv_fixed_host_replay LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+set(AUV_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../../..)
+list(APPEND CMAKE_MODULE_PATH ${AUV_ROOT}/cmake)
+include(AuvFirmwareFlags)
+add_compile_options(-ffp-contract=off)  # as the main project (top-level CMakeLists.txt)
+set(PROJECT_SOURCE_DIR ${AUV_ROOT})  # firmware/core's include root
+add_subdirectory(${AUV_ROOT}/firmware/core ${CMAKE_BINARY_DIR}/core)
+
+add_executable(auv-fixed-replay ${AUV_ROOT}/tests/fixed/cortex_m3/fixed_replay_host.cpp)
+target_link_libraries(auv-fixed-replay PRIVATE auv_core_fx)
+target_include_directories(auv-fixed-replay PRIVATE ${AUV_ROOT})
