@@ -31,6 +31,7 @@ struct Options {
   bool quiet = false;
   std::string bus = "loopback";
   std::string tick = "sync";
+  std::string core = "float";
   double nav_cut_at_s = -1.0;
   double nav_cut_for_s = 1.0;
 };
@@ -66,6 +67,11 @@ int run(Options& o, CLI::App& cmd) {
     return fail("--nav-cut-for-s must be > 0", 2);
   if (o.tick == "realtime" && o.bus == "loopback")
     return fail("--tick realtime needs --bus with a CAN interface (auv-fw on the other side)", 2);
+  if (o.core == "fixed" && (o.bus != "loopback" || cmd.count("--nav-cut-at-s") > 0))
+    return fail(
+        "--core fixed flies the fixed-point core in this process, in the node's place: "
+        "no --bus, no --nav-cut-at-s (the node and auv-fw are built on the float core)",
+        2);
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(o.out, ec);
@@ -78,6 +84,7 @@ int run(Options& o, CLI::App& cmd) {
   mo.gains = o.gains == "paper" ? core::GainPreset::kPaper : core::GainPreset::kTuned;
   mo.bus = o.bus;
   mo.tick = o.tick == "realtime" ? TickSource::kRealtime : TickSource::kSync;
+  mo.core = o.core == "fixed" ? CoreKind::kFixed : CoreKind::kFloat;
   mo.nav_cut_at_s = cmd.count("--nav-cut-at-s") > 0 ? o.nav_cut_at_s : -1.0;
   mo.nav_cut_for_s = o.nav_cut_for_s;
 
@@ -122,6 +129,7 @@ int run(Options& o, CLI::App& cmd) {
   s.scenario = sc.name;
   s.controller = o.controller;
   s.gains = o.gains;
+  s.core = o.core;
   s.current_mps = sc.current.speed_mps;
   s.current_dir_deg = sc.current.direction_rad / kDeg;
   s.duration_s = sc.duration_s;
@@ -148,7 +156,8 @@ int run(Options& o, CLI::App& cmd) {
       std::cerr << "auv-sim mission: warning: " << problem << "\n";
   }
   if (!o.quiet) {
-    std::cout << sc.name << " [" << o.controller << ", " << o.gains << ", current "
+    std::cout << sc.name << " [" << o.controller << ", " << o.gains
+              << (o.core == "fixed" ? ", fixed-point core" : "") << ", current "
               << sc.current.speed_mps
               << " m/s]: " << (result.completed ? "completed" : "NOT completed")
               << " at t = " << result.end_time_s << " s; steady cross-track RMS "
@@ -199,6 +208,12 @@ std::function<int()> add_mission_command(CLI::App& app) {
                   "the wall clock, auv-fw on its own 10 Hz clock (needs --bus IFACE)")
       ->check(CLI::IsMember({"sync", "realtime"}))
       ->default_val("sync");
+  cmd->add_option("--core", o.core,
+                  "float: the vehicle build of the controller core, in the node (default); "
+                  "fixed: its fixed-point build (Q15.16, docs/fixed-point.md) in the node's "
+                  "place, fed and read at the wire's resolution")
+      ->check(CLI::IsMember({"float", "fixed"}))
+      ->default_val("float");
   cmd->add_option("--nav-cut-at-s", o.nav_cut_at_s,
                   "Stop sending navigation at this time [s] (the node's watchdog must go to "
                   "failsafe; the simulator commands RUN 1 s after navigation is back)");

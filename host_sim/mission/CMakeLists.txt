@@ -1,11 +1,13 @@
 # Missions: scenarios (TOML), the mission loop over CAN (the node in this process over the
-# loopback bus, or auv-fw over SocketCAN), metrics.
+# loopback bus, or auv-fw over SocketCAN), the fixed-point core in the node's place
+# (--core fixed), metrics.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_library(auv_mission STATIC scenario.cpp mission_runner.cpp metrics.cpp mission_output.cpp
-  track_compare.cpp can_bridge.cpp in_process_firmware.cpp)
+  track_compare.cpp can_bridge.cpp in_process_firmware.cpp fixed_core_mission.cpp)
 target_include_directories(auv_mission PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(auv_mission PUBLIC auv_plant auv_core auv_node auv_hal_loopback auv_hal_linux
+target_link_libraries(auv_mission PUBLIC auv_plant auv_core auv_core_fixed_autopilot auv_node
+  auv_hal_loopback auv_hal_linux
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(auv_mission PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
 target_compile_definitions(auv_mission PUBLIC

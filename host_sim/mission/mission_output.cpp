@@ -127,6 +127,7 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
   j["scenario"] = s.scenario;
   j["controller"] = s.controller;
   j["gains"] = s.gains;
+  j["core"] = s.core;
   j["current_mps"] = s.current_mps;
   j["current_dir_deg"] = s.current_dir_deg;
   j["duration_s"] = s.result.end_time_s;

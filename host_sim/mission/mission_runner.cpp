@@ -9,6 +9,7 @@
 #include "firmware/node/path_store.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
+#include "host_sim/mission/fixed_core_mission.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 
 namespace auv::sim {
@@ -211,6 +212,9 @@ class Operator {
 
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick) {
+  if (options.core == CoreKind::kFixed) {
+    return run_fixed_core_mission(scenario, options, on_tick);
+  }
   if (options.bus == "loopback") {
     InProcessFirmware firmware;
     return run_mission_on(firmware, &firmware.node(), scenario, options, on_tick);

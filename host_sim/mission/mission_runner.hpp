@@ -22,12 +22,19 @@ enum class TickSource {
   kRealtime,  ///< wall clock: NAV every 100 ms, the latest ACT_COMMAND applied (needs auv-fw)
 };
 
+/// Which build of the controller core flies (docs/fixed-point.md).
+enum class CoreKind {
+  kFloat,  ///< the vehicle build, in the node, over CAN
+  kFixed,  ///< the fixed-point build in the node's place (fixed_core_mission.hpp)
+};
+
 struct MissionOptions {
   core::ControllerKind controller = core::ControllerKind::kAdaptive;
   core::GainPreset gains = core::GainPreset::kTuned;
   double step_s = 0.01;          ///< plant RK4 step
   std::string bus = "loopback";  ///< "loopback" or a SocketCAN interface (vcan0, can0)
   TickSource tick = TickSource::kSync;
+  CoreKind core = CoreKind::kFloat;
   double nav_cut_at_s = -1.0;  ///< from this time no NAV frames go out (< 0: never) ...
   double nav_cut_for_s = 1.0;  ///< ... for this long
   /// The operator's reaction: RUN this long after navigation is back and the node reports
