@@ -16,3 +16,9 @@ auv_add_unit_test(NAME fixed_math_tests SOURCES test_q_format.cpp test_q_math.cp
 auv_add_unit_test(NAME fixed_core_tests SOURCES test_fixed_core.cpp
   LIBS auv_core_fixed_autopilot auv_core)
 target_compile_definitions(fixed_core_tests PRIVATE AUV_FIXED_NAV_LOG="${AUV_FIXED_NAV_LOG}")
+
+# Instructions per fixed-point autopilot step (callgrind_fixed.sh, beside the float one of
+# tests/bench; never in CTest).
+add_executable(fixed_instructions fixed_instructions.cpp)
+target_link_libraries(fixed_instructions PRIVATE auv_core_fx)
+target_include_directories(fixed_instructions PRIVATE ${PROJECT_SOURCE_DIR})

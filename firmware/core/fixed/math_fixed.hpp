@@ -14,35 +14,18 @@ namespace auv::core::inline AUV_CORE_VARIANT::math {
 inline constexpr Real kPi = R(3.14159265358979323846);
 inline constexpr Real kTwoPi = R(6.28318530717958647692);
 
-inline Real sin(Real x) {
-  return fixed::sin(x);
-}
-inline Real cos(Real x) {
-  return fixed::cos(x);
-}
-inline Real atan(Real x) {
-  return fixed::atan(x);
-}
-inline Real atan2(Real y, Real x) {
-  return fixed::atan2(y, x);
-}
-inline Real sqrt(Real x) {
-  return fixed::sqrt(x);
-}
+// Out of line (math.cpp): one copy of each in the image, not one per call site.
+Real sin(Real x);
+Real cos(Real x);
+Real atan(Real x);
+Real atan2(Real y, Real x);
+Real sqrt(Real x);
 /// sqrt of a LargeReal quantity (rpm^2 up to 8e6) as a Real (rpm).
-inline Real sqrt(LargeReal x) {
-  return fixed::sqrt_to<Real::kFractionBits>(x);
-}
+Real sqrt(LargeReal x);
 /// sqrt of a FineReal quantity (|W|^2) as a Real (|W|).
-inline Real sqrt(FineReal x) {
-  return fixed::sqrt_to<Real::kFractionBits>(x);
-}
-inline Real exp(Real x) {
-  return fixed::exp(x);
-}
-inline Real hypot(Real a, Real b) {
-  return fixed::hypot(a, b);
-}
+Real sqrt(FineReal x);
+Real exp(Real x);
+Real hypot(Real a, Real b);
 
 template <int kFrac>
 constexpr fixed::Q<kFrac> abs(fixed::Q<kFrac> x) {
@@ -78,9 +61,7 @@ constexpr Real sign(Real x) {
 }
 
 /// Wraps an angle [rad] into (-pi, pi].
-constexpr Real wrap_pi(Real angle_rad) {
-  return fixed::wrap_pi(angle_rad);
-}
+Real wrap_pi(Real angle_rad);
 
 /// a / b, or `fallback` when |b| < `tiny` (the guarded division of the laws).
 constexpr Real safe_div(Real a, Real b, Real tiny, Real fallback) {

@@ -115,8 +115,9 @@ struct Division32 {
 
 /// numerator / denominator rounded to nearest (ties away from zero), saturated; a zero
 /// denominator gives the saturated value of the numerator's sign. |denominator| < 2^32.
-[[nodiscard]] constexpr std::int32_t divide_rounded(std::int64_t numerator,
-                                                    std::int64_t denominator) {
+// Out of line: the division sites of the laws share one copy (flash on the target).
+[[nodiscard, gnu::noinline]] constexpr std::int32_t divide_rounded(std::int64_t numerator,
+                                                                   std::int64_t denominator) {
   if (denominator == 0) {
     return numerator > 0 ? kMaxRaw : (numerator < 0 ? kMinRaw : 0);
   }
@@ -128,7 +129,12 @@ struct Division32 {
   if ((n >> 32) >= d) {
     return saturated;  // the quotient needs more than 32 bits
   }
+#if __SIZEOF_POINTER__ >= 8
+  // A 64-bit target divides 64 bits in one instruction; the same exact quotient.
+  const Division32 qr{static_cast<std::uint32_t>(n / d), static_cast<std::uint32_t>(n % d)};
+#else
   const Division32 qr = divide_64_by_32(n, d);
+#endif
   std::uint64_t q = qr.quotient;
   if (qr.remainder >= d - qr.remainder) {  // remainder >= d / 2, without overflow
     ++q;

@@ -25,7 +25,9 @@ std::int64_t div_small(std::int64_t value, std::int32_t divisor) {
 // 2^(j/8) in Q.31, j = 0..7: round(2^(j/8) 2^31).
 constexpr std::uint32_t kExp2EighthsQ31[8] = {2147483648u, 2341847524u, 2553802834u, 2784941738u,
                                               3037000500u, 3311872529u, 3611622603u, 3938502376u};
-constexpr std::uint64_t kLn2Q32 = 2977044472u;  // round(ln 2 2^32)
+// (ln 2)^k / k! in Q.32, k = 0..5: the series of 2^s = e^(s ln 2).
+constexpr std::uint64_t kExp2SeriesQ32[6] = {4294967296u, 2977044472u, 1031764991u,
+                                             238388332u,  41309550u,   5726720u};
 
 // 1 / (2k + 1) in Q.30, k = 0..6: the odd series of atan.
 constexpr std::int64_t kAtanSeriesQ30[7] = {1073741824, 357913941, 214748365, 153391689,
@@ -37,22 +39,19 @@ constexpr std::int64_t kPiOver6Q30 = 562209904;      // round(pi/6 2^30)
 }  // namespace
 
 std::uint32_t exp2_fraction_q30(std::uint32_t f_q32) {
-  // 2^f = 2^(j/8) e^y, j the top three bits of f, y = (rest of f) ln 2 < ln(2) / 8 = 0.087:
-  // the Taylor series to y^5 leaves y^6 / 720 < 6e-10 (below 2^-30).
+  // 2^f = 2^(j/8) 2^s, j the top three bits of f, s the rest (< 1/8): 2^s = e^(s ln 2) by
+  // its Taylor series to (s ln 2)^5 / 5!, leaving (s ln 2)^6 / 720 < 6e-10 (below 2^-30),
+  // evaluated by Horner in s with the coefficients (ln 2)^k / k! in Q.32: no division.
   const std::uint32_t j = f_q32 >> 29;
-  const std::uint64_t rest_q32 = f_q32 & 0x1FFFFFFFu;
-  const std::uint64_t y_q32 = (rest_q32 * kLn2Q32 + (std::uint64_t{1} << 31)) >> 32;
-  constexpr std::uint64_t kOne = std::uint64_t{1} << 32;
-  // Horner on 1 + y (1 + y/2 (1 + y/3 (1 + y/4 (1 + y/5)))), all in Q.32.
-  // Every term is below 2^29: 32-bit divisions.
-  std::uint64_t acc = kOne + (static_cast<std::uint32_t>(y_q32) + 2u) / 5u;
-  for (const std::uint32_t k : {4u, 3u, 2u, 1u}) {
-    const auto term = static_cast<std::uint32_t>((y_q32 * acc + (std::uint64_t{1} << 31)) >> 32);
-    acc = kOne + (term + k / 2u) / k;
+  const std::uint64_t s_q32 = f_q32 & 0x1FFFFFFFu;
+  constexpr std::uint64_t kHalf = std::uint64_t{1} << 31;
+  std::uint64_t p = kExp2SeriesQ32[5];
+  for (int k = 4; k >= 1; --k) {
+    p = kExp2SeriesQ32[k] + ((s_q32 * p + kHalf) >> 32);  // s p < 2^61
   }
-  // Table (Q.31, < 2^32) times e^y (Q.32 -> Q.30, < 2^31): < 2^63, then Q.61 -> Q.30.
-  const std::uint64_t ey_q30 = (acc + 2) >> 2;
-  const std::uint64_t product = std::uint64_t{kExp2EighthsQ31[j]} * ey_q30;
+  const std::uint64_t two_s_q30 = ((std::uint64_t{1} << 32) + ((s_q32 * p + kHalf) >> 32) + 2) >> 2;
+  // Table (Q.31, < 2^32) times 2^s (Q.30, < 2^30.13): < 2^63, then Q.61 -> Q.30.
+  const std::uint64_t product = std::uint64_t{kExp2EighthsQ31[j]} * two_s_q30;
   return static_cast<std::uint32_t>((product + (std::uint64_t{1} << 30)) >> 31);
 }
 

@@ -89,3 +89,14 @@ if(CMAKE_TESTING_ENABLED)
       -P ${expect_failure})
   set_tests_properties(m3_build_fails_on_float_core PROPERTIES RESOURCE_LOCK build_tree)
 endif()
+
+# Instructions per autopilot step on the Cortex-M3 (step_bench_main.cpp under QEMU -icount,
+# m3_bench.sh; docs/fixed-point.md): the fixed-point core, and the float core in soft float
+# for comparison (a measurement only: it is the image the check rejects).
+auv_m3_image(auv_fixed_bench_m3 SOURCES step_bench_main.cpp
+  $<TARGET_OBJECTS:auv_m3_semihosting> LIBS auv_core_fx)
+auv_check_firmware_image(auv_fixed_bench_m3 ${AUV_M3_CHECK_ARGS}
+  CALLGRAPH_TARGETS auv_fixed_bench_m3 auv_m3_startup auv_m3_semihosting auv_core_fx_math
+                    auv_core_fx_guidance auv_core_fx_control auv_core_fx_autopilot auv_core_fixed)
+auv_m3_image(auv_float_bench_m3 SOURCES step_bench_main.cpp
+  $<TARGET_OBJECTS:auv_m3_semihosting> LIBS auv_core)

@@ -16,6 +16,7 @@
 #include "firmware/core/fixed/boundary.hpp"
 #include "firmware/core/fixed/q_convert.hpp"
 #include "firmware/core/guidance/paper_mission.hpp"
+#include "tests/fixed/cortex_m3/replay_io.hpp"
 
 #if !defined(AUV_CORE_FIXED)
 #error "the fixed-point replay is compiled against the fixed-point core"
@@ -23,26 +24,7 @@
 
 namespace auv::fixed_replay {
 
-inline constexpr std::size_t kHeaderBytes = 16;
-inline constexpr std::size_t kRecordBytes = 16 * 4 + 4;
 inline constexpr int kCases = 3;
-
-inline std::uint32_t load_u32(std::span<const std::uint8_t> b, std::size_t at) {
-  return static_cast<std::uint32_t>(b[at]) | (static_cast<std::uint32_t>(b[at + 1]) << 8) |
-         (static_cast<std::uint32_t>(b[at + 2]) << 16) |
-         (static_cast<std::uint32_t>(b[at + 3]) << 24);
-}
-
-/// Record count of a log header; -1 when the magic "AUVNAV01" or the record size is wrong.
-inline std::int64_t record_count(std::span<const std::uint8_t, kHeaderBytes> h) {
-  constexpr char kMagic[8] = {'A', 'U', 'V', 'N', 'A', 'V', '0', '1'};
-  for (std::size_t i = 0; i < 8; ++i) {
-    if (h[i] != static_cast<std::uint8_t>(kMagic[i])) {
-      return -1;
-    }
-  }
-  return load_u32(h, 12) == kRecordBytes ? std::int64_t{load_u32(h, 8)} : -1;
-}
 
 /// One record as a fixed-point NavSample: every float converted from its bit pattern.
 inline core::NavSample decode(std::span<const std::uint8_t, kRecordBytes> r) {
@@ -68,40 +50,6 @@ inline core::NavSample decode(std::span<const std::uint8_t, kRecordBytes> r) {
   return spiral.error == core::guidance::PathError::kOk &&
          autopilot.set_path({&spiral.segment, 1}) == core::AutopilotError::kOk;
 }
-
-/// A line of text in a fixed buffer (no heap, no printf).
-class Line {
- public:
-  void text(const char* s) {
-    while (*s != '\0' && n_ + 1 < buffer_.size()) {
-      buffer_[n_++] = *s++;
-    }
-    buffer_[n_] = '\0';
-  }
-  void integer(std::int64_t v) {
-    std::array<char, 24> digits{};
-    std::size_t k = 0;
-    const bool negative = v < 0;
-    auto u = negative ? 0u - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
-    do {
-      digits[k++] = static_cast<char>('0' + u % 10u);
-      u /= 10u;
-    } while (u != 0u);
-    if (negative) {
-      digits[k++] = '-';
-    }
-    char out[24] = {};
-    for (std::size_t i = 0; i < k; ++i) {
-      out[i] = digits[k - 1 - i];
-    }
-    text(out);
-  }
-  [[nodiscard]] const char* c_str() const { return buffer_.data(); }
-
- private:
-  std::array<char, 96> buffer_{};
-  std::size_t n_ = 0;
-};
 
 inline void format(Line& line, int which, std::uint32_t tick, const core::AutopilotOutput& out) {
   line.integer(which);
