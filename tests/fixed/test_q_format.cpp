@@ -2,10 +2,12 @@
 // reference, saturation at the range limits (never a wrap), division by zero, conversions
 // between the three formats of the core.
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <random>
 
 #include "firmware/core/fixed/formats.hpp"
+#include "firmware/core/fixed/q_convert.hpp"
 #include "firmware/core/fixed/q_format.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
@@ -232,4 +234,28 @@ TEST(QFormat, SixtyFourByThirtyTwoDivisionMatchesTheNativeOne) {
   const auto edge = divide_64_by_32(0xFFFFFFFEFFFFFFFFull, 0xFFFFFFFFu);
   CHECK_EQUAL(0xFFFFFFFFu, edge.quotient);
   CHECK_EQUAL(0xFFFFFFFEu, edge.remainder);
+}
+
+TEST(QFormat, FloatsConvertFromTheirBitsRoundedToNearestAndSaturated) {
+  using auv::core::fixed::from_float;
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 1000000; ++i) {
+    // Floats of every exponent the formats can see, both signs.
+    const auto bits = static_cast<std::uint32_t>(rng());
+    float f = 0.0f;
+    std::memcpy(&f, &bits, sizeof f);
+    if (!std::isfinite(f)) {
+      continue;
+    }
+    CHECK_EQUAL(RealQ::from_double(f).raw(), from_float<RealQ>(f).raw());
+    CHECK_EQUAL(SmallQ::from_double(f).raw(), from_float<SmallQ>(f).raw());
+    CHECK_EQUAL(LargeQ::from_double(f).raw(), from_float<LargeQ>(f).raw());
+  }
+  CHECK_EQUAL(0, from_float<RealQ>(std::nanf("")).raw());  // the boundary marks it invalid
+  CHECK_EQUAL(kMaxRaw, from_float<RealQ>(INFINITY).raw());
+  CHECK_EQUAL(kMinRaw, from_float<RealQ>(-INFINITY).raw());
+  CHECK_EQUAL(kMaxRaw, from_float<RealQ>(1e30f).raw());
+  CHECK_EQUAL(0, from_float<RealQ>(1e-30f).raw());
+  CHECK_EQUAL(1, from_float<RealQ>(0.5f / 65536.0f).raw());  // a tie: away from zero
+  CHECK_EQUAL(-1, from_float<RealQ>(-0.5f / 65536.0f).raw());
 }
