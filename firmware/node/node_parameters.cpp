@@ -106,8 +106,7 @@ core::AutopilotConfig make_autopilot_config(const NodeParameters& p) {
   c.guidance.los.lookahead_factor = p.lookahead_factor;
   c.guidance.los.integral_enabled = p.ilos;
   if (p.propeller == PropellerKind::kStock) {
-    c.propellers = core::control::PropellerMapConfig::nps_auv2_stock();
-    c.limits.rpm_limit = c.propellers.rpm_max;
+    c.use_propellers(core::control::PropellerMapConfig::nps_auv2_stock());
   }
   return c;
 }

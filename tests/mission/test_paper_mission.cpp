@@ -29,10 +29,13 @@ struct Flown {
   std::string log;
 };
 
-Flown fly(auv::core::ControllerKind controller, auv::core::GainPreset gains, double current_mps) {
+Flown fly(auv::core::ControllerKind controller, auv::core::GainPreset gains, double current_mps,
+          const char* propeller = "paper", double surge_mps = 1.8) {
   ScenarioResult loaded = load_scenario("paper-spiral", AUV_SCENARIO_DIR);
   CHECK_TRUE(loaded.ok);
   Scenario& s = loaded.scenario;
+  s.propeller = propeller;
+  s.surge_ref_mps = surge_mps;
   s.current.speed_mps = current_mps;
   s.current.direction_rad = std::numbers::pi / 2.0;
   MissionOptions o;
@@ -94,6 +97,17 @@ TEST(PaperMission, LockstepRunIsBitReproducible) {
   const Flown b = fly(auv::core::ControllerKind::kAdaptive, auv::core::GainPreset::kTuned, 0.25);
   CHECK(a.log.size() > 100000);
   CHECK_TRUE(a.log == b.log);
+}
+
+TEST(PaperMission, StockPropellersFlyThroughTheNode) {
+  // The published 1500 rpm limit (1.885 m/s top speed): 1.5 m/s leaves thrust for the turn.
+  // The node must hand the speed laws the stock thrust limits, or the autopilot refuses
+  // its configuration and the mission never starts.
+  const Flown f =
+      fly(auv::core::ControllerKind::kAdaptive, auv::core::GainPreset::kTuned, 0.0, "stock", 1.5);
+  CHECK_TRUE(f.result.configured);
+  CHECK_TRUE(f.result.completed);
+  CHECK(f.steady.cross_track_rms_m <= 0.5);
 }
 
 TEST(PaperMission, PaperGainsAndBaselineAlsoCompleteThePath) {
