@@ -38,7 +38,8 @@ void BM_OpenLoop300s(benchmark::State& state) {
   spec.current.direction_rad = std::numbers::pi / 2.0;
   for (auto _ : state) {
     double sink = 0.0;
-    const ManeuverResult r = run_maneuver(spec, [&](const PlantState& st, bool) { sink += st.eta(0); });
+    const ManeuverResult r =
+        run_maneuver(spec, [&](const PlantState& st, bool) { sink += st.eta(0); });
     benchmark::DoNotOptimize(sink);
     benchmark::DoNotOptimize(r);
   }
