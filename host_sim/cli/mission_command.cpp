@@ -160,9 +160,14 @@ int run(Options& o, CLI::App& cmd) {
               << (o.core == "fixed" ? ", fixed-point core" : "") << ", current "
               << sc.current.speed_mps
               << " m/s]: " << (result.completed ? "completed" : "NOT completed")
-              << " at t = " << result.end_time_s << " s; steady cross-track RMS "
-              << s.steady.cross_track_rms_m << " m, depth RMS " << s.steady.depth_rms_m
-              << " m, speed RMS " << s.steady.speed_rms_mps << " m/s -> " << o.out << "/\n";
+              << " at t = " << result.end_time_s << " s; ";
+    if (s.steady.samples == 0) {
+      std::cout << "no steady samples (the run ended before t = " << sc.steady_from_s << " s)";
+    } else {
+      std::cout << "steady cross-track RMS " << s.steady.cross_track_rms_m << " m, depth RMS "
+                << s.steady.depth_rms_m << " m, speed RMS " << s.steady.speed_rms_mps << " m/s";
+    }
+    std::cout << " -> " << o.out << "/\n";
   }
   return result.completed ? 0 : 3;
 }

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace auv::sim::cli {
 namespace {
@@ -32,15 +33,31 @@ int run(const Options& o) {
     try {
       in >> j;
       const auto& m = j.at(o.block);
-      std::printf(
-          "| %s | %s | %.2f | %s | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.1f %% | %.1f %% |\n",
-          j.at("controller").get<std::string>().c_str(), j.at("gains").get<std::string>().c_str(),
-          j.at("current_mps").get<double>(), j.at("completed").get<bool>() ? "yes" : "NO",
-          m.at("cross_track_rms_m").get<double>(), m.at("cross_track_max_m").get<double>(),
-          m.at("depth_rms_m").get<double>(), m.at("depth_max_m").get<double>(),
-          m.at("speed_rms_mps").get<double>(), m.at("speed_max_mps").get<double>(),
-          100.0 * m.at("rudder_saturated_fraction").get<double>(),
-          100.0 * m.at("stern_saturated_fraction").get<double>());
+      // A run that ended before the steady window has null metrics: shown as n/a.
+      const auto pair = [&](const char* rms, const char* max) {
+        if (m.at(rms).is_null())
+          return std::string("n/a");
+        char cell[64];
+        std::snprintf(cell, sizeof cell, "%.3f / %.3f", m.at(rms).get<double>(),
+                      m.at(max).get<double>());
+        return std::string(cell);
+      };
+      const auto percent = [&](const char* key) {
+        if (m.at(key).is_null())
+          return std::string("n/a");
+        char cell[32];
+        std::snprintf(cell, sizeof cell, "%.1f %%", 100.0 * m.at(key).get<double>());
+        return std::string(cell);
+      };
+      std::printf("| %s | %s | %.2f | %s | %s | %s | %s | %s | %s |\n",
+                  j.at("controller").get<std::string>().c_str(),
+                  j.at("gains").get<std::string>().c_str(), j.at("current_mps").get<double>(),
+                  j.at("completed").get<bool>() ? "yes" : "NO",
+                  pair("cross_track_rms_m", "cross_track_max_m").c_str(),
+                  pair("depth_rms_m", "depth_max_m").c_str(),
+                  pair("speed_rms_mps", "speed_max_mps").c_str(),
+                  percent("rudder_saturated_fraction").c_str(),
+                  percent("stern_saturated_fraction").c_str());
     } catch (const nlohmann::json::exception& e) {
       std::cerr << "auv-sim report: " << file.string() << ": " << e.what() << "\n";
       return 2;

@@ -1,11 +1,16 @@
 // Mission output: CSV rows, path samples, JSON summary, plots.
 #include "host_sim/mission/mission_output.hpp"
 
+#include <spawn.h>
+#include <sys/wait.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
+
+extern char** environ;
 
 namespace auv::sim {
 
@@ -24,9 +29,9 @@ void write_log_row(std::ostream& os, const MissionTick& k) {
   char line[1200];
   std::snprintf(line, sizeof line,
                 "%.1f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,"
-                "%.7g,%.7g,%.7g,%.7g,%.9g,%.9g,%.9g,%.9g,"
-                "%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,"
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
                 "%d,%d,%d,%d,%d\n",
                 k.time_s, s.eta(0), s.eta(1), s.eta(2), s.eta(3), s.eta(4), s.eta(5), s.nu(0),
                 s.nu(1), s.nu(2), s.nu(3), s.nu(4), s.nu(5), k.surge_rel_mps, k.current_ned(0),
@@ -107,9 +112,19 @@ void write_path_samples(std::ostream& os, const std::vector<core::guidance::Path
 }
 
 namespace {
+// An empty window (a run shorter than steady_from_s) has no metrics: null, not a
+// perfect-looking 0.
 nlohmann::ordered_json metrics_json(const ErrorMetrics& m) {
   nlohmann::ordered_json j;
   j["samples"] = m.samples;
+  if (m.samples == 0) {
+    for (const char* key :
+         {"cross_track_rms_m", "cross_track_max_m", "depth_rms_m", "depth_max_m", "speed_rms_mps",
+          "speed_max_mps", "rudder_saturated_fraction", "stern_saturated_fraction"}) {
+      j[key] = nullptr;
+    }
+    return j;
+  }
   j["cross_track_rms_m"] = m.cross_track_rms_m;
   j["cross_track_max_m"] = m.cross_track_max_m;
   j["depth_rms_m"] = m.depth_rms_m;
@@ -130,12 +145,14 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
   j["core"] = s.core;
   j["current_mps"] = s.current_mps;
   j["current_dir_deg"] = s.current_dir_deg;
-  j["duration_s"] = s.result.end_time_s;
+  // Times are whole ticks: print them as such (k * 0.1 accumulates representation error).
+  const auto tick_time = [](double t_s) { return std::round(t_s * 10.0) / 10.0; };
+  j["duration_s"] = tick_time(s.result.end_time_s);
   j["max_duration_s"] = s.duration_s;
   j["completed"] = s.result.completed;
   j["surfaced"] = s.result.surfaced;
   if (s.result.surfaced)
-    j["first_surfaced_time_s"] = s.result.first_surfaced_time_s;
+    j["first_surfaced_time_s"] = std::round(s.result.first_surfaced_time_s * 100.0) / 100.0;
   j["ticks"] = s.result.ticks;
   j["steady_from_s"] = s.steady_from_s;
   j["steady"] = metrics_json(s.steady);
@@ -143,17 +160,48 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
   os << j.dump(2) << "\n";
 }
 
+namespace {
+
+// Runs a program with its arguments, without a shell (no quoting, no injection); returns
+// its exit status, or -1 when it could not be started.
+int run_program(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
+    return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0)
+    return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A gnuplot single-quoted string: a quote is written twice.
+std::string gnuplot_quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) {
+    out += c;
+    if (c == '\'')
+      out += '\'';
+  }
+  return out + "'";
+}
+
+}  // namespace
+
 std::string make_mission_plots(const std::string& dir, const std::string& title) {
   const char* env = std::getenv("AUV_PLOT_DIR");
   const std::string script = std::string(env != nullptr ? env : AUV_PLOT_DIR) + "/mission.gp";
   if (!std::filesystem::exists(script))
     return "plot script " + script + " not found";
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  const std::string setup = "dir=" + gnuplot_quoted(dir) + "; name=" + gnuplot_quoted(title);
+  const int status = run_program({"gnuplot", "-e", setup, script});
+  if (status == -1)
     return "gnuplot is not installed (apt-get install gnuplot-nox); no plots written";
-  }
-  const std::string cmd = "gnuplot -e \"dir='" + dir + "'; name='" + title + "'\" '" + script + "'";
-  if (std::system(cmd.c_str()) != 0)
-    return "gnuplot failed: " + cmd;
+  if (status != 0)
+    return "gnuplot failed on " + script + " for " + dir;
   return "";
 }
 
