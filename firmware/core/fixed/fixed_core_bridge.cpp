@@ -40,6 +40,8 @@ Real real(float v) {
 }  // namespace
 
 void fixed_construct(FixedAutopilotStorage& storage) {
+  // Placement new into the caller's storage: it constructs, it allocates nothing (the
+  // image checks fail the build if operator new is linked).
   new (storage.bytes) Autopilot();
 }
 
