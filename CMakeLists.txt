@@ -20,11 +20,14 @@ option(AUV_BUILD_HOST "Build the host simulator, tests and benchmarks" ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(AuvFirmwareFlags)
 
+# Testing is on in every build: the bare-metal build's image checks and QEMU replays are
+# CTest tests too.
+enable_testing()
+
 add_subdirectory(firmware)
 add_subdirectory(hal)
 
 if(AUV_BUILD_HOST)
-  enable_testing()
   add_subdirectory(host_sim)
   add_subdirectory(tests)
 endif()
