@@ -99,12 +99,14 @@ int run(Options& o, CLI::App& cmd) {
   AtomicFile node_log((fs::path(o.out) / "node.csv").string());
   node_log.stream() << node_log_header();
   MetricsAccumulator steady(sc.steady_from_s), full(0.0);
+  MetricsAccumulator belief(sc.steady_from_s, ErrorSource::kBelief);
   int next_progress_s = 60;
   const MissionResult result = run_mission(sc, mo, [&](const MissionTick& tick) {
     write_log_row(log.stream(), tick);
     write_node_row(node_log.stream(), tick);
     steady.add(tick);
     full.add(tick);
+    belief.add(tick);
     if (!o.quiet && tick.time_s >= next_progress_s) {
       std::cerr << "  t = " << next_progress_s << " s, progress "
                 << static_cast<int>(tick.autopilot.telemetry.progress_m) << " m\r" << std::flush;
@@ -137,6 +139,8 @@ int run(Options& o, CLI::App& cmd) {
   s.result = result;
   s.steady = steady.result();
   s.full = full.result();
+  s.belief_steady = belief.result();
+  s.world = sc;
   AtomicFile summary((fs::path(o.out) / "summary.json").string());
   write_summary_json(summary.stream(), s);
   if (!summary.commit())

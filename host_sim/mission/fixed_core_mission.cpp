@@ -9,6 +9,7 @@
 #include "firmware/node/telemetry_frames.hpp"
 #include "firmware/protocol/codec.hpp"
 #include "host_sim/mission/can_bridge.hpp"
+#include "host_sim/mission/simulated_world.hpp"
 
 namespace auv::sim {
 namespace {
@@ -82,54 +83,52 @@ MissionResult run_fixed_core_mission(const Scenario& scenario, const MissionOpti
   }
   result.configured = true;
 
-  PlantConfig plant_config;
-  plant_config.step_s = options.step_s;
-  plant_config.limits.prop_limit_rpm =
-      scenario.propeller == "stock" ? kStockPropLimitRpm : kPaperPropLimitRpm;
-  Plant plant(plant_config);
-  PlantState start;
-  start.eta << scenario.start_north_m, scenario.start_east_m, scenario.start_depth_m, 0.0, 0.0,
-      scenario.start_heading_rad;
-  start.nu(0) = scenario.start_surge_mps;
-  plant.reset(start);
-  OceanCurrent current(scenario.current);
+  SimulatedWorld world(scenario, options.step_s);
+  result.path_length_m = world.track().length_m();
 
-  const int steps_per_tick = static_cast<int>(std::lround(kPeriodS / options.step_s));
   const int max_ticks = static_cast<int>(std::lround(scenario.duration_s / kPeriodS));
+  core::AutopilotOutput last_output{};
   for (int k = 0; k <= max_ticks; ++k) {
+    const WorldSample w = world.sample(k);
     MissionTick tick;
-    tick.time_s = k * kPeriodS;
-    tick.truth = plant.state();
-    tick.truth.time_s = tick.time_s;
-    tick.current_ned = current.velocity_ned();
-    tick.surge_rel_mps = relative_velocity(tick.truth, tick.current_ned)(0);
-    tick.nav = CanBridge::as_received(navigation_from_truth(tick.truth, tick.current_ned));
-    tick.autopilot = as_decoded(autopilot.step(tick.nav));
+    tick.time_s = w.time_s;
+    tick.truth = w.truth;
+    tick.current_ned = w.current_ned;
+    tick.surge_rel_mps = w.surge_rel_mps;
+    tick.track = w.track;
+    // A dropped tick: the core does not step and the last command holds, as in the node.
+    tick.nav_sent = w.nav_available || k == 0;
+    tick.nav = CanBridge::as_received(w.nav);
+    if (tick.nav_sent) {
+      last_output = as_decoded(autopilot.step(tick.nav));
+    }
+    tick.autopilot = last_output;
     auto& t = tick.autopilot.telemetry;
     t.heading_error_rad = core::math::wrap_pi(tick.nav.yaw_rad - t.heading_ref_rad);
     tick.node.mode = p::NodeMode::Run;  // no node: the core itself, always running
-    tick.surfaced = plant.surfaced();
+    tick.surfaced = world.plant().surfaced();
     on_tick(tick);
     ++result.ticks;
     result.end_time_s = tick.time_s;
-    if (!plant.finite()) {
+    result.final_progress_m = tick.track.progress_m;
+    if (!world.plant().finite()) {
       result.error =
           "the plant state became non-finite at t = " + std::to_string(tick.time_s) + " s";
       break;
     }
     if (t.complete) {
-      result.completed = true;
+      result.node_completed = true;
       break;
     }
     if (k == max_ticks) {
       break;
     }
-    const core::ActuatorCommand& c = tick.autopilot.command;
-    plant.advance(ActuatorCommand{c.rudder_rad, c.stern_rad, c.rpm_port, c.rpm_stbd}, current,
-                  steps_per_tick);
+    world.act(tick.time_s, tick.autopilot.command);
   }
-  result.surfaced = plant.surfaced();
-  result.first_surfaced_time_s = plant.first_surfaced_time_s();
+  result.completed = result.node_completed &&
+                     result.final_progress_m >= result.path_length_m - kCompletionToleranceM;
+  result.surfaced = world.plant().surfaced();
+  result.first_surfaced_time_s = world.plant().first_surfaced_time_s();
   return result;
 }
 

@@ -10,7 +10,10 @@ void MetricsAccumulator::add(const MissionTick& tick) {
   if (tick.time_s < from_s_ - 1e-9)
     return;
   const auto& t = tick.autopilot.telemetry;
-  const double ey = t.cross_track_m, ez = t.vertical_track_m, eu = t.speed_error_mps;
+  const bool truth = source_ == ErrorSource::kTruth;
+  const double ey = truth ? tick.track.cross_track_m : t.cross_track_m;
+  const double ez = truth ? tick.track.depth_error_m : t.vertical_track_m;
+  const double eu = truth ? tick.surge_rel_mps - t.surge_ref_mps : t.speed_error_mps;
   ++n_;
   sum_y2_ += ey * ey;
   sum_z2_ += ez * ez;

@@ -1,6 +1,8 @@
 // Mission output: CSV rows, path samples, JSON summary, plots.
 #include "host_sim/mission/mission_output.hpp"
 
+#include "host_sim/mission/world_json.hpp"
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <cmath>
@@ -19,32 +21,36 @@ const char* log_header() {
          "chi_d,psi_d,psi_ref,z_d,u_d,e_y,e_z,e_u,e_psi,progress,"
          "cmd_rpm_port,cmd_rpm_stbd,cmd_rudder,cmd_stern,delta_r,delta_s,n_port,n_stbd,"
          "thrust,w_speed,w_dive1,w_dive2,w_steer,b_hat,theta_cmd,"
-         "sat_rudder,sat_stern,sat_thrust,complete,surfaced\n";
+         "sat_rudder,sat_stern,sat_thrust,complete,surfaced,"
+         "truth_e_y,truth_e_z,truth_progress,nav_x,nav_y,nav_z,nav_psi,nav_sent\n";
 }
 
 void write_log_row(std::ostream& os, const MissionTick& k) {
   const PlantState& s = k.truth;
   const auto& t = k.autopilot.telemetry;
   const auto& c = k.autopilot.command;
-  char line[1200];
-  std::snprintf(line, sizeof line,
-                "%.1f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%d,%d,%d,%d,%d\n",
-                k.time_s, s.eta(0), s.eta(1), s.eta(2), s.eta(3), s.eta(4), s.eta(5), s.nu(0),
-                s.nu(1), s.nu(2), s.nu(3), s.nu(4), s.nu(5), k.surge_rel_mps, k.current_ned(0),
-                k.current_ned(1), double(t.course_desired_rad), double(t.heading_desired_rad),
-                double(t.heading_ref_rad), double(t.depth_desired_m), double(t.surge_ref_mps),
-                double(t.cross_track_m), double(t.vertical_track_m), double(t.speed_error_mps),
-                double(t.heading_error_rad), double(t.progress_m), double(c.rpm_port),
-                double(c.rpm_stbd), double(c.rudder_rad), double(c.stern_rad), s.act.rudder_rad,
-                s.act.stern_rad, s.act.rpm_port, s.act.rpm_stbd, double(t.thrust_n),
-                double(t.speed_weight_norm), double(t.diving_w1_norm), double(t.diving_w2_norm),
-                double(t.steering_weight_norm), double(t.steering_b_hat),
-                double(t.pitch_command_rad), t.rudder_saturated, t.stern_saturated,
-                t.thrust_saturated, t.complete, k.surfaced);
+  char line[1600];
+  std::snprintf(
+      line, sizeof line,
+      "%.1f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+      "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+      "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+      "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+      "%d,%d,%d,%d,%d,"
+      "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d\n",
+      k.time_s, s.eta(0), s.eta(1), s.eta(2), s.eta(3), s.eta(4), s.eta(5), s.nu(0), s.nu(1),
+      s.nu(2), s.nu(3), s.nu(4), s.nu(5), k.surge_rel_mps, k.current_ned(0), k.current_ned(1),
+      double(t.course_desired_rad), double(t.heading_desired_rad), double(t.heading_ref_rad),
+      double(t.depth_desired_m), double(t.surge_ref_mps), double(t.cross_track_m),
+      double(t.vertical_track_m), double(t.speed_error_mps), double(t.heading_error_rad),
+      double(t.progress_m), double(c.rpm_port), double(c.rpm_stbd), double(c.rudder_rad),
+      double(c.stern_rad), s.act.rudder_rad, s.act.stern_rad, s.act.rpm_port, s.act.rpm_stbd,
+      double(t.thrust_n), double(t.speed_weight_norm), double(t.diving_w1_norm),
+      double(t.diving_w2_norm), double(t.steering_weight_norm), double(t.steering_b_hat),
+      double(t.pitch_command_rad), t.rudder_saturated, t.stern_saturated, t.thrust_saturated,
+      t.complete, k.surfaced, k.track.cross_track_m, k.track.depth_error_m, k.track.progress_m,
+      double(k.nav.north_m), double(k.nav.east_m), double(k.nav.depth_m), double(k.nav.yaw_rad),
+      k.nav_sent ? 1 : 0);
   os << line;
 }
 
@@ -150,13 +156,20 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
   j["duration_s"] = tick_time(s.result.end_time_s);
   j["max_duration_s"] = s.duration_s;
   j["completed"] = s.result.completed;
+  j["node_completed"] = s.result.node_completed;
+  j["path_length_m"] = s.result.path_length_m;
+  j["final_progress_m"] = s.result.final_progress_m;
   j["surfaced"] = s.result.surfaced;
   if (s.result.surfaced)
     j["first_surfaced_time_s"] = std::round(s.result.first_surfaced_time_s * 100.0) / 100.0;
   j["ticks"] = s.result.ticks;
   j["steady_from_s"] = s.steady_from_s;
+  j["errors_from"] =
+      "truth: the plant against the scenario's path; belief_steady: the node's telemetry";
   j["steady"] = metrics_json(s.steady);
   j["full"] = metrics_json(s.full);
+  j["belief_steady"] = metrics_json(s.belief_steady);
+  j["world"] = world_json(s.world);
   os << j.dump(2) << "\n";
 }
 

@@ -8,6 +8,7 @@
 
 #include "host_sim/mission/metrics.hpp"
 #include "host_sim/mission/mission_runner.hpp"
+#include "host_sim/mission/scenario.hpp"
 
 namespace auv::sim {
 
@@ -37,7 +38,9 @@ struct RunSummary {
   std::string core = "float";  ///< "float" | "fixed": which build of the core flew
   double current_mps = 0, current_dir_deg = 0, duration_s = 0, steady_from_s = 120;
   MissionResult result;
-  ErrorMetrics steady, full;
+  ErrorMetrics steady, full;   ///< from the truth
+  ErrorMetrics belief_steady;  ///< from the node's telemetry
+  Scenario world;              ///< the scenario as flown: its uncertain world goes in the summary
 };
 
 /// summary.json.

@@ -11,6 +11,7 @@
 #include "hal/linux/socketcan_bus.hpp"
 #include "host_sim/mission/fixed_core_mission.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
+#include "host_sim/mission/simulated_world.hpp"
 
 namespace auv::sim {
 namespace {
@@ -65,31 +66,6 @@ node::NodeParameters node_parameters_for(const Scenario& scenario, const Mission
 core::AutopilotConfig autopilot_config_for(const Scenario& scenario,
                                            const MissionOptions& options) {
   return node::make_autopilot_config(node_parameters_for(scenario, options));
-}
-
-core::NavSample navigation_from_truth(const PlantState& truth, const Vec3& current_ned) {
-  const Vec6 nu_r = relative_velocity(truth, current_ned);
-  const Vec3 ground = Plant::velocity_ned(truth);
-  const auto f = [](double x) { return static_cast<float>(x); };
-  core::NavSample n;
-  n.time_s = f(truth.time_s);
-  n.north_m = f(truth.eta(0));
-  n.east_m = f(truth.eta(1));
-  n.depth_m = f(truth.eta(2));
-  n.roll_rad = f(truth.eta(3));
-  n.pitch_rad = f(truth.eta(4));
-  n.yaw_rad = f(truth.eta(5));
-  n.surge_mps = f(nu_r(0));
-  n.sway_mps = f(nu_r(1));
-  n.heave_mps = f(nu_r(2));
-  n.roll_rate_rps = f(truth.nu(3));
-  n.pitch_rate_rps = f(truth.nu(4));
-  n.yaw_rate_rps = f(truth.nu(5));
-  n.ground_north_mps = f(ground(0));
-  n.ground_east_mps = f(ground(1));
-  n.ground_down_mps = f(ground(2));
-  n.valid = true;
-  return n;
 }
 
 namespace {
@@ -277,26 +253,17 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
     return result;
   }
 
-  PlantConfig plant_config;
-  plant_config.step_s = options.step_s;
-  plant_config.limits.prop_limit_rpm =
-      scenario.propeller == "stock" ? kStockPropLimitRpm : kPaperPropLimitRpm;
-  Plant plant(plant_config);
-  PlantState start;
-  start.eta << scenario.start_north_m, scenario.start_east_m, scenario.start_depth_m, 0.0, 0.0,
-      scenario.start_heading_rad;
-  start.nu(0) = scenario.start_surge_mps;
-  plant.reset(start);
-  OceanCurrent current(scenario.current);
+  SimulatedWorld world(scenario, options.step_s);
+  result.path_length_m = world.track().length_m();
 
-  result.error = start_session(bridge, clock, local_node == nullptr, scenario, options, path_id,
-                               navigation_from_truth(plant.state(), current.velocity_ned()));
+  WorldSample w = world.sample(0);
+  result.error =
+      start_session(bridge, clock, local_node == nullptr, scenario, options, path_id, w.nav);
   if (!result.error.empty()) {
     return result;
   }
   result.configured = true;
 
-  const int steps_per_tick = static_cast<int>(std::lround(kPeriodS / options.step_s));
   const int max_ticks = static_cast<int>(std::lround(scenario.duration_s / kPeriodS));
   const hal::Micros reply_timeout_us = static_cast<hal::Micros>(options.reply_timeout_s * 1e6);
   hal::Micros deadline_us = clock.now_us() + kPeriodUs;
@@ -304,17 +271,19 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
   NodeReply reply;
   bool heard = false;  // real time: any NODE_STATUS yet
   for (int k = 0; k <= max_ticks; ++k) {
+    if (k > 0) {
+      w = world.sample(k);
+    }
     MissionTick tick;
-    tick.time_s = k * kPeriodS;
-    tick.truth = plant.state();
-    tick.truth.time_s = tick.time_s;
-    tick.current_ned = current.velocity_ned();
-    tick.surge_rel_mps = relative_velocity(tick.truth, tick.current_ned)(0);
-    const core::NavSample nav = navigation_from_truth(tick.truth, tick.current_ned);
-    tick.nav_sent = op.sends_navigation(tick.time_s);
+    tick.time_s = w.time_s;
+    tick.truth = w.truth;
+    tick.current_ned = w.current_ned;
+    tick.surge_rel_mps = w.surge_rel_mps;
+    tick.track = w.track;
+    tick.nav_sent = op.sends_navigation(tick.time_s) && w.nav_available;
     op.before_tick(tick.time_s, bridge, result);
     if (tick.nav_sent) {
-      bridge.send_navigation(nav);
+      bridge.send_navigation(w.nav);
     }
     if (lockstep) {
       bridge.send_sync(static_cast<std::uint32_t>(k + 1));
@@ -334,36 +303,37 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
         break;
       }
     }
-    tick.nav = CanBridge::as_received(nav);
+    tick.nav = CanBridge::as_received(w.nav);
     tick.autopilot = reply.autopilot;
     auto& t = tick.autopilot.telemetry;
     t.heading_error_rad = core::math::wrap_pi(tick.nav.yaw_rad - t.heading_ref_rad);
     tick.node = reply.node;
-    tick.surfaced = plant.surfaced();
+    tick.surfaced = world.plant().surfaced();
     op.after_tick(tick.time_s, tick.nav_sent, reply.node, result);
 
     on_tick(tick);
     ++result.ticks;
     result.end_time_s = tick.time_s;
-    if (!plant.finite()) {
+    result.final_progress_m = tick.track.progress_m;
+    if (!world.plant().finite()) {
       result.error =
           "the plant state became non-finite at t = " + std::to_string(tick.time_s) + " s";
       break;
     }
     if (t.complete) {
-      result.completed = true;
+      result.node_completed = true;
       break;
     }
     if (k == max_ticks)
       break;
-    const core::ActuatorCommand& c = tick.autopilot.command;
-    plant.advance(ActuatorCommand{c.rudder_rad, c.stern_rad, c.rpm_port, c.rpm_stbd}, current,
-                  steps_per_tick);
+    world.act(tick.time_s, tick.autopilot.command);
   }
+  result.completed = result.node_completed &&
+                     result.final_progress_m >= result.path_length_m - kCompletionToleranceM;
   // Leave the node idle (propellers stopped); it does not change the run.
   (void)bridge.command(p::CmdMode{p::ModeRequest::Idle}, 2, kCommandTimeoutUs);
-  result.surfaced = plant.surfaced();
-  result.first_surfaced_time_s = plant.first_surfaced_time_s();
+  result.surfaced = world.plant().surfaced();
+  result.first_surfaced_time_s = world.plant().first_surfaced_time_s();
   return result;
 }
 

@@ -13,6 +13,7 @@
 #include "firmware/node/node_parameters.hpp"
 #include "host_sim/mission/can_bridge.hpp"
 #include "host_sim/mission/scenario.hpp"
+#include "host_sim/mission/truth_track.hpp"
 #include "host_sim/plant/plant.hpp"
 
 namespace auv::sim {
@@ -47,20 +48,26 @@ struct MissionOptions {
 /// Everything known at one tick, for the log and the metrics.
 struct MissionTick {
   double time_s = 0.0;
-  PlantState truth;          ///< at time_s, before the command is applied
-  double surge_rel_mps = 0;  ///< u relative to the water
-  Vec3 current_ned = Vec3::Zero();
-  core::NavSample nav;              ///< as the node received it (wire-quantised)
+  PlantState truth;                 ///< at time_s, before the command is applied
+  double surge_rel_mps = 0;         ///< u relative to the water
+  Vec3 current_ned = Vec3::Zero();  ///< at the vehicle's depth
+  TrackError track;                 ///< the truth: the plant against the scenario's path
+  core::NavSample nav;              ///< as the node received it (errors, wire-quantised)
   core::AutopilotOutput autopilot;  ///< decoded from ACT_COMMAND and the TLM frames
   bool surfaced = false;
-  bool nav_sent = true;  ///< false inside a navigation cut
+  bool nav_sent = true;  ///< false inside a navigation cut or when the INS dropped the tick
   NodeReport node;       ///< NODE_STATUS of this tick (mode, faults, cycle times)
 };
 
 struct MissionResult {
   bool configured = false;
-  std::string error;       ///< set when the run could not start or broke off
-  bool completed = false;  ///< the end of the path was reached
+  std::string error;  ///< set when the run could not start or broke off
+  /// The end of the path was reached: the node said so, and the truth agrees (the vehicle is
+  /// within kCompletionToleranceM of the path's end along it).
+  bool completed = false;
+  bool node_completed = false;    ///< the node said so (its belief, from its navigation)
+  double path_length_m = 0.0;     ///< horizontal length of the scenario's path
+  double final_progress_m = 0.0;  ///< the truth's progress along it at the last tick
   bool surfaced = false;
   double first_surfaced_time_s = 0.0;
   double end_time_s = 0.0;
@@ -73,14 +80,15 @@ struct MissionResult {
   int failsafe_entries = 0;
 };
 
+/// How far short of the path's end (along it) a run the node calls complete may end and
+/// still count as completed: a DVL-aided INS's position error after a long mission.
+inline constexpr double kCompletionToleranceM = 5.0;
+
 /// The node's parameters a scenario and options give.
 node::NodeParameters node_parameters_for(const Scenario& scenario, const MissionOptions& options);
 
 /// The autopilot configuration a scenario and options give (the node builds the same).
 core::AutopilotConfig autopilot_config_for(const Scenario& scenario, const MissionOptions& options);
-
-/// The sensor model: exact truth (the 6-DOF state), as the float NavSample of the core.
-core::NavSample navigation_from_truth(const PlantState& truth, const Vec3& current_ned);
 
 /// Runs until the path is complete or the scenario's duration; `on_tick` sees every tick.
 /// The bus is options.bus: "loopback" (a node in this process) or a SocketCAN interface.

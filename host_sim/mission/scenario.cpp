@@ -2,6 +2,7 @@
 #include "host_sim/mission/scenario.hpp"
 
 #include <toml++/toml.h>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -75,6 +76,22 @@ class Reader {
         return static_cast<std::uint64_t>(v);
     }
     fail(prefix + key, "must be a non-negative integer");
+    return fallback;
+  }
+
+  // An integer in [lo, hi].
+  long long integer(const toml::table& table, const std::string& prefix, const char* key,
+                    long long fallback, long long lo, long long hi) {
+    const toml::node* node = table.get(key);
+    if (node == nullptr)
+      return fallback;
+    if (node->is_integer()) {
+      const std::int64_t v = *node->value<std::int64_t>();
+      if (v >= lo && v <= hi)
+        return v;
+    }
+    fail(prefix + key,
+         "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return fallback;
   }
 
@@ -234,6 +251,128 @@ void read_segment(Reader& r, const toml::table& t, std::size_t index, Scenario& 
   s.path.push_back(made.segment);
 }
 
+/// [model_error], [navigation] (+ [navigation.bias]) and [actuators]: docs/uncertainty.md.
+void read_uncertainty(Reader& r, const toml::table& root, Scenario& s) {
+  const auto factor = [&r](const toml::table& t, const std::string& prefix, const char* key,
+                           double& out) {
+    out = r.number(t, prefix, key, out);
+    if (!(out >= 0.0 && out <= 10.0))
+      r.fail(prefix + key, "must be a factor in [0, 10] (1 = nominal)");
+  };
+  if (const toml::table* t = root.get_as<toml::table>("model_error")) {
+    const std::string p = "model_error.";
+    r.known_keys(*t, p,
+                 {"added_mass", "inertia", "linear_damping", "cross_flow_drag", "rudder",
+                  "stern_plane", "thrust", "net_buoyancy_n", "cg_offset_x_m", "cg_offset_z_m"});
+    ModelError& m = s.model_error;
+    factor(*t, p, "added_mass", m.added_mass);
+    factor(*t, p, "inertia", m.inertia);
+    factor(*t, p, "linear_damping", m.linear_damping);
+    factor(*t, p, "cross_flow_drag", m.cross_flow_drag);
+    factor(*t, p, "rudder", m.rudder);
+    factor(*t, p, "stern_plane", m.stern_plane);
+    factor(*t, p, "thrust", m.thrust);
+    m.net_buoyancy_n = r.number(*t, p, "net_buoyancy_n", 0);
+    m.cg_offset_x_m = r.number(*t, p, "cg_offset_x_m", 0);
+    m.cg_offset_z_m = r.number(*t, p, "cg_offset_z_m", 0);
+    if (std::fabs(m.net_buoyancy_n) > 5000.0)
+      r.fail(p + "net_buoyancy_n", "must be within +-5000 N (about 10 % of the weight)");
+    if (std::fabs(m.cg_offset_x_m) > 0.5 || std::fabs(m.cg_offset_z_m) > 0.5)
+      r.fail(p + "cg_offset", "cg_offset_x_m and cg_offset_z_m must be within +-0.5 m");
+  }
+  if (const toml::table* t = root.get_as<toml::table>("navigation")) {
+    const std::string p = "navigation.";
+    r.known_keys(*t, p,
+                 {"profile", "position_sigma_m", "depth_sigma_m", "attitude_sigma_deg",
+                  "velocity_sigma_mps", "rate_sigma_degps", "drift_m_per_sqrt_s", "latency_ticks",
+                  "drop_rate", "max_consecutive_drops", "seed", "stream", "bias"});
+    NavigationErrors& n = s.navigation;
+    n.profile = r.text(*t, p, "profile", "exact");
+    if (!nav_profile_sigmas(n.profile, n.white) && n.profile != "custom")
+      r.fail(p + "profile", "must be one of " + std::string(nav_profile_names()) +
+                                " or \"custom\", not \"" + n.profile + "\"");
+    const auto sigma = [&](const char* key, double& out, double file_to_si) {
+      if (t->get(key) == nullptr)
+        return;
+      out = file_to_si * r.number(*t, p, key, 0);
+      if (!(out >= 0.0))
+        r.fail(p + key, "must be >= 0");
+      n.profile = "custom";
+    };
+    sigma("position_sigma_m", n.white.position_m, 1.0);
+    sigma("depth_sigma_m", n.white.depth_m, 1.0);
+    sigma("attitude_sigma_deg", n.white.attitude_rad, kDeg);
+    sigma("velocity_sigma_mps", n.white.velocity_mps, 1.0);
+    sigma("rate_sigma_degps", n.white.rate_radps, kDeg);
+    n.drift_m_per_sqrt_s = r.number(*t, p, "drift_m_per_sqrt_s", 0);
+    if (!(n.drift_m_per_sqrt_s >= 0.0))
+      r.fail(p + "drift_m_per_sqrt_s", "must be >= 0");
+    n.latency_ticks = static_cast<int>(r.integer(*t, p, "latency_ticks", 0, 0, 50));
+    n.drop_rate = r.number(*t, p, "drop_rate", 0);
+    if (!(n.drop_rate >= 0.0 && n.drop_rate < 1.0))
+      r.fail(p + "drop_rate", "must be in [0, 1)");
+    n.max_consecutive_drops =
+        static_cast<int>(r.integer(*t, p, "max_consecutive_drops", 2, 0, 1000000));
+    n.seed = r.seed(*t, p, "seed", 1);
+    n.stream = r.seed(*t, p, "stream", 0);
+    if (const toml::table* b = t->get_as<toml::table>("bias")) {
+      std::vector<const char*> keys;
+      for (std::size_t c = 0; c < kNavChannelCount; ++c)
+        keys.push_back(nav_channel_key(static_cast<NavChannel>(c)));
+      for (const auto& [k, node] : *b) {
+        (void)node;
+        if (std::find_if(keys.begin(), keys.end(), [&](const char* x) { return k.str() == x; }) ==
+            keys.end())
+          r.fail(p + "bias." + std::string(k.str()), "unknown channel");
+      }
+      for (std::size_t c = 0; c < kNavChannelCount; ++c) {
+        const auto ch = static_cast<NavChannel>(c);
+        n.bias[c] = nav_channel_file_to_si(ch) * r.number(*b, p + "bias.", nav_channel_key(ch), 0);
+      }
+    } else if (t->get("bias") != nullptr) {
+      r.fail(p + "bias", "must be a table ([navigation.bias]) of channel = value");
+    }
+  }
+  if (const toml::table* t = root.get_as<toml::table>("actuators")) {
+    const std::string p = "actuators.";
+    r.known_keys(*t, p,
+                 {"rudder_offset_deg", "stern_offset_deg", "rudder_effectiveness",
+                  "stern_effectiveness", "port_thrust", "starboard_thrust", "stuck_fin",
+                  "stuck_at_s", "stopped_propeller", "stopped_at_s"});
+    ActuatorErrors& a = s.actuators;
+    a.rudder_offset_rad = kDeg * r.number(*t, p, "rudder_offset_deg", 0);
+    a.stern_offset_rad = kDeg * r.number(*t, p, "stern_offset_deg", 0);
+    if (std::fabs(a.rudder_offset_rad) > 10 * kDeg || std::fabs(a.stern_offset_rad) > 10 * kDeg)
+      r.fail(p + "offset", "rudder_offset_deg and stern_offset_deg must be within +-10 deg");
+    factor(*t, p, "rudder_effectiveness", a.rudder_effectiveness);
+    factor(*t, p, "stern_effectiveness", a.stern_effectiveness);
+    factor(*t, p, "port_thrust", a.port_thrust);
+    factor(*t, p, "starboard_thrust", a.starboard_thrust);
+    const std::string fin = r.text(*t, p, "stuck_fin", "none");
+    if (fin == "rudder") {
+      a.stuck_fin = FinId::kRudder;
+    } else if (fin == "stern_plane") {
+      a.stuck_fin = FinId::kSternPlane;
+    } else if (fin != "none") {
+      r.fail(p + "stuck_fin",
+             "must be \"rudder\", \"stern_plane\" or \"none\", not \"" + fin + "\"");
+    }
+    a.stuck_at_s = r.number(*t, p, "stuck_at_s", 0);
+    const std::string prop = r.text(*t, p, "stopped_propeller", "none");
+    if (prop == "port") {
+      a.stopped_propeller = PropellerId::kPort;
+    } else if (prop == "starboard") {
+      a.stopped_propeller = PropellerId::kStarboard;
+    } else if (prop != "none") {
+      r.fail(p + "stopped_propeller",
+             "must be \"port\", \"starboard\" or \"none\", not \"" + prop + "\"");
+    }
+    a.stopped_at_s = r.number(*t, p, "stopped_at_s", 0);
+    if (a.stuck_at_s < 0 || a.stopped_at_s < 0)
+      r.fail(p + "fault time", "stuck_at_s and stopped_at_s must be >= 0");
+  }
+}
+
 }  // namespace
 
 ScenarioResult load_scenario_file(const std::string& path) {
@@ -252,7 +391,8 @@ ScenarioResult load_scenario_file(const std::string& path) {
   Scenario& s = result.scenario;
   s.source = path;
   r.known_keys(root, "",
-               {"name", "description", "start", "mission", "current", "guidance", "path"});
+               {"name", "description", "start", "mission", "current", "guidance", "path",
+                "model_error", "navigation", "actuators"});
   s.name = r.text(root, "", "name", "", true);
   s.description = r.text(root, "", "description", "");
 
@@ -286,7 +426,8 @@ ScenarioResult load_scenario_file(const std::string& path) {
   if (const toml::table* t = root.get_as<toml::table>("current")) {
     r.known_keys(*t, "current.",
                  {"speed_mps", "direction_deg", "vertical_mps", "varying", "time_constant_s",
-                  "speed_sigma_mps", "direction_sigma_deg", "max_speed_mps", "seed"});
+                  "speed_sigma_mps", "direction_sigma_deg", "max_speed_mps", "seed",
+                  "shear_mps_per_m", "veer_deg_per_m"});
     CurrentConfig& c = s.current;
     c.speed_mps = r.number(*t, "current.", "speed_mps", 0);
     c.direction_rad = kDeg * r.number(*t, "current.", "direction_deg", 0);
@@ -298,6 +439,8 @@ ScenarioResult load_scenario_file(const std::string& path) {
     c.direction_sigma_rad = kDeg * r.number(*t, "current.", "direction_sigma_deg", 10);
     c.max_speed_mps = r.number(*t, "current.", "max_speed_mps", std::max(1.0, 2.0 * c.speed_mps));
     c.seed = r.seed(*t, "current.", "seed", 1);
+    c.shear_mps_per_m = r.number(*t, "current.", "shear_mps_per_m", 0);
+    c.veer_rad_per_m = kDeg * r.number(*t, "current.", "veer_deg_per_m", 0);
     if (c.speed_mps < 0)
       r.fail("current.speed_mps", "must be >= 0");
     if (c.speed_sigma_mps < 0)
@@ -316,6 +459,7 @@ ScenarioResult load_scenario_file(const std::string& path) {
     if (s.lookahead_factor < 2.0 || s.lookahead_factor > 5.0)
       r.fail("guidance.lookahead_factor", "must be in [2, 5] (Delta = n L, paper eq. 44)");
   }
+  read_uncertainty(r, root, s);
   if (const toml::array* arr = root.get_as<toml::array>("path")) {
     std::size_t index = 0;
     for (const toml::node& n : *arr) {

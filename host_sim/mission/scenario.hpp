@@ -9,6 +9,7 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
 #include "host_sim/plant/ocean_current.hpp"
+#include "host_sim/uncertainty/perturbations.hpp"
 
 namespace auv::sim {
 
@@ -29,6 +30,10 @@ struct Scenario {
   bool ilos = false;
   CurrentConfig current{};
   std::vector<core::guidance::PathSegment> path;
+  // The uncertain bench (docs/uncertainty.md); all nominal unless the file says otherwise.
+  ModelError model_error{};
+  NavigationErrors navigation{};
+  ActuatorErrors actuators{};
 };
 
 struct ScenarioResult {

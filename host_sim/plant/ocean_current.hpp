@@ -22,6 +22,8 @@ struct CurrentConfig {
   double direction_sigma_rad = 0.17;  ///< stationary standard deviation of the direction
   double max_speed_mps = 1.0;         ///< the varying speed stays in [0, max_speed_mps]
   std::uint64_t seed = 1;
+  double shear_mps_per_m = 0.0;  // TEMP-STUB
+  double veer_rad_per_m = 0.0;   // TEMP-STUB
 };
 
 class OceanCurrent {
@@ -30,6 +32,7 @@ class OceanCurrent {
 
   /// Current velocity in NED [m/s].
   [[nodiscard]] Vec3 velocity_ned() const;
+  [[nodiscard]] Vec3 velocity_ned_at(double) const { return velocity_ned(); }  // TEMP-STUB
   [[nodiscard]] double speed_mps() const { return speed_mps_; }
   [[nodiscard]] double direction_rad() const { return direction_rad_; }
 

@@ -41,6 +41,8 @@ struct VehicleParams {
   double prop_advance_m;                   ///< 0.012 m: steady u = prop_advance * n [rad/s]
   double prop_lateral_offset_m;            ///< |y| of each of the two propellers
   HydroDerivatives d;
+  double thrust_factor_port = 1.0;  // TEMP-STUB
+  double thrust_factor_stbd = 1.0;  // TEMP-STUB
 
   [[nodiscard]] double mass_kg() const { return weight_n / gravity_mps2; }
 };
