@@ -1,8 +1,10 @@
 // auv-sim: the host test bench. Subcommands: maneuver (open loop), mission (closed loop),
-// compare-tracks, report.
+// compare-tracks, report, campaign (Monte Carlo over the uncertain bench).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
+#include "host_sim/cli/campaign_command.hpp"
 #include "host_sim/cli/compare_command.hpp"
 #include "host_sim/cli/maneuver_command.hpp"
 #include "host_sim/cli/mission_command.hpp"
@@ -15,6 +17,10 @@ int main(int argc, char** argv) {
   const auto run_mission = auv::sim::cli::add_mission_command(app);
   const auto run_compare = auv::sim::cli::add_compare_command(app);
   const auto run_report = auv::sim::cli::add_report_command(app);
+  std::string command_line;
+  for (int i = 0; i < argc; ++i)
+    command_line += (i == 0 ? "" : " ") + std::string(argv[i]);
+  const auto run_campaign = auv::sim::cli::add_campaign_command(app, command_line);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +40,9 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("report")) {
     return run_report();
+  }
+  if (app.got_subcommand("campaign")) {
+    return run_campaign();
   }
   return 2;
 }

@@ -112,8 +112,15 @@ MissionResult run_fixed_core_mission(const Scenario& scenario, const MissionOpti
     result.end_time_s = tick.time_s;
     result.final_progress_m = tick.track.progress_m;
     if (!world.plant().finite()) {
+      result.nonfinite = true;
       result.error =
           "the plant state became non-finite at t = " + std::to_string(tick.time_s) + " s";
+      break;
+    }
+    if (diverged(tick.track, options.divergence_m)) {
+      result.diverged = true;
+      result.error = "diverged: more than " + std::to_string(options.divergence_m) +
+                     " m off the path at t = " + std::to_string(tick.time_s) + " s";
       break;
     }
     if (t.complete) {

@@ -1,18 +1,15 @@
 // Mission output: CSV rows, path samples, JSON summary, plots.
 #include "host_sim/mission/mission_output.hpp"
 
+#include "host_sim/io/run_program.hpp"
 #include "host_sim/mission/world_json.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
-
-extern char** environ;
 
 namespace auv::sim {
 
@@ -172,37 +169,6 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
   j["world"] = world_json(s.world);
   os << j.dump(2) << "\n";
 }
-
-namespace {
-
-// Runs a program with its arguments, without a shell (no quoting, no injection); returns
-// its exit status, or -1 when it could not be started.
-int run_program(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const std::string& a : args)
-    argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-    return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0)
-    return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// A gnuplot single-quoted string: a quote is written twice.
-std::string gnuplot_quoted(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) {
-    out += c;
-    if (c == '\'')
-      out += '\'';
-  }
-  return out + "'";
-}
-
-}  // namespace
 
 std::string make_mission_plots(const std::string& dir, const std::string& title) {
   const char* env = std::getenv("AUV_PLOT_DIR");

@@ -43,6 +43,8 @@ struct MissionOptions {
   double resume_after_s = 1.0;
   double startup_timeout_s = 10.0;  ///< over SocketCAN: how long auv-fw may take to answer
   double reply_timeout_s = 5.0;     ///< lockstep over SocketCAN: longest wait for one tick
+  /// Stop the run as diverged when the truth is farther than this off the path (<= 0: never).
+  double divergence_m = 0.0;
 };
 
 /// Everything known at one tick, for the log and the metrics.
@@ -68,6 +70,8 @@ struct MissionResult {
   bool node_completed = false;    ///< the node said so (its belief, from its navigation)
   double path_length_m = 0.0;     ///< horizontal length of the scenario's path
   double final_progress_m = 0.0;  ///< the truth's progress along it at the last tick
+  bool diverged = false;   ///< stopped: farther than MissionOptions::divergence_m off the path
+  bool nonfinite = false;  ///< stopped: the plant's state became NaN or infinite
   bool surfaced = false;
   double first_surfaced_time_s = 0.0;
   double end_time_s = 0.0;

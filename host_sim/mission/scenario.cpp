@@ -1,6 +1,8 @@
 // TOML scenario loading and validation (toml++).
 #include "host_sim/mission/scenario.hpp"
 
+#include "host_sim/mission/toml_reader.hpp"
+
 #include <toml++/toml.h>
 #include <algorithm>
 #include <cmath>
@@ -12,155 +14,9 @@ namespace auv::sim {
 namespace {
 
 namespace g = core::guidance;
+using TomlReader = toml_reader::Reader;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxSegmentGapM = 0.5;  ///< largest accepted gap between consecutive segments
-
-// Collects the first error with the key it belongs to.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  bool failed() const { return !error_.empty(); }
-  const std::string& error() const { return error_; }
-
-  void fail(const std::string& key, const std::string& what) {
-    if (error_.empty()) {
-      error_ = file_ + ": " + key + ": " + what;
-    }
-  }
-
-  // A number (integer or float) at `key` in `table`; `required` or the default.
-  double number(const toml::table& table, const std::string& prefix, const char* key,
-                double fallback, bool required = false) {
-    const toml::node* node = table.get(key);
-    const std::string full = prefix + key;
-    if (node == nullptr) {
-      if (required)
-        fail(full, "missing (a number is required)");
-      return fallback;
-    }
-    if (const auto v = node->value<double>();
-        v && (node->is_floating_point() || node->is_integer())) {
-      if (!std::isfinite(*v))
-        fail(full, "must be a finite number");
-      return *v;
-    }
-    fail(full, std::string("must be a number, not ") + type_name(*node));
-    return fallback;
-  }
-
-  std::string text(const toml::table& table, const std::string& prefix, const char* key,
-                   const std::string& fallback, bool required = false) {
-    const toml::node* node = table.get(key);
-    const std::string full = prefix + key;
-    if (node == nullptr) {
-      if (required)
-        fail(full, "missing (a string is required)");
-      return fallback;
-    }
-    if (const auto v = node->value<std::string>(); v && node->is_string())
-      return *v;
-    fail(full, std::string("must be a string, not ") + type_name(*node));
-    return fallback;
-  }
-
-  // A non-negative integer (a random seed).
-  std::uint64_t seed(const toml::table& table, const std::string& prefix, const char* key,
-                     std::uint64_t fallback) {
-    const toml::node* node = table.get(key);
-    if (node == nullptr)
-      return fallback;
-    if (node->is_integer()) {
-      const std::int64_t v = *node->value<std::int64_t>();
-      if (v >= 0)
-        return static_cast<std::uint64_t>(v);
-    }
-    fail(prefix + key, "must be a non-negative integer");
-    return fallback;
-  }
-
-  // An integer in [lo, hi].
-  long long integer(const toml::table& table, const std::string& prefix, const char* key,
-                    long long fallback, long long lo, long long hi) {
-    const toml::node* node = table.get(key);
-    if (node == nullptr)
-      return fallback;
-    if (node->is_integer()) {
-      const std::int64_t v = *node->value<std::int64_t>();
-      if (v >= lo && v <= hi)
-        return v;
-    }
-    fail(prefix + key,
-         "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return fallback;
-  }
-
-  bool boolean(const toml::table& table, const std::string& prefix, const char* key,
-               bool fallback) {
-    const toml::node* node = table.get(key);
-    if (node == nullptr)
-      return fallback;
-    if (node->is_boolean())
-      return *node->value<bool>();
-    fail(prefix + key, std::string("must be true or false, not ") + type_name(*node));
-    return fallback;
-  }
-
-  // [n, e, d] array of three numbers.
-  g::NedPoint point(const toml::table& table, const std::string& prefix, const char* key) {
-    const std::string full = prefix + key;
-    const toml::array* arr = table.get_as<toml::array>(key);
-    if (arr == nullptr || arr->size() != 3) {
-      fail(full, "must be an array of three numbers [north_m, east_m, depth_m]");
-      return {};
-    }
-    double v[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < 3; ++i) {
-      const auto x = (*arr)[i].value<double>();
-      if (!x || !std::isfinite(*x)) {
-        fail(full, "must be an array of three numbers [north_m, east_m, depth_m]");
-        return {};
-      }
-      v[i] = *x;
-    }
-    return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
-  }
-
-  void known_keys(const toml::table& table, const std::string& prefix,
-                  std::initializer_list<const char*> keys) {
-    for (const auto& [k, node] : table) {
-      (void)node;
-      bool known = false;
-      for (const char* name : keys)
-        known = known || k.str() == name;
-      if (!known)
-        fail(prefix + std::string(k.str()), "unknown key");
-    }
-  }
-
- private:
-  static const char* type_name(const toml::node& node) {
-    switch (node.type()) {
-      case toml::node_type::string:
-        return "a string";
-      case toml::node_type::integer:
-        return "an integer";
-      case toml::node_type::floating_point:
-        return "a float";
-      case toml::node_type::boolean:
-        return "a boolean";
-      case toml::node_type::array:
-        return "an array";
-      case toml::node_type::table:
-        return "a table";
-      default:
-        return "a date/time";
-    }
-  }
-
-  std::string file_;
-  std::string error_;
-};
 
 const char* path_error_text(g::PathError e) {
   switch (e) {
@@ -184,7 +40,7 @@ const char* path_error_text(g::PathError e) {
   return "is invalid";
 }
 
-void read_segment(Reader& r, const toml::table& t, std::size_t index, Scenario& s) {
+void read_segment(TomlReader& r, const toml::table& t, std::size_t index, Scenario& s) {
   const std::string prefix = "path[" + std::to_string(index) + "].";
   const std::string type = r.text(t, prefix, "type", "", true);
   g::SegmentResult made;
@@ -252,7 +108,7 @@ void read_segment(Reader& r, const toml::table& t, std::size_t index, Scenario& 
 }
 
 /// [model_error], [navigation] (+ [navigation.bias]) and [actuators]: docs/uncertainty.md.
-void read_uncertainty(Reader& r, const toml::table& root, Scenario& s) {
+void read_uncertainty(TomlReader& r, const toml::table& root, Scenario& s) {
   const auto factor = [&r](const toml::table& t, const std::string& prefix, const char* key,
                            double& out) {
     out = r.number(t, prefix, key, out);
@@ -375,19 +231,11 @@ void read_uncertainty(Reader& r, const toml::table& root, Scenario& s) {
 
 }  // namespace
 
-ScenarioResult load_scenario_file(const std::string& path) {
+namespace {
+
+ScenarioResult read_scenario(const toml::table& root, const std::string& path) {
   ScenarioResult result;
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-        << e.description();
-    result.error = msg.str();
-    return result;
-  }
-  Reader r(path);
+  TomlReader r(path);
   Scenario& s = result.scenario;
   s.source = path;
   r.known_keys(root, "",
@@ -504,6 +352,34 @@ ScenarioResult load_scenario_file(const std::string& path) {
   }
   result.ok = true;
   return result;
+}
+
+}  // namespace
+
+ScenarioResult load_scenario_file(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+        << e.description();
+    return {false, msg.str(), {}};
+  }
+  return read_scenario(root, path);
+}
+
+ScenarioResult load_scenario_text(const std::string& text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+        << e.description();
+    return {false, msg.str(), {}};
+  }
+  return read_scenario(root, source_name);
 }
 
 ScenarioResult load_scenario(const std::string& name_or_file, const std::string& scenario_dir) {

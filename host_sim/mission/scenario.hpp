@@ -45,6 +45,9 @@ struct ScenarioResult {
 /// Loads a TOML scenario file.
 ScenarioResult load_scenario_file(const std::string& path);
 
+/// The same from TOML text; source_name stands for the file in errors and Scenario::source.
+ScenarioResult load_scenario_text(const std::string& text, const std::string& source_name);
+
 /// Resolves NAME (a file in the scenario directory) or a path to a .toml file.
 ScenarioResult load_scenario(const std::string& name_or_file, const std::string& scenario_dir);
 

@@ -23,6 +23,12 @@ struct TrackError {
   int segment = 0;             ///< index of the segment holding it
 };
 
+/// Farther off the path than limit_m, horizontally or in depth (limit_m <= 0: never).
+[[nodiscard]] inline bool diverged(const TrackError& e, double limit_m) {
+  return limit_m > 0.0 && (e.cross_track_m > limit_m || e.cross_track_m < -limit_m ||
+                           e.depth_error_m > limit_m || e.depth_error_m < -limit_m);
+}
+
 class TruthTrack {
  public:
   explicit TruthTrack(const std::vector<core::guidance::PathSegment>& path);
