@@ -29,6 +29,11 @@ AUV_HOST_PACKAGES=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev
 # Packages the demo needs on top (plots).
 AUV_DEMO_PACKAGES=(gnuplot-nox)
 
+# Packages for campaigns on Slurm (scripts/campaign-slurm, tests/slurm/run): the client
+# commands (sbatch, squeue, scontrol), the two daemons of the one-node test cluster, and
+# munge, Slurm's authentication (the test runs its own munged with its own key and socket).
+AUV_SLURM_PACKAGES=(slurm-client slurmctld slurmd munge)
+
 # repo_root: the directory holding this checkout.
 repo_root() { cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd; }
 
