@@ -199,9 +199,40 @@ slurm_cluster_start() {
     "munged $(<"$dir/pids/munged"), slurmctld $(<"$dir/pids/slurmctld"), slurmd $(<"$dir/pids/slurmd")"
 }
 
+# _slurm_cluster_term DIR NAME...: SIGTERM the daemons NAME, wait up to 20 s for all of
+# them, SIGKILL those left; counts in the caller's stopped, adds the survivors to its left.
+_slurm_cluster_term() {
+  local dir=$1 name pids=() deadline alive
+  shift
+  for name in "$@"; do
+    _slurm_cluster_alive "$dir/pids/$name" "$name" || continue
+    pids+=("$name")
+    stopped=$((stopped + 1))
+    kill -TERM "$(<"$dir/pids/$name")" 2>/dev/null || true
+  done
+  [ ${#pids[@]} -gt 0 ] || return 0
+  deadline=$((SECONDS + 20))
+  while :; do
+    alive=()
+    for name in "${pids[@]}"; do
+      if _slurm_cluster_alive "$dir/pids/$name" "$name"; then alive+=("$name"); fi
+    done
+    if [ ${#alive[@]} -eq 0 ] || [ $SECONDS -ge $deadline ]; then break; fi
+    sleep 0.1
+  done
+  for name in ${alive[@]+"${alive[@]}"}; do
+    echo "warning: $name (pid $(<"$dir/pids/$name")) ignored SIGTERM for 20 s: SIGKILL" >&2
+    kill -KILL "$(<"$dir/pids/$name")" 2>/dev/null || true
+  done
+  [ ${#alive[@]} -eq 0 ] || sleep 0.5
+  for name in ${alive[@]+"${alive[@]}"}; do
+    if _slurm_cluster_alive "$dir/pids/$name" "$name"; then left+=("$name $(<"$dir/pids/$name")"); fi
+  done
+}
+
 slurm_cluster_stop() {
   local dir=${1:-${SLURM_CLUSTER_DIR:-}}
-  local name pid deadline left=() jobs stopped=0
+  local deadline left=() jobs stopped=0
   { [ -n "$dir" ] && [ -d "$dir/pids" ]; } || return 0
   # Jobs first, so that no slurmstepd (or job) outlives slurmd.
   if _slurm_cluster_alive "$dir/pids/slurmctld" slurmctld; then
@@ -216,24 +247,9 @@ slurm_cluster_stop() {
       done
     fi
   fi
-  for name in slurmd slurmctld munged; do
-    _slurm_cluster_alive "$dir/pids/$name" "$name" || continue
-    pid=$(<"$dir/pids/$name")
-    stopped=$((stopped + 1))
-    kill -TERM "$pid" 2>/dev/null || true
-    deadline=$((SECONDS + 20))
-    while _slurm_cluster_alive "$dir/pids/$name" "$name" && [ $SECONDS -lt $deadline ]; do
-      sleep 0.1
-    done
-    if _slurm_cluster_alive "$dir/pids/$name" "$name"; then
-      echo "warning: $name (pid $pid) ignored SIGTERM for 20 s: SIGKILL" >&2
-      kill -KILL "$pid" 2>/dev/null || true
-      sleep 0.5
-    fi
-    if _slurm_cluster_alive "$dir/pids/$name" "$name"; then
-      left+=("$name $pid")
-    fi
-  done
+  # slurmd and slurmctld together (each takes about 2 s to exit), munged after them
+  _slurm_cluster_term "$dir" slurmd slurmctld
+  _slurm_cluster_term "$dir" munged
   if [ ${#left[@]} -gt 0 ]; then
     echo "error: still running: ${left[*]}" >&2
     return 1
