@@ -4,7 +4,7 @@
 #
 #   slurm_cluster_start DIR    start munged, slurmctld and slurmd with everything in DIR
 #                              (created; must be absent or empty); exports SLURM_CONF and
-#                              SLURM_CLUSTER_DIR; returns once the node is idle
+#                              AUV_SLURM_CLUSTER_DIR; returns once the node is idle
 #   slurm_cluster_stop [DIR]   cancel the jobs, stop the three daemons by their pids, wait
 #                              for them to exit (SIGKILL after 20 s); DIR defaults to the last
 #                              started one. Safe to call twice and from an EXIT trap
@@ -21,8 +21,8 @@
 # Needs root (slurmd runs jobs as their users) and the packages AUV_SLURM_PACKAGES (installed
 # when missing). No systemd, no cgroups: proctrack/linuxproc and task/none need neither.
 # Environment read by slurm_cluster_start:
-#   SLURM_CLUSTER_CPUS            CPUs of the node (default: nproc)
-#   SLURM_CLUSTER_MAX_ARRAY_SIZE  MaxArraySize (default: Slurm's, 1001)
+#   AUV_SLURM_CPUS            CPUs of the node (default: nproc)
+#   AUV_SLURM_MAX_ARRAY_SIZE  MaxArraySize (default: Slurm's, 1001)
 
 if ! declare -F ensure_apt_packages >/dev/null; then
   # shellcheck source=scripts/lib/common.sh
@@ -116,7 +116,7 @@ slurm_cluster_start() {
     return 1
   fi
   node=$(hostname -s)
-  cpus=${SLURM_CLUSTER_CPUS:-$(nproc)}
+  cpus=${AUV_SLURM_CPUS:-$(nproc)}
   ctld_port=$(_slurm_cluster_free_port) || return 1
   _slurm_cluster_port_taken=$ctld_port
   slurmd_port=$(_slurm_cluster_free_port) || return 1
@@ -160,14 +160,14 @@ slurm_cluster_start() {
     echo "SlurmdPidFile=$dir/run/slurmd.pid"
     echo "SlurmctldLogFile=$dir/log/slurmctld.log"
     echo "SlurmdLogFile=$dir/log/slurmd.log"
-    if [ -n "${SLURM_CLUSTER_MAX_ARRAY_SIZE:-}" ]; then
-      echo "MaxArraySize=$SLURM_CLUSTER_MAX_ARRAY_SIZE"
+    if [ -n "${AUV_SLURM_MAX_ARRAY_SIZE:-}" ]; then
+      echo "MaxArraySize=$AUV_SLURM_MAX_ARRAY_SIZE"
     fi
     echo "NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=1024 State=UNKNOWN"
     echo "PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP"
   } >"$dir/slurm.conf"
   echo "export SLURM_CONF=$dir/slurm.conf" >"$dir/env"
-  export SLURM_CONF="$dir/slurm.conf" SLURM_CLUSTER_DIR="$dir"
+  export SLURM_CONF="$dir/slurm.conf" AUV_SLURM_CLUSTER_DIR="$dir"
 
   echo "==> local Slurm cluster in $dir (node $node, $cpus CPUs, ports $ctld_port/$slurmd_port)"
   if ! runuser -u munge -- munged --socket="$dir/munge/munge.socket" \
@@ -231,7 +231,7 @@ _slurm_cluster_term() {
 }
 
 slurm_cluster_stop() {
-  local dir=${1:-${SLURM_CLUSTER_DIR:-}}
+  local dir=${1:-${AUV_SLURM_CLUSTER_DIR:-}}
   local deadline left=() jobs stopped=0
   { [ -n "$dir" ] && [ -d "$dir/pids" ]; } || return 0
   # Jobs first, so that no slurmstepd (or job) outlives slurmd.
@@ -258,7 +258,7 @@ slurm_cluster_stop() {
 }
 
 slurm_cluster_status() {
-  local dir=${1:-${SLURM_CLUSTER_DIR:-}} name running=0
+  local dir=${1:-${AUV_SLURM_CLUSTER_DIR:-}} name running=0
   if [ -z "$dir" ] || [ ! -f "$dir/slurm.conf" ]; then
     echo "no local Slurm cluster in ${dir:-(no directory given)}"
     return 1
