@@ -23,8 +23,10 @@ ensure_apt_packages() {
 
 # Packages every host build needs.
 # python3-canmatrix: an independent DBC decoder that checks docs/auv.dbc against the codec.
+# gnuplot-nox: the plots of mission and campaign reports (the campaign tests check them).
 AUV_HOST_PACKAGES=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev
-  libtomlplusplus-dev nlohmann-json3-dev libcpputest-dev libbenchmark-dev python3-canmatrix)
+  libtomlplusplus-dev nlohmann-json3-dev libcpputest-dev libbenchmark-dev python3-canmatrix
+  gnuplot-nox)
 
 # Packages the demo needs on top (plots).
 AUV_DEMO_PACKAGES=(gnuplot-nox)
