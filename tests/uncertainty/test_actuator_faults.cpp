@@ -49,8 +49,7 @@ TEST(ActuatorFaults, StuckRudderStaysWhereItWasWhateverTheCommand) {
     const double t = 0.1 * k;
     // The autopilot swings the rudder +-0.2 rad with a 4 s period.
     const double wanted = 0.2 * std::sin(2.0 * M_PI * t / 4.0);
-    const ActuatorCommand cmd =
-        faults.applied(t, {wanted, 0.0, 1200, 1200}, plant.state().act);
+    const ActuatorCommand cmd = faults.applied(t, {wanted, 0.0, 1200, 1200}, plant.state().act);
     if (k == 100) {
       CHECK(faults.fin_stuck());
       stuck_at = plant.state().act.rudder_rad;

@@ -26,7 +26,9 @@ TEST(KeyedRandom, SameKeySameValueOtherKeyOtherValue) {
   DOUBLES_EQUAL(a.normal(5), b.normal(5), 0.0);
 }
 
-TEST(KeyedRandom, KeyOrderMatters) { CHECK(hash_key({1, 2}) != hash_key({2, 1})); }
+TEST(KeyedRandom, KeyOrderMatters) {
+  CHECK(hash_key({1, 2}) != hash_key({2, 1}));
+}
 
 TEST(KeyedRandom, UniformHasTheMomentsOfU01) {
   const KeyedStream s({42});
