@@ -270,6 +270,7 @@ RunnerResult run_campaign(const CampaignSpec& spec, const RunnerOptions& o) {
     }
   }
   if (!write_atomically(dir / "spec.toml", o.spec_text) ||
+      !write_atomically(dir / "spec_dir", o.spec_dir + "\n") ||
       !write_atomically(dir / "shard", shard_text(o.shard_index, o.shard_count))) {
     res.exit_code = 2;
     res.error = "cannot write in '" + o.out_dir + "'";
@@ -491,10 +492,14 @@ RunnerResult merge_campaign(const std::vector<std::string>& shard_dirs, const st
       return res;
     }
   }
-  // The spec as the shards flew it: parse the copy (relative scenario files resolve against
-  // the first shard's folder, where the copy lives, or the working directory).
+  // The spec as the shards flew it: parse the copy, its relative scenario files against the
+  // folder the original spec was in.
   const fs::path spec_copy = fs::path(shard_dirs[0]) / "spec.toml";
-  const SpecResult loaded = load_campaign_spec(spec_copy.string(), scenario_dir);
+  bool has_dir = false;
+  std::string spec_dir = read_file(fs::path(shard_dirs[0]) / "spec_dir", has_dir);
+  while (!spec_dir.empty() && spec_dir.back() == '\n')
+    spec_dir.pop_back();
+  const SpecResult loaded = load_campaign_spec(spec_copy.string(), scenario_dir, spec_dir);
   if (!loaded.ok) {
     res.exit_code = 2;
     res.error = "merge: " + loaded.error;
@@ -518,6 +523,7 @@ RunnerResult merge_campaign(const std::vector<std::string>& shard_dirs, const st
     return res;
   }
   if (!write_atomically(dir / "spec.toml", spec_text) ||
+      !write_atomically(dir / "spec_dir", spec_dir + "\n") ||
       !write_atomically(dir / "shard", shard_text(0, 1))) {
     res.exit_code = 1;
     res.error = "cannot write in '" + out_dir + "'";

@@ -1,6 +1,7 @@
 // Flies a campaign (or one shard of it) on all the cores it is given, and writes its
 // outputs; merges shards. Files in DIR:
 //   spec.toml          the spec as given (a resume and a merge check against it)
+//   spec_dir           the spec's folder (absolute): relative scenario files resolve there
 //   shard              "K/N"
 //   runs.partial.csv   rows as they finish, one write per row: an interruption leaves whole
 //                      rows only, and --resume flies what is missing
@@ -18,6 +19,7 @@ namespace auv::sim::campaign {
 struct RunnerOptions {
   std::string out_dir;
   std::string spec_text;     ///< the spec file's bytes (copied to DIR/spec.toml)
+  std::string spec_dir;      ///< the spec's folder: DIR/spec_dir, where a merge resolves files
   std::string command_line;  ///< for the manifest
   int jobs = 1;
   int shard_index = 0;

@@ -240,7 +240,8 @@ bool apply_model_level(const std::string& level, WorldSpec& w) {
   return true;
 }
 
-SpecResult load_campaign_spec(const std::string& path, const std::string& scenario_dir) {
+SpecResult load_campaign_spec(const std::string& path, const std::string& scenario_dir,
+                              const std::string& base_dir) {
   SpecResult result;
   toml::table root;
   try {
@@ -270,7 +271,7 @@ SpecResult load_campaign_spec(const std::string& path, const std::string& scenar
       r.fail(p + "draws", "missing (the number of draws, >= 1)");
     spec.scenario_names = r.text_list(*t, p, "scenarios");
     spec.baseline = r.text(*t, p, "baseline", "");
-    spec.divergence_m = r.number(*t, p, "divergence_m", 50.0);
+    spec.divergence_m = r.number(*t, p, "divergence_m", 150.0);
     if (!(spec.divergence_m > 0.0))
       r.fail(p + "divergence_m", "must be > 0");
   } else {
@@ -307,7 +308,8 @@ SpecResult load_campaign_spec(const std::string& path, const std::string& scenar
     std::string name = spec.scenario_names[i];
     const bool file = name.find('/') != std::string::npos || name.ends_with(".toml");
     if (file && fs::path(name).is_relative() && !fs::exists(name))
-      name = (fs::path(path).parent_path() / name).string();
+      name =
+          ((base_dir.empty() ? fs::path(path).parent_path() : fs::path(base_dir)) / name).string();
     const ScenarioResult loaded = load_scenario(name, scenario_dir);
     if (!loaded.ok) {
       result.error = path + ": campaign.scenarios[" + std::to_string(i) + "]: " + loaded.error;
@@ -329,7 +331,7 @@ const char* spec_schema_text() {
   [campaign]     name (required), description, seed (>= 0, default 1), draws (>= 1, required),
                  scenarios = ["paper-spiral", "my.toml", ...] (names or files, required),
                  baseline = autopilot name the others are compared with (default: the last),
-                 divergence_m = 50 (a run this far off the path stops, counted as diverged)
+                 divergence_m = 150 (a run this far off the path stops, counted as diverged)
   [[autopilot]]  name (label, required), controller = "ann" | "pid", gains = "tuned" | "paper",
                  guidance = "los" (LOS with crab compensation) | "ilos"
   [model_error]  level = "none" | "pm10" | "pm30"; then any group overrides it: added_mass,

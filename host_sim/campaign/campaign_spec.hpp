@@ -74,7 +74,7 @@ struct CampaignSpec {
   std::string baseline;  ///< the autopilot the others are compared with (paired ratios)
   WorldSpec world;
   /// A run is stopped, and counted as diverged, when the truth is this far off the path.
-  double divergence_m = 50.0;
+  double divergence_m = 150.0;
 };
 
 struct SpecResult {
@@ -83,9 +83,10 @@ struct SpecResult {
   CampaignSpec spec;
 };
 
-/// Loads a spec; scenario names resolve in scenario_dir, files relative to the spec's folder
-/// or the working directory.
-SpecResult load_campaign_spec(const std::string& path, const std::string& scenario_dir);
+/// Loads a spec; scenario names resolve in scenario_dir, files relative to the working
+/// directory or else to base_dir (default: the spec's folder).
+SpecResult load_campaign_spec(const std::string& path, const std::string& scenario_dir,
+                              const std::string& base_dir = "");
 
 /// The ranges of a model-error level ("none", "pm10", "pm30") into world. false: unknown.
 bool apply_model_level(const std::string& level, WorldSpec& world);

@@ -73,6 +73,7 @@ int run(Options& o) {
   c::RunnerOptions ro;
   ro.out_dir = o.out;
   ro.spec_text = text;
+  ro.spec_dir = std::filesystem::absolute(o.spec).parent_path().string();
   ro.command_line = o.command_line;
   ro.jobs = o.jobs > 0 ? o.jobs : c::available_cpus();
   ro.shard_index = k;
