@@ -1,6 +1,7 @@
 # The paper's Figures 6-9 with two runs (without and with current) in each figure.
 # gnuplot -e "a='dirA'; b='dirB'; la='label A'; lb='label B'; out='prefix'; name='title'" compare.gp
 set datafile separator ','
+# Cross-track and depth errors are the truth (log.csv truth_e_y, truth_e_z: columns 47, 48).
 set terminal pngcairo size 1200,800 font ',10'
 set key autotitle columnhead
 set grid
@@ -18,12 +19,12 @@ set zrange [*:*] noreverse
 set output out.'_fig7_cross_track.png'
 set title name.': position error in the horizontal plane (Fig. 7)'
 set xlabel 't [s]'; set ylabel 'cross-track e_y [m]'
-plot A using 1:22 with lines lw 2 title la, B using 1:22 with lines lw 2 title lb
+plot A using 1:47 with lines lw 2 title la, B using 1:47 with lines lw 2 title lb
 
 set output out.'_fig8_depth_error.png'
 set title name.': depth error (Fig. 8)'
 set ylabel 'e_z = z - z_d [m]'
-plot A using 1:23 with lines lw 2 title la, B using 1:23 with lines lw 2 title lb
+plot A using 1:48 with lines lw 2 title la, B using 1:48 with lines lw 2 title lb
 
 set output out.'_fig9_speed_error.png'
 set title name.': surge speed error (Fig. 9)'
@@ -35,9 +36,9 @@ set multiplot layout 3,1 title name.': after convergence (t >= 120 s)'
 unset title
 set xrange [120:*]
 set ylabel 'e_y [m]'
-plot A using 1:22 with lines lw 2 title la, B using 1:22 with lines lw 2 title lb
+plot A using 1:47 with lines lw 2 title la, B using 1:47 with lines lw 2 title lb
 set ylabel 'e_z [m]'
-plot A using 1:23 with lines lw 2 title la, B using 1:23 with lines lw 2 title lb
+plot A using 1:48 with lines lw 2 title la, B using 1:48 with lines lw 2 title lb
 set ylabel 'e_u [m/s]'
 plot A using 1:24 with lines lw 2 title la, B using 1:24 with lines lw 2 title lb
 unset multiplot

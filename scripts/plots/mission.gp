@@ -18,12 +18,12 @@ set zrange [*:*] noreverse
 set output dir.'/cross_track.png'
 set title name.': horizontal position (cross-track) error (Fig. 7)'
 set xlabel 't [s]'; set ylabel 'e_y [m] (> 0: starboard of the path)'
-plot log using 1:22 with lines lw 2 title 'e_y'
+plot log using 1:47 with lines lw 2 title 'e_y (truth)', '' using 1:22 with lines lw 1 dt 2 title 'e_y (node belief)'
 
 set output dir.'/depth_error.png'
 set title name.': depth error (Fig. 8)'
 set ylabel 'e_z = z - z_d [m]'
-plot log using 1:23 with lines lw 2 title 'e_z'
+plot log using 1:48 with lines lw 2 title 'e_z (truth)', '' using 1:23 with lines lw 1 dt 2 title 'e_z (node belief)'
 
 set output dir.'/speed_error.png'
 set title name.': surge speed error (Fig. 9)'
