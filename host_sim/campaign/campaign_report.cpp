@@ -216,8 +216,7 @@ std::string write_report(const CampaignSpec& spec, const RunTable& table, const 
     if (!plots)
       continue;
     // CDFs.
-    for (const std::string& metric : {std::string("cross_track_rms_m"), std::string("depth_rms_m"),
-                                      std::string("speed_rms_mps")}) {
+    for (const std::string& metric : summary_metrics()) {
       const std::string base = sname + "_cdf_" + metric;
       std::string plot_cmd;
       int not_shown = 0;

@@ -14,7 +14,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::vector<std::string> make_columns() {
   std::vector<std::string> c = {
-      "draw", "scenario", "autopilot", "status", "completed", "end_time_s", "final_progress_m",
+      "draw", "scenario", "autopilot", "status", "completed", "surfaced", "end_time_s",
+      "final_progress_m",
       "path_length_m", "steady_samples", "cross_track_rms_m", "cross_track_max_m", "depth_rms_m",
       "depth_max_m", "speed_rms_mps", "speed_max_mps", "rudder_saturated", "stern_saturated",
       "belief_cross_track_rms_m", "belief_depth_rms_m", "belief_speed_rms_mps",
@@ -106,6 +107,7 @@ std::string format_run_row(const CampaignSpec& spec, const FlownRun& run) {
   f.push_back(spec.autopilots[run.key.autopilot].name);
   f.push_back(status_text(run.status));
   f.push_back(run.result.completed ? "1" : "0");
+  f.push_back(run.result.surfaced ? "1" : "0");  // above z = 0: the model has no free surface
   f.push_back(num(std::round(run.result.end_time_s * 10.0) / 10.0));
   f.push_back(num(run.result.final_progress_m));
   f.push_back(num(run.result.path_length_m));

@@ -92,7 +92,7 @@ check "--resume with another spec: exit 2" "[ $? -eq 2 ]"
 "$sim" campaign draw --quiet --spec "$dir/spec.toml" --draw 4 --autopilot ann --out "$dir/d4.toml"
 check "draw: writes a scenario file" "[ -s '$dir/d4.toml' ]"
 "$sim" mission --scenario "$dir/d4.toml" --controller ann --gains tuned --out "$dir/replay" --quiet --no-plots
-row=$(awk -F, '$1==4 && $3=="ann"{print $10}' "$dir/a/runs.csv")
+row=$(awk -F, 'NR==1{for(i=1;i<=NF;i++)c[$i]=i} $1==4 && $3=="ann"{print $(c["cross_track_rms_m"])}' "$dir/a/runs.csv")
 replayed=$(python3 -c "import json;print('%.9g' % json.load(open('$dir/replay/summary.json'))['steady']['cross_track_rms_m'])")
 check "the replayed draw has the row's steady cross-track RMS ($row = $replayed)" "[ '$row' = '$replayed' ]"
 check "the replay's summary carries the drawn world" "grep -q '\"model_error\"' '$dir/replay/summary.json'"
