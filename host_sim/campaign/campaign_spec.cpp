@@ -244,15 +244,8 @@ SpecResult load_campaign_spec(const std::string& path, const std::string& scenar
                               const std::string& base_dir) {
   SpecResult result;
   toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-        << e.description();
-    result.error = msg.str();
+  if (!toml_reader::parse_file(path, root, result.error))
     return result;
-  }
   Reader r(path);
   CampaignSpec& spec = result.spec;
   spec.source = path;

@@ -15,10 +15,10 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 std::vector<std::string> make_columns() {
   std::vector<std::string> c = {
       "draw", "scenario", "autopilot", "status", "completed", "surfaced", "end_time_s",
-      "final_progress_m",
-      "path_length_m", "steady_samples", "cross_track_rms_m", "cross_track_max_m", "depth_rms_m",
-      "depth_max_m", "speed_rms_mps", "speed_max_mps", "rudder_saturated", "stern_saturated",
-      "belief_cross_track_rms_m", "belief_depth_rms_m", "belief_speed_rms_mps",
+      "final_progress_m", "path_length_m", "steady_samples", "cross_track_rms_m",
+      "cross_track_max_m", "depth_rms_m", "depth_max_m", "speed_rms_mps", "speed_max_mps",
+      "rudder_saturated", "stern_saturated", "belief_cross_track_rms_m", "belief_depth_rms_m",
+      "belief_speed_rms_mps",
       // the draw
       "added_mass", "inertia", "linear_damping", "cross_flow_drag", "rudder", "stern_plane",
       "thrust", "net_buoyancy_n", "cg_offset_x_m", "cg_offset_z_m", "current_speed_mps",
@@ -136,13 +136,9 @@ std::string format_run_row(const CampaignSpec& spec, const FlownRun& run) {
        {a.rudder_offset_rad / kDeg, a.stern_offset_rad / kDeg, a.rudder_effectiveness,
         a.stern_effectiveness, a.port_thrust, a.starboard_thrust})
     f.push_back(num(x));
-  f.push_back(a.stuck_fin == FinId::kRudder       ? "rudder"
-              : a.stuck_fin == FinId::kSternPlane ? "stern_plane"
-                                                  : "none");
+  f.push_back(fin_name(a.stuck_fin));
   f.push_back(num(a.stuck_at_s));
-  f.push_back(a.stopped_propeller == PropellerId::kPort        ? "port"
-              : a.stopped_propeller == PropellerId::kStarboard ? "starboard"
-                                                               : "none");
+  f.push_back(propeller_name(a.stopped_propeller));
   f.push_back(num(a.stopped_at_s));
   for (const double x :
        {w.start_north_m, w.start_east_m, w.start_heading_rad / kDeg, w.start_surge_mps})

@@ -205,24 +205,14 @@ void read_uncertainty(TomlReader& r, const toml::table& root, Scenario& s) {
     factor(*t, p, "port_thrust", a.port_thrust);
     factor(*t, p, "starboard_thrust", a.starboard_thrust);
     const std::string fin = r.text(*t, p, "stuck_fin", "none");
-    if (fin == "rudder") {
-      a.stuck_fin = FinId::kRudder;
-    } else if (fin == "stern_plane") {
-      a.stuck_fin = FinId::kSternPlane;
-    } else if (fin != "none") {
+    if (!parse_fin(fin, a.stuck_fin))
       r.fail(p + "stuck_fin",
              "must be \"rudder\", \"stern_plane\" or \"none\", not \"" + fin + "\"");
-    }
     a.stuck_at_s = r.number(*t, p, "stuck_at_s", 0);
     const std::string prop = r.text(*t, p, "stopped_propeller", "none");
-    if (prop == "port") {
-      a.stopped_propeller = PropellerId::kPort;
-    } else if (prop == "starboard") {
-      a.stopped_propeller = PropellerId::kStarboard;
-    } else if (prop != "none") {
+    if (!parse_propeller(prop, a.stopped_propeller))
       r.fail(p + "stopped_propeller",
              "must be \"port\", \"starboard\" or \"none\", not \"" + prop + "\"");
-    }
     a.stopped_at_s = r.number(*t, p, "stopped_at_s", 0);
     if (a.stuck_at_s < 0 || a.stopped_at_s < 0)
       r.fail(p + "fault time", "stuck_at_s and stopped_at_s must be >= 0");
@@ -358,14 +348,9 @@ ScenarioResult read_scenario(const toml::table& root, const std::string& path) {
 
 ScenarioResult load_scenario_file(const std::string& path) {
   toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-        << e.description();
-    return {false, msg.str(), {}};
-  }
+  std::string error;
+  if (!toml_reader::parse_file(path, root, error))
+    return {false, error, {}};
   return read_scenario(root, path);
 }
 

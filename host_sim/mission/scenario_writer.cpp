@@ -40,30 +40,6 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-const char* fin_name(FinId f) {
-  switch (f) {
-    case FinId::kRudder:
-      return "rudder";
-    case FinId::kSternPlane:
-      return "stern_plane";
-    case FinId::kNone:
-      break;
-  }
-  return "none";
-}
-
-const char* propeller_name(PropellerId p) {
-  switch (p) {
-    case PropellerId::kPort:
-      return "port";
-    case PropellerId::kStarboard:
-      return "starboard";
-    case PropellerId::kNone:
-      break;
-  }
-  return "none";
-}
-
 }  // namespace
 
 void write_scenario_toml(std::ostream& os, const Scenario& s) {

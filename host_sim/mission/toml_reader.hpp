@@ -213,4 +213,16 @@ class Reader {
   std::string error_;
 };
 
+/// Parses a file; false with "<file>:<line>:<column>: <what>" in error.
+inline bool parse_file(const std::string& path, toml::table& out, std::string& error) {
+  try {
+    out = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    error = path + ":" + std::to_string(e.source().begin.line) + ":" +
+            std::to_string(e.source().begin.column) + ": " + std::string(e.description());
+    return false;
+  }
+  return true;
+}
+
 }  // namespace auv::sim::toml_reader

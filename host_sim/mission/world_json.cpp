@@ -7,12 +7,6 @@ namespace auv::sim {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const char* fin_text(FinId f) {
-  return f == FinId::kRudder ? "rudder" : f == FinId::kSternPlane ? "stern_plane" : "none";
-}
-const char* propeller_text(PropellerId p) {
-  return p == PropellerId::kPort ? "port" : p == PropellerId::kStarboard ? "starboard" : "none";
-}
 }  // namespace
 
 nlohmann::ordered_json world_json(const Scenario& s) {
@@ -66,9 +60,9 @@ nlohmann::ordered_json world_json(const Scenario& s) {
                     {"stern_effectiveness", a.stern_effectiveness},
                     {"port_thrust", a.port_thrust},
                     {"starboard_thrust", a.starboard_thrust},
-                    {"stuck_fin", fin_text(a.stuck_fin)},
+                    {"stuck_fin", fin_name(a.stuck_fin)},
                     {"stuck_at_s", a.stuck_at_s},
-                    {"stopped_propeller", propeller_text(a.stopped_propeller)},
+                    {"stopped_propeller", propeller_name(a.stopped_propeller)},
                     {"stopped_at_s", a.stopped_at_s}};
   return j;
 }

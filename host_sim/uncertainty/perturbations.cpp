@@ -103,6 +103,50 @@ bool nav_profile_sigmas(const std::string& name, NavGroupSigmas& out) {
   return false;
 }
 
+const char* fin_name(FinId f) {
+  switch (f) {
+    case FinId::kRudder:
+      return "rudder";
+    case FinId::kSternPlane:
+      return "stern_plane";
+    case FinId::kNone:
+      break;
+  }
+  return "none";
+}
+
+const char* propeller_name(PropellerId p) {
+  switch (p) {
+    case PropellerId::kPort:
+      return "port";
+    case PropellerId::kStarboard:
+      return "starboard";
+    case PropellerId::kNone:
+      break;
+  }
+  return "none";
+}
+
+bool parse_fin(const std::string& name, FinId& out) {
+  for (const FinId f : {FinId::kNone, FinId::kRudder, FinId::kSternPlane}) {
+    if (name == fin_name(f)) {
+      out = f;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool parse_propeller(const std::string& name, PropellerId& out) {
+  for (const PropellerId p : {PropellerId::kNone, PropellerId::kPort, PropellerId::kStarboard}) {
+    if (name == propeller_name(p)) {
+      out = p;
+      return true;
+    }
+  }
+  return false;
+}
+
 const char* nav_profile_names() {
   return "exact, nav-grade, mems-grade";
 }

@@ -89,6 +89,13 @@ struct NavigationErrors {
 enum class FinId : std::uint8_t { kNone, kRudder, kSternPlane };
 enum class PropellerId : std::uint8_t { kNone, kPort, kStarboard };
 
+/// Names in files: "none", "rudder", "stern_plane"; "none", "port", "starboard". The parse
+/// functions return false for any other name.
+const char* fin_name(FinId f);
+const char* propeller_name(PropellerId p);
+bool parse_fin(const std::string& name, FinId& out);
+bool parse_propeller(const std::string& name, PropellerId& out);
+
 /// Actuators that differ from what the autopilot assumes, and two faults.
 struct ActuatorErrors {
   double rudder_offset_rad = 0.0;  ///< the fin sits this far off the commanded angle
