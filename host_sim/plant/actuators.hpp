@@ -7,6 +7,7 @@
 //   positive stern plane  -> pitch moment negative (nose down) -> the vehicle dives.
 #pragma once
 
+#include <algorithm>
 #include <numbers>
 
 namespace auv::sim {
@@ -44,7 +45,19 @@ struct ActuatorLimits {
 ActuatorCommand saturate(const ActuatorCommand& cmd, const ActuatorLimits& lim);
 
 /// d/dt of the actuator state for a (saturated) command.
-ActuatorState actuator_rates(const ActuatorState& state, const ActuatorCommand& saturated_cmd,
-                             const ActuatorLimits& lim);
+inline ActuatorState actuator_rates(const ActuatorState& state,
+                                    const ActuatorCommand& saturated_cmd,
+                                    const ActuatorLimits& lim) {
+  const double inv_tau = 1.0 / lim.time_constant_s;
+  const double fin_rate = lim.fin_rate_limit_radps;
+  ActuatorState rate;
+  rate.rudder_rad =
+      std::clamp((saturated_cmd.rudder_rad - state.rudder_rad) * inv_tau, -fin_rate, fin_rate);
+  rate.stern_rad =
+      std::clamp((saturated_cmd.stern_rad - state.stern_rad) * inv_tau, -fin_rate, fin_rate);
+  rate.rpm_port = (saturated_cmd.rpm_port - state.rpm_port) * inv_tau;
+  rate.rpm_stbd = (saturated_cmd.rpm_stbd - state.rpm_stbd) * inv_tau;
+  return rate;
+}
 
 }  // namespace auv::sim

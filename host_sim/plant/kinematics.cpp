@@ -22,27 +22,41 @@ AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad)
       spsi(std::sin(psi_rad)),
       cpsi(std::cos(psi_rad)) {}
 
-Mat3 rotation_body_to_ned(const AttitudeTrig& a) {
-  Mat3 r;
-  r << a.cpsi * a.cth, -a.spsi * a.cphi + a.cpsi * a.sth * a.sphi,
-      a.spsi * a.sphi + a.cpsi * a.cphi * a.sth,  //
-      a.spsi * a.cth, a.cpsi * a.cphi + a.sphi * a.sth * a.spsi,
-      -a.cpsi * a.sphi + a.sth * a.spsi * a.cphi,  //
-      -a.sth, a.cth * a.sphi, a.cth * a.cphi;
-  return r;
+namespace {
+
+// sin and cos of x; for |x| <= 1/32 by Taylor polynomials whose first omitted terms,
+// x^9/9! and x^10/10!, are below 1e-17 relative.
+void sin_cos_increment(double x, double& s, double& c) {
+  constexpr double kSmall = 1.0 / 32.0;
+  if (std::fabs(x) > kSmall) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double z = x * x;
+  s = x + x * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0)));
+  c = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
+}
+
+void rotate(double s0, double c0, double dx, double& s, double& c) {
+  double sd, cd;
+  sin_cos_increment(dx, sd, cd);
+  s = s0 * cd + c0 * sd;
+  c = c0 * cd - s0 * sd;
+}
+
+}  // namespace
+
+AttitudeTrig AttitudeTrig::plus(double dphi_rad, double dtheta_rad, double dpsi_rad) const {
+  AttitudeTrig a;
+  rotate(sphi, cphi, dphi_rad, a.sphi, a.cphi);
+  rotate(sth, cth, dtheta_rad, a.sth, a.cth);
+  rotate(spsi, cpsi, dpsi_rad, a.spsi, a.cpsi);
+  return a;
 }
 
 Mat3 rotation_body_to_ned(double phi_rad, double theta_rad, double psi_rad) {
   return rotation_body_to_ned(AttitudeTrig(phi_rad, theta_rad, psi_rad));
-}
-
-Mat3 euler_rate_transform(const AttitudeTrig& a) {
-  const double tth = a.sth / a.cth;
-  Mat3 t;
-  t << 1.0, a.sphi * tth, a.cphi * tth,  //
-      0.0, a.cphi, -a.sphi,              //
-      0.0, a.sphi / a.cth, a.cphi / a.cth;
-  return t;
 }
 
 Mat3 euler_rate_transform(double phi_rad, double theta_rad) {

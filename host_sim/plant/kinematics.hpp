@@ -13,6 +13,14 @@ namespace auv::sim {
 struct AttitudeTrig {
   double sphi, cphi, sth, cth, spsi, cpsi;
   AttitudeTrig(double phi_rad, double theta_rad, double psi_rad);
+
+  /// The same for the angles plus increments [rad], by the angle-sum identities: within a
+  /// few ulp of std::sin/cos, and without a libm call for an increment below 1/32 rad (an
+  /// RK4 stage's, from the step's start).
+  [[nodiscard]] AttitudeTrig plus(double dphi_rad, double dtheta_rad, double dpsi_rad) const;
+
+ private:
+  AttitudeTrig() = default;
 };
 
 /// Skew-symmetric matrix S(a) with S(a) b = a x b.
@@ -20,11 +28,27 @@ Mat3 skew(const Vec3& a);
 
 /// R(Theta): body -> NED rotation for roll phi, pitch theta, yaw psi [rad].
 Mat3 rotation_body_to_ned(double phi_rad, double theta_rad, double psi_rad);
-Mat3 rotation_body_to_ned(const AttitudeTrig& a);
+inline Mat3 rotation_body_to_ned(const AttitudeTrig& a) {
+  Mat3 r;
+  r << a.cpsi * a.cth, -a.spsi * a.cphi + a.cpsi * a.sth * a.sphi,
+      a.spsi * a.sphi + a.cpsi * a.cphi * a.sth,  //
+      a.spsi * a.cth, a.cpsi * a.cphi + a.sphi * a.sth * a.spsi,
+      -a.cpsi * a.sphi + a.sth * a.spsi * a.cphi,  //
+      -a.sth, a.cth * a.sphi, a.cth * a.cphi;
+  return r;
+}
 
 /// T(Theta): body rates [p q r] -> Euler angle rates [phi_dot theta_dot psi_dot].
 Mat3 euler_rate_transform(double phi_rad, double theta_rad);
-Mat3 euler_rate_transform(const AttitudeTrig& a);
+inline Mat3 euler_rate_transform(const AttitudeTrig& a) {
+  const double inv_cth = 1.0 / a.cth;
+  const double tth = a.sth * inv_cth;
+  Mat3 t;
+  t << 1.0, a.sphi * tth, a.cphi * tth,  //
+      0.0, a.cphi, -a.sphi,              //
+      0.0, a.sphi * inv_cth, a.cphi * inv_cth;
+  return t;
+}
 
 /// J(eta) = diag(R, T).
 Mat6 kinematics_jacobian(const Vec6& eta);

@@ -3,32 +3,7 @@
 
 #include <cmath>
 
-#include "host_sim/plant/hydrodynamics.hpp"
-#include "host_sim/plant/kinematics.hpp"
-#include "host_sim/plant/rigid_body.hpp"
-
 namespace auv::sim {
-namespace {
-
-// The state as one vector for RK4: nu (6), eta (6), actuators (4).
-using StateVec = Eigen::Matrix<double, 16, 1>;
-
-StateVec pack(const Vec6& nu, const Vec6& eta, const ActuatorState& a) {
-  StateVec x;
-  x << nu, eta, a.rudder_rad, a.stern_rad, a.rpm_port, a.rpm_stbd;
-  return x;
-}
-
-PlantState unpack(const StateVec& x, double time_s) {
-  PlantState s;
-  s.nu = x.segment<6>(0);
-  s.eta = x.segment<6>(6);
-  s.act = {x(12), x(13), x(14), x(15)};
-  s.time_s = time_s;
-  return s;
-}
-
-}  // namespace
 
 Vec6 relative_velocity(const PlantState& s, const Vec3& current_ned) {
   const Mat3 r = rotation_body_to_ned(s.eta(3), s.eta(4), s.eta(5));
@@ -39,6 +14,8 @@ Vec6 relative_velocity(const PlantState& s, const Vec3& current_ned) {
 
 Plant::Plant(const PlantConfig& config)
     : config_(config),
+      coefficients_(scale_coefficients(config.vehicle)),
+      rigid_body_(rigid_body_constants(config.vehicle)),
       mass_rb_(rigid_body_mass(config.vehicle)),
       mass_a_(added_mass(config.vehicle)),
       mass_(mass_rb_ + mass_a_),
@@ -50,47 +27,78 @@ void Plant::reset(const PlantState& state) {
   first_surfaced_time_s_ = surfaced_ ? state.time_s : 0.0;
 }
 
-PlantRates Plant::rates(const PlantState& s, const ActuatorCommand& saturated_cmd,
-                        const Vec3& current_ned) const {
-  const VehicleParams& p = config_.vehicle;
-  const AttitudeTrig trig(s.eta(3), s.eta(4), s.eta(5));
+void Plant::derivative(const StateVec& x, const AttitudeTrig& trig,
+                       const ActuatorCommand& saturated_cmd, const Vec3& current_ned,
+                       StateVec& x_dot) const {
   const Mat3 r = rotation_body_to_ned(trig);
+  const Vec6 nu = x.head<6>();
+  const double p = nu(3), q = nu(4), rr = nu(5);
   const Vec3 nu_c = r.transpose() * current_ned;
-  Vec6 nu_r = s.nu;
+  Vec6 nu_r = nu;
   nu_r.head<3>() -= nu_c;
+  const ActuatorState act{x(12), x(13), x(14), x(15)};
 
   // d/dt (R^T v_c) = -omega x (R^T v_c) for v_c constant in NED.
-  Vec6 nu_c_dot = Vec6::Zero();
-  nu_c_dot.head<3>() = -s.nu.tail<3>().cross(nu_c);
+  const Vec3 nu_c_dot(nu_c.y() * rr - nu_c.z() * q, nu_c.z() * p - nu_c.x() * rr,
+                      nu_c.x() * q - nu_c.y() * p);
 
-  const Vec6 tau = velocity_forces(p, nu_r) + control_forces(p, nu_r, s.act) +
-                   cross_flow_drag(p, nu_r) - rigid_body_coriolis(mass_rb_, s.nu) * s.nu -
-                   restoring_forces(p, trig) + mass_a_ * nu_c_dot;
+  Vec6 tau = hydrodynamic_forces(coefficients_, nu_r, act) -
+             rigid_body_coriolis_force(rigid_body_, nu) - restoring_forces(rigid_body_, trig);
+  tau.noalias() += mass_a_.leftCols<3>() * nu_c_dot;
 
-  PlantRates out;
-  out.nu_dot = mass_inverse_ * tau;
+  x_dot.head<6>().noalias() = mass_inverse_ * tau;
   // eta_dot = J(eta) nu, reusing R (kinematics_jacobian() would recompute it).
-  out.eta_dot.head<3>() = r * s.nu.head<3>();
-  out.eta_dot.tail<3>() = euler_rate_transform(trig) * s.nu.tail<3>();
-  out.act_dot = actuator_rates(s.act, saturated_cmd, config_.limits);
+  x_dot.segment<3>(6).noalias() = r * nu.head<3>();
+  const double inv_cth = 1.0 / trig.cth;
+  const double q_sphi = q * trig.sphi, r_cphi = rr * trig.cphi;
+  x_dot(9) = p + (q_sphi + r_cphi) * trig.sth * inv_cth;
+  x_dot(10) = q * trig.cphi - rr * trig.sphi;
+  x_dot(11) = (q_sphi + r_cphi) * inv_cth;
+  const ActuatorState a = actuator_rates(act, saturated_cmd, config_.limits);
+  x_dot(12) = a.rudder_rad;
+  x_dot(13) = a.stern_rad;
+  x_dot(14) = a.rpm_port;
+  x_dot(15) = a.rpm_stbd;
+}
+
+PlantRates Plant::rates(const PlantState& s, const ActuatorCommand& saturated_cmd,
+                        const Vec3& current_ned) const {
+  StateVec x;
+  x << s.nu, s.eta, s.act.rudder_rad, s.act.stern_rad, s.act.rpm_port, s.act.rpm_stbd;
+  StateVec x_dot;
+  derivative(x, AttitudeTrig(s.eta(3), s.eta(4), s.eta(5)), saturated_cmd, current_ned, x_dot);
+  PlantRates out;
+  out.nu_dot = x_dot.head<6>();
+  out.eta_dot = x_dot.segment<6>(6);
+  out.act_dot = {x_dot(12), x_dot(13), x_dot(14), x_dot(15)};
   return out;
 }
 
-void Plant::step(const ActuatorCommand& cmd, const Vec3& current_ned) {
-  const ActuatorCommand sat = saturate(cmd, config_.limits);
+void Plant::rk4_step(const ActuatorCommand& saturated_cmd, const Vec3& current_ned) {
   const double h = config_.step_s;
-  const double t = state_.time_s;
-  const auto f = [&](const StateVec& x) {
-    const PlantRates d = rates(unpack(x, t), sat, current_ned);
-    return pack(d.nu_dot, d.eta_dot, d.act_dot);
+  StateVec x0;
+  x0 << state_.nu, state_.eta, state_.act.rudder_rad, state_.act.stern_rad, state_.act.rpm_port,
+      state_.act.rpm_stbd;
+  // The stages' attitude trig from the step's start by the angle-sum identities: one set of
+  // sin/cos calls per step instead of four.
+  const AttitudeTrig trig0(x0(9), x0(10), x0(11));
+  const auto trig_at = [&](double c, const StateVec& k) {
+    return trig0.plus(c * k(9), c * k(10), c * k(11));
   };
-  const StateVec x0 = pack(state_.nu, state_.eta, state_.act);
-  const StateVec k1 = f(x0);
-  const StateVec k2 = f(x0 + 0.5 * h * k1);
-  const StateVec k3 = f(x0 + 0.5 * h * k2);
-  const StateVec k4 = f(x0 + h * k3);
-  const StateVec x1 = x0 + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  state_ = unpack(x1, t + h);
+  StateVec k1, k2, k3, k4, x;
+  derivative(x0, trig0, saturated_cmd, current_ned, k1);
+  x = x0 + 0.5 * h * k1;
+  derivative(x, trig_at(0.5 * h, k1), saturated_cmd, current_ned, k2);
+  x = x0 + 0.5 * h * k2;
+  derivative(x, trig_at(0.5 * h, k2), saturated_cmd, current_ned, k3);
+  x = x0 + h * k3;
+  derivative(x, trig_at(h, k3), saturated_cmd, current_ned, k4);
+  x = x0 + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+
+  state_.nu = x.head<6>();
+  state_.eta = x.segment<6>(6);
+  state_.act = {x(12), x(13), x(14), x(15)};
+  state_.time_s += h;
   // Keep yaw, and roll, bounded; pitch stays within +-90 deg in any sane run.
   state_.eta(3) = wrap_pi(state_.eta(3));
   state_.eta(5) = wrap_pi(state_.eta(5));
@@ -100,9 +108,14 @@ void Plant::step(const ActuatorCommand& cmd, const Vec3& current_ned) {
   }
 }
 
+void Plant::step(const ActuatorCommand& cmd, const Vec3& current_ned) {
+  rk4_step(saturate(cmd, config_.limits), current_ned);
+}
+
 void Plant::advance(const ActuatorCommand& cmd, OceanCurrent& current, int steps) {
+  const ActuatorCommand sat = saturate(cmd, config_.limits);
   for (int i = 0; i < steps; ++i) {
-    step(cmd, current.velocity_ned());
+    rk4_step(sat, current.velocity_ned());
     current.advance(config_.step_s);
   }
 }

@@ -11,7 +11,10 @@
 
 #include "host_sim/plant/actuators.hpp"
 #include "host_sim/plant/eigen_types.hpp"
+#include "host_sim/plant/hydrodynamics.hpp"
+#include "host_sim/plant/kinematics.hpp"
 #include "host_sim/plant/ocean_current.hpp"
+#include "host_sim/plant/rigid_body.hpp"
 #include "host_sim/plant/vehicle_params.hpp"
 
 namespace auv::sim {
@@ -73,7 +76,16 @@ class Plant {
   [[nodiscard]] bool finite() const;
 
  private:
+  // The state as one vector for RK4: nu (6), eta (6), actuators (4).
+  using StateVec = Eigen::Matrix<double, 16, 1>;
+
+  void derivative(const StateVec& x, const AttitudeTrig& trig, const ActuatorCommand& saturated_cmd,
+                  const Vec3& current_ned, StateVec& x_dot) const;
+  void rk4_step(const ActuatorCommand& saturated_cmd, const Vec3& current_ned);
+
   PlantConfig config_;
+  ScaledCoefficients coefficients_;
+  RigidBodyConstants rigid_body_;
   Mat6 mass_rb_;
   Mat6 mass_a_;
   Mat6 mass_;

@@ -52,20 +52,25 @@ Mat6 rigid_body_coriolis(const Mat6& m_rb, const Vec6& nu) {
   return c;
 }
 
+RigidBodyConstants rigid_body_constants(const VehicleParams& p) {
+  RigidBodyConstants k;
+  const Mat6 m_rb = rigid_body_mass(p);
+  k.mass_kg = p.mass_kg();
+  k.cg_m = Vec3(p.cg_m[0], p.cg_m[1], p.cg_m[2]);
+  k.inertia_kgm2 = m_rb.bottomRightCorner<3, 3>();
+  k.net_weight_n = p.weight_n - p.buoyancy_n;
+  for (int i = 0; i < 3; ++i) {
+    k.weight_moment_arm_nm(i) = p.cg_m[i] * p.weight_n - p.cb_m[i] * p.buoyancy_n;
+  }
+  return k;
+}
+
 Vec6 restoring_forces(const VehicleParams& p, double phi_rad, double theta_rad) {
   return restoring_forces(p, AttitudeTrig(phi_rad, theta_rad, 0.0));
 }
 
 Vec6 restoring_forces(const VehicleParams& p, const AttitudeTrig& a) {
-  const double w = p.weight_n, b = p.buoyancy_n;
-  const double sphi = a.sphi, cphi = a.cphi, sth = a.sth, cth = a.cth;
-  const double xw = p.cg_m[0] * w - p.cb_m[0] * b;
-  const double yw = p.cg_m[1] * w - p.cb_m[1] * b;
-  const double zw = p.cg_m[2] * w - p.cb_m[2] * b;
-  Vec6 g;
-  g << (w - b) * sth, -(w - b) * cth * sphi, -(w - b) * cth * cphi,
-      -yw * cth * cphi + zw * cth * sphi, zw * sth + xw * cth * cphi, -xw * cth * sphi - yw * sth;
-  return g;
+  return restoring_forces(rigid_body_constants(p), a);
 }
 
 }  // namespace auv::sim
