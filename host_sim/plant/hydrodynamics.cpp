@@ -22,7 +22,7 @@ struct Products {
   double uu;  // u|u|: fin lift and induced drag reverse with the flow
 };
 
-inline Products products(const Vec6& nu_r) {
+[[gnu::always_inline]] inline Products products(const Vec6& nu_r) {
   Products m;
   m.u = nu_r(0), m.v = nu_r(1), m.w = nu_r(2), m.p = nu_r(3), m.q = nu_r(4), m.r = nu_r(5);
   m.uv = m.u * m.v, m.uw = m.u * m.w, m.up = m.u * m.p, m.uq = m.u * m.q, m.ur = m.u * m.r;
@@ -34,7 +34,8 @@ inline Products products(const Vec6& nu_r) {
 }
 
 // The three parts write or add into f, so that the plant's sum needs no temporaries.
-inline void velocity_terms(const ScaledCoefficients& c, const Products& m, Vec6& f) {
+[[gnu::always_inline]] inline void velocity_terms(const ScaledCoefficients& c, const Products& m,
+                                                  Vec6& f) {
   f(0) = c.Xvv * m.vv + c.Xww * m.ww + c.Xvr * m.vr + c.Xwq * m.wq + c.Xvp * m.vp + c.Xqq * m.qq +
          c.Xrr * m.rr + c.Xpr * m.pr + c.Xpp * m.pp;
   f(1) = c.Yv * m.uv + c.Yvw * m.vw + c.Yp * m.up + c.Yr * m.ur + c.Yvq * m.vq + c.Ywp * m.wp +
@@ -49,7 +50,8 @@ inline void velocity_terms(const ScaledCoefficients& c, const Products& m, Vec6&
          c.Nwr * m.wr + c.Npq * m.pq + c.Nqr * m.qr;
 }
 
-inline double wash_factor(const ScaledCoefficients& c, double rpm_abs_rpm, double u_r_mps) {
+[[gnu::always_inline]] inline double wash_factor(const ScaledCoefficients& c, double rpm_abs_rpm,
+                                                 double u_r_mps) {
   // Healey: prop = 0.012 n / u, Ct = 0.008 L^2 |prop| prop / 2, Ct1 = 0.008 L^2 / 2,
   // epsilon = -1 + sign(n)/sign(u) (sqrt(Ct + 1) - 1) / (sqrt(Ct1 + 1) - 1).
   // The factor describes the slipstream of a propeller driving the vehicle ahead. A stopped
@@ -62,12 +64,15 @@ inline double wash_factor(const ScaledCoefficients& c, double rpm_abs_rpm, doubl
     return -1.0;
   }
   const double u = std::max(u_r_mps, kWashMinSpeedMps);
-  const double ct = c.ct_per_rpm2_mps2 * rpm_abs_rpm / (u * u);
-  return -1.0 + (std::sqrt(ct + 1.0) - 1.0) * c.inv_wash_ct1_term;
+  // sqrt(Ct + 1) - 1 = (sqrt(Ct u^2 + u^2) - u) / u: the square root and the division run
+  // side by side instead of one after the other (this is on the stage's critical path).
+  const double inv_u = 1.0 / u;
+  const double root = std::sqrt(c.ct_per_rpm2_mps2 * rpm_abs_rpm + u * u);
+  return -1.0 + (root - u) * inv_u * c.inv_wash_ct1_term;
 }
 
-inline void add_control_terms(const ScaledCoefficients& c, const Products& m,
-                              const ActuatorState& act, Vec6& f) {
+[[gnu::always_inline]] inline void add_control_terms(const ScaledCoefficients& c, const Products& m,
+                                                     const ActuatorState& act, Vec6& f) {
   const double dr = act.rudder_rad, ds = act.stern_rad;
   const double n2_port = act.rpm_port * std::fabs(act.rpm_port);
   const double n2_stbd = act.rpm_stbd * std::fabs(act.rpm_stbd);
@@ -90,8 +95,8 @@ inline void add_control_terms(const ScaledCoefficients& c, const Products& m,
   f(5) += c.Ndr * uu_dr + c.prop_lateral_offset_m * (thrust_port - thrust_stbd);
 }
 
-inline void add_cross_flow_terms(const ScaledCoefficients& c, double v, double w, double q,
-                                 double r, Vec6& f) {
+[[gnu::always_inline]] inline void add_cross_flow_terms(const ScaledCoefficients& c, double v,
+                                                        double w, double q, double r, Vec6& f) {
   // Strip i at x_i sees (v + x_i r, w - x_i q) and the drag -k |U_i| (v + x_i r, w - x_i q),
   // |U_i|^2 = a + x_i (b + c x_i). The four sums over the strips are combinations of
   // S_k = sum x_i^k |U_i|, k = 0, 1, 2: the same midpoint rule, with a third of the

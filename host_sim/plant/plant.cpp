@@ -46,7 +46,11 @@ void Plant::derivative(const StateVec& x, const AttitudeTrig& trig,
              rigid_body_coriolis_force(rigid_body_, nu) - restoring_forces(rigid_body_, trig);
   tau.noalias() += mass_a_.leftCols<3>() * nu_c_dot;
 
-  x_dot.head<6>().noalias() = mass_inverse_ * tau;
+  // M^-1 tau as a sum tree of the columns: half the dependent additions of the plain loop.
+  const Mat6& mi = mass_inverse_;
+  x_dot.head<6>() = (mi.col(0) * tau(0) + mi.col(1) * tau(1)) +
+                    (mi.col(2) * tau(2) + mi.col(3) * tau(3)) +
+                    (mi.col(4) * tau(4) + mi.col(5) * tau(5));
   // eta_dot = J(eta) nu, reusing R (kinematics_jacobian() would recompute it).
   x_dot.segment<3>(6).noalias() = r * nu.head<3>();
   const double inv_cth = 1.0 / trig.cth;
