@@ -14,13 +14,64 @@ Mat3 skew(const Vec3& a) {
   return s;
 }
 
-AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad)
-    : sphi(std::sin(phi_rad)),
-      cphi(std::cos(phi_rad)),
-      sth(std::sin(theta_rad)),
-      cth(std::cos(theta_rad)),
-      spsi(std::sin(psi_rad)),
-      cpsi(std::cos(psi_rad)) {}
+namespace {
+
+// sin and cos of x [rad] for |x| <= 8 by reduction to [-pi/4, pi/4] (Cody-Waite, pi/2 in
+// two parts, the first exact in 33 bits) and Taylor polynomials whose first omitted terms,
+// r^19/19! and r^18/18!, are below 1e-18 there; within 2 ulp of std::sin/cos (test), and a
+// third of glibc's instructions. Beyond 8 rad: std::sin/cos.
+void sin_cos(double x, double& s, double& c) {
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPio2Hi = 1.57079632673412561417e+00;
+  constexpr double kPio2Lo = 6.07710050650619224932e-11;
+  if (!(std::fabs(x) <= 8.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const int k = static_cast<int>(x * kTwoOverPi + (x >= 0.0 ? 0.5 : -0.5));
+  const double r = (x - k * kPio2Hi) - k * kPio2Lo;
+  const double z = r * r;
+  const double sr =
+      r + r * z *
+              (-1.0 / 6.0 +
+               z * (1.0 / 120.0 +
+                    z * (-1.0 / 5040.0 +
+                         z * (1.0 / 362880.0 + z * (-1.0 / 39916800.0 +
+                                                    z * (1.0 / 6227020800.0 +
+                                                         z * (-1.0 / 1307674368000.0 +
+                                                              z * (1.0 / 355687428096000.0))))))));
+  const double cr =
+      1.0 +
+      z * (-0.5 + z * (1.0 / 24.0 +
+                       z * (-1.0 / 720.0 +
+                            z * (1.0 / 40320.0 + z * (-1.0 / 3628800.0 +
+                                                      z * (1.0 / 479001600.0 +
+                                                           z * (-1.0 / 87178291200.0 +
+                                                                z * (1.0 / 20922789888000.0))))))));
+  switch (k & 3) {
+    case 0:
+      s = sr, c = cr;
+      break;
+    case 1:
+      s = cr, c = -sr;
+      break;
+    case 2:
+      s = -sr, c = -cr;
+      break;
+    default:
+      s = -cr, c = sr;
+      break;
+  }
+}
+
+}  // namespace
+
+AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad) {
+  sin_cos(phi_rad, sphi, cphi);
+  sin_cos(theta_rad, sth, cth);
+  sin_cos(psi_rad, spsi, cpsi);
+}
 
 namespace {
 

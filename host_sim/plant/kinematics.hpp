@@ -28,7 +28,7 @@ Mat3 skew(const Vec3& a);
 
 /// R(Theta): body -> NED rotation for roll phi, pitch theta, yaw psi [rad].
 Mat3 rotation_body_to_ned(double phi_rad, double theta_rad, double psi_rad);
-inline Mat3 rotation_body_to_ned(const AttitudeTrig& a) {
+[[gnu::always_inline]] inline Mat3 rotation_body_to_ned(const AttitudeTrig& a) {
   Mat3 r;
   r << a.cpsi * a.cth, -a.spsi * a.cphi + a.cpsi * a.sth * a.sphi,
       a.spsi * a.sphi + a.cpsi * a.cphi * a.sth,  //

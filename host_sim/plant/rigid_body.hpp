@@ -33,7 +33,8 @@ RigidBodyConstants rigid_body_constants(const VehicleParams& p);
 
 /// C_RB(nu) nu without forming the matrix: with a = m (nu1 + nu2 x r_G) and
 /// b = m r_G x nu1 + I nu2, C_RB nu = [nu2 x a; nu1 x a + nu2 x b].
-inline Vec6 rigid_body_coriolis_force(const RigidBodyConstants& k, const Vec6& nu) {
+[[gnu::always_inline]] inline Vec6 rigid_body_coriolis_force(const RigidBodyConstants& k,
+                                                             const Vec6& nu) {
   // Written out: Eigen's cross() on unaligned 3-vectors costs twice the arithmetic here.
   const double u = nu(0), v = nu(1), w = nu(2), p = nu(3), q = nu(4), r = nu(5);
   const double m = k.mass_kg, xg = k.cg_m(0), yg = k.cg_m(1), zg = k.cg_m(2);
@@ -51,7 +52,8 @@ inline Vec6 rigid_body_coriolis_force(const RigidBodyConstants& k, const Vec6& n
 }
 
 /// g(eta), on the left-hand side of M nu_dot + C nu + D nu + g = tau.
-inline Vec6 restoring_forces(const RigidBodyConstants& k, const AttitudeTrig& a) {
+[[gnu::always_inline]] inline Vec6 restoring_forces(const RigidBodyConstants& k,
+                                                    const AttitudeTrig& a) {
   const double wb = k.net_weight_n;
   const double xw = k.weight_moment_arm_nm.x(), yw = k.weight_moment_arm_nm.y(),
                zw = k.weight_moment_arm_nm.z();

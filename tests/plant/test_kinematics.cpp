@@ -1,4 +1,5 @@
 // Kinematics: rotation matrices orthonormal, J(eta) against hand-computed values, wrapping.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -95,4 +96,51 @@ TEST(Kinematics, WrapPiIntoHalfOpenInterval) {
 TEST(Kinematics, SkewMatrixIsCrossProduct) {
   const Vec3 a(1, -2, 3), b(0.5, 4, -1);
   CHECK((skew(a) * b - a.cross(b)).norm() < 1e-12);
+}
+
+namespace {
+// Distance in units in the last place (of the larger magnitude).
+double ulps(double a, double b) {
+  const double scale = std::max(std::fabs(a), std::fabs(b));
+  if (scale == 0.0) {
+    return 0.0;
+  }
+  return std::fabs(a - b) / (std::nextafter(scale, 2.0 * scale + 1.0) - scale);
+}
+}  // namespace
+
+TEST(Kinematics, AttitudeTrigMatchesTheLibraryToAnUlp) {
+  // Within 1 ulp of std::sin/cos; near a zero (the reduction's pi/2 has 86 bits) within
+  // 2^-53 absolute, which is what R, T and g see.
+  double worst_ulps = 0.0, worst_abs = 0.0;
+  for (int i = -100000; i <= 100000; ++i) {
+    const double x = i * 2.5e-5 * std::numbers::pi;  // [-2.5 pi, 2.5 pi]
+    const AttitudeTrig t(x, 0.5 * x, -x);
+    const double got[] = {t.sphi, t.cphi, t.sth, t.cth, t.spsi, t.cpsi};
+    const double want[] = {std::sin(x),       std::cos(x),  std::sin(0.5 * x),
+                           std::cos(0.5 * x), std::sin(-x), std::cos(-x)};
+    for (int k = 0; k < 6; ++k) {
+      worst_abs = std::max(worst_abs, std::fabs(got[k] - want[k]));
+      if (std::fabs(want[k]) > 1e-3) {
+        worst_ulps = std::max(worst_ulps, ulps(got[k], want[k]));
+      }
+    }
+  }
+  CHECK(worst_ulps <= 1.0);
+  CHECK(worst_abs <= 0x1p-53);
+  const AttitudeTrig far(100.0, 0.0, 0.0);  // outside the fast range: the library itself
+  CHECK(far.sphi == std::sin(100.0) && far.cphi == std::cos(100.0));
+}
+
+TEST(Kinematics, AttitudeTrigPlusAnIncrementEqualsTheTrigOfTheSum) {
+  const AttitudeTrig base(0.3, -0.2, 3.0);
+  double worst = 0.0;
+  for (const double d : {0.0, 1e-9, -3e-5, 0.004, -0.02, 0.031, 0.1, -0.7}) {
+    const AttitudeTrig a = base.plus(d, -d, 2.0 * d);
+    const AttitudeTrig b(0.3 + d, -0.2 - d, 3.0 + 2.0 * d);
+    worst = std::max({worst, std::fabs(a.sphi - b.sphi), std::fabs(a.cphi - b.cphi),
+                      std::fabs(a.sth - b.sth), std::fabs(a.cth - b.cth),
+                      std::fabs(a.spsi - b.spsi), std::fabs(a.cpsi - b.cpsi)});
+  }
+  CHECK(worst < 1e-15);
 }
