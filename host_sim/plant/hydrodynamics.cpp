@@ -77,7 +77,9 @@ struct Products {
   const double n2_port = act.rpm_port * std::fabs(act.rpm_port);
   const double n2_stbd = act.rpm_stbd * std::fabs(act.rpm_stbd);
   // Equivalent single shaft: the rpm whose thrust equals the mean of the two propellers.
-  const double eps = wash_factor(c, 0.5 * (n2_port + n2_stbd), m.u);
+  // Ct is a thrust loading, so a weak propeller (thrust factor < 1) adds less slipstream.
+  const double eps =
+      wash_factor(c, 0.5 * (c.thrust_factor_port * n2_port + c.thrust_factor_stbd * n2_stbd), m.u);
   const double thrust_port = c.thrust_port_n_per_rpm2 * n2_port;
   const double thrust_stbd = c.thrust_stbd_n_per_rpm2 * n2_stbd;
   const double uq_ds = m.uq * ds, uw_ds = m.uw * ds, uu_ds = m.uu * ds;
@@ -167,8 +169,11 @@ ScaledCoefficients scale_coefficients(const VehicleParams& p) {
   // Healey's 1/2 rho L^2 Cd0 (0.012 n)^2 shared by two shafts, n = rpm 2 pi / 60.
   const double advance_m_per_rpm = p.prop_advance_m * kRadpsPerRpm;
   const double thrust_n_per_rpm2 = 0.5 * r2 * p.cd0 * advance_m_per_rpm * advance_m_per_rpm;
-  c.thrust_port_n_per_rpm2 = thrust_n_per_rpm2;
-  c.thrust_stbd_n_per_rpm2 = thrust_n_per_rpm2;
+  assert(p.thrust_factor_port >= 0.0 && p.thrust_factor_stbd >= 0.0);
+  c.thrust_factor_port = p.thrust_factor_port;
+  c.thrust_factor_stbd = p.thrust_factor_stbd;
+  c.thrust_port_n_per_rpm2 = thrust_n_per_rpm2 * p.thrust_factor_port;
+  c.thrust_stbd_n_per_rpm2 = thrust_n_per_rpm2 * p.thrust_factor_stbd;
   c.hull_drag_n_per_mps2 = r2 * p.cd0;  // Healey's "-1" in Xprop = Cd0 (|prop| prop - 1)
   c.prop_lateral_offset_m = p.prop_lateral_offset_m;
 
@@ -231,7 +236,9 @@ Vec6 hydrodynamic_forces(const ScaledCoefficients& c, const Vec6& nu_r, const Ac
 }
 
 double propeller_thrust_n(const VehicleParams& p, double rpm) {
-  return scale_coefficients(p).thrust_port_n_per_rpm2 * rpm * std::fabs(rpm);
+  VehicleParams nominal = p;
+  nominal.thrust_factor_port = 1.0;
+  return scale_coefficients(nominal).thrust_port_n_per_rpm2 * rpm * std::fabs(rpm);
 }
 
 double propeller_wash_factor(const ScaledCoefficients& c, double rpm_abs_rpm, double u_r_mps) {

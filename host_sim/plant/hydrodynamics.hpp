@@ -36,8 +36,10 @@ struct ScaledCoefficients {
   double Xrdr, Xqds, Xvdr, Xwds, Xdsds, Xdrdr, Xqdsn, Xwdsn, Xdsdsn;
   double Ydr, Zds, Zqn, Zwn, Zdsn, Kpn, Mds, Mqn, Mwn, Mdsn, Ndr;
   // Propulsion: thrust of one propeller per rpm|rpm| [N/rpm^2] with its factor applied,
-  // hull drag per u|u| [N s^2/m^2], the propellers' |y| [m].
+  // the factors themselves (the wash), hull drag per u|u| [N s^2/m^2], the propellers' |y|
+  // [m].
   double thrust_port_n_per_rpm2, thrust_stbd_n_per_rpm2;
+  double thrust_factor_port, thrust_factor_stbd;
   double hull_drag_n_per_mps2;
   double prop_lateral_offset_m;
   // Wash factor: Ct = ct_per_rpm2_mps2 n|n| / u^2 for the equivalent shaft, and

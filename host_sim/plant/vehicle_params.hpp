@@ -24,6 +24,8 @@ struct HydroDerivatives {
   double Npdot, Nrdot, Npq, Nqr, Nvdot, Np, Nr, Nvq, Nwp, Nwr, Nv, Nvw, Ndr;
 };
 
+/// Everything the plant reads is here, and it reads it once, when a Plant is built: scale
+/// fields of a copy (a Monte Carlo draw of model error) before constructing the Plant.
 struct VehicleParams {
   double length_m;                      ///< L, the scaling length
   double gravity_mps2;                  ///< g
@@ -40,6 +42,10 @@ struct VehicleParams {
   double cd0;                              ///< Healey's propulsion drag coefficient Cd0
   double prop_advance_m;                   ///< 0.012 m: steady u = prop_advance * n [rad/s]
   double prop_lateral_offset_m;            ///< |y| of each of the two propellers
+  /// Multiplies that propeller's thrust, and its share of the slipstream over the fins
+  /// (docs/vehicle-model.md): 1 as built, < 1 a fouled or damaged propeller, 0 no thrust
+  /// (a stopped propeller is better flown by commanding 0 rpm). Must be >= 0.
+  double thrust_factor_port = 1.0, thrust_factor_stbd = 1.0;
   HydroDerivatives d;
 
   [[nodiscard]] double mass_kg() const { return weight_n / gravity_mps2; }

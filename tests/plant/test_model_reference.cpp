@@ -72,11 +72,11 @@ Vec6 reference_control_forces(const VehicleParams& p, const Vec6& nu_r, const Ac
   const HydroDerivatives& d = p.d;
   const double u = nu_r(0), v = nu_r(1), w = nu_r(2), pr = nu_r(3), q = nu_r(4);
   const double r = nu_r(5), dr = a.rudder_rad, ds = a.stern_rad, uu = u * std::fabs(u);
-  const double t_port = reference_thrust(p, a.rpm_port);
-  const double t_stbd = reference_thrust(p, a.rpm_stbd);
+  const double t_port = p.thrust_factor_port * reference_thrust(p, a.rpm_port);
+  const double t_stbd = p.thrust_factor_stbd * reference_thrust(p, a.rpm_stbd);
   // The equivalent shaft gives the mean thrust of the two.
-  const double mean =
-      0.5 * (a.rpm_port * std::fabs(a.rpm_port) + a.rpm_stbd * std::fabs(a.rpm_stbd));
+  const double mean = 0.5 * (p.thrust_factor_port * a.rpm_port * std::fabs(a.rpm_port) +
+                             p.thrust_factor_stbd * a.rpm_stbd * std::fabs(a.rpm_stbd));
   const double eps = reference_wash(p, std::copysign(std::sqrt(std::fabs(mean)), mean), u);
   Vec6 f;
   f(0) = r3 * (d.Xrdr * u * r * dr + d.Xqds * u * q * ds) +
@@ -161,6 +161,30 @@ TEST(ModelReference, RatesEqualTheTermByTermModelToRounding) {
     const double e_nu = (got.nu_dot - nu_dot).cwiseAbs().maxCoeff() / (1.0 + nu_dot.norm());
     const double e_eta = (got.eta_dot - eta_dot).cwiseAbs().maxCoeff() / (1.0 + eta_dot.norm());
     worst = std::max(worst, std::max(e_nu, e_eta));
+  }
+  CHECK(worst < 1e-13);
+}
+
+TEST(ModelReference, PerturbedVehicleRatesEqualTheTermByTermModel) {
+  // A Monte Carlo draw: groups scaled, weak propellers, offsets moved.
+  VehicleParams p = nps_auv2();
+  p.d.Xudot *= 1.2, p.d.Yvdot *= 0.8, p.d.Mqdot *= 1.1, p.iy_kgm2 *= 1.05;
+  p.d.Yv *= 0.9, p.d.Nr *= 1.15, p.d.Zds *= 0.85, p.d.Ndr *= 1.1, p.cd_sway *= 1.3;
+  p.thrust_factor_port = 0.6, p.thrust_factor_stbd = 0.95;
+  p.buoyancy_n += 150.0, p.cg_m[0] = 0.01, p.cb_m[2] = -0.005;
+  PlantConfig config;
+  config.vehicle = p;
+  const Plant plant(config);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    const PlantState s = random_state(rng);
+    const Vec3 current(0.3 * unit(rng), 0.3 * unit(rng), 0.0);
+    Vec6 nu_dot, eta_dot;
+    reference_rates(p, s, current, nu_dot, eta_dot);
+    const PlantRates got = plant.rates(s, ActuatorCommand{}, current);
+    worst = std::max(worst, (got.nu_dot - nu_dot).cwiseAbs().maxCoeff() / (1.0 + nu_dot.norm()));
   }
   CHECK(worst < 1e-13);
 }
