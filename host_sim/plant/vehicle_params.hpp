@@ -47,8 +47,6 @@ struct VehicleParams {
   /// (a stopped propeller is better flown by commanding 0 rpm). Must be >= 0.
   double thrust_factor_port = 1.0, thrust_factor_stbd = 1.0;
   HydroDerivatives d;
-  double thrust_factor_port = 1.0;  // TEMP-STUB
-  double thrust_factor_stbd = 1.0;  // TEMP-STUB
 
   [[nodiscard]] double mass_kg() const { return weight_n / gravity_mps2; }
 };
