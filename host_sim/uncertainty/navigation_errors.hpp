@@ -38,6 +38,8 @@ class NavigationErrorModel {
   NavChannelValues sigma_{};
   double drift_step_m_;
   rng::KeyedStream keys_;
+  std::array<rng::KeyedStream, kNavChannelCount> channel_keys_;  ///< per channel, made once
+  rng::KeyedStream drift_north_keys_, drift_east_keys_, drop_keys_;
   std::deque<NavChannelValues> delayed_;  ///< the last latency + 1 errored samples
   double drift_north_m_ = 0.0;
   double drift_east_m_ = 0.0;
