@@ -26,6 +26,7 @@ struct Options {
   bool resume = false;
   bool plots = true;
   bool quiet = false;
+  bool check = false;
   std::vector<std::string> shard_dirs;  // merge
   int draw = -1;                        // draw
   std::string scenario;
@@ -51,6 +52,17 @@ bool read_text(const std::string& path, std::string& text) {
 int run(Options& o) {
   if (o.spec.empty())
     return fail("--spec FILE is required (or: campaign merge, campaign draw; see --help)", 2);
+  if (o.check) {
+    const c::SpecResult checked = c::load_campaign_spec(o.spec, AUV_SCENARIO_DIR);
+    if (!checked.ok)
+      return fail(checked.error, 2);
+    if (!o.quiet)
+      std::cout << o.spec << ": " << checked.spec.name << ", " << checked.spec.draws
+                << " draws x " << checked.spec.scenarios.size() << " scenario(s) x "
+                << checked.spec.autopilots.size() << " autopilot(s) = "
+                << c::shard_runs(checked.spec, 0, 1).size() << " runs\n";
+    return 0;
+  }
   if (o.out.empty())
     return fail("--out DIR is required", 2);
   int k = -1, n = -1;
@@ -182,6 +194,9 @@ std::function<int()> add_campaign_command(CLI::App& app, const std::string& comm
                   "Fly shard K of N (draws with index % N == K), K in 0..N-1; merge the shards "
                   "with `campaign merge`")
       ->default_val("0/1");
+  cmd->add_flag("--check", o.check,
+                "Only check the spec (and its scenarios): print what it would fly, exit 0, or "
+                "the problem and exit 2");
   cmd->add_flag("--resume", o.resume,
                 "Continue an interrupted campaign in --out (same spec and shard): fly only the "
                 "runs missing from runs.partial.csv");

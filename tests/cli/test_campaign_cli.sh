@@ -119,6 +119,10 @@ bad latency 's/latency_ticks = \[0, 2\]/latency_ticks = [0, 2.5]/' 'navigation.l
 check "missing spec file: exit 2 and says so" "[ $? -eq 2 ] && grep -q 'nope.toml' '$dir/nope.err'"
 "$sim" campaign --spec "$dir/spec.toml" --out "$dir/out-shard" --shard 3/3 >"$dir/sh.err" 2>&1
 check "bad --shard: exit 2" "[ $? -eq 2 ] && grep -q 'shard must be K/N' '$dir/sh.err'"
+"$sim" campaign --check --spec "$dir/spec.toml" >"$dir/check" 2>&1
+check "--check: a good spec, exit 0, says what it would fly" "[ $? -eq 0 ] && grep -q '12 runs' '$dir/check'"
+"$sim" campaign --check --spec "$dir/level.toml" >"$dir/check" 2>&1
+check "--check: a bad spec, exit 2" "[ $? -eq 2 ] && grep -q 'model_error.level' '$dir/check'"
 "$sim" campaign --help >"$dir/help" 2>&1
 check "--help shows the spec schema" "grep -q 'model_error' '$dir/help' && grep -q -- '--shard' '$dir/help'"
 exit $fail
