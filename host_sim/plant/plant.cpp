@@ -28,19 +28,24 @@ void Plant::reset(const PlantState& state) {
 }
 
 void Plant::derivative(const StateVec& x, const AttitudeTrig& trig,
-                       const ActuatorCommand& saturated_cmd, const Vec3& current_ned,
-                       StateVec& x_dot) const {
+                       const ActuatorCommand& saturated_cmd, const CurrentSample& current,
+                       bool sheared, StateVec& x_dot) const {
   const Mat3 r = rotation_body_to_ned(trig);
   const Vec6 nu = x.head<6>();
   const double p = nu(3), q = nu(4), rr = nu(5);
-  const Vec3 nu_c = r.transpose() * current_ned;
+  const Vec3 nu_c = r.transpose() * current.velocity_ned;
   Vec6 nu_r = nu;
   nu_r.head<3>() -= nu_c;
   const ActuatorState act{x(12), x(13), x(14), x(15)};
 
-  // d/dt (R^T v_c) = -omega x (R^T v_c) for v_c constant in NED.
-  const Vec3 nu_c_dot(nu_c.y() * rr - nu_c.z() * q, nu_c.z() * p - nu_c.x() * rr,
-                      nu_c.x() * q - nu_c.y() * p);
+  // d/dt (R^T v_c) = -omega x (R^T v_c) + R^T (dv_c/dz) z_dot: the body turns in the current,
+  // and moves through its shear (the second term, only for a sheared current).
+  Vec3 nu_c_dot(nu_c.y() * rr - nu_c.z() * q, nu_c.z() * p - nu_c.x() * rr,
+                nu_c.x() * q - nu_c.y() * p);
+  if (sheared) {
+    const double z_dot = r.row(2).dot(nu.head<3>());
+    nu_c_dot += r.transpose() * (current.dvel_ddepth_ned * z_dot);
+  }
 
   Vec6 tau = hydrodynamic_forces(coefficients_, nu_r, act) -
              rigid_body_coriolis_force(rigid_body_, nu) - restoring_forces(rigid_body_, trig);
@@ -67,10 +72,18 @@ void Plant::derivative(const StateVec& x, const AttitudeTrig& trig,
 
 PlantRates Plant::rates(const PlantState& s, const ActuatorCommand& saturated_cmd,
                         const Vec3& current_ned) const {
+  CurrentSample uniform;
+  uniform.velocity_ned = current_ned;
+  return rates(s, saturated_cmd, uniform);
+}
+
+PlantRates Plant::rates(const PlantState& s, const ActuatorCommand& saturated_cmd,
+                        const CurrentSample& current) const {
   StateVec x;
   x << s.nu, s.eta, s.act.rudder_rad, s.act.stern_rad, s.act.rpm_port, s.act.rpm_stbd;
   StateVec x_dot;
-  derivative(x, AttitudeTrig(s.eta(3), s.eta(4), s.eta(5)), saturated_cmd, current_ned, x_dot);
+  const bool sheared = !current.dvel_ddepth_ned.isZero(0.0);
+  derivative(x, AttitudeTrig(s.eta(3), s.eta(4), s.eta(5)), saturated_cmd, current, sheared, x_dot);
   PlantRates out;
   out.nu_dot = x_dot.head<6>();
   out.eta_dot = x_dot.segment<6>(6);
@@ -78,25 +91,26 @@ PlantRates Plant::rates(const PlantState& s, const ActuatorCommand& saturated_cm
   return out;
 }
 
-void Plant::rk4_step(const ActuatorCommand& saturated_cmd, const Vec3& current_ned) {
+template <bool kSheared, class CurrentAt>
+void Plant::rk4_step(const ActuatorCommand& saturated_cmd, const CurrentAt& current_at) {
   const double h = config_.step_s;
   StateVec x0;
   x0 << state_.nu, state_.eta, state_.act.rudder_rad, state_.act.stern_rad, state_.act.rpm_port,
       state_.act.rpm_stbd;
   // The stages' attitude trig from the step's start by the angle-sum identities: one set of
-  // sin/cos calls per step instead of four.
+  // sin/cos per step instead of four.
   const AttitudeTrig trig0(x0(9), x0(10), x0(11));
   const auto trig_at = [&](double c, const StateVec& k) {
     return trig0.plus(c * k(9), c * k(10), c * k(11));
   };
   StateVec k1, k2, k3, k4, x;
-  derivative(x0, trig0, saturated_cmd, current_ned, k1);
+  derivative(x0, trig0, saturated_cmd, current_at(x0(8)), kSheared, k1);
   x = x0 + 0.5 * h * k1;
-  derivative(x, trig_at(0.5 * h, k1), saturated_cmd, current_ned, k2);
+  derivative(x, trig_at(0.5 * h, k1), saturated_cmd, current_at(x(8)), kSheared, k2);
   x = x0 + 0.5 * h * k2;
-  derivative(x, trig_at(0.5 * h, k2), saturated_cmd, current_ned, k3);
+  derivative(x, trig_at(0.5 * h, k2), saturated_cmd, current_at(x(8)), kSheared, k3);
   x = x0 + h * k3;
-  derivative(x, trig_at(h, k3), saturated_cmd, current_ned, k4);
+  derivative(x, trig_at(h, k3), saturated_cmd, current_at(x(8)), kSheared, k4);
   x = x0 + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 
   state_.nu = x.head<6>();
@@ -113,13 +127,25 @@ void Plant::rk4_step(const ActuatorCommand& saturated_cmd, const Vec3& current_n
 }
 
 void Plant::step(const ActuatorCommand& cmd, const Vec3& current_ned) {
-  rk4_step(saturate(cmd, config_.limits), current_ned);
+  CurrentSample uniform;
+  uniform.velocity_ned = current_ned;
+  rk4_step<false>(saturate(cmd, config_.limits),
+                  [&](double) -> const CurrentSample& { return uniform; });
+}
+
+void Plant::step(const ActuatorCommand& cmd, const OceanCurrent& current) {
+  const ActuatorCommand sat = saturate(cmd, config_.limits);
+  if (current.sheared()) {
+    rk4_step<true>(sat, [&](double depth_m) { return current.at_depth(depth_m); });
+  } else {
+    step(sat, current.velocity_ned());
+  }
 }
 
 void Plant::advance(const ActuatorCommand& cmd, OceanCurrent& current, int steps) {
   const ActuatorCommand sat = saturate(cmd, config_.limits);
   for (int i = 0; i < steps; ++i) {
-    rk4_step(sat, current.velocity_ned());
+    step(sat, current);
     current.advance(config_.step_s);
   }
 }

@@ -3,10 +3,13 @@
 //
 //   (M_RB + M_A) nu_dot = tau_hydro(nu_r) + tau_control(nu_r, act) + tau_crossflow(nu_r)
 //                         - C_RB(nu) nu - g(eta) + M_A [nu_c_dot; 0]
-//   eta_dot = J(eta) nu,   nu_r = nu - [R^T v_c; 0],   nu_c_dot = -omega x nu_c
+//   eta_dot = J(eta) nu,   nu_r = nu - [R^T v_c(z); 0],
+//   nu_c_dot = d/dt (R^T v_c(z)) = -omega x nu_c + R^T (dv_c/dz) z_dot
 //
-// nu is the body velocity over ground. For an irrotational current that is constant in
-// NED, the last term keeps the added-mass reaction on d(nu_r)/dt, as it must be.
+// nu is the body velocity over ground. The current v_c is held in time over a step and
+// may change with depth (shear): it is taken at the origin's depth at each RK4 stage, and
+// the last term of nu_c_dot is its change along the vehicle's vertical path. The M_A term
+// keeps the added-mass reaction on d(nu_r)/dt, as it must be.
 #pragma once
 
 #include "host_sim/plant/actuators.hpp"
@@ -47,16 +50,23 @@ class Plant {
   [[nodiscard]] const PlantState& state() const { return state_; }
   [[nodiscard]] const PlantConfig& config() const { return config_; }
 
-  /// One RK4 step of config().step_s with the command (saturated here) and the current
-  /// held over the step.
+  /// One RK4 step of config().step_s with the command (saturated here) and a current
+  /// uniform in depth, held over the step.
   void step(const ActuatorCommand& cmd, const Vec3& current_ned);
 
-  /// Integrates `steps` RK4 steps, advancing the current process once per step.
+  /// The same with `current` as it is now, evaluated at each stage's depth.
+  void step(const ActuatorCommand& cmd, const OceanCurrent& current);
+
+  /// Integrates `steps` RK4 steps, advancing the current process once per step; the
+  /// current at each stage's depth (without shear, exactly step(cmd, velocity_ned())).
   void advance(const ActuatorCommand& cmd, OceanCurrent& current, int steps);
 
-  /// Rates at `s` for an already saturated command.
+  /// Rates at `s` for an already saturated command, with a uniform current...
   [[nodiscard]] PlantRates rates(const PlantState& s, const ActuatorCommand& saturated_cmd,
                                  const Vec3& current_ned) const;
+  /// ... or with the current and its depth gradient at the state's depth.
+  [[nodiscard]] PlantRates rates(const PlantState& s, const ActuatorCommand& saturated_cmd,
+                                 const CurrentSample& current) const;
 
   /// The total inertia M = M_RB + M_A.
   [[nodiscard]] const Mat6& mass_matrix() const { return mass_; }
@@ -79,9 +89,12 @@ class Plant {
   // The state as one vector for RK4: nu (6), eta (6), actuators (4).
   using StateVec = Eigen::Matrix<double, 16, 1>;
 
+  /// sheared: add the current's change along the vertical path (dvel_ddepth_ned used).
   void derivative(const StateVec& x, const AttitudeTrig& trig, const ActuatorCommand& saturated_cmd,
-                  const Vec3& current_ned, StateVec& x_dot) const;
-  void rk4_step(const ActuatorCommand& saturated_cmd, const Vec3& current_ned);
+                  const CurrentSample& current, bool sheared, StateVec& x_dot) const;
+  /// `current_at(z)` gives the CurrentSample at depth z.
+  template <bool kSheared, class CurrentAt>
+  void rk4_step(const ActuatorCommand& saturated_cmd, const CurrentAt& current_at);
 
   PlantConfig config_;
   ScaledCoefficients coefficients_;
