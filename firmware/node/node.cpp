@@ -51,7 +51,7 @@ bool Node::apply_configuration(const NodeParameters& next) {
 }
 
 Handled Node::handle(const p::CanFrame& frame) {
-  if (checker_.check(frame) != p::RxStatus::Ok) {
+  if (checker_.check(frame) != p::RxStatus::kOk) {
     return {FrameKind::kRejected, 0};
   }
   if (navigation_.accept(frame)) {

@@ -119,10 +119,10 @@ template <WireMessage M>
 
 template <WireMessage M>
 struct [[nodiscard]] Decoded {
-  RxStatus status = RxStatus::UnknownId;
+  RxStatus status = RxStatus::kUnknownId;
   M message{};               ///< meaningful only when ok()
   std::uint8_t counter = 0;  ///< E2E counter of the frame
-  [[nodiscard]] bool ok() const { return status == RxStatus::Ok; }
+  [[nodiscard]] bool ok() const { return status == RxStatus::kOk; }
 };
 
 template <WireMessage M>
@@ -133,7 +133,7 @@ template <WireMessage M>
     return out;
   }
   out.status = verify(frame);
-  if (out.status != RxStatus::Ok) {
+  if (out.status != RxStatus::kOk) {
     return out;
   }
   SignalValues values{};

@@ -10,28 +10,28 @@ namespace auv::protocol {
 
 RxStatus RxChecker::check(const CanFrame& frame) {
   const Integrity integrity = check_integrity(frame);
-  if (integrity.status != RxStatus::Ok) {
+  if (integrity.status != RxStatus::kOk) {
     count(integrity.status);
     return integrity.status;
   }
   const auto index = static_cast<std::size_t>(integrity.message - kMessages.data());
   Sequence& sequence = sequences_[index];
   const std::uint8_t counter = e2e::counter_of(frame);
-  RxStatus status = RxStatus::Ok;
+  RxStatus status = RxStatus::kOk;
   if (sequence.seen) {
     const std::uint8_t delta = e2e::counter_delta(sequence.last, counter);
     if (delta == 0) {
-      status = RxStatus::RepeatedCounter;
+      status = RxStatus::kRepeatedCounter;
     } else if (delta > 1) {
-      status = RxStatus::SkippedCounter;
+      status = RxStatus::kSkippedCounter;
     }
   }
-  if (status != RxStatus::RepeatedCounter) {
+  if (status != RxStatus::kRepeatedCounter) {
     sequence.last = counter;
     sequence.seen = true;
   }
   // The CRC vouches for the sender, so a bad value still advances the sequence.
-  if (status == RxStatus::Ok) {
+  if (status == RxStatus::kOk) {
     status = check_ranges(*integrity.message, frame);
   }
   count(status);
@@ -40,25 +40,25 @@ RxStatus RxChecker::check(const CanFrame& frame) {
 
 void RxChecker::count(RxStatus status) {
   switch (status) {
-    case RxStatus::Ok:
+    case RxStatus::kOk:
       ++counters_.accepted;
       break;
-    case RxStatus::UnknownId:
+    case RxStatus::kUnknownId:
       ++counters_.unknown_id;
       break;
-    case RxStatus::WrongDlc:
+    case RxStatus::kWrongDlc:
       ++counters_.wrong_dlc;
       break;
-    case RxStatus::BadCrc:
+    case RxStatus::kBadCrc:
       ++counters_.bad_crc;
       break;
-    case RxStatus::RepeatedCounter:
+    case RxStatus::kRepeatedCounter:
       ++counters_.repeated_counter;
       break;
-    case RxStatus::SkippedCounter:
+    case RxStatus::kSkippedCounter:
       ++counters_.skipped_counter;
       break;
-    case RxStatus::OutOfRange:
+    case RxStatus::kOutOfRange:
       ++counters_.out_of_range;
       break;
   }

@@ -33,7 +33,7 @@ struct RxCounters {
 
 class RxChecker {
  public:
-  /// Checks one frame and counts the outcome. Ok means: decode<M>(frame) will succeed.
+  /// Checks one frame and counts the outcome. kOk means: decode<M>(frame) will succeed.
   [[nodiscard]] RxStatus check(const CanFrame& frame);
 
   [[nodiscard]] const RxCounters& counters() const { return counters_; }

@@ -120,11 +120,11 @@ Integrity check_integrity(const CanFrame& frame) {
     return out;
   }
   if (frame.dlc != out.message->dlc) {
-    out.status = RxStatus::WrongDlc;
+    out.status = RxStatus::kWrongDlc;
   } else if (e2e::compute_crc(frame) != frame.data[0]) {
-    out.status = RxStatus::BadCrc;
+    out.status = RxStatus::kBadCrc;
   } else {
-    out.status = RxStatus::Ok;
+    out.status = RxStatus::kOk;
   }
   return out;
 }
@@ -133,15 +133,15 @@ RxStatus check_ranges(const Message& message, const CanFrame& frame) {
   const std::uint64_t word = bits::load(frame);
   for (const Signal& signal : message.signals) {
     if (!in_range(signal, bits::extract(word, signal.start_bit, signal.length))) {
-      return RxStatus::OutOfRange;
+      return RxStatus::kOutOfRange;
     }
   }
-  return RxStatus::Ok;
+  return RxStatus::kOk;
 }
 
 RxStatus verify(const CanFrame& frame) {
   const Integrity integrity = check_integrity(frame);
-  if (integrity.status != RxStatus::Ok) {
+  if (integrity.status != RxStatus::kOk) {
     return integrity.status;
   }
   return check_ranges(*integrity.message, frame);

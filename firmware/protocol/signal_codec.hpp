@@ -48,7 +48,7 @@ struct [[nodiscard]] Encoded {
 void unpack(const Message& message, const CanFrame& frame, std::span<double> values);
 
 struct Integrity {
-  RxStatus status = RxStatus::UnknownId;
+  RxStatus status = RxStatus::kUnknownId;
   const Message* message = nullptr;  ///< the table entry when the id is known
 };
 

@@ -1,4 +1,4 @@
-// Outcome of checking or decoding one received frame. Every value but Ok is a normal event
+// Outcome of checking or decoding one received frame. Every value but kOk is a normal event
 // on a bus (a status and a counter), never a reason to stop.
 #pragma once
 
@@ -8,30 +8,30 @@
 namespace auv::protocol {
 
 enum class RxStatus : std::uint8_t {
-  Ok,
-  UnknownId,        ///< id not in the table (or, for decode<M>, not M's id)
-  WrongDlc,         ///< length differs from the table's DLC
-  BadCrc,           ///< E2E CRC mismatch: corrupted, masqueraded or another protocol version
-  RepeatedCounter,  ///< same counter as the last accepted frame of this id
-  SkippedCounter,   ///< counter jumped by more than one: frames were lost
-  OutOfRange,       ///< a raw value outside its signal's [min, max]
+  kOk,
+  kUnknownId,        ///< id not in the table (or, for decode<M>, not M's id)
+  kWrongDlc,         ///< length differs from the table's DLC
+  kBadCrc,           ///< E2E CRC mismatch: corrupted, masqueraded or another protocol version
+  kRepeatedCounter,  ///< same counter as the last accepted frame of this id
+  kSkippedCounter,   ///< counter jumped by more than one: frames were lost
+  kOutOfRange,       ///< a raw value outside its signal's [min, max]
 };
 
 [[nodiscard]] constexpr std::string_view to_string(RxStatus status) {
   switch (status) {
-    case RxStatus::Ok:
+    case RxStatus::kOk:
       return "ok";
-    case RxStatus::UnknownId:
+    case RxStatus::kUnknownId:
       return "unknown id";
-    case RxStatus::WrongDlc:
+    case RxStatus::kWrongDlc:
       return "wrong dlc";
-    case RxStatus::BadCrc:
+    case RxStatus::kBadCrc:
       return "bad crc";
-    case RxStatus::RepeatedCounter:
+    case RxStatus::kRepeatedCounter:
       return "repeated counter";
-    case RxStatus::SkippedCounter:
+    case RxStatus::kSkippedCounter:
       return "skipped counter";
-    case RxStatus::OutOfRange:
+    case RxStatus::kOutOfRange:
       return "out of range";
   }
   return "invalid status";

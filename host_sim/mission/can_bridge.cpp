@@ -87,7 +87,7 @@ core::NavSample CanBridge::as_received(const core::NavSample& nav) {
 }
 
 void CanBridge::absorb(const hal::CanFrame& frame, NodeReply& reply) {
-  if (checker_.check(frame) != p::RxStatus::Ok) {
+  if (checker_.check(frame) != p::RxStatus::kOk) {
     return;  // counted in rx_counters()
   }
   core::AutopilotTelemetry& t = reply.autopilot.telemetry;

@@ -54,7 +54,7 @@ float protocol_tick(const core::NavSample& nav, const core::ActuatorCommand& com
   position.valid = nav.valid;
   const proto::Encoded frame = tx.encode(position);
   float checksum = 0.0f;
-  if (rx.check(frame.frame) == proto::RxStatus::Ok) {
+  if (rx.check(frame.frame) == proto::RxStatus::kOk) {
     const auto decoded = proto::decode<proto::NavPosition>(frame.frame);
     checksum += decoded.message.north_m;
   }

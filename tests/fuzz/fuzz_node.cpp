@@ -115,7 +115,7 @@ struct Harness {
     bool act_seen = false;
     p::ActCommand act{};
     while (bus.a().receive(f, 0) == hal::IoStatus::kOk) {
-      require(node_output.check(f) == p::RxStatus::Ok);
+      require(node_output.check(f) == p::RxStatus::kOk);
       if (f.id == p::ids::kActCommand) {
         act = p::decode<p::ActCommand>(f).message;
         act_seen = true;

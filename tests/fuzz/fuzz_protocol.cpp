@@ -10,7 +10,7 @@
 //   - the checker agrees with the stateless checks (plus the counter sequence), and its
 //     counters add up;
 //   - a frame the checker accepts, decode<M> of its type accepts too, and vice versa for
-//     the stateless checks; decode<M> of every other type says UnknownId;
+//     the stateless checks; decode<M> of every other type says kUnknownId;
 //   - a decoded message re-encodes without saturation, and decoding that again gives the
 //     same values (the codec is a projection onto the wire grid).
 #include <cstddef>
@@ -51,7 +51,7 @@ template <class M>
 void exercise(const CanFrame& frame, RxStatus stateless) {
   const Decoded<M> decoded = decode<M>(frame);
   if (frame.id != M::kId) {
-    require(decoded.status == RxStatus::UnknownId);
+    require(decoded.status == RxStatus::kUnknownId);
     return;
   }
   require(decoded.status == stateless);
@@ -94,8 +94,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The checker adds only the counter sequence to the stateless checks, and judges it
     // before the ranges (a sequence error can hide a range error, nothing else).
     const bool sequence_error =
-        checked == RxStatus::RepeatedCounter || checked == RxStatus::SkippedCounter;
-    if (stateless == RxStatus::Ok || stateless == RxStatus::OutOfRange) {
+        checked == RxStatus::kRepeatedCounter || checked == RxStatus::kSkippedCounter;
+    if (stateless == RxStatus::kOk || stateless == RxStatus::kOutOfRange) {
       require(checked == stateless || sequence_error);
     } else {
       require(checked == stateless);

@@ -48,7 +48,7 @@ TEST(Layout, ActCommandDecodedFromHandAssembledBytes) {
   frame.data[1] = static_cast<std::uint8_t>(frame.data[1] | 0x07);  // counter 7
   frame.data[0] = reference::e2e_crc(frame);
   const Decoded<ActCommand> decoded = decode<ActCommand>(frame);
-  CHECK_EQUAL(RxStatus::Ok, decoded.status);
+  CHECK_EQUAL(RxStatus::kOk, decoded.status);
   LONGS_EQUAL(7, decoded.counter);
   DOUBLES_EQUAL(1000.0, decoded.message.port_rpm, 1e-6);
   DOUBLES_EQUAL(-1.0, decoded.message.starboard_rpm, 1e-6);
@@ -58,23 +58,23 @@ TEST(Layout, ActCommandDecodedFromHandAssembledBytes) {
 
 TEST(Layout, DecodeOfAnotherMessagesFrameIsUnknownId) {
   const Encoded position = encode(NavPosition{}, 0);
-  CHECK_EQUAL(RxStatus::UnknownId, decode<NavDepth>(position.frame).status);
-  CHECK_EQUAL(RxStatus::Ok, decode<NavPosition>(position.frame).status);
+  CHECK_EQUAL(RxStatus::kUnknownId, decode<NavDepth>(position.frame).status);
+  CHECK_EQUAL(RxStatus::kOk, decode<NavPosition>(position.frame).status);
 }
 
 TEST(Layout, DecodeRejectsWhatTheFrameItselfShowsIsWrong) {
   CanFrame frame = encode(NavAttitude{}, 0).frame;
   frame.data[3] ^= 0x01;
-  CHECK_EQUAL(RxStatus::BadCrc, decode<NavAttitude>(frame).status);
+  CHECK_EQUAL(RxStatus::kBadCrc, decode<NavAttitude>(frame).status);
   frame = encode(NavAttitude{}, 0).frame;
   frame.dlc = 7;
-  CHECK_EQUAL(RxStatus::WrongDlc, decode<NavAttitude>(frame).status);
+  CHECK_EQUAL(RxStatus::kWrongDlc, decode<NavAttitude>(frame).status);
 }
 
 TEST(Layout, DefaultMessagesRoundTrip) {
   // Defaults are valid wire values (the node can send a default-built message).
-  CHECK_EQUAL(RxStatus::Ok, decode<CmdMode>(encode(CmdMode{}, 0).frame).status);
-  CHECK_EQUAL(RxStatus::Ok, decode<CmdAck>(encode(CmdAck{}, 0).frame).status);
-  CHECK_EQUAL(RxStatus::Ok, decode<NodeStatus>(encode(NodeStatus{}, 0).frame).status);
-  CHECK_EQUAL(RxStatus::Ok, decode<TlmSteering>(encode(TlmSteering{}, 0).frame).status);
+  CHECK_EQUAL(RxStatus::kOk, decode<CmdMode>(encode(CmdMode{}, 0).frame).status);
+  CHECK_EQUAL(RxStatus::kOk, decode<CmdAck>(encode(CmdAck{}, 0).frame).status);
+  CHECK_EQUAL(RxStatus::kOk, decode<NodeStatus>(encode(NodeStatus{}, 0).frame).status);
+  CHECK_EQUAL(RxStatus::kOk, decode<TlmSteering>(encode(TlmSteering{}, 0).frame).status);
 }

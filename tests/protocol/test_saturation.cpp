@@ -27,7 +27,7 @@ TEST(Saturation, PositionBeyondRangeClampsAndFlagsItsSignal) {
   // The minimum is -8388.607 m (raw -8388607), not the representable -8388608.
   CHECK_EQUAL(std::int64_t{-8388607}, reference::field(encoded.frame, 40, 24, true));
   const Decoded<NavPosition> decoded = decode<NavPosition>(encoded.frame);
-  CHECK_EQUAL(RxStatus::Ok, decoded.status);
+  CHECK_EQUAL(RxStatus::kOk, decoded.status);
   DOUBLES_EQUAL(8388.607, decoded.message.north_m, 1e-3);
   DOUBLES_EQUAL(-8388.607, decoded.message.east_m, 1e-3);
 }

@@ -35,7 +35,7 @@ void check(T M::*member, T value, Field field, std::int64_t expected_raw, double
       reference::field(encoded.frame, field.start, field.length, field.is_signed);
   CHECK_EQUAL(expected_raw, raw);
   const Decoded<M> decoded = decode<M>(encoded.frame);
-  CHECK_EQUAL(RxStatus::Ok, decoded.status);
+  CHECK_EQUAL(RxStatus::kOk, decoded.status);
   LONGS_EQUAL(9, decoded.counter);
   if constexpr (std::is_floating_point_v<T>) {
     DOUBLES_EQUAL(static_cast<double>(value), static_cast<double>(decoded.message.*member),

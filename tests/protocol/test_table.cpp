@@ -56,7 +56,7 @@ TEST(TxSequencer, CountsPerIdFromZeroAndWraps) {
 TEST(TxSequencer, ItsFramesPassTheChecker) {
   RxChecker checker;
   for (unsigned i = 0; i < 50; ++i) {
-    CHECK_EQUAL(RxStatus::Ok, checker.check(sequencer.encode(NavPosition{}).frame));
+    CHECK_EQUAL(RxStatus::kOk, checker.check(sequencer.encode(NavPosition{}).frame));
   }
   LONGS_EQUAL(50, checker.counters().accepted);
 }
