@@ -25,6 +25,17 @@ bool take_part(const p::CanFrame& frame, hal::NavReading& r, std::uint8_t part, 
 
 }  // namespace
 
+NavMessages nav_messages(const core::NavSample& n) {
+  NavMessages m;
+  m.position = {n.north_m, n.east_m, n.valid};
+  m.depth = {n.depth_m, n.valid};
+  m.attitude = {n.roll_rad, n.pitch_rad, n.yaw_rad, n.valid};
+  m.velocity = {n.surge_mps, n.sway_mps, n.heave_mps, n.valid};
+  m.rates = {n.roll_rate_rps, n.pitch_rate_rps, n.yaw_rate_rps, n.valid};
+  m.ground = {n.ground_north_mps, n.ground_east_mps, n.ground_down_mps, n.valid};
+  return m;
+}
+
 bool CanNavigationInput::accept(const p::CanFrame& frame) {
   namespace part = hal::nav_part;
   switch (frame.id) {

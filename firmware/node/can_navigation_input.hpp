@@ -1,11 +1,41 @@
 // hal::NavigationInput over CAN: the six NAV frames, already accepted by the receive
-// checker, decoded into one reading.
+// checker, decoded into one reading; and the other way, for whoever plays the navigation
+// unit (the bench, auv-fw's loopback stand-in, tests): a sample as the six NAV messages.
 #pragma once
 
+#include "firmware/core/autopilot/nav_sample.hpp"
 #include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/messages.hpp"
+#include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/navigation_input.hpp"
 
 namespace auv::node {
+
+/// A navigation sample as the six NAV messages (each part with the sample's valid flag).
+struct NavMessages {
+  protocol::NavPosition position;
+  protocol::NavDepth depth;
+  protocol::NavAttitude attitude;
+  protocol::NavBodyVelocity velocity;
+  protocol::NavBodyRates rates;
+  protocol::NavGroundVelocity ground;
+};
+
+[[nodiscard]] NavMessages nav_messages(const core::NavSample& n);
+
+/// Encodes the six NAV frames of a sample in id order with tx, so they join its NAV_SEAL
+/// group (the caller sends tx.seal(ids::kNavSeal) after them, and after SYNC in lockstep),
+/// and hands each to send(const protocol::CanFrame&).
+template <class Send>
+void encode_navigation(protocol::TxSequencer& tx, const core::NavSample& n, Send&& send) {
+  const NavMessages m = nav_messages(n);
+  send(tx.encode(m.position).frame);
+  send(tx.encode(m.depth).frame);
+  send(tx.encode(m.attitude).frame);
+  send(tx.encode(m.velocity).frame);
+  send(tx.encode(m.rates).frame);
+  send(tx.encode(m.ground).frame);
+}
 
 class CanNavigationInput final : public hal::NavigationInput {
  public:

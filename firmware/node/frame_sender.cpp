@@ -17,6 +17,12 @@ void FrameSender::flush() {
   }
 }
 
+void FrameSender::seal() {
+  if (sequencer_.pending(protocol::ids::kNodeSeal)) {
+    (void)send_frame(sequencer_.seal(protocol::ids::kNodeSeal).frame);  // a drop is counted
+  }
+}
+
 hal::IoStatus FrameSender::send_frame(const protocol::CanFrame& frame) {
   flush();
   if (backlog_.empty()) {

@@ -1,6 +1,7 @@
-// The node's transmit side: one rolling E2E counter per id (TxSequencer) and a small
-// backlog for frames the bus could not take at once (SocketCAN ENOBUFS), so a full
-// transmit queue delays a frame instead of losing it. Frames leave in the order given.
+// The node's transmit side: one rolling E2E counter per id and the open NODE_SEAL group
+// (TxSequencer), and a small backlog for frames the bus could not take at once (SocketCAN
+// ENOBUFS), so a full transmit queue delays a frame instead of losing it. Frames leave in
+// the order given; seal() closes the group with its NODE_SEAL.
 #pragma once
 
 #include <cstddef>
@@ -22,7 +23,7 @@ struct [[nodiscard]] SendResult {
 
 class FrameSender {
  public:
-  /// Frames held back: more than a tick's worth (15), so one bad tick loses nothing.
+  /// Frames held back: more than a tick's worth (12), so one bad tick loses nothing.
   static constexpr std::size_t kBacklogCapacity = 16;
 
   explicit FrameSender(hal::CanBus& bus) : bus_(bus) {}
@@ -32,6 +33,10 @@ class FrameSender {
     const protocol::Encoded encoded = sequencer_.encode(message);
     return {send_frame(encoded.frame), encoded.saturated()};
   }
+
+  /// Sends NODE_SEAL for the frames sent since the last one, if there are any. Receivers
+  /// act on none of them before it.
+  void seal();
 
   /// Sends the backlog, oldest first, until the bus says kLater.
   void flush();

@@ -14,6 +14,23 @@ using p::NodeMode;
 
 constexpr core::ActuatorCommand kNeutral{};  // propellers stopped, fins centred
 
+/// What a released group reports: its SYNC, else that it held a command, else navigation.
+int rank(FrameKind kind) {
+  switch (kind) {
+    case FrameKind::kSync:
+      return 3;
+    case FrameKind::kCommand:
+      return 2;
+    case FrameKind::kNavigation:
+      return 1;
+    case FrameKind::kRejected:
+    case FrameKind::kHeld:
+    case FrameKind::kIgnored:
+      break;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Node::Node(hal::CanBus& bus, hal::Clock& clock)
@@ -51,9 +68,27 @@ bool Node::apply_configuration(const NodeParameters& next) {
 }
 
 Handled Node::handle(const p::CanFrame& frame) {
-  if (checker_.check(frame) != p::RxStatus::kOk) {
+  const p::RxStatus status = checker_.check(frame);
+  if (status == p::RxStatus::kPending) {
+    return {FrameKind::kHeld, 0};
+  }
+  if (status != p::RxStatus::kOk) {
     return {FrameKind::kRejected, 0};
   }
+  // A group in member order (ascending id): SYNC comes before its NAV parts here, and its
+  // tick runs only after this returns, on all of them.
+  Handled result{FrameKind::kIgnored, 0};
+  for (const p::CanFrame& f : checker_.committed()) {
+    const Handled h = dispatch(f);
+    if (rank(h.kind) > rank(result.kind)) {
+      result = h;
+    }
+  }
+  sender_.seal();  // the acks of the commands, if any
+  return result;
+}
+
+Handled Node::dispatch(const p::CanFrame& frame) {
   if (navigation_.accept(frame)) {
     return {FrameKind::kNavigation, 0};
   }
@@ -242,7 +277,10 @@ void Node::send_outputs(const TickTime& time, const NavStatus& nav) {
     (void)sender_.send(f.heading);
     (void)sender_.send(f.control);
     if (time.index % kRxErrorsEveryTicks == 0) {
-      (void)sender_.send(p::rx_errors_message(checker_.counters()));
+      const p::RxReport r = p::rx_report(checker_.counters());
+      (void)sender_.send(r.errors);
+      (void)sender_.send(r.content);
+      (void)sender_.send(r.sequence);
     }
   }
   // The cycle ends here: everything but the status itself is on its way.
@@ -255,6 +293,7 @@ void Node::send_outputs(const TickTime& time, const NavStatus& nav) {
   status.max_cycle_time_us = stats_.max_us;
   status.overruns = stats_.overruns;
   (void)sender_.send(status);  // values above 16 / 8 bits saturate, as documented
+  sender_.seal();
   rejected_at_status_ = checker_.counters().rejected();
   overruns_at_status_ = stats_.overruns;
   dropped_at_status_ = sender_.dropped();

@@ -15,13 +15,18 @@
 //             docs/node.md), its output slewing out of the failsafe command
 //   ABORT     operator's stop: the failsafe outputs until IDLE is commanded
 //
-// Commands are answered at once with CMD_ACK. Each tick sends, in this order: ACT_COMMAND,
-// TLM_TRACKING, TLM_ADAPTIVE, TLM_STEERING, TLM_GUIDANCE, TLM_HEADING, TLM_CONTROL, every
-// tenth tick NODE_RX_ERRORS, and NODE_STATUS last (the bench reads it as "tick done").
-// In BOOT only NODE_STATUS goes out.
+// The node acts on a frame only when the seal of its group has vouched for it (CMD_SEAL for
+// commands, NAV_SEAL for navigation and SYNC; protocol/rx_checker.hpp), so a stranger on
+// the bus can neither fly the vehicle nor stop its tick. Commands are answered at once with
+// CMD_ACK and NODE_SEAL. Each tick sends, in this order: ACT_COMMAND, TLM_TRACKING,
+// TLM_ADAPTIVE, TLM_STEERING, TLM_GUIDANCE, TLM_HEADING, TLM_CONTROL, every tenth tick
+// NODE_RX_ERRORS, NODE_RX_CONTENT and NODE_RX_SEQUENCE, then NODE_STATUS and NODE_SEAL last
+// (the bench reads the sealed NODE_STATUS as "tick done"). In BOOT only NODE_STATUS and
+// NODE_SEAL go out.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -42,7 +47,8 @@
 
 namespace auv::node {
 
-/// What the node listens to: commands 0x040..0x043, SYNC, the NAV block 0x110..0x117.
+/// What the node listens to: commands and CMD_SEAL 0x040..0x043, SYNC, the NAV block and
+/// NAV_SEAL 0x110..0x117.
 inline constexpr std::array<hal::CanFilter, 3> kNodeFilters{{
     {0x040, 0x7FC},
     {0x080, 0x7FF},
@@ -67,12 +73,15 @@ struct TickTime {
   hal::Micros started_us = 0;    ///< clock time the tick began (cycle time starts here)
 };
 
+/// What one received frame did. A seal releases its group: the kind is then that of the
+/// group (kSync if it held a SYNC, else kCommand or kNavigation).
 enum class FrameKind : std::uint8_t {
   kRejected,    ///< the receive checker refused it (counted)
-  kNavigation,  ///< a NAV part, kept for the next tick
+  kHeld,        ///< a frame waiting for its group's seal: not acted on yet
+  kNavigation,  ///< NAV parts, kept for the next tick
   kCommand,     ///< CMD_MODE / CMD_PATH / CMD_PARAM, executed and answered
-  kSync,        ///< SYNC: in lockstep, run the tick now
-  kIgnored,     ///< a good frame that is not for the node
+  kSync,        ///< SYNC (after its group's NAV parts): in lockstep, run the tick now
+  kIgnored,     ///< good frames that are not for the node
 };
 
 struct Handled {
@@ -84,7 +93,7 @@ class Node {
  public:
   static constexpr hal::Micros kPeriod_us = 100'000;
   static constexpr hal::Micros kNavTimeout_us = 300'000;
-  static constexpr std::uint32_t kRxErrorsEveryTicks = 10;  ///< NODE_RX_ERRORS at 1 Hz
+  static constexpr std::uint32_t kRxErrorsEveryTicks = 10;  ///< NODE_RX_* at 1 Hz
 
   /// The clock only measures cycle times.
   Node(hal::CanBus& bus, hal::Clock& clock);
@@ -94,8 +103,9 @@ class Node {
   /// BOOT -> IDLE with this configuration; on failure the node stays in BOOT.
   BootResult boot(const NodeConfig& config);
 
-  /// One received frame: checked, then kept (navigation), executed and answered
-  /// (commands) or reported (SYNC). Never fails: a bad frame is a counter.
+  /// One received frame: checked and held; a seal that matches releases its group: kept
+  /// (navigation), executed and answered (commands) or reported (SYNC). Never fails: a bad
+  /// frame is a counter.
   Handled handle(const protocol::CanFrame& frame);
 
   /// One tick: watchdog, mode, autopilot, outputs, telemetry, status.
@@ -117,6 +127,8 @@ class Node {
   [[nodiscard]] std::uint8_t path() const { return path_id_; }
   [[nodiscard]] const CycleStats& cycle_stats() const { return stats_; }
   [[nodiscard]] const protocol::RxCounters& rx_counters() const { return checker_.counters(); }
+  /// Frames waiting for their seal (every frame handled is accepted, rejected or held).
+  [[nodiscard]] std::size_t rx_held() const { return checker_.held(); }
   [[nodiscard]] const core::Autopilot& autopilot() const { return autopilot_; }
   [[nodiscard]] const core::ActuatorCommand& last_command() const { return command_; }
   [[nodiscard]] std::uint8_t last_fault_bits() const { return fault_bits_; }
@@ -124,6 +136,8 @@ class Node {
   [[nodiscard]] std::uint32_t frames_dropped() const { return sender_.dropped(); }
 
  private:
+  /// One frame a seal released.
+  Handled dispatch(const protocol::CanFrame& frame);
   void on_mode(const protocol::CmdMode& m, std::uint8_t counter);
   void on_path(const protocol::CmdPath& m, std::uint8_t counter);
   void on_param(const protocol::CmdParam& m, std::uint8_t counter);

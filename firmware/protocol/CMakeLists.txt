@@ -2,9 +2,12 @@
 # receive checks). Shared by the firmware node and the host simulator; depends on nothing
 # but the C++ standard library (no firmware/core).
 add_library(auv_protocol STATIC
+  crc32.cpp
   crc8.cpp
   e2e.cpp
   rx_checker.cpp
+  seal.cpp
+  tx_sequencer.cpp
   signal_codec.cpp
   table_checks.cpp
   static_checks.cpp)

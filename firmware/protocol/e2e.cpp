@@ -19,7 +19,7 @@ std::uint8_t compute_crc(const CanFrame& frame) {
   return crc;
 }
 
-void seal(CanFrame& frame, std::uint8_t counter) {
+void protect(CanFrame& frame, std::uint8_t counter) {
   frame.data[1] =
       static_cast<std::uint8_t>((frame.data[1] & ~kCounterMask) | (counter & kCounterMask));
   frame.data[0] = compute_crc(frame);

@@ -5,7 +5,8 @@
 //                  low byte first, then high byte (profile 1 "DataIDMode BOTH")
 // The CRC covers the data id and bytes 1..DLC-1, so a frame that arrives under another id,
 // from a peer of another protocol version, or with a changed byte fails the check.
-// Unlike profile 1 the counter uses all 16 values (15 wraps to 0).
+// Unlike profile 1 the counter uses all 16 values (15 wraps to 0), and it counts groups, not
+// frames: every frame of a seal's group carries the group's counter (seal.hpp).
 #pragma once
 
 #include <cstdint>
@@ -27,9 +28,9 @@ inline constexpr std::uint8_t kCounterModulo = 16;
 /// CRC the frame must carry in byte 0. Contract: 1 <= dlc <= 8, id <= kMaxStandardId.
 [[nodiscard]] std::uint8_t compute_crc(const CanFrame& frame);
 
-/// Writes the counter (mod 16) into byte 1 and then the CRC into byte 0.
+/// Writes the counter (mod 16) into byte 1 and then the CRC into byte 0 (AUTOSAR E2E_P01Protect).
 /// Contract: 2 <= dlc <= 8, id <= kMaxStandardId.
-void seal(CanFrame& frame, std::uint8_t counter);
+void protect(CanFrame& frame, std::uint8_t counter);
 
 [[nodiscard]] constexpr std::uint8_t counter_of(const CanFrame& frame) {
   return static_cast<std::uint8_t>(frame.data[1] & kCounterMask);

@@ -189,22 +189,44 @@ struct NodeStatus {
   }
 };
 
+/// Receive counts modulo 65536 (a receiver sampling them at 1 Hz takes differences mod
+/// 65536; a 500 kbit/s bus carries fewer than 11000 frames per second).
 struct NodeRxErrors {
   static constexpr std::uint16_t kId = ids::kNodeRxErrors;
-  std::uint32_t wrong_dlc = 0;
-  std::uint32_t bad_crc = 0;
-  std::uint32_t repeated_counter = 0;
-  std::uint32_t skipped_counter = 0;
-  std::uint32_t out_of_range = 0;
-  std::uint32_t unknown_id = 0;
+  std::uint16_t unknown_id = 0;
+  std::uint16_t wrong_dlc = 0;
+  std::uint16_t bad_crc = 0;
   template <class Self, class F>
   static constexpr void visit(Self& m, F&& f) {
+    f(m.unknown_id);
     f(m.wrong_dlc);
     f(m.bad_crc);
+  }
+};
+
+struct NodeRxContent {
+  static constexpr std::uint16_t kId = ids::kNodeRxContent;
+  std::uint16_t out_of_range = 0;
+  std::uint16_t unsealed = 0;
+  std::uint16_t bad_seal = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.out_of_range);
+    f(m.unsealed);
+    f(m.bad_seal);
+  }
+};
+
+struct NodeRxSequence {
+  static constexpr std::uint16_t kId = ids::kNodeRxSequence;
+  std::uint16_t repeated_counter = 0;
+  std::uint16_t skipped_counter = 0;
+  std::uint16_t accepted = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
     f(m.repeated_counter);
     f(m.skipped_counter);
-    f(m.out_of_range);
-    f(m.unknown_id);
+    f(m.accepted);
   }
 };
 
@@ -291,5 +313,25 @@ struct TlmControl {
     f(m.surge_ref_mps);
   }
 };
+
+// ---- seals (seal.hpp) ------------------------------------------------------------------
+
+/// The seal of a group: which members it holds (bit i: the i-th member in ascending id) and
+/// their digest. Senders build it with TxSequencer::seal().
+template <std::uint16_t Id>
+struct Seal {
+  static constexpr std::uint16_t kId = Id;
+  std::uint16_t members = 1;
+  std::uint32_t digest = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.members);
+    f(m.digest);
+  }
+};
+
+using CmdSeal = Seal<ids::kCmdSeal>;
+using NavSeal = Seal<ids::kNavSeal>;
+using NodeSeal = Seal<ids::kNodeSeal>;
 
 }  // namespace auv::protocol

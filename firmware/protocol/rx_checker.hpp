@@ -1,67 +1,139 @@
-// Receive-side checker: the stateless frame checks plus the counter sequence per id, with
-// one counter per rejection kind (they become NODE_RX_ERRORS telemetry).
+// Receive side: the stateless frame checks, then the seals (seal.hpp), with one counter per
+// outcome (they become the NODE_RX_* telemetry).
 //
-// Counter rule per id: the first frame after start (or resynchronise()) is accepted; then
-// only current == last + 1 (mod 16) is. A repeat is rejected and changes nothing; a jump
-// is rejected and becomes the new reference, so the stream recovers on the next frame.
-// Frames that fail id, DLC or CRC never touch the sequence state.
+// Rule: nothing a stranger sends can be acted on or move what the receiver expects.
+//   - Every frame of a group carries the group's counter, the one its seal carries.
+//   - A member frame (anything but a seal) that passes id, DLC, CRC and ranges, and is
+//     neither a repeat (the counter of its group's last accepted seal) nor a copy of a
+//     frame already held, is held (kPending), up to kStageCapacity frames; the oldest
+//     falls out (unsealed) when a new one needs its place.
+//   - A seal commits its group when exactly one choice of held frames with its counter,
+//     one per member it names, gives its digest (else kBadSeal). Then those frames are
+//     released (committed(), in member order), every other held frame of the group is
+//     dropped (unsealed), and the seal's counter becomes the group's reference.
+//   - The seal's counter must follow the last accepted one by 1..kMaxSealGap (a gap:
+//     groups were lost). A repeat is rejected. A larger jump is rejected and remembered as
+//     a candidate; the next seal that matches its group and follows the candidate by
+//     exactly 1, with no seal of the established stream accepted in between, resynchronises
+//     the stream (a peer restarted). The first matching seal after start is accepted.
+// A frame that fails a check moves nothing; the only thing a rejected matching seal may
+// change is the resync candidate, and only a sender that can build seals gets that far.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "firmware/protocol/can_frame.hpp"
 #include "firmware/protocol/messages.hpp"
+#include "firmware/protocol/seal.hpp"
 #include "firmware/protocol/status.hpp"
 #include "firmware/protocol/table.hpp"
 
 namespace auv::protocol {
 
 struct RxCounters {
-  std::uint32_t accepted = 0;
-  std::uint32_t unknown_id = 0;
-  std::uint32_t wrong_dlc = 0;
-  std::uint32_t bad_crc = 0;
-  std::uint32_t repeated_counter = 0;
-  std::uint32_t skipped_counter = 0;
-  std::uint32_t out_of_range = 0;
+  std::uint32_t accepted = 0;          ///< frames released by a seal, and the seals themselves
+  std::uint32_t unknown_id = 0;        ///< id not in the table
+  std::uint32_t wrong_dlc = 0;         ///< length differs from the table's
+  std::uint32_t bad_crc = 0;           ///< E2E CRC-8 mismatch
+  std::uint32_t out_of_range = 0;      ///< a raw value outside its signal's range
+  std::uint32_t repeated_counter = 0;  ///< the counter of the last accepted group, or a copy
+  std::uint32_t skipped_counter = 0;   ///< a matching seal whose counter jumped (resync candidate)
+  std::uint32_t unsealed = 0;          ///< held frames no seal vouched for, dropped
+  std::uint32_t bad_seal = 0;          ///< seals that matched no choice of held frames
 
   [[nodiscard]] std::uint32_t rejected() const {
-    return unknown_id + wrong_dlc + bad_crc + repeated_counter + skipped_counter + out_of_range;
+    return unknown_id + wrong_dlc + bad_crc + out_of_range + repeated_counter + skipped_counter +
+           unsealed + bad_seal;
   }
 };
 
 class RxChecker {
  public:
-  /// Checks one frame and counts the outcome. kOk means: decode<M>(frame) will succeed.
+  /// Held member frames: the groups of a tick (7 + 12) plus room for strangers' frames that
+  /// pass the CRC while a group is on its way.
+  static constexpr std::size_t kStageCapacity = 32;
+  /// A matching seal up to this far ahead of the last one is accepted (groups were lost).
+  static constexpr std::uint8_t kMaxSealGap = 3;
+  /// Most choices of held frames tried for one seal; beyond it the seal is refused
+  /// (kBadSeal). Only strangers' frames with a correct CRC, values in range and the
+  /// group's very counter add choices (1 in 16 of them).
+  static constexpr std::uint32_t kMaxChoices = 256;
+
+  /// Checks one frame and counts the outcome. kOk: a seal committed its group, whose frames
+  /// committed() now lists (decode<M> succeeds on each). kPending: a member frame is held.
   [[nodiscard]] RxStatus check(const CanFrame& frame);
+
+  /// The frames the last check() released (empty unless it returned kOk), in member order.
+  [[nodiscard]] std::span<const CanFrame> committed() const {
+    return std::span<const CanFrame>(committed_).first(committed_count_);
+  }
 
   [[nodiscard]] const RxCounters& counters() const { return counters_; }
 
-  /// Forget every id's last counter (peer restarted, bus-off recovered).
-  void resynchronise() { sequences_ = {}; }
+  /// Member frames held now: every frame checked is accepted, rejected or held.
+  [[nodiscard]] std::size_t held() const;
+
+  /// Forget every reference, candidate and held frame (the held ones count as unsealed):
+  /// the next matching seal of each stream is accepted as after start.
+  void resynchronise();
 
  private:
-  struct Sequence {
+  struct Reference {
     std::uint8_t last = 0;
     bool seen = false;
   };
+  struct Candidate {
+    std::uint8_t counter = 0;
+    bool valid = false;
+  };
+  struct Held {
+    CanFrame frame{};
+    std::uint8_t message = 0;
+    bool used = false;
+  };
+  enum class Match : std::uint8_t { kNone, kUnique, kAmbiguous };
+
+  RxStatus hold(std::size_t message, const CanFrame& frame);
+  RxStatus check_seal(std::size_t seal, const CanFrame& frame);
+  /// The unique choice of held frames that gives the seal's digest, in chosen_.
+  Match find_group(std::size_t seal, const CanFrame& seal_frame, std::uint16_t members,
+                   std::uint32_t digest, std::uint8_t counter);
+  void commit(std::size_t seal, std::uint16_t members, std::uint8_t counter);
   void count(RxStatus status);
 
-  std::array<Sequence, kMessageCount> sequences_{};
+  std::array<Reference, kMessageCount> references_{};  ///< per seal
+  std::array<Candidate, kMessageCount> candidates_{};  ///< per seal
+  std::array<Held, kStageCapacity> held_{};
+  std::size_t next_slot_ = 0;  ///< where the next frame is held (the oldest slot)
+  std::array<std::uint8_t, seal::kMaxMembers> chosen_{};  ///< slot per member position
+  std::array<CanFrame, seal::largest_group()> committed_{};
+  std::size_t committed_count_ = 0;
   RxCounters counters_{};
 };
 
-/// The rejection counts as the NODE_RX_ERRORS message (the encoder saturates them at 255).
-[[nodiscard]] constexpr NodeRxErrors rx_errors_message(const RxCounters& c) {
-  NodeRxErrors m;
-  m.wrong_dlc = c.wrong_dlc;
-  m.bad_crc = c.bad_crc;
-  m.repeated_counter = c.repeated_counter;
-  m.skipped_counter = c.skipped_counter;
-  m.out_of_range = c.out_of_range;
-  m.unknown_id = c.unknown_id;
-  return m;
+/// The counts for the NODE_RX_* messages: each modulo 65536.
+struct RxReport {
+  NodeRxErrors errors;
+  NodeRxContent content;
+  NodeRxSequence sequence;
+};
+
+[[nodiscard]] constexpr RxReport rx_report(const RxCounters& c) {
+  const auto wrap = [](std::uint32_t n) { return static_cast<std::uint16_t>(n & 0xFFFFu); };
+  RxReport r{};
+  r.errors.unknown_id = wrap(c.unknown_id);
+  r.errors.wrong_dlc = wrap(c.wrong_dlc);
+  r.errors.bad_crc = wrap(c.bad_crc);
+  r.content.out_of_range = wrap(c.out_of_range);
+  r.content.unsealed = wrap(c.unsealed);
+  r.content.bad_seal = wrap(c.bad_seal);
+  r.sequence.repeated_counter = wrap(c.repeated_counter);
+  r.sequence.skipped_counter = wrap(c.skipped_counter);
+  r.sequence.accepted = wrap(c.accepted);
+  return r;
 }
 
 }  // namespace auv::protocol

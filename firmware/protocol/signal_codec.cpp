@@ -96,7 +96,7 @@ Encoded pack(const Message& message, std::span<const double> values, std::uint8_
     }
   }
   bits::store(word, out.frame);
-  e2e::seal(out.frame, counter);
+  e2e::protect(out.frame, counter);
   return out;
 }
 

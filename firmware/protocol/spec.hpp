@@ -39,6 +39,9 @@ struct Signal {
   std::span<const ValueName> values;  ///< labels of an enumerated signal, else empty
 };
 
+/// Message::sealed_by of a seal (no message has id 0).
+inline constexpr std::uint16_t kIsSeal = 0;
+
 struct Message {
   std::uint16_t id;       ///< 11-bit CAN identifier; lower wins arbitration
   std::string_view name;  ///< DBC message name
@@ -48,6 +51,9 @@ struct Message {
   std::uint16_t period_ms;          ///< 0: sent on event
   std::span<const Signal> signals;  ///< payload signals, ascending start bit (header excluded)
   std::string_view comment;
+  /// Id of the seal message that commits this message's frames (docs/protocol.md, "Seals");
+  /// kIsSeal for a seal itself.
+  std::uint16_t sealed_by;
 };
 
 /// Most payload signals one message may have (bounds the per-message value arrays).

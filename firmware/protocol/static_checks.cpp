@@ -11,14 +11,15 @@ constexpr bool all_match() {
   return (fields_match_table<Ms>() && ...);
 }
 
-static_assert(all_match<CmdMode, CmdPath, CmdParam, CmdAck, Sync, NavPosition, NavDepth,
-                        NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity, ActCommand,
-                        NodeStatus, NodeRxErrors, TlmTracking, TlmAdaptive, TlmSteering,
-                        TlmGuidance, TlmHeading, TlmControl>(),
-              "a message struct does not match its table entry");
+static_assert(
+    all_match<CmdMode, CmdPath, CmdParam, CmdSeal, CmdAck, Sync, ActCommand, NavPosition, NavDepth,
+              NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity, NavSeal, NodeStatus,
+              NodeRxErrors, NodeRxContent, NodeRxSequence, TlmTracking, TlmAdaptive, TlmSteering,
+              TlmGuidance, TlmHeading, TlmControl, NodeSeal>(),
+    "a message struct does not match its table entry");
 
-// Every table entry has a struct: 20 structs above, 20 entries.
-static_assert(kMessageCount == 20, "a table message has no typed struct above");
+// Every table entry has a struct: 25 structs above, 25 entries.
+static_assert(kMessageCount == 25, "a table message has no typed struct above");
 
 }  // namespace
 }  // namespace auv::protocol

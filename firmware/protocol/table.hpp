@@ -5,8 +5,10 @@
 // proves at compile time that it is consistent (ids, names, bit layout, ranges).
 //
 // Every frame starts with the E2E header (kHeaderSignals): byte 0 the CRC, the low nibble of
-// byte 1 the rolling counter; payload signals start at bit 12. Scaling choices and their
-// reasons are in docs/protocol.md.
+// byte 1 the rolling counter; payload signals start at bit 12. Every message belongs to the
+// group of one seal (Message::sealed_by): a receiver acts on a frame only once the seal of
+// its group has vouched for it (seal.hpp, rx_checker.hpp). Scaling choices and their reasons
+// are in docs/protocol.md.
 #pragma once
 
 #include <array>
@@ -22,12 +24,13 @@ namespace auv::protocol {
 
 /// Goes into every frame's data id (so into every CRC): peers of different versions reject
 /// each other's frames as bad CRC instead of misreading them.
-inline constexpr std::uint8_t kProtocolVersion = 2;
+inline constexpr std::uint8_t kProtocolVersion = 3;
 
 namespace ids {
 inline constexpr std::uint16_t kCmdMode = 0x040;
 inline constexpr std::uint16_t kCmdPath = 0x041;
 inline constexpr std::uint16_t kCmdParam = 0x042;
+inline constexpr std::uint16_t kCmdSeal = 0x043;
 inline constexpr std::uint16_t kCmdAck = 0x048;
 inline constexpr std::uint16_t kSync = 0x080;
 inline constexpr std::uint16_t kActCommand = 0x100;
@@ -37,14 +40,18 @@ inline constexpr std::uint16_t kNavAttitude = 0x112;
 inline constexpr std::uint16_t kNavBodyVelocity = 0x113;
 inline constexpr std::uint16_t kNavBodyRates = 0x114;
 inline constexpr std::uint16_t kNavGroundVelocity = 0x115;
+inline constexpr std::uint16_t kNavSeal = 0x116;
 inline constexpr std::uint16_t kNodeStatus = 0x200;
 inline constexpr std::uint16_t kNodeRxErrors = 0x201;
+inline constexpr std::uint16_t kNodeRxContent = 0x202;
+inline constexpr std::uint16_t kNodeRxSequence = 0x203;
 inline constexpr std::uint16_t kTlmTracking = 0x300;
 inline constexpr std::uint16_t kTlmAdaptive = 0x301;
 inline constexpr std::uint16_t kTlmSteering = 0x302;
 inline constexpr std::uint16_t kTlmGuidance = 0x303;
 inline constexpr std::uint16_t kTlmHeading = 0x304;
 inline constexpr std::uint16_t kTlmControl = 0x305;
+inline constexpr std::uint16_t kNodeSeal = 0x307;
 }  // namespace ids
 
 namespace table_detail {
@@ -71,6 +78,15 @@ constexpr Signal float32(std::string_view name, std::uint8_t start, std::string_
   return Signal{name, start, 32, SignalKind::Float32, 1, 0, -kFloatMax, kFloatMax, "", comment, {}};
 }
 
+/// The two signals of a seal: which members are in its group, and the group's digest.
+constexpr std::array<Signal, 2> seal_signals(std::uint8_t member_count) {
+  return {integer("members", 16, 16, 1, static_cast<double>((1u << member_count) - 1u), "",
+                  "Bit i: the group holds a frame of the seal's i-th member (ascending id)"),
+          integer("digest", 32, 32, 0, 4294967295.0, "",
+                  "CRC-32P4 of the seal's data id and bytes 1..3, then each member frame of "
+                  "the group in ascending id: its data id and bytes 0..DLC-1")};
+}
+
 constexpr SignalKind kS = SignalKind::Signed;
 constexpr SignalKind kU = SignalKind::Unsigned;
 
@@ -83,7 +99,8 @@ inline constexpr auto kHeaderSignals = std::to_array<Signal>({
                           "xor, over data id (0x1000 * version + CAN id, low byte first) and "
                           "bytes 1..DLC-1"),
     table_detail::integer("counter", 8, 4, 0, 15, "",
-                          "Rolling counter: +1 per frame of this id, 15 wraps to 0"),
+                          "Rolling counter of the frame's group: the same in every frame of "
+                          "one group and its seal, +1 per group, 15 wraps to 0"),
 });
 inline constexpr std::uint8_t kPayloadStartBit = 12;
 
@@ -111,6 +128,7 @@ inline constexpr auto kCmdParam = std::to_array<Signal>({
     integer("param_id", 16, 8, 0, 255, "", "Parameter number (node's parameter list)"),
     float32("value", 24, "New value, in the parameter's own unit"),
 });
+inline constexpr auto kCmdSeal = seal_signals(3);
 inline constexpr auto kCmdAck = std::to_array<Signal>({
     integer("result", 12, 4, 0, 3, "", "Outcome of the command", kAckResultNames),
     integer("command", 16, 4, 0, 2, "", "Which command is answered", kCommandKindNames),
@@ -121,6 +139,7 @@ inline constexpr auto kCmdAck = std::to_array<Signal>({
 inline constexpr auto kSync = std::to_array<Signal>({
     integer("tick", 16, 32, 0, 4294967295.0, "", "Lockstep tick number; the node steps once per SYNC"),
 });
+inline constexpr auto kNavSeal = seal_signals(7);
 inline constexpr auto kActCommand = std::to_array<Signal>({
     scaled("port_rpm",        12, 13, kS, 1,    0, -4000, 4000, "rpm", "Port propeller speed"),
     scaled("starboard_rpm",   25, 13, kS, 1,    0, -4000, 4000, "rpm", "Starboard propeller speed"),
@@ -168,12 +187,19 @@ inline constexpr auto kNodeStatus = std::to_array<Signal>({
     integer("overruns",          56, 8,  0, 255,   "",   "Ticks that missed their deadline (saturates)"),
 });
 inline constexpr auto kNodeRxErrors = std::to_array<Signal>({
-    integer("wrong_dlc",        16, 8, 0, 255, "", "Frames rejected for their length (saturates)"),
-    integer("bad_crc",          24, 8, 0, 255, "", "Frames rejected for their CRC (saturates)"),
-    integer("repeated_counter", 32, 8, 0, 255, "", "Frames rejected as repeats (saturates)"),
-    integer("skipped_counter",  40, 8, 0, 255, "", "Frames rejected after a gap (saturates)"),
-    integer("out_of_range",     48, 8, 0, 255, "", "Frames rejected for a raw value out of range (saturates)"),
-    integer("unknown_id",       56, 8, 0, 255, "", "Frames with an id not in the table (saturates)"),
+    integer("unknown_id", 16, 16, 0, 65535, "", "Frames with an id not in the table (modulo 65536)"),
+    integer("wrong_dlc",  32, 16, 0, 65535, "", "Frames rejected for their length (modulo 65536)"),
+    integer("bad_crc",    48, 16, 0, 65535, "", "Frames rejected for their E2E CRC (modulo 65536)"),
+});
+inline constexpr auto kNodeRxContent = std::to_array<Signal>({
+    integer("out_of_range", 16, 16, 0, 65535, "", "Frames rejected for a raw value out of range (modulo 65536)"),
+    integer("unsealed",     32, 16, 0, 65535, "", "Frames no seal vouched for, dropped (modulo 65536)"),
+    integer("bad_seal",     48, 16, 0, 65535, "", "Seals that matched no group of received frames (modulo 65536)"),
+});
+inline constexpr auto kNodeRxSequence = std::to_array<Signal>({
+    integer("repeated_counter", 16, 16, 0, 65535, "", "Frames rejected as repeats (modulo 65536)"),
+    integer("skipped_counter",  32, 16, 0, 65535, "", "Seals rejected for a counter jump (modulo 65536)"),
+    integer("accepted",         48, 16, 0, 65535, "", "Frames accepted (modulo 65536)"),
 });
 inline constexpr auto kTlmTracking = std::to_array<Signal>({
     scaled("cross_track_m",    12, 18, kS, 0.001, 0, -131.071, 131.071, "m",   "Signed cross-track error e_y (> 0: starboard of the path)"),
@@ -209,51 +235,71 @@ inline constexpr auto kTlmControl = std::to_array<Signal>({
     scaled("surge_ref_mps",     48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge reference u_d"),
 });
 
+inline constexpr auto kNodeSeal = seal_signals(12);
+
 }  // namespace table_detail
 // clang-format on
 
 // ---- messages, ascending id -----------------------------------------------------------
 inline constexpr auto kMessages = std::to_array<Message>({
     {ids::kCmdMode, "CMD_MODE", 3, Node::Sim, Node::Autopilot, 0, table_detail::kCmdMode,
-     "Operator: change mode (idle, run, abort); answered by CMD_ACK"},
+     "Operator: change mode (idle, run, abort); answered by CMD_ACK", ids::kCmdSeal},
     {ids::kCmdPath, "CMD_PATH", 3, Node::Sim, Node::Autopilot, 0, table_detail::kCmdPath,
-     "Operator: choose the path; answered by CMD_ACK"},
+     "Operator: choose the path; answered by CMD_ACK", ids::kCmdSeal},
     {ids::kCmdParam, "CMD_PARAM", 7, Node::Sim, Node::Autopilot, 0, table_detail::kCmdParam,
-     "Operator: set one parameter; answered by CMD_ACK"},
+     "Operator: set one parameter; answered by CMD_ACK", ids::kCmdSeal},
+    {ids::kCmdSeal, "CMD_SEAL", 8, Node::Sim, Node::Autopilot, 0, table_detail::kCmdSeal,
+     "Operator: seal of the commands sent since the last CMD_SEAL; they act when it matches",
+     kIsSeal},
     {ids::kCmdAck, "CMD_ACK", 8, Node::Autopilot, Node::Sim, 0, table_detail::kCmdAck,
-     "Answer to one CMD_* frame"},
+     "Answer to one CMD_* frame", ids::kNodeSeal},
     {ids::kSync, "SYNC", 6, Node::Sim, Node::Autopilot, 100, table_detail::kSync,
-     "Lockstep tick; in lockstep mode it drives the node's 10 Hz step"},
+     "Lockstep tick; in lockstep mode it drives the node's 10 Hz step", ids::kNavSeal},
     {ids::kActCommand, "ACT_COMMAND", 8, Node::Autopilot, Node::Sim, 100, table_detail::kActCommand,
-     "Propeller and fin commands, after saturation and rate limits"},
+     "Propeller and fin commands, after saturation and rate limits", ids::kNodeSeal},
     {ids::kNavPosition, "NAV_POSITION", 8, Node::Sim, Node::Autopilot, 100,
-     table_detail::kNavPosition, "Horizontal position in the local NED frame of the mission"},
+     table_detail::kNavPosition, "Horizontal position in the local NED frame of the mission",
+     ids::kNavSeal},
     {ids::kNavDepth, "NAV_DEPTH", 5, Node::Sim, Node::Autopilot, 100, table_detail::kNavDepth,
-     "Depth"},
+     "Depth", ids::kNavSeal},
     {ids::kNavAttitude, "NAV_ATTITUDE", 8, Node::Sim, Node::Autopilot, 100,
-     table_detail::kNavAttitude, "Euler angles (ZYX)"},
+     table_detail::kNavAttitude, "Euler angles (ZYX)", ids::kNavSeal},
     {ids::kNavBodyVelocity, "NAV_BODY_VELOCITY", 8, Node::Sim, Node::Autopilot, 100,
-     table_detail::kNavBodyVelocity, "Velocity through the water in body axes"},
+     table_detail::kNavBodyVelocity, "Velocity through the water in body axes", ids::kNavSeal},
     {ids::kNavBodyRates, "NAV_BODY_RATES", 8, Node::Sim, Node::Autopilot, 100,
-     table_detail::kNavBodyRates, "Angular rates in body axes"},
+     table_detail::kNavBodyRates, "Angular rates in body axes", ids::kNavSeal},
     {ids::kNavGroundVelocity, "NAV_GROUND_VELOCITY", 8, Node::Sim, Node::Autopilot, 100,
-     table_detail::kNavGroundVelocity, "Velocity over ground in NED axes (gives the crab angle)"},
+     table_detail::kNavGroundVelocity, "Velocity over ground in NED axes (gives the crab angle)",
+     ids::kNavSeal},
+    {ids::kNavSeal, "NAV_SEAL", 8, Node::Sim, Node::Autopilot, 100, table_detail::kNavSeal,
+     "Seal of the navigation set (and, in lockstep, the SYNC) sent since the last NAV_SEAL",
+     kIsSeal},
     {ids::kNodeStatus, "NODE_STATUS", 8, Node::Autopilot, Node::Sim, 100, table_detail::kNodeStatus,
-     "Heartbeat: mode, faults, cycle time"},
+     "Heartbeat: mode, faults, cycle time", ids::kNodeSeal},
     {ids::kNodeRxErrors, "NODE_RX_ERRORS", 8, Node::Autopilot, Node::Sim, 1000,
-     table_detail::kNodeRxErrors, "Receive-side rejection counts since start"},
+     table_detail::kNodeRxErrors, "Receive side: frames refused by their own checks, since start",
+     ids::kNodeSeal},
+    {ids::kNodeRxContent, "NODE_RX_CONTENT", 8, Node::Autopilot, Node::Sim, 1000,
+     table_detail::kNodeRxContent,
+     "Receive side: frames refused for their content or seal, since start", ids::kNodeSeal},
+    {ids::kNodeRxSequence, "NODE_RX_SEQUENCE", 8, Node::Autopilot, Node::Sim, 1000,
+     table_detail::kNodeRxSequence,
+     "Receive side: counter sequence and accepted frames, since start", ids::kNodeSeal},
     {ids::kTlmTracking, "TLM_TRACKING", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmTracking, "Path-following errors"},
+     table_detail::kTlmTracking, "Path-following errors", ids::kNodeSeal},
     {ids::kTlmAdaptive, "TLM_ADAPTIVE", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmAdaptive, "Weight norms of the speed and diving networks"},
+     table_detail::kTlmAdaptive, "Weight norms of the speed and diving networks", ids::kNodeSeal},
     {ids::kTlmSteering, "TLM_STEERING", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmSteering, "Steering controller's adaptive gain and weight norm"},
+     table_detail::kTlmSteering, "Steering controller's adaptive gain and weight norm",
+     ids::kNodeSeal},
     {ids::kTlmGuidance, "TLM_GUIDANCE", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmGuidance, "Path progress, completion and desired depth"},
-    {ids::kTlmHeading, "TLM_HEADING", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmHeading, "Guidance angles: desired course, desired heading, reference"},
-    {ids::kTlmControl, "TLM_CONTROL", 8, Node::Autopilot, Node::Sim, 100,
-     table_detail::kTlmControl, "Control-law outputs and actuator saturation"},
+     table_detail::kTlmGuidance, "Path progress, completion and desired depth", ids::kNodeSeal},
+    {ids::kTlmHeading, "TLM_HEADING", 8, Node::Autopilot, Node::Sim, 100, table_detail::kTlmHeading,
+     "Guidance angles: desired course, desired heading, reference", ids::kNodeSeal},
+    {ids::kTlmControl, "TLM_CONTROL", 8, Node::Autopilot, Node::Sim, 100, table_detail::kTlmControl,
+     "Control-law outputs and actuator saturation", ids::kNodeSeal},
+    {ids::kNodeSeal, "NODE_SEAL", 8, Node::Autopilot, Node::Sim, 100, table_detail::kNodeSeal,
+     "Seal of everything the autopilot sent since the last NODE_SEAL (a tick, or an ack)", kIsSeal},
 });
 
 inline constexpr std::size_t kMessageCount = kMessages.size();

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/seal.hpp"
 #include "firmware/protocol/table.hpp"
 
 namespace auv::protocol {
@@ -102,11 +103,41 @@ constexpr bool all_layouts_valid() {
   return true;
 }
 
+/// Every message belongs to one seal of the same sender; every seal has 1..16 members, is
+/// 8 bytes of `members` (16 bits at 16, valid 1..2^n - 1) and `digest` (32 bits at 32).
+constexpr bool groups_valid() {
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    const Message& m = kMessages[i];
+    if (seal::is_seal(m)) {
+      const std::size_t n = seal::member_count(i);
+      if (n < 1 || n > seal::kMaxMembers || m.dlc != 8 || m.signals.size() != 2) {
+        return false;
+      }
+      const Signal& members = m.signals[0];
+      const Signal& digest = m.signals[1];
+      if (members.name != "members" || members.start_bit != 16 || members.length != 16 ||
+          members.min != 1.0 || members.max != static_cast<double>((1u << n) - 1u) ||
+          digest.name != "digest" || digest.start_bit != 32 || digest.length != 32) {
+        return false;
+      }
+      continue;
+    }
+    const Message* sealer = find_message(m.sealed_by);
+    if (sealer == nullptr || !seal::is_seal(*sealer) || sealer->sender != m.sender) {
+      return false;
+    }
+  }
+  return true;
+}
+
 static_assert(ids_ascending_and_standard(), "ids must be 11-bit and listed in ascending order");
 static_assert(message_names_unique(), "message names must be unique");
 static_assert(all_layouts_valid(),
               "every signal must fit its DLC after the E2E header, without overlap, with a "
               "range that is on its grid and representable, and a unique name");
+static_assert(groups_valid(),
+              "every message must name a seal of its own sender; a seal has 1..16 members and "
+              "the members/digest layout");
 
 }  // namespace
 }  // namespace auv::protocol

@@ -13,33 +13,14 @@ namespace {
 
 namespace p = protocol;
 
-/// The node's frames: CMD_ACK, ACT_COMMAND, NODE_STATUS / NODE_RX_ERRORS, TLM 0x300..0x307.
+/// The node's frames: CMD_ACK, ACT_COMMAND, NODE_STATUS and NODE_RX_* 0x200..0x203, TLM and
+/// NODE_SEAL 0x300..0x307.
 constexpr std::array<hal::CanFilter, 4> kSimFilters{{
     {0x048, 0x7FF},
     {0x100, 0x7FF},
-    {0x200, 0x7FE},
+    {0x200, 0x7FC},
     {0x300, 0x7F8},
 }};
-
-struct NavFrames {
-  p::NavPosition position;
-  p::NavDepth depth;
-  p::NavAttitude attitude;
-  p::NavBodyVelocity velocity;
-  p::NavBodyRates rates;
-  p::NavGroundVelocity ground;
-};
-
-NavFrames nav_messages(const core::NavSample& n) {
-  NavFrames f;
-  f.position = {n.north_m, n.east_m, n.valid};
-  f.depth = {n.depth_m, n.valid};
-  f.attitude = {n.roll_rad, n.pitch_rad, n.yaw_rad, n.valid};
-  f.velocity = {n.surge_mps, n.sway_mps, n.heave_mps, n.valid};
-  f.rates = {n.roll_rate_rps, n.pitch_rate_rps, n.yaw_rate_rps, n.valid};
-  f.ground = {n.ground_north_mps, n.ground_east_mps, n.ground_down_mps, n.valid};
-  return f;
-}
 
 }  // namespace
 
@@ -51,21 +32,24 @@ bool CanBridge::listen() {
 
 template <class M>
 void CanBridge::send(const M& m) {
+  send_frame(sequencer_.encode(m).frame);
+}
+
+void CanBridge::send_frame(const hal::CanFrame& frame) {
   // Over SocketCAN a full transmit queue drains within a frame time: ask again briefly.
-  const p::CanFrame frame = sequencer_.encode(m).frame;
   for (int i = 0; i < 100 && bus_.send(frame) == hal::IoStatus::kLater; ++i) {
     clock_.sleep_until(clock_.now_us() + 200);
   }
 }
 
+void CanBridge::seal(std::uint16_t seal_id) {
+  if (sequencer_.pending(seal_id)) {
+    send_frame(sequencer_.seal(seal_id).frame);
+  }
+}
+
 void CanBridge::send_navigation(const core::NavSample& nav) {
-  const NavFrames f = nav_messages(nav);
-  send(f.position);
-  send(f.depth);
-  send(f.attitude);
-  send(f.velocity);
-  send(f.rates);
-  send(f.ground);
+  node::encode_navigation(sequencer_, nav, [this](const p::CanFrame& f) { send_frame(f); });
 }
 
 void CanBridge::send_sync(std::uint32_t tick) {
@@ -73,7 +57,7 @@ void CanBridge::send_sync(std::uint32_t tick) {
 }
 
 core::NavSample CanBridge::as_received(const core::NavSample& nav) {
-  const NavFrames f = nav_messages(nav);
+  const node::NavMessages f = node::nav_messages(nav);
   node::CanNavigationInput input;
   (void)input.accept(p::encode(f.position, 0).frame);
   (void)input.accept(p::encode(f.depth, 0).frame);
@@ -88,8 +72,14 @@ core::NavSample CanBridge::as_received(const core::NavSample& nav) {
 
 void CanBridge::absorb(const hal::CanFrame& frame, NodeReply& reply) {
   if (checker_.check(frame) != p::RxStatus::kOk) {
-    return;  // counted in rx_counters()
+    return;  // held for its seal, or refused (counted in rx_counters())
   }
+  for (const p::CanFrame& f : checker_.committed()) {
+    apply(f, reply);
+  }
+}
+
+void CanBridge::apply(const hal::CanFrame& frame, NodeReply& reply) {
   core::AutopilotTelemetry& t = reply.autopilot.telemetry;
   switch (frame.id) {
     case p::ids::kActCommand: {
@@ -118,7 +108,13 @@ void CanBridge::absorb(const hal::CanFrame& frame, NodeReply& reply) {
       node::apply(p::decode<p::TlmControl>(frame).message, t);
       break;
     case p::ids::kNodeRxErrors:
-      reply.node.rx_errors = p::decode<p::NodeRxErrors>(frame).message;
+      reply.node.rx.errors = p::decode<p::NodeRxErrors>(frame).message;
+      break;
+    case p::ids::kNodeRxContent:
+      reply.node.rx.content = p::decode<p::NodeRxContent>(frame).message;
+      break;
+    case p::ids::kNodeRxSequence:
+      reply.node.rx.sequence = p::decode<p::NodeRxSequence>(frame).message;
       break;
     case p::ids::kNodeStatus: {
       const p::NodeStatus m = p::decode<p::NodeStatus>(frame).message;
@@ -143,9 +139,11 @@ template <class M>
 CommandOutcome CanBridge::send_command(const M& m, p::CommandKind kind, int attempts,
                                        hal::Micros timeout_us) {
   NodeReply scratch;  // frames of a running node while we wait; not this tick's
+  seal(p::ids::kNavSeal);
   for (int attempt = 0; attempt < attempts; ++attempt) {
     const std::uint8_t counter = sequencer_.next_counter(M::kId);
     send(m);
+    seal(p::ids::kCmdSeal);
     const hal::Micros deadline_us = clock_.now_us() + timeout_us;
     hal::CanFrame frame;
     while (bus_.receive(frame, deadline_us) == hal::IoStatus::kOk) {
@@ -170,6 +168,7 @@ CommandOutcome CanBridge::command(const p::CmdParam& m, int attempts, hal::Micro
 }
 
 bool CanBridge::await_tick(NodeReply& reply, hal::Micros timeout_us) {
+  seal(p::ids::kNavSeal);
   reply.status_received = false;
   const hal::Micros deadline_us = clock_.now_us() + timeout_us;
   hal::CanFrame frame;
@@ -183,6 +182,7 @@ bool CanBridge::await_tick(NodeReply& reply, hal::Micros timeout_us) {
 }
 
 void CanBridge::collect_until(NodeReply& reply, hal::Micros deadline_us) {
+  seal(p::ids::kNavSeal);
   hal::CanFrame frame;
   while (clock_.now_us() < deadline_us) {
     const hal::IoStatus status = bus_.receive(frame, deadline_us);

@@ -1,6 +1,8 @@
 // The simulator's side of the bus: it plays the vehicle's navigation unit, the actuator
-// nodes and the operator. Navigation goes out as the six NAV frames (+ SYNC in lockstep);
-// what comes back (ACT_COMMAND, the telemetry, NODE_STATUS, CMD_ACK) is checked and decoded
+// nodes and the operator. Navigation goes out as the six NAV frames (+ SYNC in lockstep)
+// and their NAV_SEAL, each command with its CMD_SEAL; what comes back (ACT_COMMAND, the
+// telemetry, NODE_STATUS, CMD_ACK) is used only once the node's NODE_SEAL has vouched for
+// it (the receive rule of protocol/rx_checker.hpp, the same as the node's), then decoded
 // into the autopilot output the log and the metrics use. The same code runs over the
 // in-process loopback and over SocketCAN, so both runs see the same frames.
 #pragma once
@@ -17,14 +19,14 @@
 
 namespace auv::sim {
 
-/// NODE_STATUS and NODE_RX_ERRORS as last received.
+/// NODE_STATUS and the NODE_RX_* counts as last received.
 struct NodeReport {
   protocol::NodeMode mode = protocol::NodeMode::Boot;
   std::uint8_t fault_bits = 0;
   std::uint32_t cycle_time_us = 0;
   std::uint32_t max_cycle_time_us = 0;
   std::uint32_t overruns = 0;
-  protocol::NodeRxErrors rx_errors{};
+  protocol::RxReport rx{};
 };
 
 /// What the node said in one tick (or, in real time, most recently).
@@ -54,7 +56,8 @@ class CanBridge {
   CommandOutcome command(const protocol::CmdPath& m, int attempts, hal::Micros timeout_us);
   CommandOutcome command(const protocol::CmdParam& m, int attempts, hal::Micros timeout_us);
 
-  /// The six NAV frames of a navigation sample.
+  /// The six NAV frames of a navigation sample, and SYNC: both join the open NAV_SEAL
+  /// group, which the next wait (await_tick, collect_until, a command) seals first.
   void send_navigation(const core::NavSample& nav);
   void send_sync(std::uint32_t tick);
 
@@ -75,8 +78,13 @@ class CanBridge {
                               hal::Micros timeout_us);
   template <class M>
   void send(const M& m);
-  /// Checks and decodes one frame into reply; an acknowledgement into last_ack_.
+  void send_frame(const hal::CanFrame& frame);
+  /// Sends the seal of seal_id's open group, if it has frames.
+  void seal(std::uint16_t seal_id);
+  /// Checks one frame; the frames a NODE_SEAL releases are decoded into reply, an
+  /// acknowledgement into last_ack_.
   void absorb(const hal::CanFrame& frame, NodeReply& reply);
+  void apply(const hal::CanFrame& frame, NodeReply& reply);
 
   hal::CanBus& bus_;
   hal::Clock& clock_;

@@ -106,14 +106,20 @@ void write_dbc(std::ostream& out) {
              "it (poly 0x1D, init 0x00, no final xor) over the data id "
              "0x1000 * protocol version + CAN id (low byte, then high byte) "
              "and bytes 1..DLC-1; counter (byte 1 bits 0-3) rises by one per "
-             "frame of an id and wraps 15 to 0. See docs/protocol.md.")
+             "frame of an id and wraps 15 to 0. A receiver acts on a frame only "
+             "once the seal of its group (CMD_SEAL, NAV_SEAL, NODE_SEAL) has "
+             "matched it. See docs/protocol.md.")
       << ";\n";
   out << "CM_ BU_ AUTOPILOT " << quoted("The firmware node (auv-fw)") << ";\n";
   out << "CM_ BU_ SIM "
       << quoted("Everything else: navigation, propeller and fin nodes, operator (auv-sim)")
       << ";\n";
   for (const Message& m : protocol::kMessages) {
-    out << "CM_ BO_ " << m.id << ' ' << quoted(m.comment) << ";\n";
+    std::string comment(m.comment);
+    if (const Message* seal = protocol::find_message(m.sealed_by); seal != nullptr) {
+      comment += " (sealed by " + std::string(seal->name) + ")";
+    }
+    out << "CM_ BO_ " << m.id << ' ' << quoted(comment) << ";\n";
     // The header signals are explained once, in the file comment.
     for (const Signal& s : m.signals) {
       if (!s.comment.empty()) {

@@ -34,7 +34,11 @@ class NodeHarness {
     protocol::CmdMode run;
     run.mode = protocol::ModeRequest::Run;
     send(tx_.encode(run));
-    (void)node_.handle(receive_one());
+    send(tx_.seal(protocol::ids::kCmdSeal));
+    protocol::CanFrame frame;
+    while (bus_.b().receive(frame, clock_.now_us()) == hal::IoStatus::kOk) {
+      (void)node_.handle(frame);
+    }
     drain();
     return node_.mode() == protocol::NodeMode::Run;
   }
@@ -45,6 +49,7 @@ class NodeHarness {
     protocol::Sync sync;
     sync.tick = tick_;
     send(tx_.encode(sync));
+    send(tx_.seal(protocol::ids::kNavSeal));
     clock_.advance(node::Node::kPeriod_us);
     (void)ticks_.service(clock_.now_us() + node::Node::kPeriod_us);
     ++tick_;
@@ -56,46 +61,9 @@ class NodeHarness {
  private:
   void send(const protocol::Encoded& e) { (void)bus_.a().send(e.frame); }
 
-  protocol::CanFrame receive_one() {
-    protocol::CanFrame frame;
-    (void)bus_.b().receive(frame, clock_.now_us());
-    return frame;
-  }
-
   void send_nav(const core::NavSample& n) {
-    protocol::NavPosition position;
-    position.north_m = n.north_m;
-    position.east_m = n.east_m;
-    position.valid = n.valid;
-    send(tx_.encode(position));
-    protocol::NavDepth depth;
-    depth.depth_m = n.depth_m;
-    depth.valid = n.valid;
-    send(tx_.encode(depth));
-    protocol::NavAttitude attitude;
-    attitude.roll_rad = n.roll_rad;
-    attitude.pitch_rad = n.pitch_rad;
-    attitude.yaw_rad = n.yaw_rad;
-    attitude.valid = n.valid;
-    send(tx_.encode(attitude));
-    protocol::NavBodyVelocity velocity;
-    velocity.u_mps = n.surge_mps;
-    velocity.v_mps = n.sway_mps;
-    velocity.w_mps = n.heave_mps;
-    velocity.valid = n.valid;
-    send(tx_.encode(velocity));
-    protocol::NavBodyRates rates;
-    rates.p_rps = n.roll_rate_rps;
-    rates.q_rps = n.pitch_rate_rps;
-    rates.r_rps = n.yaw_rate_rps;
-    rates.valid = n.valid;
-    send(tx_.encode(rates));
-    protocol::NavGroundVelocity ground;
-    ground.north_mps = n.ground_north_mps;
-    ground.east_mps = n.ground_east_mps;
-    ground.down_mps = n.ground_down_mps;
-    ground.valid = n.valid;
-    send(tx_.encode(ground));
+    node::encode_navigation(tx_, n,
+                            [this](const protocol::CanFrame& f) { (void)bus_.a().send(f); });
   }
 
   // Everything the node sent; the last ACT_COMMAND among it.

@@ -4,14 +4,17 @@
 //   [0..1] id, little-endian, 16 bits; with flag bit 1 the low byte picks one of the ids
 //          the node listens to instead (so commands and navigation are hit often)
 //   [2]    dlc code 0..255
-//   [3]    flags: bit 0 write the correct E2E CRC (into the counter, range and command
+//   [3]    flags: bit 0 write the correct E2E CRC (into the range, holding and seal
 //          paths); bit 1 pick a node id; bit 2 run a tick after this frame; bit 3 send a
-//          complete, valid navigation set before that tick
+//          complete, valid navigation set and its NAV_SEAL before that tick; bit 4 send
+//          the harness's own well-formed CMD_MODE with the data's mode (1..3) and its
+//          CMD_SEAL after this frame
 //   [4..11] data bytes
 // The node is booted with the paper spiral and asked for RUN first, so every mode is
 // reachable. Properties (abort() on violation, which libFuzzer reports):
-//   - every frame the node sends is well formed and in counter sequence (a fresh checker
-//     accepts all of them), and every tick ends with NODE_STATUS giving the node's mode;
+//   - every frame the node sends is well formed and sealed (a fresh checker holds each
+//     and its NODE_SEAL releases all of them), and every tick ends with a sealed
+//     NODE_STATUS giving the node's mode;
 //   - the actuator command is within the limits (fins 20 deg, rpm the propeller limit);
 //     in FAILSAFE and ABORT it is the failsafe command, in IDLE neutral;
 //   - the node's receive counters add up to the frames it was given.
@@ -48,7 +51,7 @@ constexpr std::uint16_t kNodeIds[] = {
     p::ids::kCmdMode,
     p::ids::kCmdPath,
     p::ids::kCmdParam,
-    0x043,
+    p::ids::kCmdSeal,
     p::ids::kSync,
     p::ids::kNavPosition,
     p::ids::kNavDepth,
@@ -56,7 +59,8 @@ constexpr std::uint16_t kNodeIds[] = {
     p::ids::kNavBodyVelocity,
     p::ids::kNavBodyRates,
     p::ids::kNavGroundVelocity,
-    0x116,
+    p::ids::kNavSeal,
+    0x117,
 };
 
 struct Harness {
@@ -74,6 +78,13 @@ struct Harness {
     c.path_id = node::path_id::kPaperSpiral;
     require(node.boot(c) == node::BootResult::kOk);
     give(sim_tx.encode(p::CmdMode{p::ModeRequest::Run}).frame);
+    give(sim_tx.seal(p::ids::kCmdSeal).frame);
+  }
+
+  void command(std::uint8_t byte) {
+    const auto mode = static_cast<p::ModeRequest>(1 + byte % 3);
+    give(sim_tx.encode(p::CmdMode{mode}).frame);
+    give(sim_tx.seal(p::ids::kCmdSeal).frame);
   }
 
   void give(const p::CanFrame& f) {
@@ -96,6 +107,7 @@ struct Harness {
     give(sim_tx.encode(p::NavBodyVelocity{0.5f, 0.0f, 0.0f, true}).frame);
     give(sim_tx.encode(p::NavBodyRates{0.0f, 0.0f, 0.01f, true}).frame);
     give(sim_tx.encode(p::NavGroundVelocity{0.0f, 0.5f, 0.0f, true}).frame);
+    give(sim_tx.seal(p::ids::kNavSeal).frame);
   }
 
   void run_tick() {
@@ -115,16 +127,20 @@ struct Harness {
     bool act_seen = false;
     p::ActCommand act{};
     while (bus.a().receive(f, 0) == hal::IoStatus::kOk) {
-      require(node_output.check(f) == p::RxStatus::kOk);
-      if (f.id == p::ids::kActCommand) {
-        act = p::decode<p::ActCommand>(f).message;
-        act_seen = true;
-      }
-      if (f.id == p::ids::kNodeStatus) {
-        require(p::decode<p::NodeStatus>(f).message.mode == node.mode());
-        status_seen = true;
+      const p::RxStatus status = node_output.check(f);
+      require(status == (f.id == p::ids::kNodeSeal ? p::RxStatus::kOk : p::RxStatus::kPending));
+      for (const p::CanFrame& c : node_output.committed()) {
+        if (c.id == p::ids::kActCommand) {
+          act = p::decode<p::ActCommand>(c).message;
+          act_seen = true;
+        }
+        if (c.id == p::ids::kNodeStatus) {
+          require(p::decode<p::NodeStatus>(c).message.mode == node.mode());
+          status_seen = true;
+        }
       }
     }
+    require(node_output.held() == 0);  // everything the node sent was sealed
     if (!after_tick) {
       return;
     }
@@ -166,6 +182,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       f.data[0] = p::e2e::compute_crc(f);
     }
     h.give(f);
+    if ((flags & 0x10) != 0) {
+      h.command(r[4]);
+    }
     if ((flags & 0x04) != 0) {
       if ((flags & 0x08) != 0) {
         h.valid_navigation();
@@ -174,6 +193,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   const p::RxCounters& c = h.node.rx_counters();
-  require(c.accepted + c.rejected() == h.given);
+  require(c.accepted + c.rejected() + h.node.rx_held() == h.given);
   return 0;
 }

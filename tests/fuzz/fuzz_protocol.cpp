@@ -4,25 +4,33 @@
 //   [0..1] id, little-endian, 16 bits (so foreign ids above 0x7FF occur)
 //   [2]    dlc code 0..255 (codes above 8 occur)
 //   [3]    flags: bit 0 = write the correct E2E CRC, so the fuzzer gets past the CRC into
-//          the counter, range and scaling paths
+//          the counter, range, holding and scaling paths; bit 1 = instead, a well-formed
+//          sender's frame: the table message at id low byte % count, its DLC, the data
+//          bytes with a correct E2E header from the sender's counter, joining the sender's
+//          open group; a seal then seals the sender's open group (so groups commit)
 //   [4..11] data bytes
 // Properties checked on every frame (abort() on violation, which libFuzzer reports):
-//   - the checker agrees with the stateless checks (plus the counter sequence), and its
-//     counters add up;
+//   - the checker agrees with the stateless checks (plus holding, seals and the counter
+//     sequence), and its counters add up with the frames it holds;
+//   - whatever a seal releases is well formed, of that seal's group, in member order; a
+//     seal the sender made releases exactly the frames it sealed;
 //   - a frame the checker accepts, decode<M> of its type accepts too, and vice versa for
 //     the stateless checks; decode<M> of every other type says kUnknownId;
 //   - a decoded message re-encodes without saturation, and decoding that again gives the
 //     same values (the codec is a projection onto the wire grid).
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/codec.hpp"
 #include "firmware/protocol/e2e.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/rx_checker.hpp"
+#include "firmware/protocol/seal.hpp"
 #include "firmware/protocol/signal_codec.hpp"
 #include "firmware/protocol/table.hpp"
 
@@ -71,11 +79,69 @@ void exercise_all(const CanFrame& frame, RxStatus stateless) {
   (exercise<Ms>(frame, stateless), ...);
 }
 
+bool same_frame(const CanFrame& a, const CanFrame& b) {
+  return a.id == b.id && a.dlc == b.dlc && std::memcmp(a.data.data(), b.data.data(), a.dlc) == 0;
+}
+
+/// A well-formed sender whose payloads are the fuzzer's: a counter and an open group per seal.
+struct Sender {
+  std::array<std::uint8_t, kMessageCount> next{};  // per seal
+  std::array<CanFrame, kMessageCount> last{};
+  std::array<bool, kMessageCount> open{};
+
+  /// A member frame joins its group; a seal seals its open group (members = 0 if empty).
+  CanFrame make(std::size_t index, const std::uint8_t* bytes) {
+    const Message& m = kMessages[index];
+    CanFrame f{m.id, m.dlc, {}};
+    std::memcpy(f.data.data(), bytes, f.data.size());
+    const std::size_t group = seal::kPlaces[index].seal_index;
+    const std::uint8_t counter = next[group];
+    if (!seal::is_seal(m)) {
+      e2e::protect(f, counter);
+      last[index] = f;
+      open[index] = true;
+      return f;
+    }
+    std::uint64_t members = 0;
+    for (std::size_t i = 0; i < kMessageCount; ++i) {
+      if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
+        members |= std::uint64_t{1} << seal::kPlaces[i].position;
+      }
+    }
+    std::uint64_t word = bits::insert(bits::load(f), 16, 16, members);
+    bits::store(word, f);
+    e2e::protect(f, counter);
+    std::uint32_t state = seal::digest_start(f);
+    for (std::size_t i = 0; i < kMessageCount; ++i) {
+      if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
+        state = seal::digest_add(state, last[i]);
+      }
+    }
+    word = bits::insert(word, 32, 32, seal::digest_finish(state));
+    bits::store(word, f);
+    e2e::protect(f, counter);
+    next[group] = static_cast<std::uint8_t>((counter + 1u) & e2e::kCounterMask);
+    return f;
+  }
+  /// The frames the last seal of index covered, in member order (then closes the group).
+  std::size_t sealed(std::size_t index, std::array<CanFrame, seal::largest_group()>& out) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < kMessageCount; ++i) {
+      if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
+        out[n++] = last[i];
+        open[i] = false;
+      }
+    }
+    return n;
+  }
+};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   constexpr std::size_t kRecord = 12;
   RxChecker checker;
+  Sender sender;
   std::uint32_t frames = 0;
   for (std::size_t at = 0; at + kRecord <= size; at += kRecord) {
     const std::uint8_t* record = data + at;
@@ -83,30 +149,56 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     frame.id = static_cast<std::uint32_t>(record[0] | (record[1] << 8));
     frame.dlc = record[2];
     std::memcpy(frame.data.data(), record + 4, frame.data.size());
-    if ((record[3] & 0x01) != 0 && frame.id <= kMaxStandardId && frame.dlc >= 1 &&
-        frame.dlc <= kMaxDlc) {
+    const bool from_sender = (record[3] & 0x02) != 0;
+    const std::size_t sender_index = record[0] % kMessageCount;
+    if (from_sender) {
+      frame = sender.make(sender_index, record + 4);
+    } else if ((record[3] & 0x01) != 0 && frame.id <= kMaxStandardId && frame.dlc >= 1 &&
+               frame.dlc <= kMaxDlc) {
       frame.data[0] = e2e::compute_crc(frame);
     }
 
     const RxStatus stateless = verify(frame);
     const RxStatus checked = checker.check(frame);
     ++frames;
-    // The checker adds only the counter sequence to the stateless checks, and judges it
-    // before the ranges (a sequence error can hide a range error, nothing else).
-    const bool sequence_error =
-        checked == RxStatus::kRepeatedCounter || checked == RxStatus::kSkippedCounter;
-    if (stateless == RxStatus::kOk || stateless == RxStatus::kOutOfRange) {
-      require(checked == stateless || sequence_error);
-    } else {
+    // The checker adds holding, seals and the counter sequence to the stateless checks.
+    const Message* spec = find_message(frame.id);
+    if (stateless != RxStatus::kOk) {
       require(checked == stateless);
+    } else if (seal::is_seal(*spec)) {
+      require(checked == RxStatus::kOk || checked == RxStatus::kBadSeal ||
+              checked == RxStatus::kRepeatedCounter || checked == RxStatus::kSkippedCounter);
+    } else {
+      require(checked == RxStatus::kPending || checked == RxStatus::kRepeatedCounter);
     }
     const RxCounters& c = checker.counters();
-    require(c.accepted + c.rejected() == frames);
+    require(c.accepted + c.rejected() + checker.held() == frames);
+    // Only a seal releases frames: its group's, in member order, each well formed.
+    require(checker.committed().empty() || checked == RxStatus::kOk);
+    std::size_t previous = 0;
+    for (const CanFrame& f : checker.committed()) {
+      const std::size_t index = message_index(f.id);
+      require(index < kMessageCount && !seal::is_seal(kMessages[index]));
+      require(seal::kPlaces[index].seal_index == message_index(frame.id));
+      require(verify(f) == RxStatus::kOk);
+      require(&f == checker.committed().data() || seal::kPlaces[index].position > previous);
+      previous = seal::kPlaces[index].position;
+    }
+    if (from_sender && seal::is_seal(kMessages[sender_index])) {
+      std::array<CanFrame, seal::largest_group()> sealed{};
+      const std::size_t n = sender.sealed(sender_index, sealed);
+      if (checked == RxStatus::kOk) {
+        require(checker.committed().size() == n);
+        for (std::size_t i = 0; i < n; ++i) {
+          require(same_frame(checker.committed()[i], sealed[i]));
+        }
+      }
+    }
 
-    exercise_all<CmdMode, CmdPath, CmdParam, CmdAck, Sync, NavPosition, NavDepth, NavAttitude,
-                 NavBodyVelocity, NavBodyRates, NavGroundVelocity, ActCommand, NodeStatus,
-                 NodeRxErrors, TlmTracking, TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading,
-                 TlmControl>(frame, stateless);
+    exercise_all<CmdMode, CmdPath, CmdParam, CmdSeal, CmdAck, Sync, ActCommand, NavPosition,
+                 NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity, NavSeal,
+                 NodeStatus, NodeRxErrors, NodeRxContent, NodeRxSequence, TlmTracking, TlmAdaptive,
+                 TlmSteering, TlmGuidance, TlmHeading, TlmControl, NodeSeal>(frame, stateless);
   }
   return 0;
 }

@@ -1,13 +1,16 @@
 // A node on a loopback bus with a manual clock, and the simulator's end of the bus: send
-// commands and navigation, run ticks, read back what the node sent.
+// commands and navigation (sealed, as auv-sim does), run ticks, read back what the node
+// sent through a receive checker, as auv-sim does: only what a NODE_SEAL released counts.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/node/can_navigation_input.hpp"
 #include "firmware/node/node.hpp"
 #include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
@@ -19,14 +22,16 @@ namespace p = protocol;
 /// What the node sent during one tick.
 struct TickOutput {
   std::vector<std::uint32_t> ids;  ///< in the order sent
+  std::size_t released =
+      0;  ///< frames a NODE_SEAL released (all but the seals: ids.size() - seals)
   p::ActCommand act{};
   p::NodeStatus status{};
   p::TlmGuidance guidance{};
   p::TlmTracking tracking{};
-  p::NodeRxErrors rx_errors{};
+  p::RxReport rx{};  ///< NODE_RX_ERRORS, NODE_RX_CONTENT, NODE_RX_SEQUENCE
   bool has_act = false;
   bool has_status = false;
-  bool has_rx_errors = false;
+  bool has_rx_errors = false;  ///< the three NODE_RX_* came (every tenth tick)
 };
 
 /// The vehicle at the paper mission's start pose, at rest, every part valid.
@@ -47,6 +52,7 @@ class NodeBench {
   hal::ManualClock clock{1'000'000};
   Node node{bus.b(), clock};
   p::TxSequencer tx;
+  p::RxChecker sim_rx;  ///< the simulator's receive side
   std::uint32_t tick_index = 0;
 
   NodeBench() { (void)bus.b().set_filters(kNodeFilters); }
@@ -63,8 +69,18 @@ class NodeBench {
   }
   void send_frame(const p::CanFrame& f) { (void)bus.a().send(f); }
 
-  /// The node handles everything sent to it so far.
+  /// Sends the seals of the open groups (commands, then navigation and SYNC).
+  void seal() {
+    for (const std::uint16_t id : {p::ids::kCmdSeal, p::ids::kNavSeal}) {
+      if (tx.pending(id)) {
+        send_frame(tx.seal(id).frame);
+      }
+    }
+  }
+
+  /// Seals what was sent, then the node handles everything sent to it so far.
   void deliver() {
+    seal();
     p::CanFrame f;
     while (bus.b().receive(f, 0) == hal::IoStatus::kOk) {
       (void)node.handle(f);
@@ -81,20 +97,20 @@ class NodeBench {
     ack.command_counter = 15;
     p::CanFrame f;
     while (bus.a().receive(f, 0) == hal::IoStatus::kOk) {
-      if (f.id == p::ids::kCmdAck) {
-        ack = p::decode<p::CmdAck>(f).message;
+      if (sim_rx.check(f) != p::RxStatus::kOk) {
+        continue;
+      }
+      for (const p::CanFrame& c : sim_rx.committed()) {
+        if (c.id == p::ids::kCmdAck) {
+          ack = p::decode<p::CmdAck>(c).message;
+        }
       }
     }
     return ack;
   }
 
   void send_nav(const core::NavSample& n) {
-    send(p::NavPosition{n.north_m, n.east_m, n.valid});
-    send(p::NavDepth{n.depth_m, n.valid});
-    send(p::NavAttitude{n.roll_rad, n.pitch_rad, n.yaw_rad, n.valid});
-    send(p::NavBodyVelocity{n.surge_mps, n.sway_mps, n.heave_mps, n.valid});
-    send(p::NavBodyRates{n.roll_rate_rps, n.pitch_rate_rps, n.yaw_rate_rps, n.valid});
-    send(p::NavGroundVelocity{n.ground_north_mps, n.ground_east_mps, n.ground_down_mps, n.valid});
+    encode_navigation(tx, n, [this](const p::CanFrame& f) { send_frame(f); });
   }
 
   /// One tick at node time tick_index * 100 ms, as a SYNC would start it.
@@ -119,30 +135,46 @@ class NodeBench {
     p::CanFrame f;
     while (bus.a().receive(f, 0) == hal::IoStatus::kOk) {
       out.ids.push_back(f.id);
-      switch (f.id) {
-        case p::ids::kActCommand:
-          out.act = p::decode<p::ActCommand>(f).message;
-          out.has_act = true;
-          break;
-        case p::ids::kNodeStatus:
-          out.status = p::decode<p::NodeStatus>(f).message;
-          out.has_status = true;
-          break;
-        case p::ids::kTlmGuidance:
-          out.guidance = p::decode<p::TlmGuidance>(f).message;
-          break;
-        case p::ids::kTlmTracking:
-          out.tracking = p::decode<p::TlmTracking>(f).message;
-          break;
-        case p::ids::kNodeRxErrors:
-          out.rx_errors = p::decode<p::NodeRxErrors>(f).message;
-          out.has_rx_errors = true;
-          break;
-        default:
-          break;
+      if (sim_rx.check(f) != p::RxStatus::kOk) {
+        continue;
+      }
+      for (const p::CanFrame& c : sim_rx.committed()) {
+        ++out.released;
+        take(c, out);
       }
     }
     return out;
+  }
+
+  static void take(const p::CanFrame& f, TickOutput& out) {
+    switch (f.id) {
+      case p::ids::kActCommand:
+        out.act = p::decode<p::ActCommand>(f).message;
+        out.has_act = true;
+        break;
+      case p::ids::kNodeStatus:
+        out.status = p::decode<p::NodeStatus>(f).message;
+        out.has_status = true;
+        break;
+      case p::ids::kTlmGuidance:
+        out.guidance = p::decode<p::TlmGuidance>(f).message;
+        break;
+      case p::ids::kTlmTracking:
+        out.tracking = p::decode<p::TlmTracking>(f).message;
+        break;
+      case p::ids::kNodeRxErrors:
+        out.rx.errors = p::decode<p::NodeRxErrors>(f).message;
+        out.has_rx_errors = true;
+        break;
+      case p::ids::kNodeRxContent:
+        out.rx.content = p::decode<p::NodeRxContent>(f).message;
+        break;
+      case p::ids::kNodeRxSequence:
+        out.rx.sequence = p::decode<p::NodeRxSequence>(f).message;
+        break;
+      default:
+        break;
+    }
   }
 };
 

@@ -34,9 +34,11 @@ TEST(NodeModes, AnUnknownBootPathLeavesTheNodeInBootRefusingCommands) {
   CHECK_TRUE(b.node.mode() == NodeMode::Boot);
   const p::CmdAck ack = b.command(p::CmdMode{p::ModeRequest::Idle});
   CHECK_TRUE(ack.result == AckResult::RejectedInMode);
-  // In BOOT a tick sends only the status, which says BOOT.
+  // In BOOT a tick sends only the status, which says BOOT, and its seal.
   const TickOutput out = b.tick();
-  LONGS_EQUAL(1, out.ids.size());
+  LONGS_EQUAL(2, out.ids.size());
+  LONGS_EQUAL(p::ids::kNodeSeal, out.ids[1]);
+  LONGS_EQUAL(1, out.released);
   CHECK_TRUE(out.has_status);
   CHECK_TRUE(out.status.mode == NodeMode::Boot);
 }
@@ -85,15 +87,16 @@ TEST(NodeModes, RunAbortIdleAndWhatEachRefuses) {
 
 TEST(NodeModes, IdleSendsNeutralCommandsAndTheWholeTickInOrder) {
   b.boot();
-  const TickOutput out = b.tick_with_nav();  // tick 0: with NODE_RX_ERRORS
+  const TickOutput out = b.tick_with_nav();  // tick 0: with the NODE_RX_* counts
   const std::uint32_t expected[] = {
-      p::ids::kActCommand,  p::ids::kTlmTracking,  p::ids::kTlmAdaptive,
-      p::ids::kTlmSteering, p::ids::kTlmGuidance,  p::ids::kTlmHeading,
-      p::ids::kTlmControl,  p::ids::kNodeRxErrors, p::ids::kNodeStatus};
-  LONGS_EQUAL(9, out.ids.size());
+      p::ids::kActCommand,    p::ids::kTlmTracking,    p::ids::kTlmAdaptive, p::ids::kTlmSteering,
+      p::ids::kTlmGuidance,   p::ids::kTlmHeading,     p::ids::kTlmControl,  p::ids::kNodeRxErrors,
+      p::ids::kNodeRxContent, p::ids::kNodeRxSequence, p::ids::kNodeStatus,  p::ids::kNodeSeal};
+  LONGS_EQUAL(12, out.ids.size());
   for (std::size_t i = 0; i < out.ids.size(); ++i) {
     LONGS_EQUAL(expected[i], out.ids[i]);
   }
+  LONGS_EQUAL(11, out.released);  // everything but the seal, released by it
   CHECK_TRUE(out.status.mode == NodeMode::Idle);
   DOUBLES_EQUAL(0.0, out.act.port_rpm, 0.0);
   DOUBLES_EQUAL(0.0, out.act.starboard_rpm, 0.0);
@@ -175,6 +178,45 @@ TEST(NodeModes, AReplayedCommandFrameIsNotExecutedTwice) {
   }
   LONGS_EQUAL(1, acks);
   LONGS_EQUAL(1, b.node.rx_counters().repeated_counter);
+}
+
+TEST(NodeModes, AReplayedSealedCommandIsNotExecutedTwice) {
+  b.boot();
+  const p::CanFrame abort = b.tx.encode(p::CmdMode{p::ModeRequest::Abort}).frame;
+  const p::CanFrame seal = b.tx.seal(p::ids::kCmdSeal).frame;
+  for (int i = 0; i < 2; ++i) {  // recorded and played again at once: a repeat
+    b.send_frame(abort);
+    b.send_frame(seal);
+  }
+  b.deliver();
+  (void)b.collect();
+  LONGS_EQUAL(2, b.node.rx_counters().repeated_counter);
+  CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Idle}).result == AckResult::Accepted);
+  b.send_frame(abort);  // played again after a later command: a jump back, not executed
+  b.send_frame(seal);
+  b.deliver();
+  CHECK_TRUE(b.node.mode() == NodeMode::Idle);
+  LONGS_EQUAL(1, b.node.rx_counters().skipped_counter);
+}
+
+TEST(NodeModes, AStrangersCommandWithACorrectCrcIsNeverExecuted) {
+  b.boot();
+  // ABORT with a correct CRC and the counter the operator's next command will carry, just
+  // before it; then the operator's RUN and its seal: RUN is what happens.
+  const std::uint8_t counter = b.tx.next_counter(p::ids::kCmdMode);
+  b.send_frame(p::encode(p::CmdMode{p::ModeRequest::Abort}, counter).frame);
+  const p::CmdAck ack = b.command(p::CmdMode{p::ModeRequest::Run});
+  CHECK_TRUE(ack.result == AckResult::Accepted);
+  LONGS_EQUAL(static_cast<int>(p::ModeRequest::Run), ack.argument);
+  CHECK_TRUE(b.node.mode() == NodeMode::Run);
+  LONGS_EQUAL(1, b.node.rx_counters().unsealed);
+  // Alone, even with a seal of its own making (the digest is not of what the node holds).
+  b.send_frame(
+      p::encode(p::CmdMode{p::ModeRequest::Abort}, b.tx.next_counter(p::ids::kCmdMode)).frame);
+  b.send_frame(p::encode(p::CmdSeal{1, 0xCAFEF00Du}, b.tx.next_counter(p::ids::kCmdSeal)).frame);
+  b.deliver();
+  CHECK_TRUE(b.node.mode() == NodeMode::Run);
+  LONGS_EQUAL(1, b.node.rx_counters().bad_seal);
 }
 
 TEST(NodeModes, AnUploadedPathCanBeFlownOnlyFromIdle) {

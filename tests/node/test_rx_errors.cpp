@@ -1,5 +1,6 @@
 // Bad frames: each kind counted, reported in NODE_RX_ERRORS and the status fault bit, and
 // none of them changes what the node does.
+#include <cmath>
 #include <cstdint>
 
 #include "firmware/protocol/e2e.hpp"
@@ -23,22 +24,26 @@ TEST_GROUP(RxErrors) {
 };
 
 TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
-  // Frames that fail DLC or CRC never reach the counter check, so they need not be in
-  // sequence; the bench's own counters stay untouched for the next tick's frames.
+  // None of these is made with the bench's sequencer, so its streams stay untouched.
   const p::CanFrame f = p::encode(p::NavPosition{1.0f, 2.0f, true}, 9).frame;
   p::CanFrame wrong_dlc = f;
   wrong_dlc.dlc = 7;
   p::CanFrame bad_crc = f;
   bad_crc.data[3] ^= 0x40;
-  p::CanFrame unknown{0x043, 3, {}};  // inside the node's filter, not in the table
+  p::CanFrame unknown{0x117, 3, {}};  // inside the node's filter, not in the table
   unknown.data[1] = 0;
   unknown.data[0] = p::e2e::compute_crc(unknown);
-  p::CanFrame out_of_range = b.tx.encode(p::NavAttitude{0.0f, 0.0f, 0.0f, true}).frame;
+  p::CanFrame out_of_range = p::encode(p::NavAttitude{0.0f, 0.0f, 0.0f, true}, 4).frame;
   out_of_range.data[6] = 0xFF;  // yaw raw 0x7FFF..: beyond +-31416
   out_of_range.data[7] = 0x7F;
   out_of_range.data[0] = p::e2e::compute_crc(out_of_range);
-  const p::CanFrame repeat = b.tx.encode(p::NavDepth{1.0f, true}).frame;
-  for (const p::CanFrame& bad : {wrong_dlc, bad_crc, unknown, out_of_range, repeat, repeat}) {
+  // The NAV_DEPTH frame the node accepted last tick, again (a replay).
+  const auto last = static_cast<std::uint8_t>(b.tx.next_counter(p::ids::kNavDepth) - 1u);
+  const p::CanFrame repeat = p::encode(p::NavDepth{start_pose_nav().depth_m, true}, last).frame;
+  // A stranger's seal: correct CRC, the next counter, a digest of nothing the node holds.
+  p::CanFrame seal =
+      p::encode(p::NavSeal{0x7F, 0x12345678u}, b.tx.next_counter(p::ids::kNavSeal)).frame;
+  for (const p::CanFrame& bad : {wrong_dlc, bad_crc, unknown, out_of_range, repeat, seal}) {
     b.send_frame(bad);
   }
   const TickOutput out = b.tick();
@@ -48,29 +53,66 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   LONGS_EQUAL(1, c.unknown_id);
   LONGS_EQUAL(1, c.out_of_range);
   LONGS_EQUAL(1, c.repeated_counter);
+  LONGS_EQUAL(1, c.bad_seal);
+  LONGS_EQUAL(0, c.unsealed);
   CHECK((out.status.fault_bits & p::fault::kRxErrors) != 0);
-  CHECK_TRUE(out.status.mode == NodeMode::Run);  // an incomplete reading: holding, no more
+  CHECK_TRUE(out.status.mode == NodeMode::Run);  // no reading this tick: holding, no more
   // The next status has no new rejection: the bit clears.
   LONGS_EQUAL(0, b.tick_with_nav().status.fault_bits & p::fault::kRxErrors);
   // Once a second the counts go out (tick 10 here).
   TickOutput report;
   while (!(report = b.tick_with_nav()).has_rx_errors) {
   }
-  LONGS_EQUAL(1, report.rx_errors.wrong_dlc);
-  LONGS_EQUAL(1, report.rx_errors.bad_crc);
-  LONGS_EQUAL(1, report.rx_errors.repeated_counter);
-  LONGS_EQUAL(1, report.rx_errors.out_of_range);
-  LONGS_EQUAL(1, report.rx_errors.unknown_id);
+  LONGS_EQUAL(1, report.rx.errors.wrong_dlc);
+  LONGS_EQUAL(1, report.rx.errors.bad_crc);
+  LONGS_EQUAL(1, report.rx.errors.unknown_id);
+  LONGS_EQUAL(1, report.rx.content.out_of_range);
+  LONGS_EQUAL(1, report.rx.content.bad_seal);
+  LONGS_EQUAL(0, report.rx.content.unsealed);
+  LONGS_EQUAL(1, report.rx.sequence.repeated_counter);
+  LONGS_EQUAL(0, report.rx.sequence.skipped_counter);
+  LONGS_EQUAL(c.accepted & 0xFFFF, report.rx.sequence.accepted);
 }
 
-TEST(RxErrors, ASkippedCounterLosesOneFrameAndTheStreamRecovers) {
-  (void)b.tx.encode(p::NavPosition{});           // the frame that never arrives
-  const TickOutput skipped = b.tick_with_nav();  // the position frame is rejected
-  LONGS_EQUAL(1, b.node.rx_counters().skipped_counter);
-  CHECK_TRUE(skipped.status.mode == NodeMode::Run);
-  // Next tick every part arrives again and the node steps (not holding: the rpm ramps on).
+TEST(RxErrors, AStrangersWellFormedNavigationIsNeverFlown) {
+  // A position 5 km away with a correct CRC and the very counter the genuine frame will
+  // carry, sent before it: held, and dropped when the genuine group's seal comes.
+  const TickOutput before = b.tick_with_nav();
+  p::CanFrame stranger =
+      p::encode(p::NavPosition{5000.0f, -5000.0f, true}, b.tx.next_counter(p::ids::kNavPosition))
+          .frame;
+  b.send_frame(stranger);
+  const TickOutput out = b.tick_with_nav();
+  LONGS_EQUAL(1, b.node.rx_counters().unsealed);
+  CHECK_TRUE(out.status.mode == NodeMode::Run);
+  CHECK(out.act.port_rpm > before.act.port_rpm);  // stepped on the genuine reading
+  CHECK(std::fabs(out.tracking.cross_track_m - before.tracking.cross_track_m) < 1.0f);
+  // A stranger's invalid reading (valid = 0) alone, with nothing genuine: never acted on,
+  // so no failsafe for it.
+  stranger = p::encode(p::NavDepth{1.0f, false}, b.tx.next_counter(p::ids::kNavDepth)).frame;
+  b.send_frame(stranger);
+  CHECK_TRUE(b.tick().status.mode == NodeMode::Run);
+  CHECK_TRUE(b.tick_with_nav().status.mode == NodeMode::Run);
+}
+
+TEST(RxErrors, ALostGroupOrSealCostsOneTickAndTheStreamRecovers) {
+  const TickOutput first = b.tick_with_nav();
+  // A whole group and its seal never arrive.
+  (void)b.tx.encode(p::NavPosition{});
+  (void)b.tx.seal(p::ids::kNavSeal);
+  const TickOutput after_lost_group = b.tick_with_nav();  // seal two ahead: accepted
+  CHECK(after_lost_group.act.port_rpm > first.act.port_rpm);
+  // The frames arrive, their seal does not: the node holds the last command.
+  b.send_nav(start_pose_nav());
+  (void)b.tx.seal(p::ids::kNavSeal);
+  const TickOutput held = b.tick();
+  CHECK_TRUE(held.status.mode == NodeMode::Run);
+  DOUBLES_EQUAL(after_lost_group.act.port_rpm, held.act.port_rpm, 0.0);
+  // Next tick every part arrives again and the node steps (the rpm ramps on).
   const TickOutput next = b.tick_with_nav();
-  CHECK(next.act.port_rpm > skipped.act.port_rpm);
+  CHECK(next.act.port_rpm > held.act.port_rpm);
+  LONGS_EQUAL(6, b.node.rx_counters().unsealed);  // the frames whose seal was lost
+  LONGS_EQUAL(0, b.node.rx_counters().skipped_counter);
 }
 
 TEST(RxErrors, GarbageNeverCrashesOrStopsTheNode) {

@@ -57,6 +57,7 @@ TEST_GROUP(SyncTickSource) {
 
 TEST(SyncTickSource, NothingHappensWithoutSync) {
   b.send_nav(start_pose_nav());
+  b.seal();
   CHECK_FALSE(source.service(b.clock.now_us()).ticked);
   CHECK_TRUE(b.collect().ids.empty());
   LONGS_EQUAL(0, b.node.cycle_stats().ticks);
@@ -66,6 +67,7 @@ TEST(SyncTickSource, SyncRunsOneTickOnTheFramesBeforeIt) {
   for (std::uint32_t k = 1; k <= 3; ++k) {
     b.send_nav(start_pose_nav());
     b.send(p::Sync{k});
+    b.seal();  // NAV_SEAL: the node acts on the group, SYNC last
     CHECK_TRUE(source.service(b.clock.now_us()).ticked);
     const TickOutput out = b.collect();
     CHECK_TRUE(out.has_status);
@@ -75,13 +77,25 @@ TEST(SyncTickSource, SyncRunsOneTickOnTheFramesBeforeIt) {
   LONGS_EQUAL(3, b.node.cycle_stats().ticks);
 }
 
+TEST(SyncTickSource, AnUnsealedSyncRunsNoTick) {
+  b.send_nav(start_pose_nav());
+  b.send(p::Sync{1});
+  CHECK_FALSE(source.service(b.clock.now_us()).ticked);  // held: the seal has not come
+  CHECK_TRUE(b.collect().ids.empty());
+  b.seal();
+  CHECK_TRUE(source.service(b.clock.now_us()).ticked);
+  CHECK_TRUE(b.collect().status.mode == NodeMode::Run);
+}
+
 TEST(SyncTickSource, SyncTicksAreTheWatchdogsTime) {
   b.send_nav(start_pose_nav());
   b.send(p::Sync{100});
+  b.seal();
   (void)source.service(b.clock.now_us());
   // Three SYNC later without navigation (ticks 101..103): failsafe at 103, 0.3 s.
   for (std::uint32_t k = 101; k <= 103; ++k) {
     b.send(p::Sync{k});
+    b.seal();
     (void)source.service(b.clock.now_us());
     const NodeMode expected = k < 103 ? NodeMode::Run : NodeMode::Failsafe;
     CHECK_TRUE(b.collect().status.mode == expected);
@@ -101,6 +115,7 @@ TEST(RealtimeTickSource, TicksOnAbsoluteDeadlinesOnePeriodApart) {
   source.start();
   for (int i = 1; i <= 5; ++i) {
     b.send_nav(start_pose_nav());
+    b.seal();
     const RealtimeTick t = source.run_one();
     LONGS_EQUAL(t0 + i * Node::kPeriod_us, b.clock.now_us());  // slept to the deadline
     LONGS_EQUAL(0, t.lateness_us);
@@ -126,6 +141,7 @@ TEST(RealtimeTickSource, NavigationBetweenDeadlinesFeedsTheTickAndSyncIsIgnored)
   source.start();
   b.send_nav(start_pose_nav());
   b.send(p::Sync{7});
+  b.seal();
   (void)source.run_one();
   const TickOutput out = b.collect();
   CHECK_TRUE(out.status.mode == NodeMode::Run);

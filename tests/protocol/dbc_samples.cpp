@@ -1,16 +1,31 @@
 // protocol_dbc_samples: one frame of every message, encoded by the firmware codec with
-// known values, printed as a `candump -L` log. decode_with_dbc_test decodes them with an
-// independent DBC reader and compares with dbc_samples.expected, written by hand.
+// known values, printed as a `candump -L` log; each seal seals the members printed since
+// the seal before it. decode_with_dbc_test decodes them with an independent DBC reader and
+// an independent CRC-8 and CRC-32P4 (which must call every seal ok) and compares with
+// dbc_samples.expected, written by hand (the digests as the independent decoder computes
+// them).
+#include <array>
 #include <cstdio>
 
 #include "firmware/protocol/codec.hpp"
 #include "firmware/protocol/messages.hpp"
+#include "firmware/protocol/seal.hpp"
 
 namespace {
 
 using namespace auv::protocol;
 
 int failures = 0;
+std::array<CanFrame, kMessageCount> last{};  // the latest frame of each member ...
+std::array<bool, kMessageCount> open{};      // ... not sealed yet
+
+void emit(const CanFrame& frame, unsigned counter) {
+  std::printf("(%u.000000) can0 %03X#", counter, static_cast<unsigned>(frame.id));
+  for (unsigned i = 0; i < frame.dlc; ++i) {
+    std::printf("%02X", frame.data[i]);
+  }
+  std::printf("\n");
+}
 
 template <class M>
 void print(const M& message, unsigned counter) {
@@ -19,11 +34,31 @@ void print(const M& message, unsigned counter) {
     std::fprintf(stderr, "sample of id %03X saturated\n", static_cast<unsigned>(M::kId));
     ++failures;
   }
-  std::printf("(%u.000000) can0 %03X#", counter, static_cast<unsigned>(encoded.frame.id));
-  for (unsigned i = 0; i < encoded.frame.dlc; ++i) {
-    std::printf("%02X", encoded.frame.data[i]);
+  const std::size_t index = message_index(M::kId);
+  last[index] = encoded.frame;
+  open[index] = true;
+  emit(encoded.frame, counter);
+}
+
+/// The seal of the members printed since its last one.
+void print_seal(std::uint16_t seal_id, unsigned counter) {
+  const std::size_t index = message_index(seal_id);
+  std::array<double, 2> values{0.0, 0.0};
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
+      values[0] += static_cast<double>(1u << seal::kPlaces[i].position);
+    }
   }
-  std::printf("\n");
+  const auto c = static_cast<std::uint8_t>(counter);
+  std::uint32_t state = seal::digest_start(pack(kMessages[index], values, c).frame);
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
+      state = seal::digest_add(state, last[i]);
+      open[i] = false;
+    }
+  }
+  values[1] = static_cast<double>(seal::digest_finish(state));
+  emit(pack(kMessages[index], values, c).frame, counter);
 }
 
 }  // namespace
@@ -32,6 +67,7 @@ int main() {
   print(CmdMode{ModeRequest::Abort}, 0);
   print(CmdPath{3}, 1);
   print(CmdParam{7, 2.5f}, 2);
+  print_seal(ids::kCmdSeal, 6);
   print(CmdAck{AckResult::ValueOutOfRange, CommandKind::Param, 9, 7, -1.25f}, 3);
   print(Sync{4000000000u}, 4);
   print(ActCommand{1500.0f, -1234.0f, 0.35f, -0.6f}, 5);
@@ -41,13 +77,17 @@ int main() {
   print(NavBodyVelocity{1.8f, -0.02f, 0.0f, true}, 9);
   print(NavBodyRates{0.0123f, -0.0001f, 0.5f, false}, 10);
   print(NavGroundVelocity{0.25f, -1.5f, 0.001f, true}, 11);
+  print_seal(ids::kNavSeal, 12);
   print(NodeStatus{NodeMode::Run, 0x05, 1234, 56789, 3}, 12);
-  print(NodeRxErrors{1, 2, 3, 4, 5, 6}, 13);
+  print(NodeRxErrors{1, 2, 65535}, 13);
+  print(NodeRxContent{4, 5, 6}, 14);
+  print(NodeRxSequence{7, 8, 40000}, 15);
   print(TlmTracking{1.234f, -0.456f, 0.0123f}, 14);
   print(TlmAdaptive{1.5f, 0.25f, 1.2345f}, 15);
   print(TlmSteering{-0.1234567f, 0.0352f}, 0);
   print(TlmGuidance{123.456f, 20.5f, true}, 1);
   print(TlmHeading{-1.5708f, 0.25f, 3.1416f}, 2);
   print(TlmControl{525.4f, -0.0587f, 1.8f, true, true, false, true}, 3);
+  print_seal(ids::kNodeSeal, 4);
   return failures == 0 ? 0 : 1;
 }

@@ -44,10 +44,10 @@ inline std::uint8_t crc8(std::initializer_list<std::uint8_t> bytes, std::uint8_t
   return static_cast<std::uint8_t>(crc ^ xor_out);
 }
 
-/// E2E CRC of a frame as the protocol defines it, from first principles: data id 0x2000 +
-/// id (protocol version 2), low byte then high byte, then bytes 1..dlc-1; init 0, no xor.
+/// E2E CRC of a frame as the protocol defines it, from first principles: data id 0x3000 +
+/// id (protocol version 3), low byte then high byte, then bytes 1..dlc-1; init 0, no xor.
 inline std::uint8_t e2e_crc(const auv::protocol::CanFrame& frame) {
-  const unsigned data_id = 0x2000u + frame.id;
+  const unsigned data_id = 0x3000u + frame.id;
   unsigned crc = 0;
   auto feed = [&crc](unsigned byte) {
     for (int bit = 7; bit >= 0; --bit) {
@@ -65,6 +65,49 @@ inline std::uint8_t e2e_crc(const auv::protocol::CanFrame& frame) {
     feed(frame.data[i]);
   }
   return static_cast<std::uint8_t>(crc);
+}
+
+/// CRC-32P4 (AUTOSAR E2E profile 4) one bit at a time, MSB first on bit-reversed bytes:
+/// polynomial 0xF4ACFB13 as written, init 0xFFFFFFFF, reflected in and out, xorout
+/// 0xFFFFFFFF. Nothing shared with the library's reflected nibble table.
+inline std::uint32_t crc32p4(const std::uint8_t* bytes, unsigned count) {
+  const auto reverse = [](std::uint32_t x, int bits) {
+    std::uint32_t r = 0;
+    for (int i = 0; i < bits; ++i) {
+      r = (r << 1) | ((x >> i) & 1u);
+    }
+    return r;
+  };
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned k = 0; k < count; ++k) {
+    crc ^= reverse(bytes[k], 8) << 24;
+    for (int bit = 0; bit < 8; ++bit) {
+      crc = (crc & 0x80000000u) != 0 ? (crc << 1) ^ 0xF4ACFB13u : crc << 1;
+    }
+  }
+  return reverse(crc, 32) ^ 0xFFFFFFFFu;
+}
+
+/// A seal's digest as docs/protocol.md defines it: CRC-32P4 of the seal's data id (version
+/// 3, low byte first) and bytes 1..3, then of each member (in the order given: ascending
+/// id) its data id and bytes 0..DLC-1.
+inline std::uint32_t seal_digest(const auv::protocol::CanFrame& seal,
+                                 std::initializer_list<auv::protocol::CanFrame> members) {
+  std::uint8_t bytes[256];
+  unsigned n = 0;
+  const auto put = [&](const auv::protocol::CanFrame& f, unsigned from, unsigned to) {
+    const unsigned data_id = 0x3000u + f.id;
+    bytes[n++] = static_cast<std::uint8_t>(data_id & 0xFFu);
+    bytes[n++] = static_cast<std::uint8_t>(data_id >> 8);
+    for (unsigned i = from; i < to; ++i) {
+      bytes[n++] = f.data[i];
+    }
+  };
+  put(seal, 1, 4);
+  for (const auv::protocol::CanFrame& m : members) {
+    put(m, 0, m.dlc);
+  }
+  return crc32p4(bytes, n);
 }
 
 }  // namespace reference

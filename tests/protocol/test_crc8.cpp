@@ -57,15 +57,15 @@ TEST(Crc8, TableAgreesWithBitwiseReferenceForEveryByteAndState) {
 TEST_GROUP(E2eCrc){};
 
 TEST(E2eCrc, DataIdIsVersionNibbleAndCanId) {
-  LONGS_EQUAL(0x2080, e2e::data_id(0x080));  // protocol version 2
-  LONGS_EQUAL(0x27FF, e2e::data_id(0x7FF));
+  LONGS_EQUAL(0x3080, e2e::data_id(0x080));  // protocol version 3
+  LONGS_EQUAL(0x37FF, e2e::data_id(0x7FF));
 }
 
 TEST(E2eCrc, CoversDataIdAndBytesAfterTheCrcByte) {
   CanFrame frame{0x080, 6, {0xAA, 0x05, 0x78, 0x56, 0x34, 0x12, 0xEE, 0xEE}};
-  // data id 0x2080: 0x80 then 0x20; bytes 1..5. Byte 0 and bytes beyond the DLC excluded.
+  // data id 0x3080: 0x80 then 0x30; bytes 1..5. Byte 0 and bytes beyond the DLC excluded.
   const std::uint8_t expected =
-      reference::crc8({0x80, 0x20, 0x05, 0x78, 0x56, 0x34, 0x12}, 0x00, 0x00);
+      reference::crc8({0x80, 0x30, 0x05, 0x78, 0x56, 0x34, 0x12}, 0x00, 0x00);
   LONGS_EQUAL(expected, e2e::compute_crc(frame));
   frame.data[0] = 0x00;
   frame.data[7] = 0x11;
@@ -79,9 +79,9 @@ TEST(E2eCrc, SameBytesUnderAnotherIdGiveAnotherCrc) {
   CHECK(e2e::compute_crc(a) != e2e::compute_crc(b));
 }
 
-TEST(E2eCrc, SealWritesCounterNibbleAndCrcAndKeepsHighNibble) {
+TEST(E2eCrc, ProtectWritesCounterNibbleAndCrcAndKeepsHighNibble) {
   CanFrame frame{0x110, 8, {0, 0xF0, 1, 2, 3, 4, 5, 6}};
-  e2e::seal(frame, 0x1B);  // counter taken mod 16: 0xB
+  e2e::protect(frame, 0x1B);  // counter taken mod 16: 0xB
   LONGS_EQUAL(0xFB, frame.data[1]);
   LONGS_EQUAL(0xB, e2e::counter_of(frame));
   LONGS_EQUAL(reference::e2e_crc(frame), frame.data[0]);

@@ -1,5 +1,7 @@
-// Receive-side checker: what it accepts, each rejection kind and its counter, and how the
-// counter sequence recovers. None of it is fatal: every call returns a status.
+// Receive-side checker: the stateless checks and their counters; frames held until their
+// seal; what a stranger's frames (with a correct CRC, which anyone can compute) can and
+// cannot do; gaps, repeats and a peer's restart. None of it is fatal: every call returns a
+// status.
 #include <CppUTest/TestHarness.h>
 
 #include <cstdint>
@@ -9,6 +11,7 @@
 #include "firmware/protocol/e2e.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/rx_checker.hpp"
+#include "firmware/protocol/tx_sequencer.hpp"
 #include "tests/protocol/reference.hpp"
 #include "tests/protocol/test_support.hpp"
 
@@ -16,14 +19,9 @@ using namespace auv::protocol;
 
 namespace {
 
-CanFrame sync_frame(std::uint8_t counter, std::uint32_t tick = 0) {
-  Sync sync;
-  sync.tick = tick;
-  return encode(sync, counter).frame;
-}
-
-/// A frame of id/dlc with the given payload word and a correct E2E header.
-CanFrame sealed(std::uint16_t id, std::uint8_t dlc, std::uint64_t word, std::uint8_t counter) {
+/// A frame of id/dlc with the given payload word and a correct E2E header: what a stranger
+/// who knows the (public) CRC can put on the bus.
+CanFrame well_formed(std::uint16_t id, std::uint8_t dlc, std::uint64_t word, std::uint8_t counter) {
   CanFrame frame{id, dlc, {}};
   for (unsigned i = 0; i < 8; ++i) {
     frame.data[i] = static_cast<std::uint8_t>(word >> (8 * i));
@@ -33,54 +31,325 @@ CanFrame sealed(std::uint16_t id, std::uint8_t dlc, std::uint64_t word, std::uin
   return frame;
 }
 
+std::uint32_t tick_of(const CanFrame& f) {
+  return static_cast<std::uint32_t>(bits::extract(bits::load(f), 16, 32));
+}
+
+/// The sim's side: SYNC and NAV_DEPTH per tick, then NAV_SEAL.
+struct Sender {
+  TxSequencer tx;
+  CanFrame sync(std::uint32_t tick) { return tx.encode(Sync{tick}).frame; }
+  CanFrame depth(float depth_m) { return tx.encode(NavDepth{depth_m, true}).frame; }
+  CanFrame seal() { return tx.seal(ids::kNavSeal).frame; }
+};
+
+/// CHECK_EQUAL evaluates its second argument again to print it: check a call once.
+#define EXPECT_STATUS(expected, call) \
+  do {                                \
+    const RxStatus status_ = (call);  \
+    CHECK_EQUAL((expected), status_); \
+  } while (false)
+
 }  // namespace
 
 TEST_GROUP(RxChecker) {
   RxChecker checker;
+  Sender sim;
+  std::uint32_t frames = 0;
+
+  RxStatus give(const CanFrame& f) {
+    ++frames;
+    return checker.check(f);
+  }
+  /// One genuine tick: SYNC, NAV_DEPTH, NAV_SEAL; the seal's status.
+  RxStatus genuine_tick(std::uint32_t tick) {
+    EXPECT_STATUS(RxStatus::kPending, give(sim.sync(tick)));
+    EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+    return give(sim.seal());
+  }
+  /// The SYNC tick the last check released, or 0xFFFFFFFF.
+  std::uint32_t released_tick() const {
+    for (const CanFrame& f : checker.committed()) {
+      if (f.id == ids::kSync) {
+        return tick_of(f);
+      }
+    }
+    return 0xFFFFFFFFu;
+  }
+  void teardown() override {
+    // Every frame checked is accepted, rejected, or still held.
+    const RxCounters& c = checker.counters();
+    LONGS_EQUAL(frames, c.accepted + c.rejected() + checker.held());
+  }
 };
 
-TEST(RxChecker, AcceptsTheFirstFrameWhateverItsCounter) {
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(11)));
-  LONGS_EQUAL(1, checker.counters().accepted);
-  LONGS_EQUAL(0, checker.counters().rejected());
+TEST(RxChecker, NothingIsReleasedBeforeItsSealThenTheGroupInIdOrder) {
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(2.0f)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(7)));
+  LONGS_EQUAL(0, checker.committed().size());
+  LONGS_EQUAL(0, checker.counters().accepted);
+  LONGS_EQUAL(2, checker.held());
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
+  LONGS_EQUAL(2, checker.committed().size());
+  LONGS_EQUAL(ids::kSync, checker.committed()[0].id);  // member 0, though sent second
+  LONGS_EQUAL(ids::kNavDepth, checker.committed()[1].id);
+  LONGS_EQUAL(7, released_tick());
+  LONGS_EQUAL(3, checker.counters().accepted);
+  LONGS_EQUAL(0, checker.held());
+  // The next check releases nothing more.
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(8)));
+  LONGS_EQUAL(0, checker.committed().size());
 }
 
-TEST(RxChecker, CounterWrapsFrom15To0) {
-  for (unsigned i = 0; i < 40; ++i) {
-    CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(static_cast<std::uint8_t>(i % 16))));
+TEST(RxChecker, TheFirstMatchingSealAfterStartIsAcceptedWhateverItsCounter) {
+  for (int i = 0; i < 11; ++i) {
+    (void)sim.sync(0);
+    (void)sim.seal();  // never heard: this receiver starts late
   }
-  LONGS_EQUAL(40, checker.counters().accepted);
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(100));
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(101));
   LONGS_EQUAL(0, checker.counters().rejected());
 }
 
-TEST(RxChecker, RejectsARepeatedCounterAndCountsIt) {
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(3, 100)));
-  CHECK_EQUAL(RxStatus::kRepeatedCounter, checker.check(sync_frame(3, 101)));
-  LONGS_EQUAL(1, checker.counters().repeated_counter);
-  // The repeat left the reference at 3: 4 is next.
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(4)));
-  LONGS_EQUAL(2, checker.counters().accepted);
+TEST(RxChecker, CountersWrapFrom15To0) {
+  for (std::uint32_t tick = 0; tick < 40; ++tick) {
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
+  }
+  LONGS_EQUAL(120, checker.counters().accepted);
+  LONGS_EQUAL(0, checker.counters().rejected());
 }
 
-TEST(RxChecker, RejectsASkippedCounterCountsItAndResynchronises) {
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(14)));
-  CHECK_EQUAL(RxStatus::kSkippedCounter, checker.check(sync_frame(0)));  // 15 was lost
+TEST(RxChecker, AStrangersSyncWithAMatchingCrcAndAJumpedCounterMovesNothing) {
+  // Issue 13: a garbage SYNC whose CRC matched arrived just before the genuine SYNC 198 and
+  // became the new reference; the genuine one was refused and the node never ticked.
+  for (std::uint32_t tick = 190; tick < 198; ++tick) {
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
+  }
+  const std::uint8_t next = sim.tx.next_counter(ids::kSync);
+  const auto jumped = static_cast<std::uint8_t>((next + 5) & 0x0F);
+  EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kSync, 6, 0x1234567800000ull, jumped)));
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(198));
+  LONGS_EQUAL(198, released_tick());
+  LONGS_EQUAL(1, checker.counters().unsealed);  // the stranger's frame, dropped
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(199));
+  LONGS_EQUAL(199, released_tick());
+}
+
+TEST(RxChecker, AStrangersFrameWithTheNextCounterDoesNotTakeTheGenuinesPlace) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(10));
+  // Before the genuine frames: a SYNC and a NAV_DEPTH with the very counters they will
+  // carry, correct CRCs, other content.
+  const std::uint8_t sync_counter = sim.tx.next_counter(ids::kSync);
+  const std::uint8_t depth_counter = sim.tx.next_counter(ids::kNavDepth);
+  EXPECT_STATUS(RxStatus::kPending,
+                give(well_formed(ids::kSync, 6, std::uint64_t{9999} << 16, sync_counter)));
+  EXPECT_STATUS(RxStatus::kPending,
+                give(well_formed(ids::kNavDepth, 5, std::uint64_t{777777} << 16, depth_counter)));
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(11));  // the genuine ones are no repeats
+  LONGS_EQUAL(11, released_tick());
+  const Decoded<NavDepth> depth = decode<NavDepth>(checker.committed()[1]);
+  CHECK_TRUE(depth.ok());
+  DOUBLES_EQUAL(1.0, depth.message.depth_m, 1e-6);
+  LONGS_EQUAL(2, checker.counters().unsealed);
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(12));
+}
+
+TEST(RxChecker, AStrangersFrameAloneIsNeverReleased) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(10));
+  // The genuine SYNC 11 is lost; a stranger's SYNC with its counter arrives instead.
+  const CanFrame lost = sim.sync(11);
+  EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kSync, 6, std::uint64_t{12345} << 16,
+                                                     e2e::counter_of(lost))));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  EXPECT_STATUS(RxStatus::kBadSeal, give(sim.seal()));
+  LONGS_EQUAL(0, checker.committed().size());
+  // The next tick (seal counter two ahead: a lost group) goes through.
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(12));
+  LONGS_EQUAL(12, released_tick());
+}
+
+TEST(RxChecker, TheFramesOfAGroupWhoseSealWasLostDoNotStandInForTheNext) {
+  // Two 8-byte members whose counters move alike: their stale frames differ from the new
+  // ones by the same bits (a xor of per-frame CRCs would not tell the choices apart).
+  const auto group = [&](bool seal_arrives) {
+    EXPECT_STATUS(RxStatus::kPending, give(sim.tx.encode(NavPosition{1.0f, 2.0f, true}).frame));
+    EXPECT_STATUS(RxStatus::kPending,
+                  give(sim.tx.encode(NavAttitude{0.0f, 0.0f, 1.0f, true}).frame));
+    const CanFrame seal = sim.seal();
+    return seal_arrives ? give(seal) : RxStatus::kPending;
+  };
+  EXPECT_STATUS(RxStatus::kOk, group(true));
+  (void)group(false);
+  EXPECT_STATUS(RxStatus::kOk, group(true));
+  LONGS_EQUAL(2, checker.counters().unsealed);
+  EXPECT_STATUS(RxStatus::kOk, group(true));
+}
+
+TEST(RxChecker, AForgedSealMovesNothing) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  // Correct CRC, the next seal counter, members SYNC + NAV_DEPTH, a made-up digest.
+  const std::uint8_t counter = sim.tx.next_counter(ids::kNavSeal);
+  const std::uint64_t word = (std::uint64_t{0xDEADBEEF} << 32) | (std::uint64_t{0x05} << 16);
+  EXPECT_STATUS(RxStatus::kBadSeal, give(well_formed(ids::kNavSeal, 8, word, counter)));
+  LONGS_EQUAL(2, checker.held());
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));  // same counter: not taken by the forgery
+  LONGS_EQUAL(2, released_tick());
+}
+
+TEST(RxChecker, ARepeatedGroupIsRejectedAndReleasesNothingTwice) {
+  const CanFrame sync = sim.sync(5);
+  const CanFrame depth = sim.depth(1.0f);
+  const CanFrame seal = sim.seal();
+  EXPECT_STATUS(RxStatus::kPending, give(sync));
+  EXPECT_STATUS(RxStatus::kPending, give(depth));
+  EXPECT_STATUS(RxStatus::kOk, give(seal));
+  EXPECT_STATUS(RxStatus::kRepeatedCounter, give(sync));
+  EXPECT_STATUS(RxStatus::kRepeatedCounter, give(depth));
+  EXPECT_STATUS(RxStatus::kRepeatedCounter, give(seal));
+  LONGS_EQUAL(0, checker.committed().size());
+  LONGS_EQUAL(3, checker.counters().repeated_counter);
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(6));
+}
+
+TEST(RxChecker, ACopyOfAHeldFrameIsRejected) {
+  const CanFrame sync = sim.sync(5);
+  EXPECT_STATUS(RxStatus::kPending, give(sync));
+  EXPECT_STATUS(RxStatus::kRepeatedCounter, give(sync));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
+  LONGS_EQUAL(0, checker.counters().unsealed);
+}
+
+TEST(RxChecker, LostGroupsUpToTheWindowAreBridged) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  for (unsigned lost = 0; lost + 1 < RxChecker::kMaxSealGap; ++lost) {
+    (void)sim.sync(0);
+    (void)sim.seal();
+  }
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));  // seal counter 3 ahead
+  LONGS_EQUAL(0, checker.counters().skipped_counter);
+}
+
+TEST(RxChecker, AJumpBeyondTheWindowNeedsASecondConsecutiveSeal) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  for (unsigned lost = 0; lost < RxChecker::kMaxSealGap; ++lost) {
+    (void)sim.sync(0);
+    (void)sim.seal();
+  }
+  EXPECT_STATUS(RxStatus::kSkippedCounter, genuine_tick(5));  // 4 ahead: evidence, no more
+  LONGS_EQUAL(0, checker.committed().size());
   LONGS_EQUAL(1, checker.counters().skipped_counter);
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(1)));
-  // A jump backwards (here by 15, i.e. -1) is also a gap, not a repeat.
-  CHECK_EQUAL(RxStatus::kSkippedCounter, checker.check(sync_frame(0)));
-  LONGS_EQUAL(2, checker.counters().skipped_counter);
-  LONGS_EQUAL(2, checker.counters().accepted);
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(6));  // follows it: resynchronised
+  LONGS_EQUAL(6, released_tick());
+  LONGS_EQUAL(2, checker.counters().unsealed);  // the held frames of tick 5
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(7));
+}
+
+TEST(RxChecker, APeerRestartIsFollowedAfterTheEvidence) {
+  for (std::uint32_t tick = 0; tick < 9; ++tick) {
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));  // seal counters 0..8
+  }
+  Sender restarted;  // counters from 0 again: 8 behind, far outside the window
+  EXPECT_STATUS(RxStatus::kPending, give(restarted.sync(0)));
+  EXPECT_STATUS(RxStatus::kPending, give(restarted.depth(1.0f)));
+  EXPECT_STATUS(RxStatus::kSkippedCounter, give(restarted.seal()));
+  LONGS_EQUAL(0, checker.committed().size());
+  EXPECT_STATUS(RxStatus::kPending, give(restarted.sync(1)));
+  EXPECT_STATUS(RxStatus::kPending, give(restarted.depth(1.0f)));
+  EXPECT_STATUS(RxStatus::kOk, give(restarted.seal()));
+  LONGS_EQUAL(1, released_tick());
+}
+
+TEST(RxChecker, AnotherSealingSenderNeverTakesOverAnEstablishedStream) {
+  // A second well-formed sender (a replayed recording, say) whose counters run 8 apart:
+  // each of its seals is a jump, and the established stream's next seal clears it.
+  Sender other;
+  for (int i = 0; i < 8; ++i) {
+    (void)other.sync(0);
+    (void)other.depth(0.0f);
+    (void)other.seal();
+  }
+  for (std::uint32_t tick = 0; tick < 40; ++tick) {
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
+    LONGS_EQUAL(tick, released_tick());
+    EXPECT_STATUS(RxStatus::kPending, give(other.sync(5000 + tick)));
+    EXPECT_STATUS(RxStatus::kPending, give(other.depth(9.0f)));
+    EXPECT_STATUS(RxStatus::kSkippedCounter, give(other.seal()));
+  }
+  LONGS_EQUAL(40, checker.counters().skipped_counter);
+}
+
+TEST(RxChecker, FramesThatFailAStatelessCheckMoveNothing) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  CanFrame sync = sim.sync(2);
+  CanFrame bad = sync;
+  bad.data[3] ^= 0x10;
+  EXPECT_STATUS(RxStatus::kBadCrc, give(bad));
+  bad = sync;
+  bad.dlc = 8;
+  EXPECT_STATUS(RxStatus::kWrongDlc, give(bad));
+  // NAV_DEPTH raw 0xFFFFFF is above 11000 m, with the next counter and a correct CRC.
+  const std::uint8_t counter = sim.tx.next_counter(ids::kNavDepth);
+  EXPECT_STATUS(RxStatus::kOutOfRange,
+                give(well_formed(ids::kNavDepth, 5, std::uint64_t{0xFFFFFF} << 16, counter)));
+  LONGS_EQUAL(0, checker.held());
+  EXPECT_STATUS(RxStatus::kPending, give(sync));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));  // that very counter: no repeat
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
+  LONGS_EQUAL(2, released_tick());
+}
+
+TEST(RxChecker, StrangersFramesPushOutOnlyTheOldestHeldFrames) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  const auto strangers = [&](unsigned n, unsigned salt) {
+    for (unsigned i = 0; i < n; ++i) {
+      const std::uint64_t word = std::uint64_t{(salt * 64 + i) & 0xFFu} << 16;  // path_id
+      EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kCmdPath, 3, word, i & 0x0F)));
+    }
+  };
+  // Room for the group and the strangers: it goes through.
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  strangers(RxChecker::kStageCapacity - 2, 1);
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
+  // A flood between the frames and their seal pushes them out: a bad seal, counted.
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(3)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  strangers(RxChecker::kStageCapacity, 2);
+  EXPECT_STATUS(RxStatus::kBadSeal, give(sim.seal()));
+  CHECK(checker.counters().unsealed >= 2);
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));  // and the stream goes on
+}
+
+TEST(RxChecker, TooManyWellFormedCandidatesMakeABadSeal) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  // 7 look-alikes each of SYNC, NAV_POSITION and NAV_DEPTH with the right counters, then
+  // the genuine three: 8 x 8 x 8 = 512 choices, more than kMaxChoices.
+  const std::uint8_t sync_counter = sim.tx.next_counter(ids::kSync);
+  const std::uint8_t position_counter = sim.tx.next_counter(ids::kNavPosition);
+  const std::uint8_t depth_counter = sim.tx.next_counter(ids::kNavDepth);
+  for (std::uint64_t i = 0; i < 7; ++i) {
+    const std::uint64_t word = (1000 + i) << 16;
+    EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kSync, 6, word, sync_counter)));
+    EXPECT_STATUS(RxStatus::kPending,
+                  give(well_formed(ids::kNavPosition, 8, word, position_counter)));
+    EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kNavDepth, 5, word, depth_counter)));
+  }
+  EXPECT_STATUS(RxStatus::kPending, give(sim.tx.encode(NavPosition{1.0f, 2.0f, true}).frame));
+  EXPECT_STATUS(RxStatus::kBadSeal, genuine_tick(2));
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(3));  // the next tick, with no look-alikes
 }
 
 TEST(RxChecker, RejectsAWrongDlcAndCountsIt) {
   CanFrame frame = encode(NavPosition{}, 0).frame;
   frame.dlc = 7;
-  CHECK_EQUAL(RxStatus::kWrongDlc, checker.check(frame));
+  EXPECT_STATUS(RxStatus::kWrongDlc, give(frame));
   frame.dlc = 0;
-  CHECK_EQUAL(RxStatus::kWrongDlc, checker.check(frame));
+  EXPECT_STATUS(RxStatus::kWrongDlc, give(frame));
   frame.dlc = 15;  // a DLC code above 8 from a broken driver
-  CHECK_EQUAL(RxStatus::kWrongDlc, checker.check(frame));
+  EXPECT_STATUS(RxStatus::kWrongDlc, give(frame));
   LONGS_EQUAL(3, checker.counters().wrong_dlc);
   LONGS_EQUAL(0, checker.counters().accepted);
 }
@@ -88,13 +357,13 @@ TEST(RxChecker, RejectsAWrongDlcAndCountsIt) {
 TEST(RxChecker, RejectsABadCrcAndCountsIt) {
   CanFrame frame = encode(NavBodyRates{}, 2).frame;
   frame.data[5] ^= 0x20;  // one payload bit
-  CHECK_EQUAL(RxStatus::kBadCrc, checker.check(frame));
+  EXPECT_STATUS(RxStatus::kBadCrc, give(frame));
   frame = encode(NavBodyRates{}, 2).frame;
   frame.data[0] ^= 0x01;  // the CRC byte itself
-  CHECK_EQUAL(RxStatus::kBadCrc, checker.check(frame));
+  EXPECT_STATUS(RxStatus::kBadCrc, give(frame));
   frame = encode(NavBodyRates{}, 2).frame;
   frame.data[1] ^= 0x01;  // the counter
-  CHECK_EQUAL(RxStatus::kBadCrc, checker.check(frame));
+  EXPECT_STATUS(RxStatus::kBadCrc, give(frame));
   LONGS_EQUAL(3, checker.counters().bad_crc);
 }
 
@@ -102,86 +371,87 @@ TEST(RxChecker, AFrameUnderAnotherIdFailsTheCrc) {
   // Same DLC, valid-looking payload, but the data id in the CRC differs (masquerade).
   CanFrame frame = encode(NavBodyVelocity{}, 0).frame;
   frame.id = ids::kNavBodyRates;
-  CHECK_EQUAL(RxStatus::kBadCrc, checker.check(frame));
+  EXPECT_STATUS(RxStatus::kBadCrc, give(frame));
   LONGS_EQUAL(1, checker.counters().bad_crc);
-}
-
-TEST(RxChecker, ABadCrcDoesNotAdvanceTheSequence) {
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(3)));
-  CanFrame corrupted = sync_frame(4);
-  corrupted.data[2] ^= 0xFF;
-  CHECK_EQUAL(RxStatus::kBadCrc, checker.check(corrupted));
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(4)));
 }
 
 TEST(RxChecker, RejectsOutOfRangeRawValuesAndCountsThem) {
   // yaw raw 31417 = 3.1417 rad, one step above the maximum 3.1416 (bits 48..63).
   const std::uint64_t yaw = std::uint64_t{31417} << 48;
-  CHECK_EQUAL(RxStatus::kOutOfRange, checker.check(sealed(ids::kNavAttitude, 8, yaw, 0)));
+  EXPECT_STATUS(RxStatus::kOutOfRange, give(well_formed(ids::kNavAttitude, 8, yaw, 0)));
   // yaw raw -31417 (0x8547 in 16 bits), one step below the minimum.
   const std::uint64_t yaw_low = std::uint64_t{0x8547} << 48;
-  CHECK_EQUAL(RxStatus::kOutOfRange, checker.check(sealed(ids::kNavAttitude, 8, yaw_low, 1)));
+  EXPECT_STATUS(RxStatus::kOutOfRange, give(well_formed(ids::kNavAttitude, 8, yaw_low, 1)));
   // CMD_MODE mode 0 and 4 are no modes (valid 1..3, bits 16..23).
-  CHECK_EQUAL(RxStatus::kOutOfRange, checker.check(sealed(ids::kCmdMode, 3, 0, 0)));
-  CHECK_EQUAL(RxStatus::kOutOfRange,
-              checker.check(sealed(ids::kCmdMode, 3, std::uint64_t{4} << 16, 1)));
+  EXPECT_STATUS(RxStatus::kOutOfRange, give(well_formed(ids::kCmdMode, 3, 0, 0)));
+  EXPECT_STATUS(RxStatus::kOutOfRange,
+                give(well_formed(ids::kCmdMode, 3, std::uint64_t{4} << 16, 1)));
   // NODE_STATUS mode 5 (valid 0..4, bits 12..15).
-  CHECK_EQUAL(RxStatus::kOutOfRange,
-              checker.check(sealed(ids::kNodeStatus, 8, std::uint64_t{5} << 12, 0)));
+  EXPECT_STATUS(RxStatus::kOutOfRange,
+                give(well_formed(ids::kNodeStatus, 8, std::uint64_t{5} << 12, 0)));
   // CMD_PARAM value NaN (0x7FC00000 at bits 24..55) and +inf (0x7F800000).
-  CHECK_EQUAL(RxStatus::kOutOfRange,
-              checker.check(sealed(ids::kCmdParam, 7, std::uint64_t{0x7FC00000} << 24, 0)));
-  CHECK_EQUAL(RxStatus::kOutOfRange,
-              checker.check(sealed(ids::kCmdParam, 7, std::uint64_t{0x7F800000} << 24, 1)));
-  LONGS_EQUAL(7, checker.counters().out_of_range);
+  EXPECT_STATUS(RxStatus::kOutOfRange,
+                give(well_formed(ids::kCmdParam, 7, std::uint64_t{0x7FC00000} << 24, 0)));
+  EXPECT_STATUS(RxStatus::kOutOfRange,
+                give(well_formed(ids::kCmdParam, 7, std::uint64_t{0x7F800000} << 24, 1)));
+  // A seal naming no member, or a member its group does not have (NAV_SEAL has 7).
+  EXPECT_STATUS(RxStatus::kOutOfRange, give(well_formed(ids::kNavSeal, 8, 0, 0)));
+  EXPECT_STATUS(RxStatus::kOutOfRange,
+                give(well_formed(ids::kNavSeal, 8, std::uint64_t{0x80} << 16, 0)));
+  LONGS_EQUAL(9, checker.counters().out_of_range);
   LONGS_EQUAL(0, checker.counters().accepted);
 }
 
 TEST(RxChecker, TheLimitsThemselvesAreInRange) {
   const std::uint64_t yaw = std::uint64_t{31416} << 48;
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sealed(ids::kNavAttitude, 8, yaw, 0)));
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sealed(ids::kCmdMode, 3, std::uint64_t{3} << 16, 0)));
-}
-
-TEST(RxChecker, AnOutOfRangeFrameStillAdvancesTheSequence) {
-  CHECK_EQUAL(RxStatus::kOutOfRange, checker.check(sealed(ids::kCmdMode, 3, 0, 6)));
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sealed(ids::kCmdMode, 3, std::uint64_t{2} << 16, 7)));
+  EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kNavAttitude, 8, yaw, 0)));
+  EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kCmdMode, 3, std::uint64_t{3} << 16, 0)));
 }
 
 TEST(RxChecker, RejectsUnknownIdsAndCountsThem) {
-  CHECK_EQUAL(RxStatus::kUnknownId, checker.check(CanFrame{0x123, 8, {}}));
-  CHECK_EQUAL(RxStatus::kUnknownId, checker.check(CanFrame{0x7FF, 0, {}}));
+  EXPECT_STATUS(RxStatus::kUnknownId, give(CanFrame{0x123, 8, {}}));
+  EXPECT_STATUS(RxStatus::kUnknownId, give(CanFrame{0x7FF, 0, {}}));
   // Beyond 11 bits, even when the low 11 bits are a known id.
-  CHECK_EQUAL(RxStatus::kUnknownId, checker.check(CanFrame{0x880, 6, {}}));
-  CHECK_EQUAL(RxStatus::kUnknownId, checker.check(CanFrame{0x1FFFFFFF, 8, {}}));
+  EXPECT_STATUS(RxStatus::kUnknownId, give(CanFrame{0x880, 6, {}}));
+  EXPECT_STATUS(RxStatus::kUnknownId, give(CanFrame{0x1FFFFFFF, 8, {}}));
   LONGS_EQUAL(4, checker.counters().unknown_id);
 }
 
-TEST(RxChecker, SequencesArePerId) {
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(0)));
-  CHECK_EQUAL(RxStatus::kOk, checker.check(encode(NavDepth{}, 0).frame));
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(1)));
-  CHECK_EQUAL(RxStatus::kOk, checker.check(encode(NavDepth{}, 1).frame));
-  LONGS_EQUAL(4, checker.counters().accepted);
+TEST(RxChecker, GroupsArePerSeal) {
+  // A command and its CMD_SEAL between a tick's frames and its NAV_SEAL.
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(1)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.tx.encode(CmdMode{ModeRequest::Run}).frame));
+  EXPECT_STATUS(RxStatus::kOk, give(sim.tx.seal(ids::kCmdSeal).frame));
+  LONGS_EQUAL(1, checker.committed().size());
+  LONGS_EQUAL(ids::kCmdMode, checker.committed()[0].id);
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
+  LONGS_EQUAL(2, checker.committed().size());
 }
 
-TEST(RxChecker, ResynchroniseForgetsTheLastCounters) {
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(5)));
+TEST(RxChecker, ResynchroniseForgetsReferencesAndHeldFrames) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
   checker.resynchronise();
-  CHECK_EQUAL(RxStatus::kOk, checker.check(sync_frame(5)));
-  LONGS_EQUAL(2, checker.counters().accepted);
+  LONGS_EQUAL(0, checker.held());
+  LONGS_EQUAL(1, checker.counters().unsealed);
+  Sender restarted;  // any counter is the first after start again
+  (void)restarted.sync(0);
+  (void)restarted.seal();
+  EXPECT_STATUS(RxStatus::kPending, give(restarted.sync(9)));
+  EXPECT_STATUS(RxStatus::kOk, give(restarted.seal()));
 }
 
-TEST(RxChecker, CountersBecomeTheRxErrorsMessage) {
-  CHECK_EQUAL(RxStatus::kUnknownId, checker.check(CanFrame{0x123, 8, {}}));
-  CanFrame bad = sync_frame(0);
-  bad.dlc = 5;
-  CHECK_EQUAL(RxStatus::kWrongDlc, checker.check(bad));
-  CHECK_EQUAL(RxStatus::kWrongDlc, checker.check(bad));
-  const Decoded<NodeRxErrors> decoded =
-      decode<NodeRxErrors>(encode(rx_errors_message(checker.counters()), 0).frame);
-  CHECK_EQUAL(RxStatus::kOk, decoded.status);
-  LONGS_EQUAL(2, decoded.message.wrong_dlc);
-  LONGS_EQUAL(1, decoded.message.unknown_id);
-  LONGS_EQUAL(0, decoded.message.bad_crc);
+TEST(RxChecker, TheReportCountsModulo65536) {
+  RxCounters c;
+  c.bad_crc = 70000;  // 70000 - 65536
+  c.unsealed = 65535;
+  c.accepted = 131072 + 5;
+  const RxReport r = rx_report(c);
+  LONGS_EQUAL(4464, r.errors.bad_crc);
+  LONGS_EQUAL(65535, r.content.unsealed);
+  LONGS_EQUAL(5, r.sequence.accepted);
+  const Decoded<NodeRxErrors> decoded = decode<NodeRxErrors>(encode(r.errors, 0).frame);
+  CHECK_TRUE(decoded.ok());
+  LONGS_EQUAL(4464, decoded.message.bad_crc);
 }

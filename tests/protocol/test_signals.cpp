@@ -187,20 +187,35 @@ TEST(Signals, NodeStatusFields) {
   check(&NodeStatus::overruns, std::uint32_t{1}, overruns, 1);
 }
 
-TEST(Signals, NodeRxErrorsByteCounters) {
-  struct Row {
-    std::uint32_t NodeRxErrors::*member;
-    unsigned start;
-  };
-  const Row rows[] = {{&NodeRxErrors::wrong_dlc, 16},        {&NodeRxErrors::bad_crc, 24},
-                      {&NodeRxErrors::repeated_counter, 32}, {&NodeRxErrors::skipped_counter, 40},
-                      {&NodeRxErrors::out_of_range, 48},     {&NodeRxErrors::unknown_id, 56}};
-  for (const Row& row : rows) {
-    const Field field{row.start, 8, false};
-    check(row.member, std::uint32_t{0}, field, 0);
-    check(row.member, std::uint32_t{255}, field, 255);
-    check(row.member, std::uint32_t{1}, field, 1);
+template <class M>
+void check_counts(std::uint16_t M::*a, std::uint16_t M::*b, std::uint16_t M::*c) {
+  // Three 16-bit counts at bits 16, 32 and 48.
+  std::uint16_t M::*const members[] = {a, b, c};
+  for (unsigned i = 0; i < 3; ++i) {
+    const Field field{16 + 16 * i, 16, false};
+    check(members[i], std::uint16_t{0}, field, 0);
+    check(members[i], std::uint16_t{65535}, field, 65535);
+    check(members[i], std::uint16_t{1}, field, 1);
   }
+}
+
+TEST(Signals, NodeRxCountsAre16Bits) {
+  check_counts(&NodeRxErrors::unknown_id, &NodeRxErrors::wrong_dlc, &NodeRxErrors::bad_crc);
+  check_counts(&NodeRxContent::out_of_range, &NodeRxContent::unsealed, &NodeRxContent::bad_seal);
+  check_counts(&NodeRxSequence::repeated_counter, &NodeRxSequence::skipped_counter,
+               &NodeRxSequence::accepted);
+}
+
+TEST(Signals, SealMembersAndDigest) {
+  constexpr Field members{16, 16, false};
+  constexpr Field digest{32, 32, false};
+  check(&NavSeal::members, std::uint16_t{1}, members, 1);
+  check(&NavSeal::members, std::uint16_t{127}, members, 127);     // 7 members
+  check(&CmdSeal::members, std::uint16_t{7}, members, 7);         // 3
+  check(&NodeSeal::members, std::uint16_t{4095}, members, 4095);  // 12
+  check(&NodeSeal::digest, std::uint32_t{0}, digest, 0);
+  check(&NodeSeal::digest, std::uint32_t{4294967295u}, digest, 4294967295);
+  check(&CmdSeal::digest, std::uint32_t{0x1697D06Au}, digest, 0x1697D06A);
 }
 
 TEST(Signals, TlmTrackingErrorsAtOneMillimetre) {

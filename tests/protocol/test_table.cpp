@@ -43,22 +43,29 @@ TEST_GROUP(TxSequencer) {
   TxSequencer sequencer;
 };
 
-TEST(TxSequencer, CountsPerIdFromZeroAndWraps) {
+TEST(TxSequencer, CountsGroupsPerSealFromZeroAndWraps) {
   for (unsigned i = 0; i < 17; ++i) {
-    const Encoded encoded = sequencer.encode(Sync{});
-    LONGS_EQUAL(i % 16, e2e::counter_of(encoded.frame));
+    const Encoded sync = sequencer.encode(Sync{});
+    const Encoded depth = sequencer.encode(NavDepth{});
+    LONGS_EQUAL(i % 16, e2e::counter_of(sync.frame));  // every frame of the group ...
+    LONGS_EQUAL(i % 16, e2e::counter_of(depth.frame));
+    LONGS_EQUAL(i % 16, e2e::counter_of(sequencer.seal(ids::kNavSeal).frame));  // ... and its seal
   }
-  LONGS_EQUAL(0, e2e::counter_of(sequencer.encode(NavDepth{}).frame));
   LONGS_EQUAL(1, sequencer.next_counter(ids::kNavDepth));
-  LONGS_EQUAL(1, sequencer.next_counter(ids::kSync));
+  LONGS_EQUAL(1, sequencer.next_counter(ids::kNavSeal));
+  LONGS_EQUAL(0, sequencer.next_counter(ids::kCmdMode));  // another seal's groups
+  LONGS_EQUAL(0, e2e::counter_of(sequencer.encode(CmdParam{}).frame));
 }
 
-TEST(TxSequencer, ItsFramesPassTheChecker) {
+TEST(TxSequencer, ItsFramesPassTheCheckerOnceSealed) {
   RxChecker checker;
   for (unsigned i = 0; i < 50; ++i) {
-    CHECK_EQUAL(RxStatus::kOk, checker.check(sequencer.encode(NavPosition{}).frame));
+    CHECK_EQUAL(RxStatus::kPending, checker.check(sequencer.encode(NavPosition{}).frame));
+    CHECK_EQUAL(RxStatus::kOk, checker.check(sequencer.seal(ids::kNavSeal).frame));
+    LONGS_EQUAL(1, checker.committed().size());
   }
-  LONGS_EQUAL(50, checker.counters().accepted);
+  LONGS_EQUAL(100, checker.counters().accepted);
+  LONGS_EQUAL(0, checker.counters().rejected());
 }
 
 TEST_GROUP(BusLoad){};
@@ -72,11 +79,11 @@ TEST(BusLoad, FrameLengthsOfClassicBaseFrames) {
   LONGS_EQUAL(55, bus_load::worst_case_frame_bits(0));   // 47 + 8
 }
 
-TEST(BusLoad, MessageSetUsesAboutFourPercentOf500kbit) {
-  // Per 100 ms tick: SYNC (6 B) 115, NAV_DEPTH (5 B) 105, thirteen 8-byte frames (ACT, five
-  // NAV, NODE_STATUS, six TLM) 13 * 135 = 1755: 1975 bits -> 19750 bit/s; NODE_RX_ERRORS
-  // 135 bit/s once a second.
-  LONGS_EQUAL(19885, bus_load::periodic_worst_case_bits_per_s());
-  // Nominal: 95 + 87 + 13 * 111 = 1625 per tick -> 16250, + 111.
-  LONGS_EQUAL(16361, bus_load::periodic_nominal_bits_per_s());
+TEST(BusLoad, MessageSetUsesUnderFivePercentOf500kbit) {
+  // Per 100 ms tick: SYNC (6 B) 115, NAV_DEPTH (5 B) 105, fifteen 8-byte frames (ACT, five
+  // NAV, NAV_SEAL, NODE_STATUS, six TLM, NODE_SEAL) 15 * 135 = 2025: 2245 bits -> 22450
+  // bit/s; NODE_RX_ERRORS, NODE_RX_CONTENT, NODE_RX_SEQUENCE 3 * 135 bit/s once a second.
+  LONGS_EQUAL(22855, bus_load::periodic_worst_case_bits_per_s());
+  // Nominal: 95 + 87 + 15 * 111 = 1847 per tick -> 18470, + 3 * 111.
+  LONGS_EQUAL(18803, bus_load::periodic_nominal_bits_per_s());
 }

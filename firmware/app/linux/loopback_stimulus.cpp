@@ -2,6 +2,7 @@
 #include "firmware/app/linux/loopback_stimulus.hpp"
 
 #include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/node/can_navigation_input.hpp"
 #include "firmware/protocol/messages.hpp"
 
 namespace auv::app {
@@ -11,39 +12,29 @@ namespace p = protocol;
 void LoopbackStimulus::request_run() {
   p::CmdMode m;
   m.mode = p::ModeRequest::Run;
-  send(m);
+  send(sequencer_.encode(m).frame);
+  send(sequencer_.seal(p::ids::kCmdSeal).frame);
 }
 
 void LoopbackStimulus::send_navigation() {
   const core::guidance::StartPose pose = core::guidance::paper_start_pose();
-  p::NavPosition position;
-  position.north_m = pose.position.north_m;
-  position.east_m = pose.position.east_m;
-  position.valid = true;
-  p::NavDepth depth;
-  depth.depth_m = pose.position.down_m;
-  depth.valid = true;
-  p::NavAttitude attitude;
-  attitude.yaw_rad = pose.heading_rad;
-  attitude.valid = true;
-  p::NavBodyVelocity velocity;
-  velocity.valid = true;
-  p::NavBodyRates rates;
-  rates.valid = true;
-  p::NavGroundVelocity ground;
-  ground.valid = true;
-  send(position);
-  send(depth);
-  send(attitude);
-  send(velocity);
-  send(rates);
-  send(ground);
+  core::NavSample n;
+  n.north_m = pose.position.north_m;
+  n.east_m = pose.position.east_m;
+  n.depth_m = pose.position.down_m;
+  n.yaw_rad = pose.heading_rad;
+  n.valid = true;
+  node::encode_navigation(sequencer_, n, [this](const p::CanFrame& f) { send(f); });
 }
 
 void LoopbackStimulus::send_sync(std::uint32_t tick) {
   p::Sync m;
   m.tick = tick;
-  send(m);
+  send(sequencer_.encode(m).frame);
+}
+
+void LoopbackStimulus::seal_navigation() {
+  send(sequencer_.seal(p::ids::kNavSeal).frame);
 }
 
 void LoopbackStimulus::drain() {

@@ -1,7 +1,8 @@
 // The stand-in vehicle of `auv-fw --bus loopback`: at rest at the paper mission's start
-// pose, it sends the six NAV frames each tick (and SYNC in lockstep), asks for RUN once, and
-// swallows what the node sends. It lets the firmware's loop, autopilot and real-time
-// behaviour be tried where there is no CAN at all; auv-sim is the real counterpart.
+// pose, it sends the six NAV frames each tick (and SYNC in lockstep) and their NAV_SEAL,
+// asks for RUN once (with its CMD_SEAL), and swallows what the node sends. It lets the firmware's
+// loop, autopilot and real-time behaviour be tried where there is no CAN at all; auv-sim is the
+// real counterpart.
 #pragma once
 
 #include <cstdint>
@@ -16,15 +17,16 @@ class LoopbackStimulus {
   explicit LoopbackStimulus(hal::CanBus& bus) : bus_(bus) {}
 
   void request_run();
+  /// The six NAV frames and SYNC join one group; seal_navigation() closes it.
   void send_navigation();
   void send_sync(std::uint32_t tick);
+  void seal_navigation();
   /// Reads and discards everything the node sent.
   void drain();
 
  private:
-  template <class M>
-  void send(const M& message) {
-    (void)bus_.send(sequencer_.encode(message).frame);  // loopback queues hold a tick
+  void send(const protocol::CanFrame& frame) {
+    (void)bus_.send(frame);  // loopback queues hold a tick
   }
 
   hal::CanBus& bus_;

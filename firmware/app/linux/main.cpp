@@ -74,9 +74,9 @@ void print_report(const app::Options& o, const node::Node& n, const hal::CanBus&
   const protocol::RxCounters& rx = n.rx_counters();
   std::printf(
       "auv-fw: rx accepted %u, rejected %u (wrong dlc %u, bad crc %u, repeated %u, skipped %u, "
-      "out of range %u, unknown id %u)\n",
+      "out of range %u, unknown id %u, unsealed %u, bad seal %u)\n",
       rx.accepted, rx.rejected(), rx.wrong_dlc, rx.bad_crc, rx.repeated_counter, rx.skipped_counter,
-      rx.out_of_range, rx.unknown_id);
+      rx.out_of_range, rx.unknown_id, rx.unsealed, rx.bad_seal);
   const hal::CanBusCounters& c = bus.counters();
   std::printf(
       "auv-fw: bus tx %u (later %u, errors %u, dropped %u), rx %u (errors %u, overflows %u), "
@@ -109,6 +109,7 @@ void run(const app::Options& o, node::Node& n, hal::CanBus& bus, hal::Clock& clo
       if (stimulus != nullptr) {
         stimulus->send_navigation();
         stimulus->send_sync(tick++);
+        stimulus->seal_navigation();
       }
       // Wait in short slices so a signal or the time limit is noticed.
       const node::SyncTick t = source.service(clock.now_us() + 200'000);
@@ -126,6 +127,7 @@ void run(const app::Options& o, node::Node& n, hal::CanBus& bus, hal::Clock& clo
   while (g_stop == 0 && !limits.reached(n, clock.now_us())) {
     if (stimulus != nullptr) {
       stimulus->send_navigation();
+      stimulus->seal_navigation();
     }
     const node::RealtimeTick t = source.run_one();
     g_cycle_us.add(t.cycle_us);
