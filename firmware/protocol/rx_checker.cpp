@@ -47,15 +47,41 @@ RxStatus RxChecker::hold(std::size_t message, const CanFrame& frame) {
       return RxStatus::kRepeatedCounter;
     }
   }
-  Held& slot = held_[next_slot_];
+  Held& slot = held_[free_slot()];
   if (slot.used) {
-    ++counters_.unsealed;  // the oldest held frame: no seal came for it in time
+    ++counters_.unsealed;  // no seal came for it in time
   }
   slot.frame = frame;
+  slot.arrival = arrivals_++;
   slot.message = static_cast<std::uint8_t>(message);
   slot.used = true;
-  next_slot_ = (next_slot_ + 1) % kStageCapacity;
   return RxStatus::kPending;
+}
+
+bool RxChecker::in_window(const Held& h) const {
+  const Reference& r = references_[seal::kPlaces[h.message].seal_index];
+  const std::uint8_t gap = e2e::counter_delta(r.last, e2e::counter_of(h.frame));
+  return !r.seen || (gap >= 1 && gap <= kMaxSealGap);
+}
+
+std::size_t RxChecker::free_slot() const {
+  std::size_t oldest = 0;
+  std::size_t oldest_unusable = kStageCapacity;
+  for (std::size_t s = 0; s < kStageCapacity; ++s) {
+    const Held& h = held_[s];
+    if (!h.used) {
+      return s;
+    }
+    const auto age = [this](const Held& x) { return arrivals_ - x.arrival; };
+    if (age(h) > age(held_[oldest])) {
+      oldest = s;
+    }
+    if (!in_window(h) &&
+        (oldest_unusable == kStageCapacity || age(h) > age(held_[oldest_unusable]))) {
+      oldest_unusable = s;
+    }
+  }
+  return oldest_unusable < kStageCapacity ? oldest_unusable : oldest;
 }
 
 RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
@@ -91,36 +117,51 @@ RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
 RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_frame,
                                        std::uint16_t members, std::uint32_t digest,
                                        std::uint8_t counter) {
-  // The held frames of each member the seal names, with its counter, as runs in one list.
-  std::array<std::uint8_t, kStageCapacity> slots{};
+  // The held frames of each member the seal names, with its counter, as runs in one list
+  // (counted per member position, then placed: two passes over the held frames).
+  std::array<std::uint8_t, seal::kMaxMembers> per_position{};
+  for (const Held& h : held_) {
+    const seal::Place place = seal::kPlaces[h.message];
+    if (h.used && place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
+        e2e::counter_of(h.frame) == counter) {
+      ++per_position[place.position];
+    }
+  }
   std::array<std::uint8_t, seal::kMaxMembers> position{};
   std::array<std::uint8_t, seal::kMaxMembers> first{};
   std::array<std::uint8_t, seal::kMaxMembers> count{};
-  std::size_t listed = 0;
+  std::array<std::uint8_t, seal::kMaxMembers> run_of{};  // position -> k
   std::size_t named = 0;
+  std::size_t listed = 0;
   std::uint32_t choices = 1;
   for (std::size_t p = 0; p < seal::kMaxMembers; ++p) {
     if (((members >> p) & 1u) == 0) {
       continue;
     }
-    position[named] = static_cast<std::uint8_t>(p);
-    first[named] = static_cast<std::uint8_t>(listed);
-    for (std::size_t s = 0; s < kStageCapacity; ++s) {
-      const seal::Place place = seal::kPlaces[held_[s].message];
-      if (held_[s].used && place.seal_index == seal && place.position == p &&
-          e2e::counter_of(held_[s].frame) == counter) {
-        slots[listed++] = static_cast<std::uint8_t>(s);
-      }
-    }
-    count[named] = static_cast<std::uint8_t>(listed - first[named]);
-    if (count[named] == 0) {
+    if (per_position[p] == 0) {
       return Match::kNone;  // a member of the group never arrived (or fell out)
     }
-    choices *= count[named];
+    choices *= per_position[p];
     if (choices > kMaxChoices) {
       return Match::kAmbiguous;
     }
+    position[named] = static_cast<std::uint8_t>(p);
+    first[named] = static_cast<std::uint8_t>(listed);
+    count[named] = per_position[p];
+    run_of[p] = static_cast<std::uint8_t>(named);
+    listed += per_position[p];
     ++named;
+  }
+  std::array<std::uint8_t, kStageCapacity> slots{};
+  std::array<std::uint8_t, seal::kMaxMembers> placed{};
+  for (std::size_t s = 0; s < kStageCapacity; ++s) {
+    const Held& h = held_[s];
+    const seal::Place place = seal::kPlaces[h.message];
+    if (h.used && place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
+        e2e::counter_of(h.frame) == counter) {
+      const std::size_t k = run_of[place.position];
+      slots[first[k] + placed[k]++] = static_cast<std::uint8_t>(s);
+    }
   }
   // Every choice in turn (mixed radix, the last member fastest); the CRC register before
   // each member is kept, so a change recomputes only from the member that changed.

@@ -5,8 +5,9 @@
 //   - Every frame of a group carries the group's counter, the one its seal carries.
 //   - A member frame (anything but a seal) that passes id, DLC, CRC and ranges, and is
 //     neither a repeat (the counter of its group's last accepted seal) nor a copy of a
-//     frame already held, is held (kPending), up to kStageCapacity frames; the oldest
-//     falls out (unsealed) when a new one needs its place.
+//     frame already held, is held (kPending), up to kStageCapacity frames. When a new one
+//     needs a place, the oldest frame whose counter its group's next seals cannot carry
+//     (only a resync could want it) falls out first, else the oldest (unsealed).
 //   - A seal commits its group when exactly one choice of held frames with its counter,
 //     one per member it names, gives its digest (else kBadSeal). Then those frames are
 //     released (committed(), in member order), every other held frame of the group is
@@ -91,12 +92,17 @@ class RxChecker {
   };
   struct Held {
     CanFrame frame{};
+    std::uint32_t arrival = 0;  ///< order held (wraps; compared by difference)
     std::uint8_t message = 0;
     bool used = false;
   };
   enum class Match : std::uint8_t { kNone, kUnique, kAmbiguous };
 
   RxStatus hold(std::size_t message, const CanFrame& frame);
+  /// The slot a new frame takes (see the rule above).
+  [[nodiscard]] std::size_t free_slot() const;
+  /// The next seals of the frame's established group may carry its counter.
+  [[nodiscard]] bool in_window(const Held& h) const;
   RxStatus check_seal(std::size_t seal, const CanFrame& frame);
   /// The unique choice of held frames that gives the seal's digest, in chosen_.
   Match find_group(std::size_t seal, const CanFrame& seal_frame, std::uint16_t members,
@@ -107,7 +113,7 @@ class RxChecker {
   std::array<Reference, kMessageCount> references_{};  ///< per seal
   std::array<Candidate, kMessageCount> candidates_{};  ///< per seal
   std::array<Held, kStageCapacity> held_{};
-  std::size_t next_slot_ = 0;  ///< where the next frame is held (the oldest slot)
+  std::uint32_t arrivals_ = 0;
   std::array<std::uint8_t, seal::kMaxMembers> chosen_{};  ///< slot per member position
   std::array<CanFrame, seal::largest_group()> committed_{};
   std::size_t committed_count_ = 0;

@@ -134,8 +134,12 @@ std::vector<p::CanFrame> garbage_for_one_tick(GarbageSource& source, double load
 }
 
 GarbageBus::GarbageBus(hal::CanBus& inner, GarbageSource source, double load,
-                       std::uint32_t bitrate_bps)
-    : inner_(inner), source_(std::move(source)), load_(load), bitrate_bps_(bitrate_bps) {
+                       std::uint32_t bitrate_bps, Timing timing)
+    : inner_(inner),
+      source_(std::move(source)),
+      load_(load),
+      bitrate_bps_(bitrate_bps),
+      timing_(timing) {
   new_tick();  // the session before the first SYNC
   stats_.ticks = 0;
 }
@@ -155,7 +159,7 @@ void GarbageBus::release() {
   ++exchanged_;
   const std::size_t left = tick_.size() - released_;
   const std::uint32_t to_come = last_exchanged_ > exchanged_ ? last_exchanged_ - exchanged_ : 1;
-  const std::size_t now = (left + to_come - 1) / to_come;
+  const std::size_t now = timing_ == Timing::kBurst ? left : (left + to_come - 1) / to_come;
   for (std::size_t i = 0; i < now && released_ < tick_.size(); ++i) {
     put(tick_[released_++]);
   }
@@ -177,6 +181,11 @@ void GarbageBus::put(const p::CanFrame& frame) {
 hal::IoStatus GarbageBus::send(const hal::CanFrame& frame) {
   if (frame.id == p::ids::kSync) {
     new_tick();
+    const hal::IoStatus status = inner_.send(frame);
+    if (timing_ == Timing::kBurst) {
+      release();  // all of it, between the SYNC and its NAV_SEAL
+    }
+    return status;
   }
   release();
   return inner_.send(frame);

@@ -60,11 +60,14 @@ class GarbageSource {
 /// A stranger on the simulator's side of a bus (the in-process firmware's, say): for every
 /// SYNC the simulator sends, one tick's worth of garbage reaches both the node (through
 /// inner, whose receiver filters it as the node's kernel would) and the simulator (through
-/// receive(), filtered with the simulator's filters). It is spread over the frames the
-/// tick exchanges, the worst place for it: between a group's frames and their seal. Before
-/// the first SYNC the start of the session gets one tick's worth as well.
+/// receive(), filtered with the simulator's filters). kSpread: over the frames the tick
+/// exchanges, so between a group's frames and their seal; kBurst: all of it right after
+/// the SYNC, before its NAV_SEAL (as can-garbage --per-sync does). Before the first SYNC
+/// the start of the session gets one tick's worth as well.
 class GarbageBus final : public hal::CanBus {
  public:
+  enum class Timing : std::uint8_t { kSpread, kBurst };
+
   struct Stats {
     std::uint64_t frames = 0;        ///< garbage frames put on the bus
     std::uint64_t bits = 0;          ///< their bits on the wire
@@ -72,7 +75,8 @@ class GarbageBus final : public hal::CanBus {
     std::uint64_t to_simulator = 0;  ///< garbage frames that passed the simulator's filters
   };
 
-  GarbageBus(hal::CanBus& inner, GarbageSource source, double load, std::uint32_t bitrate_bps);
+  GarbageBus(hal::CanBus& inner, GarbageSource source, double load, std::uint32_t bitrate_bps,
+             Timing timing = Timing::kSpread);
 
   hal::IoStatus send(const hal::CanFrame& frame) override;
   hal::IoStatus receive(hal::CanFrame& frame, hal::Micros deadline_us) override;
@@ -91,6 +95,7 @@ class GarbageBus final : public hal::CanBus {
   GarbageSource source_;
   double load_;
   std::uint32_t bitrate_bps_;
+  Timing timing_;
   std::vector<protocol::CanFrame> tick_;  ///< this tick's garbage not yet on the bus
   std::size_t released_ = 0;
   std::uint32_t exchanged_ = 0;        ///< genuine frames this tick

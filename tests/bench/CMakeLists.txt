@@ -23,3 +23,11 @@ if(TARGET auv_node AND TARGET auv_hal_loopback)
   target_include_directories(bench_node_tick PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(bench_node_tick PRIVATE AUV_NAV_LOG="${AUV_BENCH_NAV_LOG}")
 endif()
+
+# The receive side with seals (docs/protocol.md, "Cost"): callgrind_rx.sh counts the
+# instructions per frame, per sealed group and per garbage frame.
+if(TARGET auv_bus_garbage)
+  add_executable(rx_instructions rx_instructions.cpp)
+  target_link_libraries(rx_instructions PRIVATE auv_protocol auv_bus_garbage)
+  target_include_directories(rx_instructions PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

@@ -85,14 +85,15 @@ void metrics_within_five_percent(const ErrorMetrics& a, const ErrorMetrics& b) {
 }
 
 /// Flies the scenario clean and under garbage (seed), compares, and reports.
-void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool completes) {
+void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool completes,
+                             GarbageBus::Timing timing = GarbageBus::Timing::kSpread) {
   InProcessFirmware clean_fw;
   const Flight clean = fly(clean_fw, clean_fw.node(), s);
   STRCMP_EQUAL("", clean.result.error.c_str());
   CHECK_EQUAL(completes, clean.result.completed);
 
   InProcessFirmware fw;
-  GarbageBus bus(fw, GarbageSource(seed), kLoad, kBitrate);
+  GarbageBus bus(fw, GarbageSource(seed), kLoad, kBitrate, timing);
   const Flight dirty = fly(bus, fw.node(), s);
   STRCMP_EQUAL("", dirty.result.error.c_str());
   CHECK_EQUAL(completes, dirty.result.completed);
@@ -160,6 +161,12 @@ TEST(MissionUnderGarbage, TheGarbageIsWhatTheIssueSays) {
 
 TEST(MissionUnderGarbage, ThePaperMissionFliesAsCleanAtTwentyPercentOfTheBus) {
   clean_and_under_garbage(paper_spiral(0.0), 13, true);
+}
+
+TEST(MissionUnderGarbage, AllOfATicksGarbageAtOnceBetweenSyncAndItsSeal) {
+  Scenario s = paper_spiral(0.0);
+  s.duration_s = 150.0;
+  clean_and_under_garbage(s, 7, false, GarbageBus::Timing::kBurst);
 }
 
 TEST(MissionUnderGarbage, WithCurrentAndAnotherSeed) {

@@ -323,6 +323,20 @@ TEST(RxChecker, StrangersFramesPushOutOnlyTheOldestHeldFrames) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));  // and the stream goes on
 }
 
+TEST(RxChecker, StrangersFramesNoNextSealCanCarryFallOutFirst) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  // Twice the capacity of well-formed NAV_POSITION frames whose counter is 8 past the
+  // group's: only a resync could want them, so they push out each other, not the group.
+  const auto far = static_cast<std::uint8_t>((sim.tx.next_counter(ids::kNavPosition) + 8) & 0x0F);
+  for (std::uint64_t i = 0; i < 2 * RxChecker::kStageCapacity; ++i) {
+    EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kNavPosition, 8, i << 16, far)));
+  }
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
+  LONGS_EQUAL(2, released_tick());
+}
+
 TEST(RxChecker, TooManyWellFormedCandidatesMakeABadSeal) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
   // 7 look-alikes each of SYNC, NAV_POSITION and NAV_DEPTH with the right counters, then
