@@ -6,6 +6,7 @@
 // Frames of any id, length and content; a share on the protocol's ids, and a share made to
 // pass every check a frame can pass on its own (the table's DLC, values in range, a correct
 // E2E CRC with a random counter). See bus_garbage.hpp and docs/protocol.md.
+#include <sched.h>
 #include <signal.h>
 #include <time.h>
 
@@ -32,7 +33,7 @@ void on_signal(int) {
 constexpr const char* kUsage =
     "usage: can-garbage --bus IFACE [--load FRACTION] [--bitrate BPS] [--seed N]\n"
     "                   [--ids all|ID[-ID][,...]] [--mix ANY,PROTOCOL,FORGED]\n"
-    "                   [--per-sync] [--duration-s S] [--quiet]\n"
+    "                   [--per-sync] [--priority P] [--duration-s S] [--quiet]\n"
     "\n"
     "Puts garbage CAN frames on IFACE until SIGINT/SIGTERM or --duration-s.\n"
     "  --load FRACTION   share of the bus the garbage takes (default 0.2), counted with the\n"
@@ -48,6 +49,8 @@ constexpr const char* kUsage =
     "  --per-sync        lockstep time: one 100 ms tick's worth of garbage for every SYNC\n"
     "                    (id 0x080) another sender puts on the bus, sent at once; without it\n"
     "                    the load is of wall-clock time\n"
+    "  --priority P      run as SCHED_FIFO priority P (needs root or CAP_SYS_NICE), so the\n"
+    "                    garbage of a tick goes out before the programs under test go on\n"
     "  --duration-s S    stop after S seconds (default: run until a signal)\n"
     "  --quiet           no summary line\n"
     "Exit 0; 1 when the interface cannot be opened; 2 for bad arguments.\n";
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
   std::vector<std::uint16_t> ids;
   auv::sim::GarbageMix mix;
   bool per_sync = false;
+  int priority = 0;
   double duration_s = 0.0;
   bool quiet = false;
   for (int i = 1; i < argc; ++i) {
@@ -137,6 +141,8 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--per-sync") {
       per_sync = true;
+    } else if (a == "--priority" && has_value) {
+      priority = std::atoi(argv[++i]);
     } else if (a == "--duration-s" && has_value) {
       duration_s = std::atof(argv[++i]);
     } else if (a == "--quiet") {
@@ -169,6 +175,14 @@ int main(int argc, char** argv) {
   (void)bus.set_filters({per_sync ? &sync_only : &nothing, 1});
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
+  if (priority > 0) {
+    sched_param param{};
+    param.sched_priority = priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+      std::fprintf(stderr, "can-garbage: SCHED_FIFO %d refused (%s); running without it\n",
+                   priority, std::strerror(errno));
+    }
+  }
 
   auv::sim::GarbageSource source(seed, mix, ids);
   auv::hal::LinuxClock clock;
@@ -221,12 +235,12 @@ int main(int argc, char** argv) {
       std::printf(
           "can-garbage: %llu frames, %llu bits for %llu SYNC in %.1f s: %.1f frames and "
           "%.0f bits per tick = %.2f %% of %.0f bit/s per 100 ms; %llu retries, %llu "
-          "not sent\n",
+          "not sent, %u SYNC lost to a full socket queue\n",
           static_cast<unsigned long long>(frames), static_cast<unsigned long long>(bits),
           static_cast<unsigned long long>(syncs), wall_s,
           syncs > 0 ? static_cast<double>(frames) / static_cast<double>(syncs) : 0.0, per_tick,
           100.0 * per_tick / (bitrate * 0.1), bitrate, static_cast<unsigned long long>(retries),
-          static_cast<unsigned long long>(failed));
+          static_cast<unsigned long long>(failed), bus.counters().rx_overflows);
     } else {
       std::printf(
           "can-garbage: %llu frames, %llu bits in %.1f s = %.2f %% of %.0f bit/s; %llu "

@@ -10,6 +10,7 @@
 #   HIL_FW_SYNC       auv-fw options for lockstep;  HIL_FW_RT: for real time
 #   HIL_NAVCUT_OPTS   auv-sim options that cut navigation
 #   HIL_RT_SIM_OPTS   auv-sim options of the real-time run (with --tick realtime)
+#   HIL_GARBAGE_OPTS  can-garbage options of the run under garbage
 #   HIL_LIMIT_S       the longest any one run may take (busybox timeout)
 
 # Each sender is pinned to one CPU. vcan hands every frame to netif_rx(), which queues it on
@@ -132,6 +133,29 @@ run_inprocess() {
 }
 
 run_lockstep() { bus_mission lockstep "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS"; }
+
+# garbage: the lockstep mission with a stranger on vcan0: can-garbage sends one tick's worth
+# of garbage (20 % of 500 kbit/s for 100 ms) for every SYNC it sees. Not pinned, but
+# SCHED_FIFO: the tick's garbage goes out as soon as its SYNC is on the bus, and the
+# programs under test wait for it (without it the two emulated CPUs let the lockstep outrun
+# the stranger: a third of the ticks got none in one trial).
+run_garbage() {
+  d=/out/garbage
+  mkdir -p "$d"
+  say "run garbage: can-garbage $HIL_GARBAGE_OPTS / auv-fw $HIL_FW_SYNC / auv-sim mission"
+  bus_log_start "$d"
+  fw_start "$d" "$HIL_FW_SYNC"
+  /hil/can-garbage $HIL_GARBAGE_OPTS --priority 50 >"$d/garbage.out" 2>"$d/garbage.err" &
+  garbage_pid=$!
+  sleep 0.3
+  sim_run "$d" "$HIL_SIM_OPTS $HIL_SIM_BUS"
+  kill -INT "$garbage_pid" 2>/dev/null
+  wait "$garbage_pid"
+  run_env "$d" "garbage_rc=$?"
+  fw_stop "$d"
+  bus_log_stop
+  say "  $(wc -l <"$d/candump.log") frames on the bus; $(cat "$d/garbage.out")"
+}
 run_navcut() { bus_mission navcut "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS $HIL_NAVCUT_OPTS"; }
 run_realtime() { bus_mission realtime "$HIL_FW_RT" "$HIL_RT_SIM_OPTS $HIL_SIM_BUS"; }
 
