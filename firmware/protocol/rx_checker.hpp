@@ -53,8 +53,8 @@ struct RxCounters {
 
 class RxChecker {
  public:
-  /// Held member frames: the groups of a tick (7 + 12) plus room for strangers' frames that
-  /// pass the CRC while a group is on its way.
+  /// Held member frames: a group (at most 12) and the next, plus room for strangers' frames
+  /// that pass CRC and ranges while a group is on its way.
   static constexpr std::size_t kStageCapacity = 32;
   /// A matching seal up to this far ahead of the last one is accepted (groups were lost).
   static constexpr std::uint8_t kMaxSealGap = 3;
