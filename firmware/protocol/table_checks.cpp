@@ -122,8 +122,11 @@ constexpr bool groups_valid() {
       }
       continue;
     }
-    const Message* sealer = find_message(m.sealed_by);
-    if (sealer == nullptr || !seal::is_seal(*sealer) || sealer->sender != m.sender) {
+    // By index, not pointer: GCC's ASan build refuses to compare addresses of globals in a
+    // constant expression.
+    const std::size_t sealer = message_index(m.sealed_by);
+    if (sealer >= kMessageCount || !seal::is_seal(kMessages[sealer]) ||
+        kMessages[sealer].sender != m.sender) {
       return false;
     }
   }
