@@ -1,65 +1,268 @@
-// Receive-side checker: stateless checks, then the counter sequence, then ranges.
+// Receive side: stateless checks, holding member frames, matching and committing seals.
 #include "firmware/protocol/rx_checker.hpp"
 
-#include <cstddef>
-
+#include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/e2e.hpp"
 #include "firmware/protocol/signal_codec.hpp"
 
 namespace auv::protocol {
+namespace {
 
-RxStatus RxChecker::check(const CanFrame& frame) {
-  const Integrity integrity = check_integrity(frame);
-  if (integrity.status != RxStatus::Ok) {
-    count(integrity.status);
-    return integrity.status;
+bool same_frame(const CanFrame& a, const CanFrame& b) {
+  if (a.id != b.id || a.dlc != b.dlc) {
+    return false;
   }
-  const auto index = static_cast<std::size_t>(integrity.message - kMessages.data());
-  Sequence& sequence = sequences_[index];
-  const std::uint8_t counter = e2e::counter_of(frame);
-  RxStatus status = RxStatus::Ok;
-  if (sequence.seen) {
-    const std::uint8_t delta = e2e::counter_delta(sequence.last, counter);
-    if (delta == 0) {
-      status = RxStatus::RepeatedCounter;
-    } else if (delta > 1) {
-      status = RxStatus::SkippedCounter;
+  for (std::size_t i = 0; i < a.dlc && i < kMaxDlc; ++i) {
+    if (a.data[i] != b.data[i]) {
+      return false;
     }
   }
-  if (status != RxStatus::RepeatedCounter) {
-    sequence.last = counter;
-    sequence.seen = true;
-  }
-  // The CRC vouches for the sender, so a bad value still advances the sequence.
-  if (status == RxStatus::Ok) {
+  return true;
+}
+
+}  // namespace
+
+RxStatus RxChecker::check(const CanFrame& frame) {
+  committed_count_ = 0;
+  const Integrity integrity = check_integrity(frame);
+  RxStatus status = integrity.status;
+  if (status == RxStatus::kOk) {
     status = check_ranges(*integrity.message, frame);
+  }
+  if (status == RxStatus::kOk) {
+    const auto index = static_cast<std::size_t>(integrity.message - kMessages.data());
+    status = seal::is_seal(*integrity.message) ? check_seal(index, frame) : hold(index, frame);
   }
   count(status);
   return status;
 }
 
+RxStatus RxChecker::hold(std::size_t message, const CanFrame& frame) {
+  const Reference& reference = references_[seal::kPlaces[message].seal_index];
+  if (reference.seen && e2e::counter_of(frame) == reference.last) {
+    return RxStatus::kRepeatedCounter;
+  }
+  for (const Held& h : held_) {
+    if (h.used && same_frame(h.frame, frame)) {
+      return RxStatus::kRepeatedCounter;
+    }
+  }
+  Held& slot = held_[free_slot()];
+  if (slot.used) {
+    ++counters_.unsealed;  // no seal came for it in time
+  }
+  slot.frame = frame;
+  slot.arrival = arrivals_++;
+  slot.message = static_cast<std::uint8_t>(message);
+  slot.used = true;
+  return RxStatus::kPending;
+}
+
+bool RxChecker::in_window(const Held& h) const {
+  const Reference& r = references_[seal::kPlaces[h.message].seal_index];
+  const std::uint8_t gap = e2e::counter_delta(r.last, e2e::counter_of(h.frame));
+  return !r.seen || (gap >= 1 && gap <= kMaxSealGap);
+}
+
+std::size_t RxChecker::free_slot() const {
+  std::size_t oldest = 0;
+  std::size_t oldest_unusable = kStageCapacity;
+  for (std::size_t s = 0; s < kStageCapacity; ++s) {
+    const Held& h = held_[s];
+    if (!h.used) {
+      return s;
+    }
+    const auto age = [this](const Held& x) { return arrivals_ - x.arrival; };
+    if (age(h) > age(held_[oldest])) {
+      oldest = s;
+    }
+    if (!in_window(h) &&
+        (oldest_unusable == kStageCapacity || age(h) > age(held_[oldest_unusable]))) {
+      oldest_unusable = s;
+    }
+  }
+  return oldest_unusable < kStageCapacity ? oldest_unusable : oldest;
+}
+
+RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
+  const std::uint8_t counter = e2e::counter_of(frame);
+  const Reference& reference = references_[seal];
+  if (reference.seen && counter == reference.last) {
+    return RxStatus::kRepeatedCounter;
+  }
+  const std::uint64_t word = bits::load(frame);
+  const auto members = static_cast<std::uint16_t>(bits::extract(word, 16, 16));
+  const auto digest = static_cast<std::uint32_t>(bits::extract(word, 32, 32));
+  if (find_group(seal, frame, members, digest, counter) != Match::kUnique) {
+    return RxStatus::kBadSeal;
+  }
+  Candidate& candidate = candidates_[seal];
+  bool accept = !reference.seen;
+  if (!accept) {
+    const std::uint8_t gap = e2e::counter_delta(reference.last, counter);
+    accept = gap >= 1 && gap <= kMaxSealGap;
+  }
+  if (!accept && candidate.valid && e2e::counter_delta(candidate.counter, counter) == 1) {
+    accept = true;  // the second consecutive seal of a new stream: the peer restarted
+  }
+  if (!accept) {
+    candidate.counter = counter;
+    candidate.valid = true;
+    return RxStatus::kSkippedCounter;
+  }
+  commit(seal, members, counter);
+  return RxStatus::kOk;
+}
+
+RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_frame,
+                                       std::uint16_t members, std::uint32_t digest,
+                                       std::uint8_t counter) {
+  // The held frames of each member the seal names, with its counter, as runs in one list
+  // (counted per member position, then placed: two passes over the held frames).
+  std::array<std::uint8_t, seal::kMaxMembers> per_position{};
+  for (const Held& h : held_) {
+    const seal::Place place = seal::kPlaces[h.message];
+    if (h.used && place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
+        e2e::counter_of(h.frame) == counter) {
+      ++per_position[place.position];
+    }
+  }
+  std::array<std::uint8_t, seal::kMaxMembers> position{};
+  std::array<std::uint8_t, seal::kMaxMembers> first{};
+  std::array<std::uint8_t, seal::kMaxMembers> count{};
+  std::array<std::uint8_t, seal::kMaxMembers> run_of{};  // position -> k
+  std::size_t named = 0;
+  std::size_t listed = 0;
+  std::uint32_t choices = 1;
+  for (std::size_t p = 0; p < seal::kMaxMembers; ++p) {
+    if (((members >> p) & 1u) == 0) {
+      continue;
+    }
+    if (per_position[p] == 0) {
+      return Match::kNone;  // a member of the group never arrived (or fell out)
+    }
+    choices *= per_position[p];
+    if (choices > kMaxChoices) {
+      return Match::kAmbiguous;
+    }
+    position[named] = static_cast<std::uint8_t>(p);
+    first[named] = static_cast<std::uint8_t>(listed);
+    count[named] = per_position[p];
+    run_of[p] = static_cast<std::uint8_t>(named);
+    listed += per_position[p];
+    ++named;
+  }
+  std::array<std::uint8_t, kStageCapacity> slots{};
+  std::array<std::uint8_t, seal::kMaxMembers> placed{};
+  for (std::size_t s = 0; s < kStageCapacity; ++s) {
+    const Held& h = held_[s];
+    const seal::Place place = seal::kPlaces[h.message];
+    if (h.used && place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
+        e2e::counter_of(h.frame) == counter) {
+      const std::size_t k = run_of[place.position];
+      slots[first[k] + placed[k]++] = static_cast<std::uint8_t>(s);
+    }
+  }
+  // Every choice in turn (mixed radix, the last member fastest); the CRC register before
+  // each member is kept, so a change recomputes only from the member that changed.
+  std::array<std::uint8_t, seal::kMaxMembers> digit{};
+  std::array<std::uint32_t, seal::kMaxMembers + 1> state{};
+  state[0] = seal::digest_start(seal_frame);
+  std::size_t valid = 0;  // state[0..valid] belong to the current choice
+  std::uint32_t matches = 0;
+  for (std::uint32_t choice = 0; choice < choices; ++choice) {
+    for (std::size_t k = valid; k < named; ++k) {
+      state[k + 1] = seal::digest_add(state[k], held_[slots[first[k] + digit[k]]].frame);
+    }
+    if (seal::digest_finish(state[named]) == digest) {
+      if (++matches > 1) {
+        return Match::kAmbiguous;
+      }
+      for (std::size_t k = 0; k < named; ++k) {
+        chosen_[position[k]] = slots[first[k] + digit[k]];
+      }
+    }
+    std::size_t k = named;
+    while (k > 0) {
+      --k;
+      if (digit[k] + 1u < count[k]) {
+        ++digit[k];
+        break;
+      }
+      digit[k] = 0;
+    }
+    valid = k;
+  }
+  return matches == 1 ? Match::kUnique : Match::kNone;
+}
+
+void RxChecker::commit(std::size_t seal, std::uint16_t members, std::uint8_t counter) {
+  for (std::size_t p = 0; p < seal::kMaxMembers; ++p) {
+    if (((members >> p) & 1u) == 0) {
+      continue;
+    }
+    Held& h = held_[chosen_[p]];
+    committed_[committed_count_++] = h.frame;
+    h.used = false;
+    ++counters_.accepted;
+  }
+  // What else was held for this group is a stranger's, or left from a lost group.
+  for (Held& h : held_) {
+    if (h.used && seal::kPlaces[h.message].seal_index == seal) {
+      h.used = false;
+      ++counters_.unsealed;
+    }
+  }
+  references_[seal] = {counter, true};
+  candidates_[seal] = {};
+  ++counters_.accepted;
+}
+
+std::size_t RxChecker::held() const {
+  std::size_t n = 0;
+  for (const Held& h : held_) {
+    n += h.used ? 1u : 0u;
+  }
+  return n;
+}
+
+void RxChecker::resynchronise() {
+  for (Held& h : held_) {
+    if (h.used) {
+      h.used = false;
+      ++counters_.unsealed;
+    }
+  }
+  references_ = {};
+  candidates_ = {};
+  committed_count_ = 0;
+}
+
 void RxChecker::count(RxStatus status) {
   switch (status) {
-    case RxStatus::Ok:
-      ++counters_.accepted;
+    case RxStatus::kOk:       // counted per released frame in commit()
+    case RxStatus::kPending:  // counted when released or dropped
       break;
-    case RxStatus::UnknownId:
+    case RxStatus::kUnknownId:
       ++counters_.unknown_id;
       break;
-    case RxStatus::WrongDlc:
+    case RxStatus::kWrongDlc:
       ++counters_.wrong_dlc;
       break;
-    case RxStatus::BadCrc:
+    case RxStatus::kBadCrc:
       ++counters_.bad_crc;
       break;
-    case RxStatus::RepeatedCounter:
+    case RxStatus::kRepeatedCounter:
       ++counters_.repeated_counter;
       break;
-    case RxStatus::SkippedCounter:
+    case RxStatus::kSkippedCounter:
       ++counters_.skipped_counter;
       break;
-    case RxStatus::OutOfRange:
+    case RxStatus::kOutOfRange:
       ++counters_.out_of_range;
+      break;
+    case RxStatus::kBadSeal:
+      ++counters_.bad_seal;
       break;
   }
 }

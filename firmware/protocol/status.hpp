@@ -1,5 +1,5 @@
-// Outcome of checking or decoding one received frame. Every value but Ok is a normal event
-// on a bus (a status and a counter), never a reason to stop.
+// Outcome of checking or decoding one received frame. Every value but kOk and kPending is a
+// normal event on a bus (a status and a counter), never a reason to stop.
 #pragma once
 
 #include <cstdint>
@@ -8,31 +8,37 @@
 namespace auv::protocol {
 
 enum class RxStatus : std::uint8_t {
-  Ok,
-  UnknownId,        ///< id not in the table (or, for decode<M>, not M's id)
-  WrongDlc,         ///< length differs from the table's DLC
-  BadCrc,           ///< E2E CRC mismatch: corrupted, masqueraded or another protocol version
-  RepeatedCounter,  ///< same counter as the last accepted frame of this id
-  SkippedCounter,   ///< counter jumped by more than one: frames were lost
-  OutOfRange,       ///< a raw value outside its signal's [min, max]
+  kOk,
+  kUnknownId,        ///< id not in the table (or, for decode<M>, not M's id)
+  kWrongDlc,         ///< length differs from the table's DLC
+  kBadCrc,           ///< E2E CRC mismatch: corrupted, masqueraded or another protocol version
+  kRepeatedCounter,  ///< same counter as the last accepted frame of this id, or a copy
+  kSkippedCounter,   ///< a seal's counter jumped beyond the window: held as resync evidence
+  kOutOfRange,       ///< a raw value outside its signal's [min, max]
+  kPending,          ///< held until the seal of its group vouches for it (not acted on yet)
+  kBadSeal,          ///< a seal that matches no group of held frames
 };
 
 [[nodiscard]] constexpr std::string_view to_string(RxStatus status) {
   switch (status) {
-    case RxStatus::Ok:
+    case RxStatus::kOk:
       return "ok";
-    case RxStatus::UnknownId:
+    case RxStatus::kUnknownId:
       return "unknown id";
-    case RxStatus::WrongDlc:
+    case RxStatus::kWrongDlc:
       return "wrong dlc";
-    case RxStatus::BadCrc:
+    case RxStatus::kBadCrc:
       return "bad crc";
-    case RxStatus::RepeatedCounter:
+    case RxStatus::kRepeatedCounter:
       return "repeated counter";
-    case RxStatus::SkippedCounter:
+    case RxStatus::kSkippedCounter:
       return "skipped counter";
-    case RxStatus::OutOfRange:
+    case RxStatus::kOutOfRange:
       return "out of range";
+    case RxStatus::kPending:
+      return "pending";
+    case RxStatus::kBadSeal:
+      return "bad seal";
   }
   return "invalid status";
 }
