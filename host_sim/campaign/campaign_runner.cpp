@@ -211,6 +211,7 @@ FlownRun fly_run(const CampaignSpec& spec, const RunKey& key) {
   options.controller = ap.controller;
   options.gains = ap.gains;
   options.divergence_m = spec.divergence_m;
+  options.step_s = spec.plant_step_s;
   MetricsAccumulator steady(run.world.steady_from_s);
   MetricsAccumulator belief(run.world.steady_from_s, ErrorSource::kBelief);
   run.result = run_mission(run.world, options, [&](const MissionTick& tick) {

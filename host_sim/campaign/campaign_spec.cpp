@@ -2,6 +2,7 @@
 #include "host_sim/campaign/campaign_spec.hpp"
 
 #include <toml++/toml.h>
+#include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <set>
@@ -255,7 +256,8 @@ SpecResult load_campaign_spec(const std::string& path, const std::string& scenar
   if (const toml::table* t = root.get_as<toml::table>("campaign")) {
     const std::string p = "campaign.";
     r.known_keys(*t, p,
-                 {"name", "description", "seed", "draws", "scenarios", "baseline", "divergence_m"});
+                 {"name", "description", "seed", "draws", "scenarios", "baseline", "divergence_m",
+                  "plant_step_s"});
     spec.name = r.text(*t, p, "name", "", true);
     spec.description = r.text(*t, p, "description", "");
     spec.seed = r.seed(*t, p, "seed", 1);
@@ -267,6 +269,12 @@ SpecResult load_campaign_spec(const std::string& path, const std::string& scenar
     spec.divergence_m = r.number(*t, p, "divergence_m", 150.0);
     if (!(spec.divergence_m > 0.0))
       r.fail(p + "divergence_m", "must be > 0");
+    spec.plant_step_s = r.number(*t, p, "plant_step_s", 0.01);
+    const double per_tick = 0.1 / spec.plant_step_s;
+    if (!(spec.plant_step_s > 0.0 && spec.plant_step_s <= 0.1 &&
+          std::fabs(per_tick - std::round(per_tick)) < 1e-9))
+      r.fail(p + "plant_step_s",
+             "must divide the 0.1 s tick into whole steps (0.01, 0.02, 0.025, 0.05, 0.1)");
   } else {
     r.fail("campaign", "missing table [campaign] (name, seed, draws, scenarios)");
   }
@@ -324,7 +332,8 @@ const char* spec_schema_text() {
   [campaign]     name (required), description, seed (>= 0, default 1), draws (>= 1, required),
                  scenarios = ["paper-spiral", "my.toml", ...] (names or files, required),
                  baseline = autopilot name the others are compared with (default: the last),
-                 divergence_m = 150 (a run this far off the path stops, counted as diverged)
+                 divergence_m = 150 (a run this far off the path stops, counted as diverged),
+                 plant_step_s = 0.01 (the plant's RK4 step; 0.1 s must be whole steps)
   [[autopilot]]  name (label, required), controller = "ann" | "pid", gains = "tuned" | "paper",
                  guidance = "los" (LOS with crab compensation) | "ilos"
   [model_error]  level = "none" | "pm10" | "pm30"; then any group overrides it: added_mass,

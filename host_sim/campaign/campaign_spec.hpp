@@ -75,6 +75,9 @@ struct CampaignSpec {
   WorldSpec world;
   /// A run is stopped, and counted as diverged, when the truth is this far off the path.
   double divergence_m = 150.0;
+  /// The plant's RK4 step [s]; 0.1 s must be a whole number of them. docs/campaigns.md,
+  /// "Speed", has the convergence study behind the default.
+  double plant_step_s = 0.01;
 };
 
 struct SpecResult {
