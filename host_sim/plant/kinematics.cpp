@@ -14,8 +14,6 @@ Mat3 skew(const Vec3& a) {
   return s;
 }
 
-namespace {
-
 // sin and cos of x [rad] for |x| <= 8 by reduction to [-pi/4, pi/4] (Cody-Waite, pi/2 in
 // two parts, the first exact in 33 bits) and Taylor polynomials whose first omitted terms,
 // r^19/19! and r^18/18!, are below 1e-18 there; within 2 ulp of std::sin/cos (test), and a
@@ -64,8 +62,6 @@ void sin_cos(double x, double& s, double& c) {
       break;
   }
 }
-
-}  // namespace
 
 AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad) {
   sin_cos(phi_rad, sphi, cphi);

@@ -9,6 +9,10 @@
 
 namespace auv::sim {
 
+/// sin and cos of x [rad]: within 1 ulp of std::sin/cos (2^-53 absolute near their zeros),
+/// at a third of glibc's cost for |x| <= 8; std::sin/cos beyond.
+void sin_cos(double x_rad, double& sin_x, double& cos_x);
+
 /// Sines and cosines of the Euler angles, computed once and shared by R, T and g.
 struct AttitudeTrig {
   double sphi, cphi, sth, cth, spsi, cpsi;

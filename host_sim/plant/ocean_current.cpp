@@ -1,9 +1,11 @@
-// Constant or Gauss-Markov ocean current.
+// Constant, Gauss-Markov and sheared ocean current.
 #include "host_sim/plant/ocean_current.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "host_sim/plant/kinematics.hpp"
 
 namespace auv::sim {
 
@@ -37,9 +39,7 @@ CurrentSample OceanCurrent::at_depth(double depth_m) const {
   const double dspeed = unclamped > 0.0 ? config_.shear_mps_per_m : 0.0;
   double c = direction_cos_, s = direction_sin_;
   if (config_.veer_rad_per_m != 0.0) {
-    const double direction = direction_rad_ + config_.veer_rad_per_m * depth_m;
-    c = std::cos(direction);
-    s = std::sin(direction);
+    sin_cos(direction_rad_ + config_.veer_rad_per_m * depth_m, s, c);
   }
   const double turn = speed * config_.veer_rad_per_m;  // [m/s per m] across the flow
   out.velocity_ned = {speed * c, speed * s, config_.vertical_mps};
