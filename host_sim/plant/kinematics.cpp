@@ -71,16 +71,21 @@ AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad) {
 
 namespace {
 
-// sin and cos of x; for |x| <= 1/32 by Taylor polynomials whose first omitted terms,
-// x^9/9! and x^10/10!, are below 1e-17 relative.
+// sin and cos of x by Taylor polynomials: for |x| <= 2^-9 (an RK4 stage's increment in
+// normal flight) to x^5 and x^4, for |x| <= 1/32 to x^7 and x^8; the first omitted terms
+// are below 1e-17 relative in both ranges. Beyond: the library.
 void sin_cos_increment(double x, double& s, double& c) {
-  constexpr double kSmall = 1.0 / 32.0;
-  if (std::fabs(x) > kSmall) {
+  const double z = x * x;
+  if (std::fabs(x) <= 0x1p-9) {
+    s = x + x * z * (-1.0 / 6.0 + z * (1.0 / 120.0));
+    c = 1.0 + z * (-0.5 + z * (1.0 / 24.0));
+    return;
+  }
+  if (std::fabs(x) > 1.0 / 32.0) {
     s = std::sin(x);
     c = std::cos(x);
     return;
   }
-  const double z = x * x;
   s = x + x * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0)));
   c = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
 }
