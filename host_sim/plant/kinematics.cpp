@@ -14,8 +14,6 @@ Mat3 skew(const Vec3& a) {
   return s;
 }
 
-namespace {
-
 // sin and cos of x [rad] for |x| <= 8 by reduction to [-pi/4, pi/4] (Cody-Waite, pi/2 in
 // two parts, the first exact in 33 bits) and Taylor polynomials whose first omitted terms,
 // r^19/19! and r^18/18!, are below 1e-18 there; within 2 ulp of std::sin/cos (test), and a
@@ -65,8 +63,6 @@ void sin_cos(double x, double& s, double& c) {
   }
 }
 
-}  // namespace
-
 AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad) {
   sin_cos(phi_rad, sphi, cphi);
   sin_cos(theta_rad, sth, cth);
@@ -75,16 +71,21 @@ AttitudeTrig::AttitudeTrig(double phi_rad, double theta_rad, double psi_rad) {
 
 namespace {
 
-// sin and cos of x; for |x| <= 1/32 by Taylor polynomials whose first omitted terms,
-// x^9/9! and x^10/10!, are below 1e-17 relative.
+// sin and cos of x by Taylor polynomials: for |x| <= 2^-9 (an RK4 stage's increment in
+// normal flight) to x^5 and x^4, for |x| <= 1/32 to x^7 and x^8; the first omitted terms
+// are below 1e-17 relative in both ranges. Beyond: the library.
 void sin_cos_increment(double x, double& s, double& c) {
-  constexpr double kSmall = 1.0 / 32.0;
-  if (std::fabs(x) > kSmall) {
+  const double z = x * x;
+  if (std::fabs(x) <= 0x1p-9) {
+    s = x + x * z * (-1.0 / 6.0 + z * (1.0 / 120.0));
+    c = 1.0 + z * (-0.5 + z * (1.0 / 24.0));
+    return;
+  }
+  if (std::fabs(x) > 1.0 / 32.0) {
     s = std::sin(x);
     c = std::cos(x);
     return;
   }
-  const double z = x * x;
   s = x + x * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0)));
   c = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
 }
