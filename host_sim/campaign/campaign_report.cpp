@@ -133,6 +133,14 @@ std::string write_report(const CampaignSpec& spec, const RunTable& table, const 
         "bound them). Spec: `spec.toml`; every run: `runs.csv`; the numbers: `summary.json`.\n\n";
 
   const auto column_of = [&](const std::string& name) { return table.column(name); };
+  // The rows of each (scenario, autopilot), found once for every table and plot below.
+  std::vector<std::vector<std::vector<std::size_t>>> rows_of(
+      spec.scenarios.size(), std::vector<std::vector<std::size_t>>(spec.autopilots.size()));
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    RunKey k;
+    if (row_key(spec, table, i, k))
+      rows_of[k.scenario][k.autopilot].push_back(i);
+  }
   std::string gp;  // one gnuplot script for every plot
   gp +=
       "set terminal pngcairo size 900,560 noenhanced font ',10'\nset grid\nset key bottom right\n";
@@ -191,11 +199,8 @@ std::string write_report(const CampaignSpec& spec, const RunTable& table, const 
           "|---|---|---|---|---|---|\n";
     for (std::size_t ap = 0; ap < spec.autopilots.size(); ++ap) {
       std::vector<std::pair<double, std::size_t>> rows;
-      for (std::size_t i = 0; i < table.rows.size(); ++i) {
-        RunKey k;
-        if (row_key(spec, table, i, k) && k.scenario == sc && k.autopilot == ap)
-          rows.push_back({metric_value(table, i, "cross_track_rms_m"), i});
-      }
+      for (const std::size_t i : rows_of[sc][ap])
+        rows.push_back({metric_value(table, i, "cross_track_rms_m"), i});
       std::stable_sort(rows.begin(), rows.end(),
                        [](const auto& a, const auto& b) { return a.first > b.first; });
       const AutopilotSpec& a = spec.autopilots[ap];
@@ -222,15 +227,12 @@ std::string write_report(const CampaignSpec& spec, const RunTable& table, const 
       int not_shown = 0;
       for (std::size_t ap = 0; ap < spec.autopilots.size(); ++ap) {
         std::vector<double> v;
-        for (std::size_t i = 0; i < table.rows.size(); ++i) {
-          RunKey k;
-          if (row_key(spec, table, i, k) && k.scenario == sc && k.autopilot == ap) {
-            const double x = metric_value(table, i, metric);
-            if (std::isfinite(x)) {
-              v.push_back(x);
-            } else {
-              ++not_shown;
-            }
+        for (const std::size_t i : rows_of[sc][ap]) {
+          const double x = metric_value(table, i, metric);
+          if (std::isfinite(x)) {
+            v.push_back(x);
+          } else {
+            ++not_shown;
           }
         }
         std::sort(v.begin(), v.end());
@@ -263,10 +265,7 @@ std::string write_report(const CampaignSpec& spec, const RunTable& table, const 
         double strongest = 0.0;
         for (std::size_t ap = 0; ap < spec.autopilots.size(); ++ap) {
           std::vector<double> x, y;
-          for (std::size_t i = 0; i < table.rows.size(); ++i) {
-            RunKey k;
-            if (!row_key(spec, table, i, k) || k.scenario != sc || k.autopilot != ap)
-              continue;
+          for (const std::size_t i : rows_of[sc][ap]) {
             const double m = metric_value(table, i, metric);
             const double p = parse(table.rows[i][column_of(col)]);
             if (std::isfinite(m) && std::isfinite(p)) {
@@ -296,10 +295,7 @@ std::string write_report(const CampaignSpec& spec, const RunTable& table, const 
         for (std::size_t ap = 0; ap < spec.autopilots.size(); ++ap) {
           const std::string data = base + "_" + spec.autopilots[ap].name + ".dat";
           std::ofstream f(plot_dir / data);
-          for (std::size_t r = 0; r < table.rows.size(); ++r) {
-            RunKey k;
-            if (!row_key(spec, table, r, k) || k.scenario != sc || k.autopilot != ap)
-              continue;
+          for (const std::size_t r : rows_of[sc][ap]) {
             const double m = metric_value(table, r, metric);
             const double p = parse(table.rows[r][column_of(inf[i].column)]);
             if (std::isfinite(m) && std::isfinite(p))

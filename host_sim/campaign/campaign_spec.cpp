@@ -130,13 +130,14 @@ void read_actuators(Reader& r, const toml::table& t, WorldSpec& w) {
   factor_range(r, t, p, "stern_effectiveness", w.stern_effectiveness);
   factor_range(r, t, p, "port_thrust", w.port_thrust);
   factor_range(r, t, p, "starboard_thrust", w.starboard_thrust);
-  w.stuck_fin_probability = r.number(t, p, "stuck_fin_probability", 0);
-  w.stopped_propeller_probability = r.number(t, p, "stopped_propeller_probability", 0);
-  for (const char* key : {"stuck_fin_probability", "stopped_propeller_probability"}) {
+  const auto probability = [&](const char* key) {
     const double v = r.number(t, p, key, 0);
     if (!(v >= 0.0 && v <= 1.0))
       r.fail(p + key, "must be a probability in [0, 1]");
-  }
+    return v;
+  };
+  w.stuck_fin_probability = probability("stuck_fin_probability");
+  w.stopped_propeller_probability = probability("stopped_propeller_probability");
   range(r, t, p, "stuck_at_s", w.stuck_at_s);
   range(r, t, p, "stopped_at_s", w.stopped_at_s);
   if (w.stuck_at_s.low < 0.0 || w.stopped_at_s.low < 0.0)

@@ -57,10 +57,10 @@ int run(Options& o) {
     if (!checked.ok)
       return fail(checked.error, 2);
     if (!o.quiet)
-      std::cout << o.spec << ": " << checked.spec.name << ", " << checked.spec.draws
-                << " draws x " << checked.spec.scenarios.size() << " scenario(s) x "
-                << checked.spec.autopilots.size() << " autopilot(s) = "
-                << c::shard_runs(checked.spec, 0, 1).size() << " runs\n";
+      std::cout << o.spec << ": " << checked.spec.name << ", " << checked.spec.draws << " draws x "
+                << checked.spec.scenarios.size() << " scenario(s) x "
+                << checked.spec.autopilots.size()
+                << " autopilot(s) = " << c::shard_runs(checked.spec, 0, 1).size() << " runs\n";
     return 0;
   }
   if (o.out.empty())
@@ -225,8 +225,7 @@ std::function<int()> add_campaign_command(CLI::App& app, const std::string& comm
   draw_cmd->add_option("--out", o.out, "Scenario file to write (default: stdout)");
   draw_cmd->add_flag("--quiet", o.quiet, "No hint line");
 
-  return [options, cmd, merge_cmd, draw_cmd]() {
-    (void)cmd;
+  return [options, merge_cmd, draw_cmd]() {
     if (merge_cmd->parsed())
       return merge(*options);
     if (draw_cmd->parsed())
