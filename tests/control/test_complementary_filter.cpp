@@ -5,9 +5,10 @@
 #include <cstdio>
 #include <random>
 
-#include "firmware/core/control/complementary_filter.hpp"
+#include "firmware/core/complementary_filter.hpp"
 #include "firmware/core/control/diving_controller.hpp"
 
+using auv::core::ComplementaryFilter;
 using auv::core::R;
 using auv::core::Real;
 using namespace auv::core::control;

@@ -288,7 +288,34 @@ TEST(SteeringController, InvalidConfigurationIsRefused) {
   bad.k_per_s = R(0);
   CHECK(tuned.configure(bad) == ConfigError::kBadGain);
   bad = SteeringControllerConfig::tuned();
+  bad.accel_ff_time_constant_s = R(-0.1);
+  CHECK(tuned.configure(bad) == ConfigError::kBadGain);
+  bad = SteeringControllerConfig::tuned();
   bad.network.weight_bound = R(0);
   CHECK(tuned.configure(bad) == ConfigError::kBadNetwork);
   DOUBLES_EQUAL(0.6, tuned.config().k_per_s, 1e-7);
+}
+
+TEST(SteeringController, TunedLowPassesTheReferenceAccelerationThePaperLawDoesNot) {
+  // At e = de/dt = 0 with W = 0 the rudder is (accel_ff + nu(0) = accel_ff) / b_hat.
+  const Real b0 = tuned.config().b_initial_rps2_per_rad;
+  DOUBLES_EQUAL(0.3, tuned.config().accel_ff_time_constant_s, 1e-6);
+  DOUBLES_EQUAL(0.0, paper.config().accel_ff_time_constant_s, 0.0);
+  // The first sample starts the filter; a one-tick spike of 0.02 rad/s^2 (omega^2 times
+  // 0.08 rad of noise on psi_d) then moves the tuned law's feedforward by dt / tau of it.
+  (void)tuned.update({R(0), R(0), R(0), R(0), R(0), R(1.8), R(0)}, R(0.1));
+  const auto spiked = tuned.update({R(0), R(0), R(0), R(0.02), R(0), R(1.8), R(0)}, R(0.1));
+  DOUBLES_EQUAL(0.02 / 3.0, tuned.state().accel_ff_rps2, 1e-5);
+  DOUBLES_EQUAL(0.02 / 3.0 / b0, spiked.rudder_rad, 1e-4);
+  // A held acceleration (entering a turn) is followed: within 1 % after 5 tau.
+  for (int k = 0; k < 15; ++k) {
+    (void)tuned.update({R(0), R(0), R(0), R(0.02), R(0), R(1.8), R(0)}, R(0.1));
+  }
+  DOUBLES_EQUAL(0.02, tuned.state().accel_ff_rps2, 0.0002);
+  // The paper's law takes the spike whole (eq. 66).
+  const Real bp = paper.config().b_initial_rps2_per_rad;
+  (void)paper.update({R(0), R(0), R(0), R(0), R(0), R(1.8), R(0)}, R(0.1));
+  const auto whole = paper.update({R(0), R(0), R(0), R(0.02), R(0), R(1.8), R(0)}, R(0.1));
+  DOUBLES_EQUAL(0.02, paper.state().accel_ff_rps2, 1e-6);
+  DOUBLES_EQUAL(0.02 / bp, whole.rudder_rad, 1e-4);
 }

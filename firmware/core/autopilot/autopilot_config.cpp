@@ -20,8 +20,13 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   // filtered together (1 s) they rang the heading loop after every corner. Not for the
   // paper's gains, which fly the guidance as PAPER_NOTES reads it: their steering law
   // (K = 2.8) chatters on the sideslip's rate (rudder saturated 97 % of the spiral).
-  c.guidance.crab.sideslip_apart =
+  const bool tuned_guidance =
       controller == ControllerKind::kBaseline || preset == GainPreset::kTuned;
+  c.guidance.crab.sideslip_apart = tuned_guidance;
+  // North and east through a complementary filter with the velocity over ground (0.1
+  // rad/s): a MEMS INS's 0.5 m of position noise was ~0.05 rad of LOS heading command per
+  // tick (docs/autopilot.md "Navigation pre-filters").
+  c.guidance.position_filter_rps = tuned_guidance ? R(0.1) : R(0);
   if (preset == GainPreset::kPaper) {
     c.diving = control::DivingControllerConfig::paper();
     c.steering = control::SteeringControllerConfig::paper();

@@ -33,7 +33,7 @@
 #pragma once
 
 #include "firmware/core/control/command_filter.hpp"
-#include "firmware/core/control/complementary_filter.hpp"
+#include "firmware/core/complementary_filter.hpp"
 #include "firmware/core/control/control_status.hpp"
 #include "firmware/core/rbf_network.hpp"
 #include "firmware/core/real.hpp"

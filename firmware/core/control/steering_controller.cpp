@@ -60,13 +60,16 @@ SteeringControllerConfig SteeringControllerConfig::tuned() {
   // Adaptation below the loop bandwidth: sqrt(gamma1 |Phi|^2 P) ~ 0.4 rad/s < K.
   c.gamma1 = R(0.1);
   c.gamma2 = R(0.05);
+  // The reference's acceleration low-passed (1 s): it is omega^2 times the noise on psi_d,
+  // and with a MEMS INS it alone saturated the rudder a third of the time on the spiral.
+  c.accel_ff_time_constant_s = R(0.3);
   return c;
 }
 
 ConfigError validate(const SteeringControllerConfig& c) {
   if (!positive(c.k_per_s) || !positive(c.lyapunov_q) || !non_negative(c.kappa_rps2) ||
       !positive(c.lambda_psi_rps) || !non_negative(c.gamma1) || !non_negative(c.gamma2) ||
-      !valid_scale(c.saturated_adaptation_scale)) {
+      !valid_scale(c.saturated_adaptation_scale) || !non_negative(c.accel_ff_time_constant_s)) {
     return ConfigError::kBadGain;
   }
   const Real b0 = c.b_initial_rps2_per_rad;
@@ -105,6 +108,8 @@ ConfigError SteeringController::configure(const Config& config) {
 void SteeringController::reset() {
   network_.reset();
   b_hat_ = FineReal(config_.b_initial_rps2_per_rad);
+  accel_ff_ = R(0);
+  accel_ff_started_ = false;
   state_ = State{};
   state_.weight_norm = network_.weight_norm();
   state_.b_hat_rps2_per_rad = Real(b_hat_);
@@ -126,7 +131,15 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
 
   const Real r = limit(in.yaw_rate_rps, kMaxRateRps);
   const Real r_ref = limit(in.heading_ref_rate_rps, kMaxRateRps);
-  const Real accel_ref = limit(in.heading_ref_accel_rps2, kMaxAccel);
+  const Real accel_ref_in = limit(in.heading_ref_accel_rps2, kMaxAccel);
+  if (!accel_ff_started_ || !(c.accel_ff_time_constant_s > R(0))) {
+    accel_ff_ = accel_ref_in;
+    accel_ff_started_ = true;
+  } else {
+    const Real alpha = math::min(R(1), dt_s / c.accel_ff_time_constant_s);
+    accel_ff_ += alpha * (accel_ref_in - accel_ff_);
+  }
+  const Real accel_ref = accel_ff_;
   const Real surge = limit(in.surge_mps, kMaxSpeedMps);
   const Real sway = limit(in.sway_mps, kMaxSpeedMps);
 
@@ -165,6 +178,7 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   state_.heading_error_rate_rps = e_rate;
   state_.filtered_error_rps = s;
   state_.robust_term_rps2 = nu;
+  state_.accel_ff_rps2 = accel_ref;
   state_.f_hat_rps2 = f_hat;
   state_.weight_norm = network_.weight_norm();
   state_.b_hat_rps2_per_rad = Real(b_hat_);

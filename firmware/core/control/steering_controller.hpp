@@ -48,6 +48,10 @@ struct SteeringControllerConfig {
   Real rudder_limit_rad = R(0);            ///< |delta_r| bound > 0
   Real min_speed_mps = R(0);               ///< u_min of the low-speed guard > 0
   Real saturated_adaptation_scale = R(0);  ///< gain factor while saturated, in [0, 1]
+  /// d2psi_d/dt2 of eq. 66 through a first-order low-pass of this time constant [s], 0 =
+  /// none (the paper's law). The heading reference's acceleration is omega^2 times the
+  /// noise on psi_d, which INS position and velocity noise put there (docs/autopilot.md).
+  Real accel_ff_time_constant_s = R(0);
   Network::Config network{};
 
   /// The paper's gains (Sec. 4, printed under "diving", PAPER_NOTES section 5): K = 2.8,
@@ -83,6 +87,7 @@ class SteeringController {
     Real heading_error_rate_rps = R(0);    ///< de/dt = r - dpsi_d/dt
     Real filtered_error_rps = R(0);        ///< s = de/dt + K e (the paper's e_psi in 49-66)
     Real robust_term_rps2 = R(0);          ///< nu
+    Real accel_ff_rps2 = R(0);             ///< d2psi_d/dt2 as used (after its low-pass)
     Real f_hat_rps2 = R(0);                ///< W^T Phi
     Real weight_norm = R(0);               ///< |W|
     Real b_hat_rps2_per_rad = R(0);        ///< b_hat at u_ref
@@ -112,6 +117,8 @@ class SteeringController {
   Config::Network network_{};
   Real p_ = R(0);           ///< P = Q / (2K)
   FineReal b_hat_ = RF(0);  ///< at u_ref (adapted in steps far below Real's LSB)
+  Real accel_ff_ = R(0);    ///< the low-passed d2psi_d/dt2
+  bool accel_ff_started_ = false;
   State state_{};
   Output last_{};
   bool configured_ = false;

@@ -35,6 +35,10 @@ GuidanceError validate(const GuidanceConfig& config) {
   if (config.adaptive_los && config.los.integral_enabled) {
     return GuidanceError::kTwoLaws;
   }
+  if (!m::is_finite(config.position_filter_rps) || config.position_filter_rps < R(0) ||
+      !m::is_finite(config.position_filter_reset_m) || !(config.position_filter_reset_m > R(0))) {
+    return GuidanceError::kBadPositionFilter;
+  }
   return GuidanceError::kOk;
 }
 
@@ -99,8 +103,38 @@ void Guidance::reset() {
   crab_.reset();
   alos_.reset();
   alos_sideslip_.reset();
+  north_filter_.reset();
+  east_filter_.reset();
+  position_filtered_ = false;
   reference_started_ = false;
   last_ = GuidanceOutput{};
+}
+
+NedPoint Guidance::filtered_position(const GuidanceInputs& inputs, Real dt_s) {
+  NedPoint position = inputs.position;
+  if (!(config_.position_filter_rps > R(0)) || config_.adaptive_los) {
+    return position;
+  }
+  if (position_filtered_) {
+    const Real jump =
+        m::hypot(position.north_m - north_filter_.value(), position.east_m - east_filter_.value());
+    if (jump > config_.position_filter_reset_m) {
+      north_filter_.reset();
+      east_filter_.reset();
+    }
+  } else {
+    last_ground_north_mps_ = inputs.ground_north_mps;
+    last_ground_east_mps_ = inputs.ground_east_mps;
+  }
+  const Real k = config_.position_filter_rps;
+  const Real north_rate = R(0.5) * (last_ground_north_mps_ + inputs.ground_north_mps);
+  const Real east_rate = R(0.5) * (last_ground_east_mps_ + inputs.ground_east_mps);
+  position.north_m = north_filter_.step(position.north_m, north_rate, k, dt_s);
+  position.east_m = east_filter_.step(position.east_m, east_rate, k, dt_s);
+  last_ground_north_mps_ = inputs.ground_north_mps;
+  last_ground_east_mps_ = inputs.ground_east_mps;
+  position_filtered_ = true;
+  return position;
 }
 
 GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
@@ -110,7 +144,8 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
     held.segment_switched = false;
     return held;
   }
-  const TrackResult track = tracker_.update(path_.segments(), inputs.position);
+  const NedPoint position = filtered_position(inputs, dt_s);
+  const TrackResult track = tracker_.update(path_.segments(), position);
   if (track.status != TrackStatus::kOk) {
     GuidanceOutput none{};
     none.status = GuidanceStatus::kNoPath;

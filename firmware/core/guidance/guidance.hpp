@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/core/complementary_filter.hpp"
 #include "firmware/core/guidance/adaptive_los.hpp"
 #include "firmware/core/guidance/crab_compensation.hpp"
 #include "firmware/core/guidance/los.hpp"
@@ -50,6 +51,13 @@ struct GuidanceConfig {
   AdaptiveLosConfig alos{};
   ReferenceModelConfig heading_reference{};
   bool path_rate_feedforward = true;  ///< feed kappa ds/dt - dbeta_hat/dt to the model
+  /// Navigation pre-filter (complementary_filter.hpp): north and east from themselves and
+  /// the velocity over ground, crossover [rad/s], 0 = off (the paper's guidance). Not with
+  /// ALOS, which assumes no velocity over ground.
+  Real position_filter_rps = R(0);
+  /// A measurement this far from the filtered position [m] > 0 is a fix, not noise (an INS
+  /// reset, a surface GPS fix): the filter restarts at it instead of taking 1 / k to follow.
+  Real position_filter_reset_m = R(5);
 };
 
 enum class GuidanceError : std::uint8_t {
@@ -59,6 +67,7 @@ enum class GuidanceError : std::uint8_t {
   kBadReferenceConfig,  ///< see validate(ReferenceModelConfig)
   kBadAlosConfig,       ///< see validate(AdaptiveLosConfig)
   kTwoLaws,             ///< ILOS and ALOS both enabled
+  kBadPositionFilter,   ///< position_filter_rps < 0 or position_filter_reset_m <= 0
   kEmptyPath,
   kPathTooLong,     ///< more than kMaxPathSegments
   kBadPathSegment,  ///< a segment fails validate(PathSegment)
@@ -151,6 +160,8 @@ class Guidance {
   [[nodiscard]] const GuidanceOutput& last_output() const { return last_; }
 
  private:
+  /// The position the tracker reads: the measurement, or through the pre-filter.
+  NedPoint filtered_position(const GuidanceInputs& inputs, Real dt_s);
   GuidanceConfig config_{};
   Path<kMaxPathSegments> path_{};
   PathTracker tracker_{};
@@ -158,6 +169,11 @@ class Guidance {
   CrabEstimator crab_{};
   AdaptiveLos alos_{};
   Sideslip alos_sideslip_{};  ///< ALOS: beta_s
+  ComplementaryFilter north_filter_{};
+  ComplementaryFilter east_filter_{};
+  Real last_ground_north_mps_ = R(0);  ///< for the filter's trapezoid
+  Real last_ground_east_mps_ = R(0);
+  bool position_filtered_ = false;  ///< the filters hold a position
   HeadingReferenceModel reference_{};
   bool reference_started_ = false;
   GuidanceOutput last_{};

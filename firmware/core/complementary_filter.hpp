@@ -12,12 +12,14 @@
 // differentiates what it is given twice (its command filters give dalpha1/dt and
 // dalpha2/dt, and alpha1 holds -c1 z), so the depth noise of an INS reached the stern plane
 // amplified: nav-grade depth noise (2 cm) alone, through two filtered derivatives, is a
-// fraction of a radian of stern plane.
+// fraction of a radian of stern plane. Why the guidance has one: the LOS law turns the
+// cross-track error into a heading command over the look-ahead (2L = 10.6 m), so a MEMS
+// INS's 0.5 m of position noise was ~0.05 rad of heading command noise per tick.
 #pragma once
 
 #include "firmware/core/real.hpp"
 
-namespace auv::core::inline AUV_CORE_VARIANT::control {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 class ComplementaryFilter {
  public:
@@ -25,6 +27,13 @@ class ComplementaryFilter {
   /// first update after a reset starts at the measurement), then the state moves on.
   Real update(Real measured, Real measured_rate, Real k_rps, Real dt_s);
 
+  /// The same filter for a rate known over the period just ended (e.g. the mean of the last
+  /// and this tick's measured rates, a trapezoid: no lag on a steady turn): predict to this
+  /// tick with it, then correct towards this tick's measurement; the first update after a
+  /// reset starts at the measurement. Returns the filtered value for this tick.
+  Real step(Real measured, Real rate_over_last_period, Real k_rps, Real dt_s);
+
+  /// Starts again at the next measurement.
   void reset() { started_ = false; }
   [[nodiscard]] Real value() const { return value_; }
 
@@ -33,4 +42,4 @@ class ComplementaryFilter {
   bool started_ = false;
 };
 
-}  // namespace auv::core::inline AUV_CORE_VARIANT::control
+}  // namespace auv::core::inline AUV_CORE_VARIANT

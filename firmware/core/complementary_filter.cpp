@@ -1,7 +1,7 @@
 // Complementary filter.
-#include "firmware/core/control/complementary_filter.hpp"
+#include "firmware/core/complementary_filter.hpp"
 
-namespace auv::core::inline AUV_CORE_VARIANT::control {
+namespace auv::core::inline AUV_CORE_VARIANT {
 
 Real ComplementaryFilter::update(Real measured, Real measured_rate, Real k_rps, Real dt_s) {
   if (!started_) {
@@ -16,4 +16,15 @@ Real ComplementaryFilter::update(Real measured, Real measured_rate, Real k_rps, 
   return out;
 }
 
-}  // namespace auv::core::inline AUV_CORE_VARIANT::control
+Real ComplementaryFilter::step(Real measured, Real rate_over_last_period, Real k_rps, Real dt_s) {
+  if (started_) {
+    value_ += dt_s * rate_over_last_period;
+    value_ += dt_s * k_rps * (measured - value_);
+  } else {
+    value_ = measured;
+    started_ = true;
+  }
+  return value_;
+}
+
+}  // namespace auv::core::inline AUV_CORE_VARIANT
