@@ -2,11 +2,15 @@
 // nav-grade noise"): 12 draws of the +-30 % vehicle with a nav-grade INS (white noise, 0-1
 // tick of latency) in the paper's 0.25 m/s current from any direction, ann and pid paired
 // by draw on the paper spiral. Before the diving law's depth pre-filter the ANN was behind
-// in depth (median ratio 1.41 over 500 draws, docs/robustness.md): this fails then.
+// in depth (median ratio 1.41 over 500 draws, docs/robustness.md): this fails then. And
+// with a MEMS-grade INS: before the position pre-filter and the steering law's low-passed
+// reference acceleration the ANN was behind in depth (1.81) and its rudder saturated 36.5 %
+// of the spiral (pid 10 %).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <vector>
 
 #include "host_sim/campaign/campaign_runner.hpp"
@@ -44,6 +48,13 @@ speed_mps = 0.25
 direction_deg = [0, 360]
 )";
 
+std::string with_profile(const char* profile) {
+  std::string spec = kSpec;
+  const std::string from = "profile = \"nav-grade\"";
+  spec.replace(spec.find(from), from.size(), std::string("profile = \"") + profile + "\"");
+  return spec;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return 0.5 * (v[(v.size() - 1) / 2] + v[v.size() / 2]);
@@ -77,4 +88,30 @@ TEST(CampaignOrdering, TheAnnIsAheadInDepthUnderNavGradeNoise) {
               kDraws);
   CHECK_TRUE(m <= 0.6);
   CHECK_TRUE(wins >= kDraws - 2);
+}
+
+TEST(CampaignOrdering, UnderMemsGradeNoiseTheAnnIsLevelInDepthAndItsRudderMostlyFree) {
+  const auto path = std::filesystem::temp_directory_path() / "auv_campaign_ordering_mems.toml";
+  std::ofstream(path) << with_profile("mems-grade");
+  const SpecResult loaded = load_campaign_spec(path.string(), AUV_SCENARIO_DIR);
+  CHECK_TRUE_TEXT(loaded.ok, loaded.error.c_str());
+  std::vector<double> ratios;
+  double ann_saturated = 0.0, pid_saturated = 0.0;
+  for (int draw = 0; draw < kDraws; ++draw) {
+    const FlownRun ann = fly_run(loaded.spec, RunKey{draw, 0, 0});
+    const FlownRun pid = fly_run(loaded.spec, RunKey{draw, 0, 1});
+    CHECK_TRUE(ann.status == RunStatus::kOk && pid.status == RunStatus::kOk);
+    ratios.push_back(ann.steady.depth_rms_m / pid.steady.depth_rms_m);
+    ann_saturated += ann.steady.rudder_saturated_fraction / kDraws;
+    pid_saturated += pid.steady.rudder_saturated_fraction / kDraws;
+    std::printf(
+        "\n  draw %2d: depth RMS ann %.4f m, pid %.4f m; rudder saturated ann %.1f %%, pid %.1f %%",
+        draw, ann.steady.depth_rms_m, pid.steady.depth_rms_m,
+        100.0 * ann.steady.rudder_saturated_fraction, 100.0 * pid.steady.rudder_saturated_fraction);
+  }
+  const double m = median(ratios);
+  std::printf("\n  median depth ratio ann / pid %.2f; rudder saturated ann %.1f %%, pid %.1f %%", m,
+              100.0 * ann_saturated, 100.0 * pid_saturated);
+  CHECK_TRUE(m <= 1.3);
+  CHECK_TRUE(ann_saturated <= 0.25);
 }

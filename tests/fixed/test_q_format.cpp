@@ -2,8 +2,8 @@
 // reference, saturation at the range limits (never a wrap), division by zero, conversions
 // between the three formats of the core.
 #include <cmath>
-#include <cstring>
 #include <cstdint>
+#include <cstring>
 #include <random>
 
 #include "firmware/core/fixed/formats.hpp"

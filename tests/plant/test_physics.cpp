@@ -231,7 +231,7 @@ TEST(Physics, FinAuthorityFromAsternIsNoLargerThanFromAhead) {
       const double ahead = stern_moment(u, rpm);
       const double astern = stern_moment(-u, rpm);
       CHECK(std::fabs(astern) <= std::fabs(ahead) + 1e-9);
-      CHECK(ahead < 0.0);   // positive stern plane, headway: nose down
+      CHECK(ahead < 0.0);    // positive stern plane, headway: nose down
       CHECK(astern >= 0.0);  // flow from astern reverses the lift
     }
   }

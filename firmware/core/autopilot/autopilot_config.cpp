@@ -27,6 +27,10 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   // rad/s): a MEMS INS's 0.5 m of position noise was ~0.05 rad of LOS heading command per
   // tick (docs/autopilot.md "Navigation pre-filters").
   c.guidance.position_filter_rps = tuned_guidance ? R(0.1) : R(0);
+  // dz_d/dt steps where the closest point enters the helix (0 -> 0.095 m/s), and the diving
+  // law's command filters differentiate the step twice: a one-tick stern-plane kick (570 deg
+  // without a fin limit under the paper's conditions). 0.05 m/s^2 ramps it in 2 s.
+  c.guidance.depth_rate_slew_mps2 = tuned_guidance ? R(0.05) : R(0);
   if (preset == GainPreset::kPaper) {
     c.diving = control::DivingControllerConfig::paper();
     c.steering = control::SteeringControllerConfig::paper();

@@ -32,8 +32,8 @@
 // M_Ty / (M_ds u0^2) with one rounding each into the format of the result.
 #pragma once
 
-#include "firmware/core/control/command_filter.hpp"
 #include "firmware/core/complementary_filter.hpp"
+#include "firmware/core/control/command_filter.hpp"
 #include "firmware/core/control/control_status.hpp"
 #include "firmware/core/rbf_network.hpp"
 #include "firmware/core/real.hpp"

@@ -35,6 +35,9 @@ GuidanceError validate(const GuidanceConfig& config) {
   if (config.adaptive_los && config.los.integral_enabled) {
     return GuidanceError::kTwoLaws;
   }
+  if (!m::is_finite(config.depth_rate_slew_mps2) || config.depth_rate_slew_mps2 < R(0)) {
+    return GuidanceError::kBadDepthRateSlew;
+  }
   if (!m::is_finite(config.position_filter_rps) || config.position_filter_rps < R(0) ||
       !m::is_finite(config.position_filter_reset_m) || !(config.position_filter_reset_m > R(0))) {
     return GuidanceError::kBadPositionFilter;
@@ -106,6 +109,7 @@ void Guidance::reset() {
   north_filter_.reset();
   east_filter_.reset();
   position_filtered_ = false;
+  depth_rate_started_ = false;
   reference_started_ = false;
   last_ = GuidanceOutput{};
 }
@@ -206,6 +210,15 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
   // Rate of the closest point along the path [m/s] and what follows from it.
   out.progress_rate_mps = q.progress_per_tangent * tangential_mps;
   out.depth_rate_desired_mps = q.depth_slope * out.progress_rate_mps;
+  if (config_.depth_rate_slew_mps2 > R(0)) {
+    if (depth_rate_started_) {
+      const Real step = config_.depth_rate_slew_mps2 * dt_s;
+      out.depth_rate_desired_mps =
+          m::clamp(out.depth_rate_desired_mps, depth_rate_mps_ - step, depth_rate_mps_ + step);
+    }
+    depth_rate_mps_ = out.depth_rate_desired_mps;
+    depth_rate_started_ = true;
+  }
   out.path_turn_rate_rps = q.curvature_per_m * out.progress_rate_mps;
 
   // Heading reference model, started from the vehicle's own heading so that the first

@@ -58,6 +58,10 @@ struct GuidanceConfig {
   /// A measurement this far from the filtered position [m] > 0 is a fix, not noise (an INS
   /// reset, a surface GPS fix): the filter restarts at it instead of taking 1 / k to follow.
   Real position_filter_reset_m = R(5);
+  /// |d2z_d/dt2| bound on the depth rate reference [m/s^2], 0 = none (the paper's). Where
+  /// the vehicle's closest point enters a sloped path (or a segment's slope changes) dz_d/dt
+  /// steps, and the diving law's command filters differentiate that step twice.
+  Real depth_rate_slew_mps2 = R(0);
 };
 
 enum class GuidanceError : std::uint8_t {
@@ -68,6 +72,7 @@ enum class GuidanceError : std::uint8_t {
   kBadAlosConfig,       ///< see validate(AdaptiveLosConfig)
   kTwoLaws,             ///< ILOS and ALOS both enabled
   kBadPositionFilter,   ///< position_filter_rps < 0 or position_filter_reset_m <= 0
+  kBadDepthRateSlew,    ///< depth_rate_slew_mps2 negative or not finite
   kEmptyPath,
   kPathTooLong,     ///< more than kMaxPathSegments
   kBadPathSegment,  ///< a segment fails validate(PathSegment)
@@ -174,6 +179,8 @@ class Guidance {
   Real last_ground_north_mps_ = R(0);  ///< for the filter's trapezoid
   Real last_ground_east_mps_ = R(0);
   bool position_filtered_ = false;  ///< the filters hold a position
+  Real depth_rate_mps_ = R(0);      ///< the depth rate reference of the last tick
+  bool depth_rate_started_ = false;
   HeadingReferenceModel reference_{};
   bool reference_started_ = false;
   GuidanceOutput last_{};
