@@ -26,7 +26,7 @@ ensure_apt_packages() {
 # gnuplot-nox: the plots of mission and campaign reports (the campaign tests check them).
 AUV_HOST_PACKAGES=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev
   libtomlplusplus-dev nlohmann-json3-dev libcpputest-dev libbenchmark-dev python3-canmatrix
-  gnuplot-nox)
+  gnuplot-nox libssl-dev)
 
 # Packages the demo needs on top (plots).
 AUV_DEMO_PACKAGES=(gnuplot-nox)

@@ -31,3 +31,9 @@ if(TARGET auv_bus_garbage)
   target_link_libraries(rx_instructions PRIVATE auv_protocol auv_bus_garbage)
   target_include_directories(rx_instructions PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
+
+# firmware/crypto (issue 13 part 2): callgrind_crypto.sh counts the instructions per AES
+# block, per CMAC of a frame and per key unwrap (docs/security.md, "Cost").
+add_executable(crypto_instructions crypto_instructions.cpp)
+target_link_libraries(crypto_instructions PRIVATE auv_crypto)
+target_include_directories(crypto_instructions PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,15 +8,7 @@ set -euo pipefail
 build=${1:?usage: callgrind_rx.sh <build dir>}
 exe=$build/tests/bench/rx_instructions
 rounds=1000
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-measure() {  # job function what
-  valgrind --tool=callgrind --callgrind-out-file="$out/$1.out" --toggle-collect="*$2*" \
-    "$exe" "$1" >/dev/null 2>"$out/$1.log" || { cat "$out/$1.log" >&2; exit 1; }
-  local total
-  total=$(sed -n 's/^summary: \([0-9]*\).*/\1/p' "$out/$1.out")
-  printf '%-10s %8d instructions per %s\n' "$1" $((total / rounds)) "$3"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/callgrind_rounds.sh"
 measure verify measured_verify "frame (stateless checks of one NAV frame)"
 measure nav_group measured_groups "tick (SYNC, six NAV, NAV_SEAL held, matched, released)"
 measure node_group measured_groups "tick (ACT, six TLM, NODE_STATUS, NODE_SEAL)"
