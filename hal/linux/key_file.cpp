@@ -1,0 +1,121 @@
+// The bus key from a key file.
+#include "hal/linux/key_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+#include "hal/linux/read_up_to.hpp"
+
+namespace auv::hal {
+
+namespace {
+
+constexpr std::size_t kDigits = 32;
+
+/// 0-15, or -1 for a character that is not a hexadecimal digit.
+int digit_value(char c) {
+  if (c >= '0' && c <= '9') {
+    return c - '0';
+  }
+  if (c >= 'a' && c <= 'f') {
+    return c - 'a' + 10;
+  }
+  if (c >= 'A' && c <= 'F') {
+    return c - 'A' + 10;
+  }
+  return -1;
+}
+
+/// Overwrites a buffer that held key material (not optimised away: volatile stores).
+template <std::size_t N>
+void wipe(std::array<char, N>& buffer) {
+  volatile char* p = buffer.data();
+  for (std::size_t i = 0; i < N; ++i) {
+    p[i] = 0;
+  }
+}
+
+}  // namespace
+
+KeyFileResult load_key_file(const char* path) {
+  KeyFileResult result;
+  // O_NONBLOCK: no FIFO can make the open wait; fstat on the open file, so that what is
+  // checked is what is read.
+  const int fd = ::open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    result.status = errno == ENOENT ? KeyFileStatus::kMissing : KeyFileStatus::kUnreadable;
+    return result;
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) {
+    ::close(fd);
+    result.status = KeyFileStatus::kUnreadable;
+    return result;
+  }
+  if (!S_ISREG(info.st_mode)) {
+    ::close(fd);
+    result.status = KeyFileStatus::kNotRegular;
+    return result;
+  }
+  if ((info.st_mode & 077) != 0) {
+    ::close(fd);
+    result.status = KeyFileStatus::kExposed;
+    return result;
+  }
+  std::array<char, kDigits + 2> text{};  // one more than the longest valid file
+  const long read = read_up_to(fd, text.data(), text.size());
+  if (read < 0) {
+    ::close(fd);
+    wipe(text);
+    result.status = KeyFileStatus::kUnreadable;
+    return result;
+  }
+  const auto size = static_cast<std::size_t>(read);
+  ::close(fd);
+  const bool newline = size == kDigits + 1 && text[kDigits] == '\n';
+  if (size != kDigits && !newline) {
+    wipe(text);
+    result.status = KeyFileStatus::kBadSize;
+    return result;
+  }
+  for (std::size_t i = 0; i < kDigits; i += 2) {
+    const int high = digit_value(text[i]);
+    const int low = digit_value(text[i + 1]);
+    if (high < 0 || low < 0) {
+      wipe(text);
+      result.key = {};
+      result.status = KeyFileStatus::kBadDigit;
+      return result;
+    }
+    result.key[i / 2] = static_cast<std::uint8_t>(high * 16 + low);
+  }
+  wipe(text);
+  result.status = KeyFileStatus::kOk;
+  return result;
+}
+
+const char* describe(KeyFileStatus status) {
+  switch (status) {
+    case KeyFileStatus::kOk:
+      return "key loaded";
+    case KeyFileStatus::kMissing:
+      return "the key file does not exist";
+    case KeyFileStatus::kUnreadable:
+      return "the key file could not be opened or read (permissions?)";
+    case KeyFileStatus::kNotRegular:
+      return "the key file is not a regular file";
+    case KeyFileStatus::kExposed:
+      return "the key file may be read or written by group or others (chmod 600 it)";
+    case KeyFileStatus::kBadSize:
+      return "the key file must hold exactly 32 hexadecimal digits (128 bits), one optional "
+             "newline, nothing else";
+    case KeyFileStatus::kBadDigit:
+      return "the key file holds a character that is not a hexadecimal digit";
+  }
+  return "unknown key file status";
+}
+
+}  // namespace auv::hal

@@ -1,0 +1,96 @@
+// hal/linux/key_file: the key file is read only when it is exactly what it must be.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "hal/linux/key_file.hpp"
+
+// CppUTest last: its leak-detection macros redefine new.
+#include <CppUTest/TestHarness.h>
+
+using namespace auv::hal;
+
+namespace {
+
+std::string write_key_file(const std::string& name, const std::string& content, mode_t mode) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::remove(path.c_str());
+  std::ofstream(path, std::ios::binary) << content;
+  CHECK_EQUAL(0, ::chmod(path.c_str(), mode));
+  return path;
+}
+
+const char* kDigits = "2b7e151628aed2a6abf7158809cf4f3c";
+
+}  // namespace
+
+TEST_GROUP(KeyFile){};
+
+TEST(KeyFile, ThirtyTwoDigitsOwnerOnlyWithOrWithoutANewlineGiveTheKey) {
+  for (const std::string content : {std::string(kDigits), std::string(kDigits) + "\n",
+                                    std::string("2B7E151628AED2A6ABF7158809CF4F3C")}) {
+    const std::string path = write_key_file("auv_key_ok", content, 0600);
+    const KeyFileResult r = load_key_file(path.c_str());
+    CHECK(r.status == KeyFileStatus::kOk);
+    CHECK_EQUAL(0x2bu, unsigned(r.key[0]));
+    CHECK_EQUAL(0xa6u, unsigned(r.key[7]));
+    CHECK_EQUAL(0x3cu, unsigned(r.key[15]));
+    std::remove(path.c_str());
+  }
+}
+
+TEST(KeyFile, MissingWronglySizedOrBadDigitsAreRefusedWithAZeroKey) {
+  CHECK(load_key_file("/nonexistent/auv.key").status == KeyFileStatus::kMissing);
+  const struct {
+    std::string content;
+    KeyFileStatus expected;
+  } cases[] = {
+      {"", KeyFileStatus::kBadSize},
+      {std::string(kDigits).substr(0, 31), KeyFileStatus::kBadSize},
+      {std::string(kDigits) + "0", KeyFileStatus::kBadSize},
+      {std::string(kDigits) + "\n\n", KeyFileStatus::kBadSize},
+      {std::string(kDigits) + " ", KeyFileStatus::kBadSize},
+      {"2b7e151628aed2a6abf7158809cf4f3g", KeyFileStatus::kBadDigit},
+      {"0x7e151628aed2a6abf7158809cf4f3c", KeyFileStatus::kBadDigit},
+  };
+  for (const auto& c : cases) {
+    const std::string path = write_key_file("auv_key_bad", c.content, 0600);
+    const KeyFileResult r = load_key_file(path.c_str());
+    CHECK(r.status == c.expected);
+    for (auto b : r.key) {
+      CHECK_EQUAL(0u, unsigned(b));
+    }
+    std::remove(path.c_str());
+  }
+}
+
+TEST(KeyFile, AFileOthersMayReadOrWriteIsRefused) {
+  for (mode_t mode : {0640, 0604, 0660, 0602, 0644}) {
+    const std::string path = write_key_file("auv_key_exposed", kDigits, mode);
+    const KeyFileResult r = load_key_file(path.c_str());
+    CHECK(r.status == KeyFileStatus::kExposed);
+    std::remove(path.c_str());
+  }
+}
+
+TEST(KeyFile, ADirectoryIsNotAKeyFileAndEveryStatusIsDescribed) {
+  CHECK(load_key_file(std::filesystem::temp_directory_path().c_str()).status ==
+            KeyFileStatus::kNotRegular ||
+        load_key_file(std::filesystem::temp_directory_path().c_str()).status ==
+            KeyFileStatus::kExposed);
+  const std::string dir = (std::filesystem::temp_directory_path() / "auv_key_dir").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directory(dir);
+  CHECK_EQUAL(0, ::chmod(dir.c_str(), 0700));
+  CHECK(load_key_file(dir.c_str()).status == KeyFileStatus::kNotRegular);
+  std::filesystem::remove_all(dir);
+  for (int s = 0; s <= static_cast<int>(KeyFileStatus::kBadDigit); ++s) {
+    const std::string text = describe(static_cast<KeyFileStatus>(s));
+    CHECK(text.size() > 8);
+    CHECK(text.find("unknown") == std::string::npos);
+  }
+}
