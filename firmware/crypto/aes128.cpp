@@ -169,7 +169,8 @@ Aes128::Aes128(std::span<const std::uint8_t, kAes128KeyBytes> key) {
     round_keys_[i] = key[i];
   }
   u8 rcon = 0x01;
-  for (std::size_t i = 4; i < 4 * (kRounds + 1); ++i) {  // words w[i], 4 bytes each
+  constexpr std::size_t kWords = 4 * static_cast<std::size_t>(kRounds + 1);
+  for (std::size_t i = 4; i < kWords; ++i) {  // words w[i], 4 bytes each
     std::array<u8, 4> temp{round_keys_[4 * i - 4], round_keys_[4 * i - 3], round_keys_[4 * i - 2],
                            round_keys_[4 * i - 1]};
     if (i % 4 == 0) {  // SubWord(RotWord(temp)) ^ Rcon[i / 4], the four S-boxes at once

@@ -68,8 +68,13 @@ struct Message {
 inline constexpr std::size_t kMaxSignals = 16;
 
 /// Physical value -> raw step count; round half away from zero. Contract: |x| < 2^62.
+/// The fraction is taken apart from the integer part (both exact), not as trunc(x + 0.5),
+/// which rounds 0.49999999999999994 up and odd integers above 2^52 one step too far.
 [[nodiscard]] constexpr std::int64_t round_to_int(double x) {
-  return x < 0.0 ? -static_cast<std::int64_t>(-x + 0.5) : static_cast<std::int64_t>(x + 0.5);
+  const double magnitude = x < 0.0 ? -x : x;
+  const auto whole = static_cast<std::int64_t>(magnitude);
+  const std::int64_t rounded = magnitude - static_cast<double>(whole) >= 0.5 ? whole + 1 : whole;
+  return x < 0.0 ? -rounded : rounded;
 }
 
 /// The raw values a signal's bits can hold (Float32: the bit patterns).

@@ -21,8 +21,12 @@ class CommandFilter {
     Real rate = R(0);   ///< d(alpha_f)/dt [unit of alpha per s]
   };
 
-  /// tau [s]: values <= 0 are taken as tau = dt (the fastest filter of the period).
-  explicit CommandFilter(Real time_constant_s = R(0.2)) : time_constant_s_(time_constant_s) {}
+  static constexpr Real kDefaultTimeConstantS = R(0.2);
+
+  /// tau [s]: values <= 0 are taken as tau = dt (the fastest filter of the period). (The
+  /// default through a constant: clang 14 refuses a consteval call in a default argument.)
+  explicit CommandFilter(Real time_constant_s = kDefaultTimeConstantS)
+      : time_constant_s_(time_constant_s) {}
 
   void set_time_constant(Real time_constant_s) { time_constant_s_ = time_constant_s; }
 
