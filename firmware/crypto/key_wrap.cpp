@@ -22,6 +22,24 @@ void xor_counter(Half& a, std::uint64_t t) {
   }
 }
 
+/// A | R, the cipher's input (RFC 3394 section 2.2.1).
+AesBlock join(const Half& a, const Half& r) {
+  AesBlock b{};
+  for (std::size_t k = 0; k < kKeyWrapBlockBytes; ++k) {
+    b[k] = a[k];
+    b[kKeyWrapBlockBytes + k] = r[k];
+  }
+  return b;
+}
+
+/// MSB64 and LSB64 of the cipher's output back into A and R.
+void split(const AesBlock& b, Half& a, Half& r) {
+  for (std::size_t k = 0; k < kKeyWrapBlockBytes; ++k) {
+    a[k] = b[k];
+    r[k] = b[kKeyWrapBlockBytes + k];
+  }
+}
+
 bool valid_blocks(std::size_t key_bytes) {
   return key_bytes % kKeyWrapBlockBytes == 0 && key_bytes >= 2 * kKeyWrapBlockBytes &&
          key_bytes <= kMaxKeyWrapBlocks * kKeyWrapBlockBytes;
@@ -44,16 +62,7 @@ KeyWrapStatus aes_key_wrap(const Aes128& kek, std::span<const std::uint8_t> key,
   }
   for (std::uint64_t j = 0; j <= 5; ++j) {
     for (std::size_t i = 0; i < n; ++i) {
-      AesBlock b{};
-      for (std::size_t k = 0; k < kKeyWrapBlockBytes; ++k) {
-        b[k] = a[k];
-        b[kKeyWrapBlockBytes + k] = r[i][k];
-      }
-      b = kek.encrypt(b);
-      for (std::size_t k = 0; k < kKeyWrapBlockBytes; ++k) {
-        a[k] = b[k];
-        r[i][k] = b[kKeyWrapBlockBytes + k];
-      }
+      split(kek.encrypt(join(a, r[i])), a, r[i]);
       xor_counter(a, n * j + i + 1);
     }
   }
@@ -88,16 +97,7 @@ KeyWrapStatus aes_key_unwrap(const Aes128& kek, std::span<const std::uint8_t> wr
   for (std::uint64_t j = 6; j-- > 0;) {
     for (std::size_t i = n; i-- > 0;) {
       xor_counter(a, n * j + i + 1);
-      AesBlock b{};
-      for (std::size_t k = 0; k < kKeyWrapBlockBytes; ++k) {
-        b[k] = a[k];
-        b[kKeyWrapBlockBytes + k] = r[i][k];
-      }
-      b = kek.decrypt(b);
-      for (std::size_t k = 0; k < kKeyWrapBlockBytes; ++k) {
-        a[k] = b[k];
-        r[i][k] = b[kKeyWrapBlockBytes + k];
-      }
+      split(kek.decrypt(join(a, r[i])), a, r[i]);
     }
   }
   const bool intact = equal_constant_time(a, kInitialValue);
