@@ -17,6 +17,11 @@ void MetricsAccumulator::add(const MissionTick& tick) {
   if (settle_s_ > 0.0 && (tick.track.beyond_end || tick.time_s < switched_at_s_ + settle_s_ - 1e-9))
     return;
   const auto& t = tick.autopilot.telemetry;
+  // The tick that finds the path complete ends the run and is flown no more: the truth's
+  // nearest point is then the path's end, which the vehicle has passed, and the distance
+  // to it is along the track (0.14 m on the spiral at 1.5 m/s), not across it.
+  if (t.complete)
+    return;
   const bool truth = source_ == ErrorSource::kTruth;
   const double ey = truth ? tick.track.cross_track_m : t.cross_track_m;
   const double ez = truth ? tick.track.depth_error_m : t.vertical_track_m;

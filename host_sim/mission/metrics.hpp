@@ -5,7 +5,8 @@
 // "Steady" is from a time on (the scenario's steady_from_s) and, when the scenario says so
 // (settle_after_switch_s > 0), away from the transients of the path's corners: a tick
 // counts only while the truth's nearest point is inside a segment (not at an end the vehicle
-// has overshot) and that long after the nearest segment last changed.
+// has overshot) and that long after the nearest segment last changed. The tick that finds
+// the path complete (its last) never counts: past the end there is no track to be across.
 //
 // kTruth (what a run is judged by): cross-track and depth from the plant's position against
 // the scenario's path (truth_track.hpp), speed as the surge through the water against the
