@@ -29,8 +29,11 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   c.guidance.position_filter_rps = tuned_guidance ? R(0.1) : R(0);
   // dz_d/dt steps where the closest point enters the helix (0 -> 0.095 m/s), and the diving
   // law's command filters differentiate the step twice: a one-tick stern-plane kick (570 deg
-  // without a fin limit under the paper's conditions). 0.05 m/s^2 ramps it in 2 s.
+  // without a fin limit under the paper's conditions). 0.05 m/s^2 ramps it in 2 s. The
+  // ramp's corners still step d2z_d/dt2 (a 2.6 rad stern command for one tick under the
+  // paper's conditions, 0.01 s): the low-pass (0.5 s) bounds the jerk at 0.1 m/s^3.
   c.guidance.depth_rate_slew_mps2 = tuned_guidance ? R(0.05) : R(0);
+  c.guidance.depth_rate_smoothing_s = tuned_guidance ? R(0.5) : R(0);
   if (preset == GainPreset::kPaper) {
     c.diving = control::DivingControllerConfig::paper();
     c.steering = control::SteeringControllerConfig::paper();

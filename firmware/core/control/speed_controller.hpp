@@ -38,8 +38,9 @@ struct SpeedControllerConfig {
   /// The paper's gains (Sec. 4: lambda_u = 1.2, k_u = 2.5, gamma_u = 1.8, W0 = 0) on the
   /// NPS AUV II: m_u = 6023 kg, thrust +-525.4 N (two propellers at +-2450 rpm).
   static SpeedControllerConfig paper();
-  /// The paper's gains with a ten times weaker leakage (lambda = 0.1 s): at equilibrium
-  /// the network then carries ~83 % of f_u instead of ~29 % (README).
+  /// Ours: the PID's proportional gain (k_u = 0.5), gamma_u = 0.1, lambda_u = 0.01: the
+  /// measured surge's noise moves the thrust a fifth as much, and at equilibrium the
+  /// network carries ~99.6 % of f_u instead of ~29 % (speed_controller.cpp).
   static SpeedControllerConfig tuned();
 };
 

@@ -35,7 +35,8 @@ GuidanceError validate(const GuidanceConfig& config) {
   if (config.adaptive_los && config.los.integral_enabled) {
     return GuidanceError::kTwoLaws;
   }
-  if (!m::is_finite(config.depth_rate_slew_mps2) || config.depth_rate_slew_mps2 < R(0)) {
+  if (!m::is_finite(config.depth_rate_slew_mps2) || config.depth_rate_slew_mps2 < R(0) ||
+      !m::is_finite(config.depth_rate_smoothing_s) || config.depth_rate_smoothing_s < R(0)) {
     return GuidanceError::kBadDepthRateSlew;
   }
   if (!m::is_finite(config.position_filter_rps) || config.position_filter_rps < R(0) ||
@@ -210,14 +211,25 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
   // Rate of the closest point along the path [m/s] and what follows from it.
   out.progress_rate_mps = q.progress_per_tangent * tangential_mps;
   out.depth_rate_desired_mps = q.depth_slope * out.progress_rate_mps;
-  if (config_.depth_rate_slew_mps2 > R(0)) {
+  if (config_.depth_rate_slew_mps2 > R(0) || config_.depth_rate_smoothing_s > R(0)) {
+    Real slewed = out.depth_rate_desired_mps;
+    Real smooth = slewed;  // the first tick starts both at the path's own rate
     if (depth_rate_started_) {
-      const Real step = config_.depth_rate_slew_mps2 * dt_s;
-      out.depth_rate_desired_mps =
-          m::clamp(out.depth_rate_desired_mps, depth_rate_mps_ - step, depth_rate_mps_ + step);
+      if (config_.depth_rate_slew_mps2 > R(0)) {
+        const Real step = config_.depth_rate_slew_mps2 * dt_s;
+        slewed = m::clamp(slewed, depth_rate_mps_ - step, depth_rate_mps_ + step);
+      }
+      smooth = slewed;
+      if (config_.depth_rate_smoothing_s > R(0)) {
+        // Backward Euler: stable for any dt.
+        const Real gain = dt_s / (config_.depth_rate_smoothing_s + dt_s);
+        smooth = depth_rate_smooth_mps_ + gain * (slewed - depth_rate_smooth_mps_);
+      }
     }
-    depth_rate_mps_ = out.depth_rate_desired_mps;
+    depth_rate_mps_ = slewed;
+    depth_rate_smooth_mps_ = smooth;
     depth_rate_started_ = true;
+    out.depth_rate_desired_mps = smooth;
   }
   out.path_turn_rate_rps = q.curvature_per_m * out.progress_rate_mps;
 

@@ -62,6 +62,12 @@ struct GuidanceConfig {
   /// the vehicle's closest point enters a sloped path (or a segment's slope changes) dz_d/dt
   /// steps, and the diving law's command filters differentiate that step twice.
   Real depth_rate_slew_mps2 = R(0);
+  /// Time constant [s] of a first-order low-pass after the slew, 0 = none. The slew alone
+  /// leaves d2z_d/dt2 a step where the ramp starts and ends, and the diving law's third
+  /// step acts on the third derivative: a one-tick stern kick of (slew / filter time
+  /// constant), 2.5 m/s^3 at 0.05 m/s^2 and 0.02 s. After the low-pass the jerk is at most
+  /// slew / depth_rate_smoothing_s.
+  Real depth_rate_smoothing_s = R(0);
 };
 
 enum class GuidanceError : std::uint8_t {
@@ -72,7 +78,7 @@ enum class GuidanceError : std::uint8_t {
   kBadAlosConfig,       ///< see validate(AdaptiveLosConfig)
   kTwoLaws,             ///< ILOS and ALOS both enabled
   kBadPositionFilter,   ///< position_filter_rps < 0 or position_filter_reset_m <= 0
-  kBadDepthRateSlew,    ///< depth_rate_slew_mps2 negative or not finite
+  kBadDepthRateSlew,    ///< depth_rate_slew_mps2 or depth_rate_smoothing_s < 0 or not finite
   kEmptyPath,
   kPathTooLong,     ///< more than kMaxPathSegments
   kBadPathSegment,  ///< a segment fails validate(PathSegment)
@@ -178,8 +184,9 @@ class Guidance {
   ComplementaryFilter east_filter_{};
   Real last_ground_north_mps_ = R(0);  ///< for the filter's trapezoid
   Real last_ground_east_mps_ = R(0);
-  bool position_filtered_ = false;  ///< the filters hold a position
-  Real depth_rate_mps_ = R(0);      ///< the depth rate reference of the last tick
+  bool position_filtered_ = false;     ///< the filters hold a position
+  Real depth_rate_mps_ = R(0);         ///< the slewed depth rate reference of the last tick
+  Real depth_rate_smooth_mps_ = R(0);  ///< the same after the low-pass
   bool depth_rate_started_ = false;
   HeadingReferenceModel reference_{};
   bool reference_started_ = false;
