@@ -5,6 +5,8 @@ add_library(auv_protocol STATIC
   crc32.cpp
   crc8.cpp
   e2e.cpp
+  isotp_receiver.cpp
+  isotp_sender.cpp
   rx_checker.cpp
   seal.cpp
   tx_sequencer.cpp

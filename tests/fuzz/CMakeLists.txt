@@ -23,6 +23,14 @@ target_compile_options(protocol_fuzz PRIVATE -g -fsanitize=fuzzer,address,undefi
   -fno-sanitize-recover=all)
 target_link_options(protocol_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 
+# isotp_fuzz: random frames into the ISO-TP receiver and the sender's flow-control input.
+add_executable(isotp_fuzz fuzz_isotp.cpp)
+target_link_libraries(isotp_fuzz PRIVATE auv_protocol)
+target_include_directories(isotp_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(isotp_fuzz PRIVATE -g -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=all)
+target_link_options(isotp_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
 # node_fuzz: random frames into the node's input side (commands, navigation, SYNC),
 # interleaved with ticks; checks its outputs.
 add_executable(node_fuzz fuzz_node.cpp)
