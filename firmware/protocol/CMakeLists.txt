@@ -3,10 +3,12 @@
 # but the C++ standard library (no firmware/core).
 add_library(auv_protocol STATIC
   crc32.cpp
+  crc32_ieee.cpp
   crc8.cpp
   e2e.cpp
   isotp_receiver.cpp
   isotp_sender.cpp
+  mission_wire.cpp
   rx_checker.cpp
   seal.cpp
   tx_sequencer.cpp
