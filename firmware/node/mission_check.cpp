@@ -1,0 +1,147 @@
+// The node's mission check.
+#include "firmware/node/mission_check.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+namespace auv::node {
+
+namespace g = core::guidance;
+using protocol::mission::DecodeResult;
+using protocol::mission::MissionResult;
+using protocol::mission::SegmentKind;
+using protocol::mission::WireMission;
+using protocol::mission::WireSegment;
+
+namespace {
+
+constexpr float kTwoPi = 6.28318530718f;
+
+float metres(std::int32_t cm) {
+  return static_cast<float>(cm) * 0.01f;
+}
+
+bool within(std::int64_t cm, float bound_m) {
+  const std::int64_t bound_cm = static_cast<std::int64_t>(bound_m * 100.0f);
+  return cm >= -bound_cm && cm <= bound_cm;
+}
+
+/// Every coordinate of the segment within the position bound; an arc with its extent.
+bool positions_carried(const WireSegment& s, float bound_m) {
+  if (s.kind == SegmentKind::kLine) {
+    return within(s.north0_cm, bound_m) && within(s.east0_cm, bound_m) &&
+           within(s.north1_cm, bound_m) && within(s.east1_cm, bound_m);
+  }
+  const std::int64_t r = s.radius_cm;
+  return within(std::int64_t{s.centre_north_cm} - r, bound_m) &&
+         within(std::int64_t{s.centre_north_cm} + r, bound_m) &&
+         within(std::int64_t{s.centre_east_cm} - r, bound_m) &&
+         within(std::int64_t{s.centre_east_cm} + r, bound_m);
+}
+
+float distance_m(const g::NedPoint& a, const g::NedPoint& b) {
+  const float dn = static_cast<float>(a.north_m - b.north_m);
+  const float de = static_cast<float>(a.east_m - b.east_m);
+  const float dd = static_cast<float>(a.down_m - b.down_m);
+  return std::sqrt(dn * dn + de * de + dd * dd);
+}
+
+bool depth_ok(float depth_m, float deepest_m, const MissionLimits& limits) {
+  return depth_m >= limits.min_depth_m && depth_m <= deepest_m;
+}
+
+}  // namespace
+
+MissionResult to_segment(const WireSegment& in, g::PathSegment& out) {
+  out = g::PathSegment{};
+  switch (in.kind) {
+    case SegmentKind::kLine:
+      out.kind = g::SegmentKind::kLine;
+      out.line.start = {metres(in.north0_cm), metres(in.east0_cm), metres(in.down0_cm)};
+      out.line.end = {metres(in.north1_cm), metres(in.east1_cm), metres(in.down1_cm)};
+      break;
+    case SegmentKind::kArcClockwise:
+    case SegmentKind::kArcCounterClockwise:
+      out.kind = g::SegmentKind::kArc;
+      out.arc.centre_north_m = metres(in.centre_north_cm);
+      out.arc.centre_east_m = metres(in.centre_east_cm);
+      out.arc.radius_m = static_cast<float>(in.radius_cm) * 0.01f;
+      out.arc.start_bearing_rad = static_cast<float>(in.start_bearing_urad) * 1e-6f;
+      out.arc.sweep_rad = static_cast<float>(in.sweep_urad) * 1e-6f;
+      out.arc.direction = in.kind == SegmentKind::kArcClockwise
+                              ? g::TurnDirection::kClockwise
+                              : g::TurnDirection::kCounterClockwise;
+      out.arc.start_depth_m = metres(in.start_down_cm);
+      out.arc.depth_change_per_turn_m = metres(in.down_per_turn_cm);
+      break;
+    default:
+      return MissionResult::kBadKind;
+  }
+  if (g::validate(out) != g::PathError::kOk || !(g::segment_length_m(out) >= 0.1f)) {
+    return MissionResult::kDegenerate;
+  }
+  return MissionResult::kOk;
+}
+
+DecodeResult check_mission(const WireMission& mission, const MissionLimits& limits) {
+  using protocol::mission::kNoIndex;
+  if (mission.count == 0) {
+    return {MissionResult::kNoSegments, kNoIndex};
+  }
+  if (mission.count > protocol::mission::kMaxSegments ||
+      mission.count > core::guidance::kMaxPathSegments) {
+    return {MissionResult::kTooManySegments, kNoIndex};
+  }
+  const float speed_mps = static_cast<float>(mission.speed_mmps) * 0.001f;
+  if (!(speed_mps >= limits.min_speed_mps && speed_mps <= limits.max_speed_mps)) {
+    return {MissionResult::kBadSpeed, kNoIndex};
+  }
+  const float mission_deepest_m = static_cast<float>(mission.max_depth_cm) * 0.01f;
+  const float deepest_m =
+      mission_deepest_m < limits.max_depth_m ? mission_deepest_m : limits.max_depth_m;
+
+  g::NedPoint last_end{};
+  for (std::size_t i = 0; i < mission.count; ++i) {
+    const auto index = static_cast<std::uint8_t>(i);
+    const WireSegment& s = mission.segments[i];
+    // Positions first: a coordinate beyond them may not even convert faithfully.
+    if (!positions_carried(s, limits.max_position_m)) {
+      return {MissionResult::kPositionOutOfRange, index};
+    }
+    g::PathSegment segment;
+    if (const MissionResult r = to_segment(s, segment); r != MissionResult::kOk) {
+      return {r, index};
+    }
+    const g::NedPoint start = g::segment_start(segment);
+    const g::NedPoint end = g::segment_end(segment);
+    if (i > 0 && !(distance_m(last_end, start) <= limits.join_tolerance_m)) {
+      return {MissionResult::kGap, index};
+    }
+    last_end = end;
+    const float length_m = static_cast<float>(g::segment_length_m(segment));
+    const float climb_m = std::fabs(static_cast<float>(end.down_m - start.down_m));
+    if (!(climb_m <= limits.max_slope * length_m)) {
+      return {MissionResult::kTooSteep, index};
+    }
+    if (segment.kind == g::SegmentKind::kArc) {
+      const float radius_m = static_cast<float>(segment.arc.radius_m);
+      if (!(radius_m >= limits.min_radius_m) ||
+          !(speed_mps <= limits.max_turn_rate_rps * radius_m)) {
+        return {MissionResult::kTooTight, index};
+      }
+      // A helix's depth per turn against the turn's length (the same slope, said per turn).
+      const float per_turn_m = std::fabs(static_cast<float>(segment.arc.depth_change_per_turn_m));
+      if (!(per_turn_m <= limits.max_slope * kTwoPi * radius_m)) {
+        return {MissionResult::kTooSteep, index};
+      }
+    }
+    // Depth is linear along every segment: its ends bound it.
+    if (!depth_ok(static_cast<float>(start.down_m), deepest_m, limits) ||
+        !depth_ok(static_cast<float>(end.down_m), deepest_m, limits)) {
+      return {MissionResult::kDepthOutOfRange, index};
+    }
+  }
+  return {MissionResult::kOk, kNoIndex};
+}
+
+}  // namespace auv::node

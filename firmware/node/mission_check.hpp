@@ -1,0 +1,65 @@
+// The node's check of an uploaded mission (protocol/mission_wire.hpp): whether the vehicle
+// can fly it, before it is stored. Every segment as the core's (lines, arcs, helices); then
+// the joins, the turns, the slopes, the depths, the positions and the speed against the
+// vehicle's limits. The first fault found is the answer, with the index of its segment.
+//
+// The limits (MissionLimits' defaults, NPS AUV II; docs/node.md "Missions"):
+// - turns: radius >= 20 m, the steady turning radius at 15 deg of rudder (41.2 m across,
+//   docs/vehicle-model.md), so that 5 deg are left for the current; and speed / radius <=
+//   0.09 rad/s, under the heading reference's 0.1 rad/s rate limit (autopilot_config.cpp);
+// - slopes: |dz/ds| <= tan 20 deg, the diving law's pitch command limit;
+// - depths: 0.3 m (a hull below the surface) to the shallower of the mission's own limit
+//   and the vehicle's 100 m;
+// - positions: within +-30 km of the mission's origin, which both cores carry (the fixed
+//   core's Q15.16 holds +-32,768 m); every coordinate of a segment, and an arc's extent;
+// - joins: each segment starts within 0.5 m (3-D) of where the one before ends.
+#pragma once
+
+#include <cstddef>
+
+#include "firmware/core/guidance/guidance.hpp"
+#include "firmware/core/guidance/path.hpp"
+#include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/protocol/mission_wire.hpp"
+
+namespace auv::node {
+
+struct MissionLimits {
+  float min_speed_mps = 0.5f;
+  float max_speed_mps = 2.5f;
+  float min_radius_m = 20.0f;
+  float max_turn_rate_rps = 0.09f;
+  float max_slope = 0.364f;  ///< tan(20 deg)
+  float min_depth_m = 0.3f;
+  float max_depth_m = 100.0f;
+  float join_tolerance_m = 0.5f;
+  float max_position_m = 30000.0f;
+};
+
+/// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or
+/// kBadKind.
+[[nodiscard]] protocol::mission::MissionResult to_segment(const protocol::mission::WireSegment& in,
+                                                          core::guidance::PathSegment& out);
+
+/// kOk when the vehicle can fly mission within limits; else the first fault and its segment.
+[[nodiscard]] protocol::mission::DecodeResult check_mission(
+    const protocol::mission::WireMission& mission, const MissionLimits& limits);
+
+/// The mission's segments into path (emptied first). false, path left empty, when a segment
+/// does not convert or does not fit; a mission that passed check_mission always converts.
+template <std::size_t kCapacity>
+[[nodiscard]] bool to_path(const protocol::mission::WireMission& mission,
+                           core::guidance::Path<kCapacity>& path) {
+  path.clear();
+  for (const protocol::mission::WireSegment& s : mission.active()) {
+    core::guidance::PathSegment segment;
+    if (to_segment(s, segment) != protocol::mission::MissionResult::kOk ||
+        path.add(segment) != core::guidance::PathError::kOk) {
+      path.clear();
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace auv::node

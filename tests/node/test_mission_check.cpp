@@ -1,0 +1,187 @@
+// The node's mission check: the paper's spiral and the lawnmower pass and convert to the
+// core's segments; each limit refuses just beyond it (and passes just within), naming the
+// segment at fault.
+#include <CppUTest/TestHarness.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/node/mission_check.hpp"
+
+using namespace auv::node;
+using namespace auv::protocol::mission;
+namespace g = auv::core::guidance;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::int32_t cm(double metres) {
+  return static_cast<std::int32_t>(std::lround(metres * 100.0));
+}
+
+WireSegment line(double n0, double e0, double d0, double n1, double e1, double d1) {
+  WireSegment s;
+  s.kind = SegmentKind::kLine;
+  s.north0_cm = cm(n0), s.east0_cm = cm(e0), s.down0_cm = cm(d0);
+  s.north1_cm = cm(n1), s.east1_cm = cm(e1), s.down1_cm = cm(d1);
+  return s;
+}
+
+WireSegment arc(double cn, double ce, double radius, double bearing_deg, double sweep_deg,
+                bool clockwise, double depth, double per_turn = 0.0) {
+  WireSegment s;
+  s.kind = clockwise ? SegmentKind::kArcClockwise : SegmentKind::kArcCounterClockwise;
+  s.centre_north_cm = cm(cn), s.centre_east_cm = cm(ce);
+  s.radius_cm = static_cast<std::uint32_t>(cm(radius));
+  s.start_bearing_urad = static_cast<std::int32_t>(std::lround(bearing_deg * kPi / 180.0 * 1e6));
+  s.sweep_urad = static_cast<std::uint32_t>(std::lround(sweep_deg * kPi / 180.0 * 1e6));
+  s.start_down_cm = cm(depth);
+  s.down_per_turn_cm = cm(per_turn);
+  return s;
+}
+
+WireMission mission_of(std::initializer_list<WireSegment> segments, double speed_mps = 1.8,
+                       double max_depth_m = 50.0) {
+  WireMission m;
+  m.id = 7;
+  m.speed_mmps = static_cast<std::uint16_t>(std::lround(speed_mps * 1000.0));
+  m.max_depth_cm = static_cast<std::uint16_t>(cm(max_depth_m));
+  for (const WireSegment& s : segments) {
+    m.segments[m.count++] = s;
+  }
+  return m;
+}
+
+/// The paper's spiral: helix about the origin, R = 30 m, three turns, 10 m per turn.
+WireMission paper_spiral() {
+  const g::HelixSpec h = g::paper_spiral_spec();
+  const double bearing_deg = double(h.start_bearing_rad) * 180.0 / kPi;
+  return mission_of(
+      {arc(double(h.centre_north_m), double(h.centre_east_m), double(h.radius_m), bearing_deg,
+           double(h.turns) * 360.0, h.direction == g::TurnDirection::kClockwise,
+           double(h.start_depth_m), double(h.depth_change_per_turn_m))});
+}
+
+/// The lawnmower scenario: three 150 m legs joined by 25 m half circles at 10 m.
+WireMission lawnmower() {
+  return mission_of({line(0, 0, 10, 150, 0, 10), arc(150, 25, 25, 270, 180, true, 10),
+                     line(150, 50, 10, 0, 50, 10), arc(0, 75, 25, 270, 180, false, 10),
+                     line(0, 100, 10, 150, 100, 10)});
+}
+
+void check_refused(const WireMission& m, MissionResult expected, std::uint8_t index,
+                   const MissionLimits& limits = MissionLimits{}) {
+  const DecodeResult r = check_mission(m, limits);
+  STRCMP_EQUAL(std::string(to_string(expected)).c_str(), std::string(to_string(r.result)).c_str());
+  LONGS_EQUAL(index, r.index);
+}
+
+}  // namespace
+
+TEST_GROUP(MissionCheck){};
+
+TEST(MissionCheck, ThePaperSpiralPassesAndConvertsToTheCoresHelix) {
+  const WireMission m = paper_spiral();
+  CHECK(check_mission(m, MissionLimits{}).result == MissionResult::kOk);
+  g::Path<g::kMaxPathSegments> path;
+  CHECK(to_path(m, path));
+  LONGS_EQUAL(1, path.size());
+  const g::PathSegment expected = g::make_paper_spiral().segment;
+  const g::PathSegment& got = path.segments()[0];
+  DOUBLES_EQUAL(double(expected.arc.radius_m), double(got.arc.radius_m), 1e-4);
+  DOUBLES_EQUAL(double(expected.arc.sweep_rad), double(got.arc.sweep_rad), 1e-5);
+  DOUBLES_EQUAL(double(expected.arc.start_bearing_rad), double(got.arc.start_bearing_rad), 1e-5);
+  DOUBLES_EQUAL(double(expected.arc.depth_change_per_turn_m),
+                double(got.arc.depth_change_per_turn_m), 1e-4);
+}
+
+TEST(MissionCheck, TheLawnmowerPasses) {
+  const WireMission m = lawnmower();
+  const DecodeResult r = check_mission(m, MissionLimits{});
+  STRCMP_EQUAL("ok", std::string(to_string(r.result)).c_str());
+  g::Path<g::kMaxPathSegments> path;
+  CHECK(to_path(m, path));
+  LONGS_EQUAL(5, path.size());
+}
+
+TEST(MissionCheck, SegmentsMustJoinWithinHalfAMetre) {
+  CHECK(check_mission(mission_of({line(0, 0, 10, 100, 0, 10), line(100.4, 0, 10, 200, 0, 10)}),
+                      MissionLimits{})
+            .result == MissionResult::kOk);
+  check_refused(mission_of({line(0, 0, 10, 100, 0, 10), line(100.6, 0, 10, 200, 0, 10)}),
+                MissionResult::kGap, 1);
+  // In depth too: 3-D.
+  check_refused(mission_of({line(0, 0, 10, 100, 0, 10), line(100, 0, 10.6, 200, 0, 10.6)}),
+                MissionResult::kGap, 1);
+}
+
+TEST(MissionCheck, TurnsTighterThanTheVehicleAreRefused) {
+  CHECK(check_mission(mission_of({arc(0, 0, 20, 0, 90, true, 10)}, 1.8), MissionLimits{}).result ==
+        MissionResult::kOk);
+  check_refused(mission_of({arc(0, 0, 19.9, 0, 90, true, 10)}, 1.8), MissionResult::kTooTight, 0);
+  // 25 m at 2.3 m/s is 0.092 rad/s.
+  check_refused(mission_of({line(0, -10, 10, 0, 0, 10), arc(-25, 0, 25, 0, 90, true, 10)}, 2.3),
+                MissionResult::kTooTight, 1);
+}
+
+TEST(MissionCheck, SlopesSteeperThanTheVehicleHoldsAreRefused) {
+  // tan(20 deg) = 0.364: 36 m down over 100 m passes, 37 m does not.
+  CHECK(check_mission(mission_of({line(0, 0, 5, 100, 0, 41)}, 1.8, 100), MissionLimits{}).result ==
+        MissionResult::kOk);
+  check_refused(mission_of({line(0, 0, 5, 100, 0, 42)}, 1.8, 100), MissionResult::kTooSteep, 0);
+  // A helix of 30 m radius: 2 pi 30 tan(20 deg) = 68.6 m per turn at most.
+  check_refused(mission_of({arc(0, 0, 30, 0, 90, true, 5, 70)}, 1.8, 100), MissionResult::kTooSteep,
+                0);
+}
+
+TEST(MissionCheck, DepthsOutsideTheLimitsAreRefused) {
+  check_refused(mission_of({line(0, 0, 0.2, 100, 0, 1)}), MissionResult::kDepthOutOfRange, 0);
+  // Deeper than the mission's own limit (50 m here), and than the vehicle's 100 m.
+  check_refused(mission_of({line(0, 0, 45, 100, 0, 51)}), MissionResult::kDepthOutOfRange, 0);
+  check_refused(mission_of({line(0, 0, 95, 100, 0, 101)}, 1.8, 200),
+                MissionResult::kDepthOutOfRange, 0);
+  // A helix that ends too deep: 3 turns of 10 m from 25 m is 55 m.
+  check_refused(mission_of({arc(0, 0, 30, 0, 1080, true, 25, 10)}), MissionResult::kDepthOutOfRange,
+                0);
+}
+
+TEST(MissionCheck, PositionsBeyondWhatBothCoresCarryAreRefused) {
+  CHECK(check_mission(mission_of({line(29900, 0, 10, 30000, 0, 10)}), MissionLimits{}).result ==
+        MissionResult::kOk);
+  check_refused(mission_of({line(29950, 0, 10, 30000.01, 0, 10)}),
+                MissionResult::kPositionOutOfRange, 0);
+  // An arc whose centre is inside but whose circle reaches beyond.
+  check_refused(mission_of({arc(0, 29990, 30, 0, 90, true, 10)}),
+                MissionResult::kPositionOutOfRange, 0);
+}
+
+TEST(MissionCheck, SpeedsBeyondTheVehicleAreRefused) {
+  check_refused(mission_of({line(0, 0, 10, 100, 0, 10)}, 0.4), MissionResult::kBadSpeed, kNoIndex);
+  check_refused(mission_of({line(0, 0, 10, 100, 0, 10)}, 2.6), MissionResult::kBadSpeed, kNoIndex);
+}
+
+TEST(MissionCheck, SegmentsOfNoLengthAreRefused) {
+  check_refused(mission_of({line(0, 0, 10, 100, 0, 10), line(100, 0, 10, 100, 0, 12)}),
+                MissionResult::kDegenerate, 1);
+  check_refused(mission_of({arc(0, 0, 30, 0, 0, true, 10)}), MissionResult::kDegenerate, 0);
+  check_refused(mission_of({arc(0, 0, 0, 0, 90, true, 10)}), MissionResult::kDegenerate, 0);
+}
+
+TEST(MissionCheck, CountsBeyondTheStoreAreRefused) {
+  WireMission none = lawnmower();
+  none.count = 0;
+  check_refused(none, MissionResult::kNoSegments, kNoIndex);
+  WireMission many = lawnmower();
+  many.count = static_cast<std::uint8_t>(g::kMaxPathSegments + 1);
+  check_refused(many, MissionResult::kTooManySegments, kNoIndex);
+}
+
+TEST(MissionCheck, TheFirstFaultIsTheAnswer) {
+  // Segment 1 does not join and segment 2 is too tight: the gap is reported.
+  check_refused(mission_of({line(0, 0, 10, 100, 0, 10), line(101, 0, 10, 200, 0, 10),
+                            arc(200, 10, 10, 270, 90, true, 10)}),
+                MissionResult::kGap, 1);
+}
