@@ -26,6 +26,7 @@ int rank(FrameKind kind) {
     case FrameKind::kRejected:
     case FrameKind::kHeld:
     case FrameKind::kIgnored:
+    case FrameKind::kMission:
       break;
   }
   return 0;
@@ -34,7 +35,7 @@ int rank(FrameKind kind) {
 }  // namespace
 
 Node::Node(hal::CanBus& bus, hal::Clock& clock)
-    : bus_(bus), clock_(clock), sender_(bus), actuators_(sender_) {}
+    : bus_(bus), clock_(clock), sender_(bus), actuators_(sender_), mission_link_(bus) {}
 
 BootResult Node::boot(const NodeConfig& config) {
   if (mode_ != NodeMode::Boot) {
@@ -73,6 +74,12 @@ bool Node::apply_configuration(const NodeParameters& next) {
 }
 
 Handled Node::handle(const p::CanFrame& frame) {
+  // The mission transfer's frames carry ISO-TP's PCI in byte 0, not the E2E header.
+  const MissionGate gate = mode_ == NodeMode::Idle ? MissionGate::kOpen : MissionGate::kClosed;
+  if (mission_link_.on_frame(frame, clock_.now_us(), gate)) {
+    take_mission();
+    return {FrameKind::kMission, 0};
+  }
   const p::RxStatus status = checker_.check(frame);
   if (status == p::RxStatus::kPending) {
     return {FrameKind::kHeld, 0};
@@ -191,11 +198,17 @@ void Node::on_param(const p::CmdParam& m, std::uint8_t counter) {
   ack(result, CommandKind::Param, counter, m.param_id, parameter_value(params_, m.param_id));
 }
 
-bool Node::store_uploaded_path(std::span<const core::guidance::PathSegment> segments) {
-  if (mode_ != NodeMode::Idle) {
-    return false;
+void Node::take_mission() {
+  if (!mission_link_.mission_changed()) {
+    return;
   }
-  const bool stored = paths_.store_upload(segments);
+  mission_link_.clear_mission_changed();
+  // The link stores only in IDLE and only what converts (mission_check.hpp).
+  const bool stored = paths_.store_upload(mission_link_.mission());
+  reselect_upload(stored);
+}
+
+void Node::reselect_upload(bool stored) {
   if (path_id_ == path_id::kUploaded) {
     // The selected path changed under the autopilot: select it again (or lose it).
     path_id_ = path_id::kNone;
@@ -204,6 +217,14 @@ bool Node::store_uploaded_path(std::span<const core::guidance::PathSegment> segm
       path_id_ = path_id::kUploaded;
     }
   }
+}
+
+bool Node::store_uploaded_path(std::span<const core::guidance::PathSegment> segments) {
+  if (mode_ != NodeMode::Idle) {
+    return false;
+  }
+  const bool stored = paths_.store_upload(segments);
+  reselect_upload(stored);
   return stored;
 }
 
@@ -228,6 +249,7 @@ core::ActuatorCommand Node::run_tick(const hal::NavReading& reading, NavHealth h
 }
 
 void Node::tick(const TickTime& time) {
+  mission_link_.service(clock_.now_us());  // its timeouts, and what the bus could not take
   const hal::NavReading reading = navigation_.take();
   const NavStatus nav =
       watchdog_.update(time.node_time_us, reading.complete(), reading.sample.valid);

@@ -38,6 +38,7 @@
 #include "firmware/node/can_navigation_input.hpp"
 #include "firmware/node/cycle_stats.hpp"
 #include "firmware/node/frame_sender.hpp"
+#include "firmware/node/mission_link.hpp"
 #include "firmware/node/mission_monitor.hpp"
 #include "firmware/node/nav_watchdog.hpp"
 #include "firmware/node/node_parameters.hpp"
@@ -51,11 +52,12 @@
 namespace auv::node {
 
 /// What the node listens to: commands and CMD_SEAL 0x040..0x043, SYNC, the NAV block and
-/// NAV_SEAL 0x110..0x117.
-inline constexpr std::array<hal::CanFilter, 3> kNodeFilters{{
+/// NAV_SEAL 0x110..0x117, and the mission transfer's two ids 0x600 and 0x608.
+inline constexpr std::array<hal::CanFilter, 4> kNodeFilters{{
     {0x040, 0x7FC},
     {0x080, 0x7FF},
     {0x110, 0x7F8},
+    {0x600, 0x7F7},
 }};
 
 struct NodeConfig {
@@ -88,6 +90,7 @@ enum class FrameKind : std::uint8_t {
   kCommand,     ///< CMD_MODE / CMD_PATH / CMD_PARAM, executed and answered
   kSync,        ///< SYNC (after its group's NAV parts): in lockstep, run the tick now
   kIgnored,     ///< good frames that are not for the node
+  kMission,     ///< a frame of the mission transfer (mission_link.hpp)
 };
 
 struct Handled {
@@ -128,6 +131,9 @@ class Node {
   /// IDLE; false when refused (mode, size, invalid segment).
   [[nodiscard]] bool store_uploaded_path(std::span<const core::guidance::PathSegment> segments);
 
+  /// The mission transfer (mission_link.hpp): its stored mission and counters.
+  [[nodiscard]] const MissionLink& mission_link() const { return mission_link_; }
+
   [[nodiscard]] protocol::NodeMode mode() const { return mode_; }
   [[nodiscard]] const NodeParameters& parameters() const { return params_; }
   [[nodiscard]] std::uint8_t path() const { return path_id_; }
@@ -155,6 +161,9 @@ class Node {
            std::uint8_t argument, float value);
   /// Applies parameters (and re-selects the path); on refusal nothing changes.
   [[nodiscard]] bool apply_configuration(const NodeParameters& p);
+  /// A mission the link stored becomes the upload slot's path (and stays selected if it was).
+  void take_mission();
+  void reselect_upload(bool stored);
   [[nodiscard]] core::ActuatorCommand run_tick(const hal::NavReading& reading, NavHealth health,
                                                hal::Micros node_time_us);
   /// The monitors on this tick; a trip moves the node to ABORT.
@@ -178,6 +187,7 @@ class Node {
   core::Autopilot autopilot_{};
   core::CommandShaper output_stage_{};  ///< slews RUN outputs from whatever was sent before
   PathStore paths_{};
+  MissionLink mission_link_;
   NodeParameters params_{};
   std::uint8_t path_id_ = path_id::kNone;
   protocol::NodeMode mode_ = protocol::NodeMode::Boot;

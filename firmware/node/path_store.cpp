@@ -1,6 +1,8 @@
 // Built-in paths and the upload slot.
 #include "firmware/node/path_store.hpp"
 
+#include "firmware/node/mission_check.hpp"
+
 #include "firmware/core/guidance/paper_mission.hpp"
 
 namespace auv::node {
@@ -57,6 +59,10 @@ bool PathStore::store_upload(std::span<const g::PathSegment> segments) {
     }
   }
   return true;
+}
+
+bool PathStore::store_upload(const protocol::mission::WireMission& mission) {
+  return to_path(mission, upload_);
 }
 
 std::uint8_t builtin_path_id(std::span<const g::PathSegment> segments) {

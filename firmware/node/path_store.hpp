@@ -1,11 +1,11 @@
 // The paths a node can fly, by CMD_PATH id. The firmware has no file system, so its paths
-// are built in; one more slot takes a path that the in-process bench loads directly (there
-// is no path upload message yet).
+// are built in; one more slot takes the mission uploaded over the bus (mission_link.hpp),
+// or a path that the in-process bench loads directly.
 //
 // | id  | path                                                        |
 // |-----|-------------------------------------------------------------|
 // | 1   | paper-spiral: the paper's 3-turn helix (guidance/paper_mission.hpp) |
-// | 255 | uploaded: whatever store_upload() put there (empty until then) |
+// | 255 | uploaded: the last mission stored, or what the bench put there (empty until then) |
 #pragma once
 
 #include <cstdint>
@@ -14,6 +14,7 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/protocol/mission_wire.hpp"
 
 namespace auv::node {
 
@@ -37,6 +38,10 @@ class PathStore {
   /// Replaces the upload slot. false (the slot emptied): more than kMaxPathSegments, or a
   /// segment that does not validate.
   [[nodiscard]] bool store_upload(std::span<const core::guidance::PathSegment> segments);
+
+  /// Replaces the upload slot with a mission's segments (mission_check.hpp converts them).
+  /// false (the slot emptied): a segment that does not convert, or too many.
+  [[nodiscard]] bool store_upload(const protocol::mission::WireMission& mission);
 
  private:
   core::guidance::Path<1> paper_spiral_{};

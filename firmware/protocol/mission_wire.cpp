@@ -135,6 +135,8 @@ std::string_view to_string(MissionResult result) {
       return "segment of no length";
     case MissionResult::kNoMission:
       return "no mission stored";
+    case MissionResult::kBusy:
+      return "the node takes missions in IDLE only";
   }
   return "invalid result";
 }

@@ -111,6 +111,7 @@ enum class MissionResult : std::uint8_t {
   kPositionOutOfRange = 25,  ///< beyond what the wire and both cores carry
   kDegenerate = 26,          ///< a line of no horizontal length, an arc of no radius or sweep
   kNoMission = 30,           ///< read-back with nothing stored
+  kBusy = 31,                ///< not in IDLE: a mission in flight is not replaced by an upload
 };
 
 [[nodiscard]] std::string_view to_string(MissionResult result);

@@ -1,0 +1,183 @@
+// The node's end of the mission transfer.
+#include "firmware/node/mission_link.hpp"
+
+#include <array>
+
+namespace auv::node {
+
+namespace m = protocol::mission;
+namespace isotp = protocol::isotp;
+
+namespace {
+
+std::uint64_t micros(hal::Micros now_us) {
+  return now_us > 0 ? static_cast<std::uint64_t>(now_us) : 0u;
+}
+
+}  // namespace
+
+MissionLink::MissionLink(hal::CanBus& bus) : bus_(bus) {
+  isotp::ReceiverConfig rc;
+  rc.rx_id = kMissionRxId;
+  rc.tx_id = kMissionTxId;
+  // All consecutive frames after one flow control, 1 ms apart: a node polling its socket
+  // every millisecond keeps up, and a 64-segment mission takes 0.27 s.
+  rc.block_size = 0;
+  rc.st_min_raw = 0x01;
+  isotp::SenderConfig sc;
+  sc.tx_id = kMissionTxId;
+  sc.rx_id = kMissionRxId;
+  // Both configurations are constants that configure() accepts (tests/node).
+  (void)rx_.configure(rc);
+  (void)tx_.configure(sc);
+}
+
+void MissionLink::send(const protocol::CanFrame& frame) {
+  if (!queue_.empty() || bus_.send(frame) == hal::IoStatus::kLater) {
+    if (!queue_.push(frame)) {
+      ++counters_.frames_dropped;
+    }
+  }
+}
+
+bool MissionLink::on_frame(const protocol::CanFrame& frame, hal::Micros now_us, MissionGate gate) {
+  if (frame.id == kMissionTxId) {
+    return true;  // our own id: another sender on it is a stranger's, and not ours to use
+  }
+  if (frame.id != kMissionRxId) {
+    return false;
+  }
+  const std::uint64_t now = micros(now_us);
+  // The same id carries the operator's data frames and its flow control for our answers.
+  if (isotp::frame_type(frame) == isotp::FrameType::kFlowControl) {
+    tx_.on_frame(frame, now);
+    service(now_us);
+    return true;
+  }
+  const isotp::RxResult r = rx_.on_frame(frame, now);
+  if (r.send_flow_control) {
+    send(r.flow_control);
+  }
+  if (r.interrupted) {
+    ++counters_.transfers_dropped;
+  }
+  switch (r.outcome) {
+    case isotp::RxOutcome::kComplete:
+      ++counters_.messages;
+      on_message(rx_.message(), now_us, gate);
+      break;
+    case isotp::RxOutcome::kIgnored:
+      ++counters_.frames_ignored;
+      break;
+    case isotp::RxOutcome::kSequenceError:
+    case isotp::RxOutcome::kOverflow:
+    case isotp::RxOutcome::kTimeout:
+      ++counters_.transfers_dropped;
+      break;
+    case isotp::RxOutcome::kNotForUs:
+    case isotp::RxOutcome::kInProgress:
+      break;
+  }
+  service(now_us);
+  return true;
+}
+
+void MissionLink::service(hal::Micros now_us) {
+  const std::uint64_t now = micros(now_us);
+  if (rx_.poll(now) == isotp::RxOutcome::kTimeout) {
+    ++counters_.transfers_dropped;
+  }
+  protocol::CanFrame frame;
+  while (!queue_.empty()) {
+    if (bus_.send(queue_.front()) == hal::IoStatus::kLater) {
+      return;
+    }
+    (void)queue_.pop(frame);
+  }
+  for (int sent = 0; sent < 64; ++sent) {  // bounded: one call never runs a whole transfer
+    const isotp::TxStep step = tx_.next(now, frame);
+    if (step == isotp::TxStep::kFrame) {
+      send(frame);
+      if (!queue_.empty()) {
+        return;
+      }
+      continue;
+    }
+    if (step == isotp::TxStep::kFailed) {
+      ++counters_.answers_failed;
+    }
+    return;
+  }
+}
+
+m::DecodeResult MissionLink::store(const m::WireMission& mission) {
+  const m::DecodeResult check = check_mission(mission, limits_);
+  counters_.last_result = check.result;
+  counters_.last_index = check.index;
+  if (check.result != m::MissionResult::kOk) {
+    ++counters_.missions_refused;
+    return check;
+  }
+  stored_ = mission;
+  changed_ = true;
+  ++counters_.missions_stored;
+  return check;
+}
+
+void MissionLink::on_message(std::span<const std::uint8_t> bytes, hal::Micros now_us,
+                             MissionGate gate) {
+  if (bytes.size() == 1 && bytes[0] == m::kServiceReadBack) {
+    if (!has_mission()) {
+      answer_ack(m::MissionResult::kNoMission, m::kNoIndex, 0, now_us);
+      return;
+    }
+    std::array<std::uint8_t, m::kMaxMissionBytes> data{};
+    const std::size_t n = m::encode(stored_, data, m::kServiceData);
+    answer(std::span<const std::uint8_t>(data.data(), n), now_us);
+    return;
+  }
+  m::WireMission mission;
+  m::DecodeResult result = m::decode(bytes, mission);
+  const std::uint16_t id = result.result == m::MissionResult::kOk ? mission.id : 0;
+  if (result.result == m::MissionResult::kOk) {
+    if (gate == MissionGate::kClosed) {
+      result = {m::MissionResult::kBusy, m::kNoIndex};
+      ++counters_.missions_refused;
+      counters_.last_result = result.result;
+      counters_.last_index = result.index;
+    } else {
+      result = store(mission);
+    }
+  } else {
+    ++counters_.missions_refused;
+    counters_.last_result = result.result;
+    counters_.last_index = result.index;
+  }
+  answer_ack(result.result, result.index, id, now_us);
+}
+
+void MissionLink::answer_ack(m::MissionResult result, std::uint8_t index, std::uint16_t id,
+                             hal::Micros now_us) {
+  m::Ack ack;
+  ack.result = result;
+  ack.index = index;
+  ack.id = id;
+  if (has_mission()) {
+    ack.count = stored_.count;
+    ack.crc = m::crc_of(stored_);
+  }
+  const auto bytes = m::encode_ack(ack);
+  answer(bytes, now_us);
+}
+
+void MissionLink::answer(std::span<const std::uint8_t> bytes, hal::Micros now_us) {
+  if (tx_.busy()) {
+    ++counters_.answers_failed;  // the last answer is still going out; the new one is lost
+    return;
+  }
+  if (tx_.start(bytes, micros(now_us)) != isotp::TxError::kNone) {
+    ++counters_.answers_failed;
+  }
+}
+
+}  // namespace auv::node

@@ -1,0 +1,87 @@
+// The node's end of the mission transfer (docs/protocol.md, "Missions"): ISO-TP on its own
+// two ids, below all control traffic; the messages of protocol/mission_wire.hpp. An upload
+// is decoded, checked (mission_check.hpp) and, in IDLE, stored: the answer is an ack with
+// the CRC-32 of the stored mission's encoding, re-encoded from what was stored, or the
+// reason it was refused. A refused upload leaves the stored mission as it was. A read-back
+// request is answered with the stored mission (or an ack saying there is none).
+//
+// The frames of the transfer bypass the E2E header (the PCI is byte 0); the message's own
+// CRC-32 protects it. Frames are sent as the bus takes them: what it refuses for a full
+// queue waits in a small queue of the link's own for the next service().
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "firmware/node/mission_check.hpp"
+#include "firmware/protocol/isotp_receiver.hpp"
+#include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/mission_wire.hpp"
+#include "hal/can_bus.hpp"
+#include "hal/frame_queue.hpp"
+
+namespace auv::node {
+
+/// Operator to node, and node to operator (flow control both ways on the other id).
+inline constexpr std::uint32_t kMissionRxId = 0x600;
+inline constexpr std::uint32_t kMissionTxId = 0x608;
+
+struct MissionLinkCounters {
+  std::uint32_t messages = 0;  ///< ISO-TP messages received whole
+  std::uint32_t missions_stored = 0;
+  std::uint32_t missions_refused = 0;
+  std::uint32_t transfers_dropped = 0;  ///< sequence error, timeout, overflow, interrupted
+  std::uint32_t frames_ignored = 0;     ///< of the link's id but unusable (isotp_receiver.hpp)
+  std::uint32_t answers_failed = 0;     ///< answers whose transfer did not complete
+  std::uint32_t frames_dropped = 0;     ///< frames the bus refused with the queue full
+  protocol::mission::MissionResult last_result = protocol::mission::MissionResult::kOk;
+  std::uint8_t last_index = protocol::mission::kNoIndex;
+};
+
+/// Whether the node takes a new mission now (it does in IDLE only: a mission in flight is
+/// replaced only by an explicit switch, which is not there yet).
+enum class MissionGate : std::uint8_t { kOpen, kClosed };
+
+class MissionLink {
+ public:
+  explicit MissionLink(hal::CanBus& bus);
+
+  /// true when frame is the link's (on either of its ids), whatever became of it.
+  bool on_frame(const protocol::CanFrame& frame, hal::Micros now_us, MissionGate gate);
+
+  /// Timeouts, and the answer's frames as flow control and STmin allow. Call every tick
+  /// and after every frame of the link.
+  void service(hal::Micros now_us);
+
+  [[nodiscard]] bool has_mission() const { return stored_.count > 0; }
+  [[nodiscard]] const protocol::mission::WireMission& mission() const { return stored_; }
+  [[nodiscard]] const MissionLinkCounters& counters() const { return counters_; }
+  [[nodiscard]] const MissionLimits& limits() const { return limits_; }
+
+  /// Stores mission as an upload would (the checks included), without the bus: the bench's
+  /// and the tests' way in. The answer an upload would have had.
+  [[nodiscard]] protocol::mission::DecodeResult store(
+      const protocol::mission::WireMission& mission);
+
+  /// Set after every stored mission; the node clears it once it has taken the mission.
+  [[nodiscard]] bool mission_changed() const { return changed_; }
+  void clear_mission_changed() { changed_ = false; }
+
+ private:
+  void on_message(std::span<const std::uint8_t> bytes, hal::Micros now_us, MissionGate gate);
+  void answer(std::span<const std::uint8_t> bytes, hal::Micros now_us);
+  void answer_ack(protocol::mission::MissionResult result, std::uint8_t index, std::uint16_t id,
+                  hal::Micros now_us);
+  void send(const protocol::CanFrame& frame);
+
+  hal::CanBus& bus_;
+  protocol::isotp::Receiver<protocol::mission::kMaxMissionBytes> rx_{};
+  protocol::isotp::Sender<protocol::mission::kMaxMissionBytes> tx_{};
+  hal::FrameQueue<4> queue_{};
+  protocol::mission::WireMission stored_{};
+  MissionLimits limits_{};
+  MissionLinkCounters counters_{};
+  bool changed_ = false;
+};
+
+}  // namespace auv::node

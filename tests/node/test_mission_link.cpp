@@ -1,0 +1,267 @@
+// The node's mission transfer, end to end on the loopback bus: an operator (ISO-TP sender
+// and receiver of its own) uploads the lawnmower; the ack carries the CRC of the upload, the
+// read-back is the upload's bytes, and CMD_PATH 255 flies it. Bad uploads (CRC, gap, too
+// many segments, a transfer interrupted by another, one in RUN) are refused with their
+// reason and leave the stored mission as it was.
+#include <CppUTest/TestHarness.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "firmware/node/mission_link.hpp"
+#include "firmware/protocol/crc32_ieee.hpp"
+#include "firmware/protocol/isotp_receiver.hpp"
+#include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/mission_wire.hpp"
+#include "tests/node/node_bench.hpp"
+
+using namespace auv::node;
+using namespace auv::node::test;
+namespace m = auv::protocol::mission;
+namespace isotp = auv::protocol::isotp;
+
+namespace {
+
+std::int32_t cm(double metres) {
+  return static_cast<std::int32_t>(std::lround(metres * 100.0));
+}
+
+m::WireSegment line(double n0, double e0, double n1, double e1, double depth) {
+  m::WireSegment s;
+  s.kind = m::SegmentKind::kLine;
+  s.north0_cm = cm(n0), s.east0_cm = cm(e0), s.down0_cm = cm(depth);
+  s.north1_cm = cm(n1), s.east1_cm = cm(e1), s.down1_cm = cm(depth);
+  return s;
+}
+
+m::WireSegment half_circle(double cn, double ce, bool clockwise, double depth) {
+  m::WireSegment s;
+  s.kind = clockwise ? m::SegmentKind::kArcClockwise : m::SegmentKind::kArcCounterClockwise;
+  s.centre_north_cm = cm(cn), s.centre_east_cm = cm(ce);
+  s.radius_cm = 2500;
+  s.start_bearing_urad = static_cast<std::int32_t>(std::lround(1.5 * 3.14159265358979 * 1e6));
+  s.sweep_urad = static_cast<std::uint32_t>(std::lround(3.14159265358979 * 1e6));
+  s.start_down_cm = cm(depth);
+  return s;
+}
+
+m::WireMission lawnmower(std::uint16_t id = 42) {
+  m::WireMission w;
+  w.id = id;
+  w.speed_mmps = 1800;
+  w.max_depth_cm = 5000;
+  for (const m::WireSegment& s :
+       {line(0, 0, 150, 0, 10), half_circle(150, 25, true, 10), line(150, 50, 0, 50, 10),
+        half_circle(0, 75, false, 10), line(0, 100, 150, 100, 10)}) {
+    w.segments[w.count++] = s;
+  }
+  return w;
+}
+
+std::vector<std::uint8_t> bytes_of(const m::WireMission& w) {
+  std::vector<std::uint8_t> b(m::kMaxMissionBytes);
+  b.resize(m::encode(w, b));
+  return b;
+}
+
+/// The operator's end: its own ISO-TP over the bench's bus.
+struct Operator {
+  NodeBench& bench;
+  isotp::Sender<m::kMaxMissionBytes> tx;
+  isotp::Receiver<m::kMaxMissionBytes> rx;
+
+  explicit Operator(NodeBench& b) : bench(b) {
+    isotp::SenderConfig sc;
+    sc.tx_id = kMissionRxId;
+    sc.rx_id = kMissionTxId;
+    isotp::ReceiverConfig rc;
+    rc.rx_id = kMissionTxId;
+    rc.tx_id = kMissionRxId;
+    CHECK(tx.configure(sc));
+    CHECK(rx.configure(rc));
+  }
+
+  /// Sends message and runs both ends, 100 us a step, until the node's answer is whole.
+  std::vector<std::uint8_t> exchange(const std::vector<std::uint8_t>& message) {
+    CHECK(tx.start(message, std::uint64_t(bench.clock.now_us())) == isotp::TxError::kNone);
+    return run();
+  }
+
+  std::vector<std::uint8_t> run() {
+    for (int step = 0; step < 100000; ++step) {
+      bench.clock.advance(100);
+      const auto now = std::uint64_t(bench.clock.now_us());
+      auv::protocol::CanFrame f;
+      while (tx.next(now, f) == isotp::TxStep::kFrame) {
+        bench.send_frame(f);
+      }
+      while (bench.bus.b().receive(f, 0) == auv::hal::IoStatus::kOk) {
+        (void)bench.node.handle(f);
+      }
+      while (bench.bus.a().receive(f, 0) == auv::hal::IoStatus::kOk) {
+        tx.on_frame(f, now);
+        const isotp::RxResult r = rx.on_frame(f, now);
+        if (r.send_flow_control) {
+          bench.send_frame(r.flow_control);
+        }
+        if (r.outcome == isotp::RxOutcome::kComplete) {
+          return {rx.message().begin(), rx.message().end()};
+        }
+      }
+    }
+    return {};
+  }
+
+  m::Ack upload(const std::vector<std::uint8_t>& message) {
+    m::Ack ack;
+    const auto answer = exchange(message);
+    CHECK(m::decode_ack(answer, ack));
+    return ack;
+  }
+};
+
+void check_result(m::MissionResult expected, const m::Ack& ack) {
+  STRCMP_EQUAL(std::string(m::to_string(expected)).c_str(),
+               std::string(m::to_string(ack.result)).c_str());
+}
+
+}  // namespace
+
+TEST_GROUP(MissionLink) {
+  NodeBench bench;
+  void setup() override {
+    bench.boot();
+  }
+};
+
+TEST(MissionLink, AnUploadedLawnmowerIsAckedWithItsCrcReadBackAndFlown) {
+  Operator op(bench);
+  const m::WireMission w = lawnmower();
+  const auto bytes = bytes_of(w);
+  const m::Ack ack = op.upload(bytes);
+  check_result(m::MissionResult::kOk, ack);
+  LONGS_EQUAL(42, ack.id);
+  LONGS_EQUAL(5, ack.count);
+  // The CRC of what the node stored, re-encoded, is the one the upload carried.
+  const std::uint32_t sent_crc =
+      std::uint32_t(bytes[bytes.size() - 4]) | std::uint32_t(bytes[bytes.size() - 3]) << 8 |
+      std::uint32_t(bytes[bytes.size() - 2]) << 16 | std::uint32_t(bytes[bytes.size() - 1]) << 24;
+  LONGS_EQUAL(sent_crc, ack.crc);
+  LONGS_EQUAL(1, bench.node.mission_link().counters().missions_stored);
+
+  const auto data = op.exchange({m::kServiceReadBack});
+  LONGS_EQUAL(bytes.size(), data.size());
+  LONGS_EQUAL(m::kServiceData, data[0]);
+  CHECK(std::vector<std::uint8_t>(data.begin() + 1, data.end() - 4) ==
+        std::vector<std::uint8_t>(bytes.begin() + 1, bytes.end() - 4));
+
+  auv::protocol::CmdPath path;
+  path.path_id = path_id::kUploaded;
+  const auv::protocol::CmdAck path_ack = bench.command(path);
+  CHECK(path_ack.result == auv::protocol::AckResult::Accepted);
+  LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+}
+
+TEST(MissionLink, ReadBackWithNothingStoredSaysSo) {
+  Operator op(bench);
+  m::Ack ack;
+  CHECK(m::decode_ack(op.exchange({m::kServiceReadBack}), ack));
+  check_result(m::MissionResult::kNoMission, ack);
+  LONGS_EQUAL(0, ack.count);
+  LONGS_EQUAL(0, ack.crc);
+}
+
+TEST(MissionLink, BadUploadsAreRefusedWithTheirReasonAndTheStoredMissionStays) {
+  Operator op(bench);
+  const m::Ack first = op.upload(bytes_of(lawnmower(1)));
+  check_result(m::MissionResult::kOk, first);
+
+  auto bad_crc = bytes_of(lawnmower(2));
+  bad_crc[20] ^= 0x01;
+  m::Ack ack = op.upload(bad_crc);
+  check_result(m::MissionResult::kBadCrc, ack);
+  LONGS_EQUAL(first.crc, ack.crc);  // still the first mission
+  LONGS_EQUAL(5, ack.count);
+
+  m::WireMission gap = lawnmower(3);
+  gap.segments[2].north0_cm += 100;  // 1 m from the end of the arc before it
+  ack = op.upload(bytes_of(gap));
+  check_result(m::MissionResult::kGap, ack);
+  LONGS_EQUAL(2, ack.index);
+  LONGS_EQUAL(3, ack.id);
+  LONGS_EQUAL(first.crc, ack.crc);
+
+  const auto truncated = bytes_of(lawnmower(4));
+  ack = op.upload(std::vector<std::uint8_t>(truncated.begin(), truncated.end() - 1));
+  check_result(m::MissionResult::kTruncated, ack);
+
+  m::WireMission many = lawnmower(5);
+  many.count = 33;  // more than the guidance holds (32)
+  for (std::size_t i = 5; i < 33; ++i) {
+    many.segments[i] = many.segments[4];
+  }
+  ack = op.upload(bytes_of(many));
+  check_result(m::MissionResult::kTooManySegments, ack);
+
+  LONGS_EQUAL(1, bench.node.mission_link().counters().missions_stored);
+  LONGS_EQUAL(4, bench.node.mission_link().counters().missions_refused);
+  const auto data = op.exchange({m::kServiceReadBack});
+  m::WireMission back;
+  CHECK(m::decode(data, back, m::kServiceData).result == m::MissionResult::kOk);
+  LONGS_EQUAL(1, back.id);
+}
+
+TEST(MissionLink, ANewTransferDropsTheOneInProgress) {
+  Operator op(bench);
+  const auto one = bytes_of(lawnmower(1));
+  const auto two = bytes_of(lawnmower(2));
+  // The first frame of `one`, then `two` whole: the node takes `two` only.
+  auv::protocol::CanFrame f;
+  CHECK(op.tx.start(one, std::uint64_t(bench.clock.now_us())) == isotp::TxError::kNone);
+  CHECK(op.tx.next(std::uint64_t(bench.clock.now_us()), f) == isotp::TxStep::kFrame);
+  bench.send_frame(f);
+  op.tx.reset();
+  const m::Ack ack = op.upload(two);
+  check_result(m::MissionResult::kOk, ack);
+  LONGS_EQUAL(2, ack.id);
+  LONGS_EQUAL(1, bench.node.mission_link().counters().transfers_dropped);
+  LONGS_EQUAL(1, bench.node.mission_link().counters().missions_stored);
+}
+
+TEST(MissionLink, NoUploadIsTakenInRun) {
+  Operator op(bench);
+  auv::protocol::CmdMode run;
+  run.mode = auv::protocol::ModeRequest::Run;
+  (void)bench.tick_with_nav();
+  CHECK(bench.command(run).result == auv::protocol::AckResult::Accepted);
+  CHECK(bench.node.mode() == auv::protocol::NodeMode::Run);
+  const m::Ack ack = op.upload(bytes_of(lawnmower()));
+  check_result(m::MissionResult::kBusy, ack);
+  CHECK_FALSE(bench.node.mission_link().has_mission());
+  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+}
+
+TEST(MissionLink, StrangersOnTheNodesOwnAnswerIdChangeNothing) {
+  Operator op(bench);
+  for (int i = 0; i < 100; ++i) {
+    auv::protocol::CanFrame f = isotp::padded_frame(kMissionTxId, static_cast<std::uint8_t>(i));
+    bench.send_frame(f);
+  }
+  bench.deliver();
+  const m::Ack ack = op.upload(bytes_of(lawnmower()));
+  check_result(m::MissionResult::kOk, ack);
+  LONGS_EQUAL(0, bench.node.mission_link().counters().transfers_dropped);
+}
+
+TEST(MissionLink, TheMissionIsStoredByTheNodeAsTheCoresPath) {
+  Operator op(bench);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  auv::protocol::CmdPath path;
+  path.path_id = path_id::kUploaded;
+  CHECK(bench.command(path).result == auv::protocol::AckResult::Accepted);
+  // A second upload while the upload slot is selected replaces the path and keeps it selected.
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower(9))));
+  LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+}
