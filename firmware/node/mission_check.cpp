@@ -83,27 +83,39 @@ MissionResult to_segment(const WireSegment& in, g::PathSegment& out) {
   return MissionResult::kOk;
 }
 
-DecodeResult check_mission(const WireMission& mission, const MissionLimits& limits) {
+namespace {
+
+/// A decoded mission seen as a view is.
+struct DecodedSource {
+  const WireMission& m;
+  [[nodiscard]] std::uint8_t count() const { return m.count; }
+  [[nodiscard]] std::uint16_t speed_mmps() const { return m.speed_mmps; }
+  [[nodiscard]] std::uint16_t max_depth_cm() const { return m.max_depth_cm; }
+  [[nodiscard]] WireSegment segment(std::size_t i) const { return m.segments[i]; }
+};
+
+template <class Mission>
+DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
   using protocol::mission::kNoIndex;
-  if (mission.count == 0) {
+  if (mission.count() == 0) {
     return {MissionResult::kNoSegments, kNoIndex};
   }
-  if (mission.count > protocol::mission::kMaxSegments ||
-      mission.count > core::guidance::kMaxPathSegments) {
+  if (mission.count() > protocol::mission::kMaxSegments ||
+      mission.count() > core::guidance::kMaxPathSegments) {
     return {MissionResult::kTooManySegments, kNoIndex};
   }
-  const float speed_mps = static_cast<float>(mission.speed_mmps) * 0.001f;
+  const float speed_mps = static_cast<float>(mission.speed_mmps()) * 0.001f;
   if (!(speed_mps >= limits.min_speed_mps && speed_mps <= limits.max_speed_mps)) {
     return {MissionResult::kBadSpeed, kNoIndex};
   }
-  const float mission_deepest_m = static_cast<float>(mission.max_depth_cm) * 0.01f;
+  const float mission_deepest_m = static_cast<float>(mission.max_depth_cm()) * 0.01f;
   const float deepest_m =
       mission_deepest_m < limits.max_depth_m ? mission_deepest_m : limits.max_depth_m;
 
   g::NedPoint last_end{};
-  for (std::size_t i = 0; i < mission.count; ++i) {
+  for (std::size_t i = 0; i < mission.count(); ++i) {
     const auto index = static_cast<std::uint8_t>(i);
-    const WireSegment& s = mission.segments[i];
+    const WireSegment s = mission.segment(i);
     // Positions first: a coordinate beyond them may not even convert faithfully.
     if (!positions_carried(s, limits.max_position_m)) {
       return {MissionResult::kPositionOutOfRange, index};
@@ -142,6 +154,17 @@ DecodeResult check_mission(const WireMission& mission, const MissionLimits& limi
     }
   }
   return {MissionResult::kOk, kNoIndex};
+}
+
+}  // namespace
+
+DecodeResult check_mission(const WireMission& mission, const MissionLimits& limits) {
+  return check_any(DecodedSource{mission}, limits);
+}
+
+DecodeResult check_mission(const protocol::mission::MissionView& mission,
+                           const MissionLimits& limits) {
+  return check_any(mission, limits);
 }
 
 }  // namespace auv::node

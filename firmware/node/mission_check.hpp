@@ -42,24 +42,41 @@ struct MissionLimits {
                                                           core::guidance::PathSegment& out);
 
 /// kOk when the vehicle can fly mission within limits; else the first fault and its segment.
+/// The same check for a mission decoded and for one read in place (a parsed view).
 [[nodiscard]] protocol::mission::DecodeResult check_mission(
     const protocol::mission::WireMission& mission, const MissionLimits& limits);
+[[nodiscard]] protocol::mission::DecodeResult check_mission(
+    const protocol::mission::MissionView& mission, const MissionLimits& limits);
 
-/// The mission's segments into path (emptied first). false, path left empty, when a segment
-/// does not convert or does not fit; a mission that passed check_mission always converts.
-template <std::size_t kCapacity>
-[[nodiscard]] bool to_path(const protocol::mission::WireMission& mission,
-                           core::guidance::Path<kCapacity>& path) {
+namespace detail {
+template <std::size_t kCapacity, class SegmentAt>
+bool to_path(std::size_t count, SegmentAt segment_at, core::guidance::Path<kCapacity>& path) {
   path.clear();
-  for (const protocol::mission::WireSegment& s : mission.active()) {
+  for (std::size_t i = 0; i < count; ++i) {
     core::guidance::PathSegment segment;
-    if (to_segment(s, segment) != protocol::mission::MissionResult::kOk ||
+    if (to_segment(segment_at(i), segment) != protocol::mission::MissionResult::kOk ||
         path.add(segment) != core::guidance::PathError::kOk) {
       path.clear();
       return false;
     }
   }
   return true;
+}
+}  // namespace detail
+
+/// The mission's segments into path (emptied first). false, path left empty, when a segment
+/// does not convert or does not fit; a mission that passed check_mission always converts.
+template <std::size_t kCapacity>
+[[nodiscard]] bool to_path(const protocol::mission::WireMission& mission,
+                           core::guidance::Path<kCapacity>& path) {
+  return detail::to_path(
+      mission.count, [&mission](std::size_t i) { return mission.segments[i]; }, path);
+}
+template <std::size_t kCapacity>
+[[nodiscard]] bool to_path(const protocol::mission::MissionView& mission,
+                           core::guidance::Path<kCapacity>& path) {
+  return detail::to_path(
+      mission.count(), [&mission](std::size_t i) { return mission.segment(i); }, path);
 }
 
 }  // namespace auv::node

@@ -110,17 +110,47 @@ void MissionLink::service(hal::Micros now_us) {
   }
 }
 
-m::DecodeResult MissionLink::store(const m::WireMission& mission) {
-  const m::DecodeResult check = check_mission(mission, limits_);
-  counters_.last_result = check.result;
-  counters_.last_index = check.index;
-  if (check.result != m::MissionResult::kOk) {
+void MissionLink::count_result(const m::DecodeResult& result) {
+  counters_.last_result = result.result;
+  counters_.last_index = result.index;
+  if (result.result == m::MissionResult::kOk) {
+    ++counters_.missions_stored;
+  } else {
     ++counters_.missions_refused;
-    return check;
   }
-  stored_ = mission;
-  changed_ = true;
-  ++counters_.missions_stored;
+}
+
+m::DecodeResult MissionLink::store_checked(const m::MissionView& view) {
+  const m::DecodeResult check = check_mission(view, limits_);
+  if (check.result == m::MissionResult::kOk) {
+    const auto bytes = view.bytes();
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+      stored_bytes_[i] = bytes[i];
+    }
+    stored_size_ = bytes.size();
+    // The view of the node's own copy; parsing it again cannot fail (the same bytes).
+    (void)m::MissionView::parse(std::span<const std::uint8_t>(stored_bytes_.data(), stored_size_),
+                                stored_);
+    changed_ = true;
+  }
+  count_result(check);
+  return check;
+}
+
+m::DecodeResult MissionLink::store(const m::WireMission& mission) {
+  m::DecodeResult check = check_mission(mission, limits_);
+  if (check.result == m::MissionResult::kOk) {
+    // Encoded into the node's own copy only once it passed: a refused one changes nothing.
+    stored_size_ = m::encode(mission, stored_bytes_);
+    check = m::MissionView::parse(std::span<const std::uint8_t>(stored_bytes_.data(), stored_size_),
+                                  stored_);
+    if (check.result != m::MissionResult::kOk) {  // not canonical (a reserved field set)
+      stored_size_ = 0;
+    } else {
+      changed_ = true;
+    }
+  }
+  count_result(check);
   return check;
 }
 
@@ -131,27 +161,23 @@ void MissionLink::on_message(std::span<const std::uint8_t> bytes, hal::Micros no
       answer_ack(m::MissionResult::kNoMission, m::kNoIndex, 0, now_us);
       return;
     }
-    std::array<std::uint8_t, m::kMaxMissionBytes> data{};
-    const std::size_t n = m::encode(stored_, data, m::kServiceData);
-    answer(std::span<const std::uint8_t>(data.data(), n), now_us);
+    const std::array<std::uint8_t, 1> head{m::kServiceData};
+    if (tx_.busy() || tx_.start(head, stored_.bytes(), micros(now_us)) != isotp::TxError::kNone) {
+      ++counters_.answers_failed;
+    }
     return;
   }
-  m::WireMission mission;
-  m::DecodeResult result = m::decode(bytes, mission);
-  const std::uint16_t id = result.result == m::MissionResult::kOk ? mission.id : 0;
-  if (result.result == m::MissionResult::kOk) {
-    if (gate == MissionGate::kClosed) {
-      result = {m::MissionResult::kBusy, m::kNoIndex};
-      ++counters_.missions_refused;
-      counters_.last_result = result.result;
-      counters_.last_index = result.index;
-    } else {
-      result = store(mission);
-    }
+  m::MissionView view;
+  m::DecodeResult result = m::MissionView::parse(bytes, view);
+  const std::uint16_t id = result.result == m::MissionResult::kOk ? view.id() : 0;
+  if (result.result != m::MissionResult::kOk) {
+    count_result(result);
+  } else if (gate == MissionGate::kClosed) {
+    result = {m::MissionResult::kBusy, m::kNoIndex};
+    count_result(result);
   } else {
-    ++counters_.missions_refused;
-    counters_.last_result = result.result;
-    counters_.last_index = result.index;
+    // The view lies in the receiver's buffer, which no frame touches before this returns.
+    result = store_checked(view);
   }
   answer_ack(result.result, result.index, id, now_us);
 }
@@ -163,8 +189,8 @@ void MissionLink::answer_ack(m::MissionResult result, std::uint8_t index, std::u
   ack.index = index;
   ack.id = id;
   if (has_mission()) {
-    ack.count = stored_.count;
-    ack.crc = m::crc_of(stored_);
+    ack.count = stored_.count();
+    ack.crc = stored_.crc();  // computed over the stored bytes, not copied from them
   }
   const auto bytes = m::encode_ack(ack);
   answer(bytes, now_us);

@@ -10,6 +10,8 @@
 // queue waits in a small queue of the link's own for the next service().
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -53,8 +55,9 @@ class MissionLink {
   /// and after every frame of the link.
   void service(hal::Micros now_us);
 
-  [[nodiscard]] bool has_mission() const { return stored_.count > 0; }
-  [[nodiscard]] const protocol::mission::WireMission& mission() const { return stored_; }
+  [[nodiscard]] bool has_mission() const { return stored_size_ > 0; }
+  /// The stored mission, read in place (valid while has_mission()).
+  [[nodiscard]] const protocol::mission::MissionView& mission() const { return stored_; }
   [[nodiscard]] const MissionLinkCounters& counters() const { return counters_; }
   [[nodiscard]] const MissionLimits& limits() const { return limits_; }
 
@@ -69,6 +72,9 @@ class MissionLink {
 
  private:
   void on_message(std::span<const std::uint8_t> bytes, hal::Micros now_us, MissionGate gate);
+  [[nodiscard]] protocol::mission::DecodeResult store_checked(
+      const protocol::mission::MissionView& view);
+  void count_result(const protocol::mission::DecodeResult& result);
   void answer(std::span<const std::uint8_t> bytes, hal::Micros now_us);
   void answer_ack(protocol::mission::MissionResult result, std::uint8_t index, std::uint16_t id,
                   hal::Micros now_us);
@@ -76,9 +82,13 @@ class MissionLink {
 
   hal::CanBus& bus_;
   protocol::isotp::Receiver<protocol::mission::kMaxMissionBytes> rx_{};
-  protocol::isotp::Sender<protocol::mission::kMaxMissionBytes> tx_{};
+  protocol::isotp::Sender<protocol::mission::kMaxReadBackBytes> tx_{};
   hal::FrameQueue<4> queue_{};
-  protocol::mission::WireMission stored_{};
+  /// The stored mission is its upload's bytes (canonical: parse() refuses any other
+  /// encoding), so the answer's CRC is of exactly what the node holds.
+  std::array<std::uint8_t, protocol::mission::kMaxMissionBytes> stored_bytes_{};
+  std::size_t stored_size_ = 0;
+  protocol::mission::MissionView stored_{};
   MissionLimits limits_{};
   MissionLinkCounters counters_{};
   bool changed_ = false;

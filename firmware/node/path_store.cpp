@@ -61,7 +61,7 @@ bool PathStore::store_upload(std::span<const g::PathSegment> segments) {
   return true;
 }
 
-bool PathStore::store_upload(const protocol::mission::WireMission& mission) {
+bool PathStore::store_upload(const protocol::mission::MissionView& mission) {
   return to_path(mission, upload_);
 }
 

@@ -41,7 +41,7 @@ class PathStore {
 
   /// Replaces the upload slot with a mission's segments (mission_check.hpp converts them).
   /// false (the slot emptied): a segment that does not convert, or too many.
-  [[nodiscard]] bool store_upload(const protocol::mission::WireMission& mission);
+  [[nodiscard]] bool store_upload(const protocol::mission::MissionView& mission);
 
  private:
   core::guidance::Path<1> paper_spiral_{};

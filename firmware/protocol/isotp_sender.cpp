@@ -25,21 +25,30 @@ void SenderCore::reset() {
 }
 
 TxError SenderCore::start(std::span<const std::uint8_t> message, std::uint64_t now_us) {
+  return start(message, {}, now_us);
+}
+
+TxError SenderCore::start(std::span<const std::uint8_t> head, std::span<const std::uint8_t> tail,
+                          std::uint64_t now_us) {
   if (!configured_) {
     return TxError::kNotConfigured;
   }
   if (busy()) {
     return TxError::kBusy;
   }
-  if (message.empty() || message.size() > buffer_.size()) {
+  const std::size_t length = head.size() + tail.size();
+  if (length == 0 || length > buffer_.size()) {
     return TxError::kTooLong;
   }
   reset();
   error_ = TxError::kNone;
-  for (std::size_t i = 0; i < message.size(); ++i) {
-    buffer_[i] = message[i];
+  for (std::size_t i = 0; i < head.size(); ++i) {
+    buffer_[i] = head[i];
   }
-  length_ = message.size();
+  for (std::size_t i = 0; i < tail.size(); ++i) {
+    buffer_[head.size() + i] = tail[i];
+  }
+  length_ = length;
   state_ = length_ <= kSingleFrameMaxBytes ? State::kSingle : State::kFirst;
   next_frame_us_ = now_us;
   return TxError::kNone;

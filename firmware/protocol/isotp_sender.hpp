@@ -61,6 +61,9 @@ class SenderCore {
 
   /// Copies message and begins its transfer.
   [[nodiscard]] TxError start(std::span<const std::uint8_t> message, std::uint64_t now_us);
+  /// The same for a message in two parts (a header before a stored body), sent as one.
+  [[nodiscard]] TxError start(std::span<const std::uint8_t> head,
+                              std::span<const std::uint8_t> tail, std::uint64_t now_us);
 
   /// The next thing to do (see TxStep); out is written only for kFrame.
   [[nodiscard]] TxStep next(std::uint64_t now_us, CanFrame& out);

@@ -141,13 +141,13 @@ std::string_view to_string(MissionResult result) {
   return "invalid result";
 }
 
-std::size_t encode(const WireMission& mission, std::span<std::uint8_t> out, std::uint8_t service) {
+std::size_t encode(const WireMission& mission, std::span<std::uint8_t> out) {
   if (mission.count == 0 || mission.count > kMaxSegments ||
       out.size() < encoded_bytes(mission.count)) {
     return 0;
   }
   Writer w(out);
-  w.u8(service);
+  w.u8(kServiceUpload);
   w.u8(kFormatVersion);
   w.u16(mission.id);
   w.u8(mission.count);
@@ -185,11 +185,11 @@ std::uint32_t crc_of(const WireMission& mission) {
   return crc32_ieee::finish(state);
 }
 
-DecodeResult decode(std::span<const std::uint8_t> bytes, WireMission& out, std::uint8_t service) {
+DecodeResult MissionView::parse(std::span<const std::uint8_t> bytes, MissionView& out) {
   if (bytes.size() < kHeaderBytes + kCrcBytes) {
     return {MissionResult::kTruncated, kNoIndex};
   }
-  if (bytes[0] != service) {
+  if (bytes[0] != kServiceUpload) {
     return {MissionResult::kBadService, kNoIndex};
   }
   if (bytes[1] != kFormatVersion) {
@@ -212,25 +212,62 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, WireMission& out, std::
   if (bytes[5] != 0) {
     return {MissionResult::kNotCanonical, kNoIndex};
   }
-  Reader r(bytes.subspan(2));
-  WireMission m;
-  m.id = r.u16();
-  m.count = static_cast<std::uint8_t>(count);
-  (void)r.u8();  // count
-  (void)r.u8();  // flags
-  m.speed_mmps = r.u16();
-  m.max_depth_cm = r.u16();
   for (std::size_t i = 0; i < count; ++i) {
     const auto index = static_cast<std::uint8_t>(i);
-    if (!known_kind(bytes[kHeaderBytes + kSegmentBytes * i])) {
+    const std::size_t at = kHeaderBytes + kSegmentBytes * i;
+    if (!known_kind(bytes[at])) {
       return {MissionResult::kBadKind, index};
     }
-    if (!read_segment(r, m.segments[i])) {
+    Reader r(bytes.subspan(at, kSegmentBytes));
+    WireSegment segment;
+    if (!read_segment(r, segment)) {
       return {MissionResult::kNotCanonical, index};
     }
   }
-  out = m;
+  out.bytes_ = bytes;
   return {MissionResult::kOk, kNoIndex};
+}
+
+std::uint16_t MissionView::id() const {
+  Reader r(bytes_.subspan(2));
+  return r.u16();
+}
+
+std::uint16_t MissionView::speed_mmps() const {
+  Reader r(bytes_.subspan(6));
+  return r.u16();
+}
+
+std::uint16_t MissionView::max_depth_cm() const {
+  Reader r(bytes_.subspan(8));
+  return r.u16();
+}
+
+WireSegment MissionView::segment(std::size_t index) const {
+  Reader r(bytes_.subspan(kHeaderBytes + kSegmentBytes * index, kSegmentBytes));
+  WireSegment s;
+  (void)read_segment(r, s);  // parse() checked it
+  return s;
+}
+
+std::uint32_t MissionView::crc() const {
+  return crc32_ieee::of(bytes_.first(bytes_.size() - kCrcBytes));
+}
+
+DecodeResult decode(std::span<const std::uint8_t> bytes, WireMission& out) {
+  MissionView view;
+  const DecodeResult r = MissionView::parse(bytes, view);
+  if (r.result != MissionResult::kOk) {
+    return r;
+  }
+  out.id = view.id();
+  out.speed_mmps = view.speed_mmps();
+  out.max_depth_cm = view.max_depth_cm();
+  out.count = view.count();
+  for (std::size_t i = 0; i < out.count; ++i) {
+    out.segments[i] = view.segment(i);
+  }
+  return r;
 }
 
 std::array<std::uint8_t, kAckBytes> encode_ack(const Ack& ack) {

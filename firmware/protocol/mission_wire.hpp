@@ -23,8 +23,9 @@
 //                         turn [cm] (s32, > 0 descends)
 //   10+29N  4     CRC-32 (IEEE) of bytes 0 .. 9+29N
 //
-// A read-back request is the one byte 0x02; the node answers with its stored mission in the
-// upload's layout but service 0x82. Every upload and read-back is answered by an ack:
+// A read-back request is the one byte 0x02; the node answers with 0x82 followed by its
+// stored mission's upload, byte for byte (so the operator compares it with what it sent).
+// Every upload, and a read-back with nothing stored, is answered by an ack:
 //
 //   0  service = 0x81   1  result (MissionResult)   2  segment index at fault (0xFF: none)
 //   3  mission id (u16) 5  segments stored (u8)     6  CRC-32 of the stored mission's
@@ -56,6 +57,8 @@ inline constexpr std::uint8_t kNoIndex = 0xFF;
   return kHeaderBytes + kSegmentBytes * segments + kCrcBytes;
 }
 inline constexpr std::size_t kMaxMissionBytes = encoded_bytes(kMaxSegments);  // 1870
+/// The read-back answer: 0x82, then the upload.
+inline constexpr std::size_t kMaxReadBackBytes = 1 + kMaxMissionBytes;
 
 enum class SegmentKind : std::uint8_t {
   kLine = 0,
@@ -121,19 +124,36 @@ struct DecodeResult {
   std::uint8_t index = kNoIndex;  ///< the segment at fault, if one is
 };
 
-/// Writes mission (its first count segments) in the upload layout with `service` (upload or
-/// data) and its CRC; returns the bytes written, 0 when out is too small or count is 0 or
-/// above kMaxSegments.
-[[nodiscard]] std::size_t encode(const WireMission& mission, std::span<std::uint8_t> out,
-                                 std::uint8_t service = kServiceUpload);
+/// Writes mission (its first count segments) in the upload layout with its CRC; returns the
+/// bytes written, 0 when out is too small or count is 0 or above kMaxSegments.
+[[nodiscard]] std::size_t encode(const WireMission& mission, std::span<std::uint8_t> out);
 
 /// The CRC-32 of mission's upload encoding (what an ack carries).
 [[nodiscard]] std::uint32_t crc_of(const WireMission& mission);
 
-/// Reads an upload (or, with service = kServiceData, a read-back); out is written only when
-/// the result is kOk. Checks the layout, not what the vehicle can fly.
-[[nodiscard]] DecodeResult decode(std::span<const std::uint8_t> bytes, WireMission& out,
-                                  std::uint8_t service = kServiceUpload);
+/// An upload read where it lies (no copy: a node has no room for a second mission on its
+/// stack). parse() checks the whole layout, as decode() does; the accessors are valid only
+/// after it said kOk, and only while the bytes stay.
+class MissionView {
+ public:
+  [[nodiscard]] static DecodeResult parse(std::span<const std::uint8_t> bytes, MissionView& out);
+
+  [[nodiscard]] std::uint16_t id() const;
+  [[nodiscard]] std::uint8_t count() const { return bytes_[4]; }
+  [[nodiscard]] std::uint16_t speed_mmps() const;
+  [[nodiscard]] std::uint16_t max_depth_cm() const;
+  [[nodiscard]] WireSegment segment(std::size_t index) const;
+  /// The CRC-32 of the bytes before the CRC field, computed (equal to the field: parsed).
+  [[nodiscard]] std::uint32_t crc() const;
+  [[nodiscard]] std::span<const std::uint8_t> bytes() const { return bytes_; }
+
+ private:
+  std::span<const std::uint8_t> bytes_{};
+};
+
+/// Reads an upload; out is written only when the result is kOk. Checks the layout, not
+/// what the vehicle can fly.
+[[nodiscard]] DecodeResult decode(std::span<const std::uint8_t> bytes, WireMission& out);
 
 struct Ack {
   MissionResult result = MissionResult::kOk;

@@ -70,7 +70,7 @@ std::vector<std::uint8_t> bytes_of(const m::WireMission& w) {
 struct Operator {
   NodeBench& bench;
   isotp::Sender<m::kMaxMissionBytes> tx;
-  isotp::Receiver<m::kMaxMissionBytes> rx;
+  isotp::Receiver<m::kMaxReadBackBytes> rx;
 
   explicit Operator(NodeBench& b) : bench(b) {
     isotp::SenderConfig sc;
@@ -151,11 +151,11 @@ TEST(MissionLink, AnUploadedLawnmowerIsAckedWithItsCrcReadBackAndFlown) {
   LONGS_EQUAL(sent_crc, ack.crc);
   LONGS_EQUAL(1, bench.node.mission_link().counters().missions_stored);
 
+  // The read-back is 0x82 and then the upload, byte for byte.
   const auto data = op.exchange({m::kServiceReadBack});
-  LONGS_EQUAL(bytes.size(), data.size());
+  LONGS_EQUAL(bytes.size() + 1, data.size());
   LONGS_EQUAL(m::kServiceData, data[0]);
-  CHECK(std::vector<std::uint8_t>(data.begin() + 1, data.end() - 4) ==
-        std::vector<std::uint8_t>(bytes.begin() + 1, bytes.end() - 4));
+  CHECK(std::vector<std::uint8_t>(data.begin() + 1, data.end()) == bytes);
 
   auv::protocol::CmdPath path;
   path.path_id = path_id::kUploaded;
@@ -209,7 +209,8 @@ TEST(MissionLink, BadUploadsAreRefusedWithTheirReasonAndTheStoredMissionStays) {
   LONGS_EQUAL(4, bench.node.mission_link().counters().missions_refused);
   const auto data = op.exchange({m::kServiceReadBack});
   m::WireMission back;
-  CHECK(m::decode(data, back, m::kServiceData).result == m::MissionResult::kOk);
+  CHECK(m::decode(std::span<const std::uint8_t>(data).subspan(1), back).result ==
+        m::MissionResult::kOk);
   LONGS_EQUAL(1, back.id);
 }
 

@@ -378,6 +378,30 @@ TEST(IsoTp, TheSenderIgnoresFlowControlsItDoesNotAwait) {
   LONGS_EQUAL(0x21, f.data[0]);
 }
 
+TEST(IsoTp, AMessageInTwoPartsGoesAsOne) {
+  Sender<64> tx;
+  Receiver<64> rx;
+  CHECK(tx.configure(sender_config()));
+  CHECK(rx.configure(receiver_config()));
+  const auto head = message_of(1, 3);
+  const auto tail = message_of(40, 4);
+  CHECK(tx.start(head, tail, 0) == TxError::kNone);
+  std::vector<std::uint8_t> whole = head;
+  whole.insert(whole.end(), tail.begin(), tail.end());
+  tx.reset();
+  const Transfer t = transfer(tx, rx, whole);  // the same bytes sent the one-part way
+  CHECK(t.complete);
+  CHECK(tx.start(head, tail, 0) == TxError::kNone);
+  CanFrame f;
+  CHECK(tx.next(0, f) == TxStep::kFrame);
+  LONGS_EQUAL(41, f.data[1]);
+  LONGS_EQUAL(head[0], f.data[2]);
+  LONGS_EQUAL(tail[0], f.data[3]);
+  CHECK(tx.start(message_of(30, 1), message_of(35, 1), 0) == TxError::kBusy);
+  tx.reset();
+  CHECK(tx.start(message_of(30, 1), message_of(35, 1), 0) == TxError::kTooLong);
+}
+
 TEST(IsoTp, StartRefusesWhatItCannotSend) {
   Sender<16> tx;
   CHECK(tx.start(message_of(3, 1), 0) == TxError::kNotConfigured);

@@ -47,9 +47,9 @@ WireMission random_mission(std::uint32_t seed, std::uint8_t count) {
   return m;
 }
 
-std::vector<std::uint8_t> encoded(const WireMission& m, std::uint8_t service = kServiceUpload) {
+std::vector<std::uint8_t> encoded(const WireMission& m) {
   std::vector<std::uint8_t> bytes(kMaxMissionBytes);
-  const std::size_t n = encode(m, bytes, service);
+  const std::size_t n = encode(m, bytes);
   bytes.resize(n);
   return bytes;
 }
@@ -124,14 +124,23 @@ TEST(MissionWire, DecodeInvertsEncodeAndEncodeInvertsDecode) {
   }
 }
 
-TEST(MissionWire, ReadBackDataIsTheUploadUnderItsOwnService) {
+TEST(MissionWire, AViewReadsTheUploadInPlaceAsDecodeDoes) {
   const WireMission m = random_mission(5, 10);
-  const auto data = encoded(m, kServiceData);
-  LONGS_EQUAL(kServiceData, data[0]);
-  WireMission back;
-  CHECK(decode(data, back).result == MissionResult::kBadService);  // not an upload
-  CHECK(decode(data, back, kServiceData).result == MissionResult::kOk);
-  CHECK(encoded(back) == encoded(m));
+  const auto bytes = encoded(m);
+  MissionView view;
+  CHECK(MissionView::parse(bytes, view).result == MissionResult::kOk);
+  LONGS_EQUAL(m.id, view.id());
+  LONGS_EQUAL(m.count, view.count());
+  LONGS_EQUAL(m.speed_mmps, view.speed_mmps());
+  LONGS_EQUAL(m.max_depth_cm, view.max_depth_cm());
+  for (std::size_t i = 0; i < m.count; ++i) {
+    CHECK(m.segments[i] == view.segment(i));
+  }
+  LONGS_EQUAL(crc_of(m), view.crc());
+  CHECK(view.bytes().data() == bytes.data());  // no copy
+  auto other_service = bytes;
+  other_service[0] = kServiceData;
+  CHECK(MissionView::parse(other_service, view).result == MissionResult::kBadService);
 }
 
 TEST(MissionWire, TheLargestMissionFitsOneIsoTpMessage) {
