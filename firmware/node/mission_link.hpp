@@ -24,9 +24,9 @@
 
 namespace auv::node {
 
-/// Operator to node, and node to operator (flow control both ways on the other id).
-inline constexpr std::uint32_t kMissionRxId = 0x600;
-inline constexpr std::uint32_t kMissionTxId = 0x608;
+/// Operator to node, and node to operator (protocol/mission_wire.hpp).
+inline constexpr std::uint32_t kMissionRxId = protocol::mission::kOperatorId;
+inline constexpr std::uint32_t kMissionTxId = protocol::mission::kNodeId;
 
 struct MissionLinkCounters {
   std::uint32_t messages = 0;  ///< ISO-TP messages received whole

@@ -40,6 +40,11 @@
 
 namespace auv::protocol::mission {
 
+/// The transfer's two ids (ISO-TP, normal addressing): the operator sends on the first and
+/// the node on the second, each its flow control too. Below every control frame's id.
+inline constexpr std::uint32_t kOperatorId = 0x600;
+inline constexpr std::uint32_t kNodeId = 0x608;
+
 inline constexpr std::uint8_t kServiceUpload = 0x01;
 inline constexpr std::uint8_t kServiceReadBack = 0x02;
 inline constexpr std::uint8_t kServiceAck = 0x81;

@@ -1,5 +1,6 @@
 // auv-sim: the host test bench. Subcommands: maneuver (open loop), mission (closed loop),
-// compare-tracks, report, campaign (Monte Carlo over the uncertain bench).
+// compare-tracks, report, campaign (Monte Carlo over the uncertain bench), upload (a
+// mission to the node).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
@@ -9,6 +10,7 @@
 #include "host_sim/cli/maneuver_command.hpp"
 #include "host_sim/cli/mission_command.hpp"
 #include "host_sim/cli/report_command.hpp"
+#include "host_sim/cli/upload_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"auv-sim: 6-DOF NPS AUV II simulator and test bench for the AUV autopilot"};
@@ -17,6 +19,7 @@ int main(int argc, char** argv) {
   const auto run_mission = auv::sim::cli::add_mission_command(app);
   const auto run_compare = auv::sim::cli::add_compare_command(app);
   const auto run_report = auv::sim::cli::add_report_command(app);
+  const auto run_upload = auv::sim::cli::add_upload_command(app);
   std::string command_line;
   for (int i = 0; i < argc; ++i)
     command_line += (i == 0 ? "" : " ") + std::string(argv[i]);
@@ -40,6 +43,9 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("report")) {
     return run_report();
+  }
+  if (app.got_subcommand("upload")) {
+    return run_upload();
   }
   if (app.got_subcommand("campaign")) {
     return run_campaign();

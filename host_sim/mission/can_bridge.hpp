@@ -51,6 +51,8 @@ class CanBridge {
 
   /// Filters the bus to the node's frames. false: the bus refused.
   [[nodiscard]] bool listen();
+  /// The bus under the bridge (the mission upload talks ISO-TP on it; listen() after).
+  [[nodiscard]] hal::CanBus& bus() { return bus_; }
 
   /// Sends a command and waits for its acknowledgement, sending it again (a fresh counter)
   /// after each timeout, up to attempts times.

@@ -9,8 +9,10 @@
 #include "firmware/node/path_store.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
+#include "hal/loopback/manual_clock.hpp"
 #include "host_sim/mission/fixed_core_mission.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
+#include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/paper_conditions.hpp"
 #include "host_sim/mission/simulated_world.hpp"
 
@@ -71,9 +73,8 @@ core::AutopilotConfig autopilot_config_for(const Scenario& scenario,
 
 namespace {
 
-constexpr const char* kNotBuiltIn =
-    "the scenario's path is not built into auv-fw (built in: 1 paper-spiral); fly it in one "
-    "process (--bus loopback)";
+/// The deepest depth a scenario's mission declares: the vehicle's (the node's check).
+constexpr double kMissionDepthLimitM = 100.0;
 
 /// Attempts and timeouts matter over SocketCAN only (in-process answers are immediate).
 constexpr hal::Micros kCommandTimeoutUs = 200'000;
@@ -83,10 +84,12 @@ constexpr hal::Micros kCommandTimeoutUs = 200'000;
 ///   2. lockstep: one tick in IDLE (NAV + SYNC 0). It also lines up the node's counter
 ///      checks with this run's streams: a long-running auv-fw rejects the first frame of
 ///      each restarted stream, here, so a second run flies exactly like the first;
-///   3. every parameter, the path, CMD_MODE RUN.
+///   3. a path that is not built in: uploaded (ISO-TP, docs/protocol.md "Missions");
+///   4. every parameter, the path, CMD_MODE RUN.
 std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
                           const Scenario& scenario, const MissionOptions& options,
-                          std::uint8_t path_id, const core::NavSample& start_nav) {
+                          std::uint8_t path_id, const core::NavSample& start_nav,
+                          const protocol::mission::WireMission* mission, hal::Clock& upload_clock) {
   const bool lockstep = options.tick == TickSource::kSync;
   const int first_attempts =
       std::max(1, static_cast<int>(std::lround(options.startup_timeout_s / 0.2)));
@@ -112,6 +115,27 @@ std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
     }
     if (!reply.status_received) {
       return "the firmware did not answer SYNC (is auv-fw running with --tick sync?)";
+    }
+  }
+  if (mission != nullptr) {
+    const UploadResult up =
+        upload_mission(bridge.bus(), upload_clock, *mission, 3, real_bus ? 2'000'000 : 1'000'000);
+    if (!bridge.listen()) {
+      return "the bus refused the simulator's receive filters";
+    }
+    if (!up.error.empty()) {
+      return up.error + " (is auv-fw older than the mission transfer?)";
+    }
+    if (up.ack.result != protocol::mission::MissionResult::kOk) {
+      std::string where;
+      if (up.ack.index != protocol::mission::kNoIndex) {
+        where = " at segment " + std::to_string(up.ack.index);
+      }
+      return "the node refused the scenario's path: " +
+             std::string(protocol::mission::to_string(up.ack.result)) + where;
+    }
+    if (up.ack.crc != protocol::mission::crc_of(*mission)) {
+      return "the node stored another mission than was sent (CRC of its answer differs)";
     }
   }
   const node::NodeParameters parameters = node_parameters_for(scenario, options);
@@ -230,11 +254,6 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     InProcessFirmware firmware(config);
     return run_mission_on(firmware, &firmware.node(), scenario, options, on_tick);
   }
-  if (node::builtin_path_id(scenario.path) == node::path_id::kNone) {
-    MissionResult result;  // refused before the bus is even opened: no interface will help
-    result.error = kNotBuiltIn;
-    return result;
-  }
   hal::SocketCanBus socketcan;
   const hal::SocketCanBus::OpenResult r = socketcan.open(options.bus.c_str());
   if (!r.ok()) {
@@ -268,14 +287,14 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
     result.error = "--tick realtime needs a CAN interface with auv-fw on it (--bus vcan0)";
     return result;
   }
+  // A path that is not built in is uploaded as a mission, to a node in this process as to
+  // auv-fw on a real bus: both then fly the same wire-rounded path (1 cm, 1 urad).
   std::uint8_t path_id = node::builtin_path_id(scenario.path);
+  WireMissionResult mission;
   if (path_id == node::path_id::kNone) {
-    if (local_node == nullptr) {
-      result.error = kNotBuiltIn;
-      return result;
-    }
-    if (!local_node->store_uploaded_path(scenario.path)) {
-      result.error = "the node refused the scenario's path";
+    mission = wire_mission(scenario.path, scenario.surge_ref_mps, kMissionDepthLimitM, 1);
+    if (!mission.error.empty()) {
+      result.error = "the scenario's path cannot be a mission: " + mission.error;
       return result;
     }
     path_id = node::path_id::kUploaded;
@@ -292,8 +311,13 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
   result.path_length_m = world.track().length_m();
 
   WorldSample w = world.sample(0);
+  // In this process the node answers at once: the upload's waits (STmin) take no time.
+  hal::ManualClock instant_clock(clock.now_us());
+  hal::Clock& upload_clock = local_node == nullptr ? static_cast<hal::Clock&>(clock)
+                                                   : static_cast<hal::Clock&>(instant_clock);
   result.error =
-      start_session(bridge, clock, local_node == nullptr, scenario, options, path_id, w.nav);
+      start_session(bridge, clock, local_node == nullptr, scenario, options, path_id, w.nav,
+                    path_id == node::path_id::kUploaded ? &mission.mission : nullptr, upload_clock);
   if (!result.error.empty()) {
     return result;
   }

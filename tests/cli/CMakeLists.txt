@@ -7,3 +7,5 @@ add_test(NAME cli_fw
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fw_cli.sh $<TARGET_FILE:auv-fw>)
 add_test(NAME cli_campaign
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_cli.sh $<TARGET_FILE:auv-sim>)
+add_test(NAME cli_upload
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_upload_cli.sh $<TARGET_FILE:auv-sim>)

@@ -1,7 +1,8 @@
 // The mission with the firmware node in the loop over CAN (in this process, over the
 // loopback bus): the log holds what crossed the bus; a navigation cut engages the failsafe
 // within 0.3 s and the mission resumes after the RUN command; paths that are not built in
-// fly through the upload slot here and are refused for a real bus; bus errors are named.
+// are uploaded as missions (ISO-TP) and fly, or are refused with the node's reason; bus
+// errors are named.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -127,12 +128,22 @@ TEST(NodeInTheLoop, APathThatIsNotBuiltInFliesInThisProcess) {
   CHECK_TRUE(r.completed);
 }
 
-TEST(NodeInTheLoop, APathThatIsNotBuiltInIsRefusedForARealBus) {
-  MissionOptions o;
-  o.bus = "vcan0";
-  const MissionResult r = run_mission(straight_line(), o, [](const MissionTick&) {});
+TEST(NodeInTheLoop, APathTheNodeCannotFlyIsRefusedWithTheNodesReason) {
+  // The upload goes to the node as to auv-fw on a real bus; its check answers.
+  Scenario s = straight_line();
+  core::guidance::ArcSpec tight;
+  tight.centre_north_m = 100.0f;
+  tight.centre_east_m = 10.0f;
+  tight.radius_m = 10.0f;                 // the vehicle turns no tighter than 20 m
+  tight.start_bearing_rad = -1.5707963f;  // (100, 0): where the line ends
+  tight.sweep_rad = 1.5f;
+  tight.depth_m = 5.0f;
+  s.path.push_back(core::guidance::make_arc(tight).segment);
+  const MissionResult r = run_mission(s, MissionOptions{}, [](const MissionTick&) {});
   CHECK_FALSE(r.configured);
-  CHECK(r.error.find("not built into auv-fw") != std::string::npos);
+  STRCMP_EQUAL(
+      "the node refused the scenario's path: turn tighter than the vehicle can fly at segment 1",
+      r.error.c_str());
 }
 
 TEST(NodeInTheLoop, AMissingCanInterfaceIsNamed) {

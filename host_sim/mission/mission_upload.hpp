@@ -1,0 +1,58 @@
+// The operator's end of the mission transfer (docs/protocol.md, "Missions"): a scenario's
+// path as a mission on the wire, its upload to the node over ISO-TP and the read-back, on
+// any hal::CanBus (the node in this process over the loopback bus, or auv-fw on SocketCAN).
+// The ISO-TP is the firmware's own (firmware/protocol/isotp_*), run over CAN_RAW frames; the
+// HIL test also uploads through the Linux kernel's CAN_ISOTP sockets (tests/hil).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/protocol/mission_wire.hpp"
+#include "hal/can_bus.hpp"
+#include "hal/clock.hpp"
+
+namespace auv::sim {
+
+struct WireMissionResult {
+  std::string error;  ///< empty: mission holds the path
+  protocol::mission::WireMission mission{};
+};
+
+/// The path (metres, radians) in the wire's units (cm, urad, rounded to the nearest), with
+/// the speed [m/s] and deepest depth [m] the mission declares. Refused with a message when
+/// the path has more segments than the wire carries or a value beyond its fields.
+[[nodiscard]] WireMissionResult wire_mission(std::span<const core::guidance::PathSegment> path,
+                                             double speed_mps, double max_depth_m,
+                                             std::uint16_t id);
+
+struct UploadResult {
+  std::string error;  ///< empty: the node answered (ack holds its answer, accepted or not)
+  protocol::mission::Ack ack{};
+  int attempts = 0;
+};
+
+/// Uploads mission and waits for the node's ack, up to `attempts` times (a transfer that
+/// times out or is dropped is sent again). The bus's filters are set to the node's answer
+/// id for the duration (callers set their own again after).
+[[nodiscard]] UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock,
+                                          const protocol::mission::WireMission& mission,
+                                          int attempts, hal::Micros timeout_us);
+
+struct ReadBackResult {
+  std::string error;                 ///< empty: the node answered
+  bool stored = false;               ///< false: the node has no mission (its ack said so)
+  std::vector<std::uint8_t> upload;  ///< the stored upload's bytes (after the 0x82)
+};
+
+/// Asks the node for its stored mission.
+[[nodiscard]] ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, int attempts,
+                                               hal::Micros timeout_us);
+
+/// The upload's bytes of a mission (encode() into a vector).
+[[nodiscard]] std::vector<std::uint8_t> upload_bytes(const protocol::mission::WireMission& mission);
+
+}  // namespace auv::sim
