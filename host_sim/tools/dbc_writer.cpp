@@ -4,12 +4,14 @@
 
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <iomanip>
 #include <string>
 #include <string_view>
 
 #include "firmware/protocol/bus_load.hpp"
 #include "firmware/protocol/e2e.hpp"
+#include "firmware/protocol/mission_wire.hpp"
 #include "firmware/protocol/spec.hpp"
 #include "firmware/protocol/table.hpp"
 
@@ -30,6 +32,19 @@ std::string number(double value) {
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, format);
   return std::string(buffer.data(), result.ptr);
 }
+
+struct IsoTpMessage {
+  std::uint32_t id;
+  const char* name;
+  Node sender;
+  Node receiver;
+};
+
+/// The mission transfer's two ids (firmware/protocol/mission_wire.hpp).
+constexpr std::array<IsoTpMessage, 2> kIsoTpMessages{{
+    {protocol::mission::kOperatorId, "MISSION_TX", Node::Sim, Node::Autopilot},
+    {protocol::mission::kNodeId, "MISSION_RX", Node::Autopilot, Node::Sim},
+}};
 
 std::string_view node_name(Node node) {
   switch (node) {
@@ -97,6 +112,13 @@ void write_dbc(std::ostream& out) {
     for_each_signal(m, [&](const Signal& s) { write_signal(out, s, m.receiver); });
     out << '\n';
   }
+  // The mission transfer (ISO-TP): not in the table, since its frames have no E2E header;
+  // the DBC names the PCI so that a log shows the transfer's frames.
+  for (const auto& [id, name, sender, receiver] : kIsoTpMessages) {
+    out << "BO_ " << id << ' ' << name << ": 8 " << node_name(sender) << '\n';
+    out << " SG_ pci_low : 0|4@1+ (1,0) [0|15] \"\" " << node_name(receiver) << '\n';
+    out << " SG_ pci_type : 4|4@1+ (1,0) [0|3] \"\" " << node_name(receiver) << "\n\n";
+  }
 
   out << "CM_ "
       << quoted(
@@ -114,6 +136,14 @@ void write_dbc(std::ostream& out) {
   out << "CM_ BU_ SIM "
       << quoted("Everything else: navigation, propeller and fin nodes, operator (auv-sim)")
       << ";\n";
+  for (const auto& [id, name, sender, receiver] : kIsoTpMessages) {
+    out << "CM_ BO_ " << id << ' '
+        << quoted(
+               "ISO-TP (ISO 15765-2), no E2E header: the mission transfer, padded with "
+               "0xCC; pci_low is a single frame's length, a consecutive frame's sequence "
+               "number or a flow control's status. See docs/protocol.md, Missions.")
+        << ";\n";
+  }
   for (const Message& m : protocol::kMessages) {
     std::string comment(m.comment);
     if (const Message* seal = protocol::find_message(m.sealed_by); seal != nullptr) {
@@ -138,6 +168,10 @@ void write_dbc(std::ostream& out) {
   }
   out << '\n';
 
+  for (const auto& iso : kIsoTpMessages) {
+    out << "VAL_ " << iso.id
+        << " pci_type 0 \"single\" 1 \"first\" 2 \"consecutive\" 3 \"flow_control\" ;\n";
+  }
   for (const Message& m : protocol::kMessages) {
     for (const Signal& s : m.signals) {
       if (s.values.empty()) {

@@ -8,8 +8,11 @@
 //          paths); bit 1 pick a node id; bit 2 run a tick after this frame; bit 3 send a
 //          complete, valid navigation set and its NAV_SEAL before that tick; bit 4 send
 //          the harness's own well-formed CMD_MODE with the data's mode (1..3) and its
-//          CMD_SEAL after this frame
+//          CMD_SEAL after this frame; bit 5 upload a well-formed one-segment mission over
+//          ISO-TP (CRC right, values from the data bytes) after this frame
 //   [4..11] data bytes
+// The mission transfer's ids (0x600, 0x608) are among the node ids: its frames carry the
+// ISO-TP PCI, not the E2E header, and bypass the receive checker.
 // The node is booted with the paper spiral and asked for RUN first, so every mode is
 // reachable. Properties (abort() on violation, which libFuzzer reports):
 //   - every frame the node sends is well formed and sealed (a fresh checker holds each
@@ -17,7 +20,10 @@
 //     NODE_STATUS giving the node's mode;
 //   - the actuator command is within the limits (fins 20 deg, rpm the propeller limit);
 //     in FAILSAFE and ABORT it is the failsafe command, in IDLE neutral;
-//   - the node's receive counters add up to the frames it was given.
+//   - the node's receive counters add up to the frames it was given (but the mission
+//     transfer's), and the mission link's add up; what the node sends on 0x608 is padded
+//     ISO-TP; a mission it stored always passes its own check.
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -26,9 +32,13 @@
 #include <cstring>
 
 #include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/node/mission_check.hpp"
 #include "firmware/node/node.hpp"
 #include "firmware/protocol/codec.hpp"
 #include "firmware/protocol/e2e.hpp"
+#include "firmware/protocol/isotp.hpp"
+#include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/mission_wire.hpp"
 #include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/loopback/loopback_bus.hpp"
@@ -61,16 +71,21 @@ constexpr std::uint16_t kNodeIds[] = {
     p::ids::kNavGroundVelocity,
     p::ids::kNavSeal,
     0x117,
+    node::kMissionRxId,
+    node::kMissionTxId,
 };
 
 struct Harness {
   hal::LoopbackBus bus;
   hal::ManualClock clock{0};
   node::Node node{bus.b(), clock};
-  p::TxSequencer sim_tx;     // the well-formed frames of the harness itself
-  p::RxChecker node_output;  // checks everything the node sends
-  std::uint32_t given = 0;   // frames handed to the node
+  p::TxSequencer sim_tx;               // the well-formed frames of the harness itself
+  p::RxChecker node_output;            // checks everything the node sends
+  std::uint32_t given = 0;             // frames handed to the node
+  std::uint32_t given_mission = 0;     // of them, on the mission transfer's ids
+  std::uint32_t given_mission_rx = 0;  // of them, on 0x600 (the node's receive id)
   std::uint32_t tick = 0;
+  p::isotp::Sender<p::mission::kMaxMissionBytes> operator_tx;
 
   Harness() {
     (void)bus.b().set_filters(node::kNodeFilters);
@@ -79,6 +94,48 @@ struct Harness {
     require(node.boot(c) == node::BootResult::kOk);
     give(sim_tx.encode(p::CmdMode{p::ModeRequest::Run}).frame);
     give(sim_tx.seal(p::ids::kCmdSeal).frame);
+    p::isotp::SenderConfig sc;
+    sc.tx_id = node::kMissionRxId;
+    sc.rx_id = node::kMissionTxId;
+    require(operator_tx.configure(sc));
+  }
+
+  /// A well-formed one-segment mission (its CRC right) with values from the data bytes,
+  /// uploaded frame by frame; the node's flow control reaches the sender through drain().
+  void upload(const std::uint8_t* d) {
+    p::mission::WireMission w;
+    w.id = d[0];
+    w.speed_mmps = static_cast<std::uint16_t>(400 + 10 * d[1]);
+    w.max_depth_cm = static_cast<std::uint16_t>(100 * d[2]);
+    w.count = 1;
+    p::mission::WireSegment& seg = w.segments[0];
+    seg.kind = static_cast<p::mission::SegmentKind>(d[3] % 3);
+    const auto v = [d](int i) {
+      return static_cast<std::int32_t>(static_cast<std::int8_t>(d[i])) * 100;
+    };
+    seg.north0_cm = v(4), seg.east0_cm = v(5), seg.down0_cm = 500 + v(6), seg.north1_cm = v(7);
+    seg.centre_north_cm = v(4), seg.centre_east_cm = v(5);
+    seg.radius_cm = static_cast<std::uint32_t>(d[6]) * 100u;
+    seg.sweep_urad = static_cast<std::uint32_t>(d[7]) * 50000u;
+    seg.start_down_cm = 500 + v(6);
+    std::array<std::uint8_t, p::mission::kMaxMissionBytes> bytes{};
+    const std::size_t n = p::mission::encode(w, bytes);
+    require(n > 0);
+    operator_tx.reset();
+    require(operator_tx.start(std::span<const std::uint8_t>(bytes.data(), n),
+                              static_cast<std::uint64_t>(clock.now_us())) ==
+            p::isotp::TxError::kNone);
+    for (int k = 0; k < 200; ++k) {
+      p::CanFrame f;
+      const p::isotp::TxStep step = operator_tx.next(static_cast<std::uint64_t>(clock.now_us()), f);
+      if (step == p::isotp::TxStep::kFrame) {
+        give(f);
+      } else if (step == p::isotp::TxStep::kWaiting) {
+        clock.advance(1000);  // the node's STmin
+      } else {
+        break;
+      }
+    }
   }
 
   void command(std::uint8_t byte) {
@@ -94,6 +151,10 @@ struct Harness {
       while (bus.b().receive(in, 0) == hal::IoStatus::kOk) {
         (void)node.handle(in);
         ++given;
+        if (in.id == node::kMissionRxId || in.id == node::kMissionTxId) {
+          ++given_mission;
+          given_mission_rx += in.id == node::kMissionRxId ? 1u : 0u;
+        }
       }
     }
     drain(false);
@@ -127,6 +188,11 @@ struct Harness {
     bool act_seen = false;
     p::ActCommand act{};
     while (bus.a().receive(f, 0) == hal::IoStatus::kOk) {
+      if (f.id == node::kMissionTxId) {  // the mission transfer: padded ISO-TP
+        require(f.dlc == p::kMaxDlc && p::isotp::frame_type(f) != p::isotp::FrameType::kOther);
+        operator_tx.on_frame(f, static_cast<std::uint64_t>(clock.now_us()));
+        continue;
+      }
       const p::RxStatus status = node_output.check(f);
       require(status == (f.id == p::ids::kNodeSeal ? p::RxStatus::kOk : p::RxStatus::kPending));
       for (const p::CanFrame& c : node_output.committed()) {
@@ -196,6 +262,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if ((flags & 0x10) != 0) {
       h.command(r[4]);
     }
+    if ((flags & 0x20) != 0) {
+      h.upload(r + 4);
+    }
     if ((flags & 0x04) != 0) {
       if ((flags & 0x08) != 0) {
         h.valid_navigation();
@@ -204,6 +273,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   const p::RxCounters& c = h.node.rx_counters();
-  require(c.accepted + c.rejected() + h.node.rx_held() == h.given);
+  require(c.accepted + c.rejected() + h.node.rx_held() == h.given - h.given_mission);
+  const node::MissionLinkCounters& m = h.node.mission_link().counters();
+  require(m.messages <= h.given_mission_rx);
+  require(m.missions_stored + m.missions_refused <= m.messages);
+  if (h.node.mission_link().has_mission()) {
+    const p::mission::DecodeResult stored =
+        node::check_mission(h.node.mission_link().mission(), h.node.mission_link().limits());
+    require(stored.result == p::mission::MissionResult::kOk);
+  }
   return 0;
 }

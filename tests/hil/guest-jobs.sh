@@ -10,6 +10,7 @@
 #   HIL_FW_SYNC       auv-fw options for lockstep;  HIL_FW_RT: for real time
 #   HIL_NAVCUT_OPTS   auv-sim options that cut navigation
 #   HIL_RT_SIM_OPTS   auv-sim options of the real-time run (with --tick realtime)
+#   HIL_LAWNMOWER_OPTS auv-sim mission options of the uploaded-mission run
 #   HIL_GARBAGE_OPTS  can-garbage options of the run under garbage
 #   HIL_LIMIT_S       the longest any one run may take (busybox timeout)
 
@@ -176,6 +177,44 @@ run_garbage() {
   bus_log_stop
   say "  $(wc -l <"$d/candump.log") frames on the bus; $(cat "$d/garbage.out")"
 }
+# lawnmower: a path auv-fw does not have built in, uploaded by auv-sim over vcan0 before RUN
+# (its own ISO-TP over CAN_RAW, docs/protocol.md "Missions"), then flown in lockstep.
+run_lawnmower() { bus_mission lawnmower "$HIL_FW_SYNC" "$HIL_LAWNMOWER_OPTS $HIL_SIM_BUS"; }
+
+# isotp: the same mission uploaded through the Linux kernel's CAN_ISOTP sockets (can-utils'
+# isotpsend / isotprecv, padded to 8 bytes with 0xCC and checking the node's padding), then
+# read back: an implementation that is not ours against the node's receiver and sender.
+run_isotp() {
+  d=/out/isotp
+  mkdir -p "$d"
+  say "run isotp: kernel CAN_ISOTP upload and read-back of the lawnmower to auv-fw"
+  bus_log_start "$d"
+  fw_start "$d" "$HIL_FW_SYNC"
+  /hil/auv-sim upload lawnmower --print-hex >"$d/upload.hex" 2>"$d/upload.err"
+  # One isotprecv per answer: it prints the message and exits (a killed one loses what its
+  # stdout buffer held), bound before the request goes out.
+  : >"$d/answers.txt"
+  for request in upload readback; do
+    isotprecv -s 600 -d 608 -p CC:CC -P a vcan0 >>"$d/answers.txt" 2>>"$d/recv.err" &
+    recv_pid=$!
+    sleep 0.3
+    if [ "$request" = upload ]; then
+      sed 's/../& /g' "$d/upload.hex" | isotpsend -s 600 -d 608 -p CC:CC -P a vcan0 2>"$d/send1.err"
+      run_env "$d" "send_upload_rc=$?"
+    else
+      echo "02" | isotpsend -s 600 -d 608 -p CC:CC -P a vcan0 2>"$d/send2.err"
+      run_env "$d" "send_readback_rc=$?"
+    fi
+    i=0
+    while kill -0 "$recv_pid" 2>/dev/null && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
+    kill "$recv_pid" 2>/dev/null
+    wait "$recv_pid" 2>/dev/null
+  done
+  fw_stop "$d"
+  bus_log_stop
+  say "  $(wc -l <"$d/answers.txt") answers; $(wc -l <"$d/candump.log") frames on the bus"
+}
+
 run_navcut() { bus_mission navcut "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS $HIL_NAVCUT_OPTS"; }
 run_realtime() { bus_mission realtime "$HIL_FW_RT" "$HIL_RT_SIM_OPTS $HIL_SIM_BUS"; }
 
