@@ -12,7 +12,8 @@
 //   and the vehicle's 100 m;
 // - positions: within +-30 km of the mission's origin, which both cores carry (the fixed
 //   core's Q15.16 holds +-32,768 m); every coordinate of a segment, and an arc's extent;
-// - joins: each segment starts within 0.5 m (3-D) of where the one before ends.
+// - joins: each segment starts within 0.5 m (3-D) of where the one before ends;
+// - corners, when the node rounds them: each leg longer than its corners' tangents.
 #pragma once
 
 #include <cstddef>
@@ -34,6 +35,9 @@ struct MissionLimits {
   float max_depth_m = 100.0f;
   float join_tolerance_m = 0.5f;
   float max_position_m = 30000.0f;
+  /// The node's corner radius (parameter 7), 0 = corners not rounded: each leg must hold
+  /// the tangents of the corners at its ends (core/guidance/corner_rounding.hpp).
+  float corner_radius_m = 0.0f;
 };
 
 /// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or

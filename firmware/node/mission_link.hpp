@@ -60,6 +60,8 @@ class MissionLink {
   [[nodiscard]] const protocol::mission::MissionView& mission() const { return stored_; }
   [[nodiscard]] const MissionLinkCounters& counters() const { return counters_; }
   [[nodiscard]] const MissionLimits& limits() const { return limits_; }
+  /// The corner radius the guidance rounds with (node parameter 7), for the check.
+  void set_corner_radius(float radius_m) { limits_.corner_radius_m = radius_m; }
 
   /// Stores mission as an upload would (the checks included), without the bus: the bench's
   /// and the tests' way in. The answer an upload would have had.

@@ -66,6 +66,7 @@ bool Node::apply_configuration(const NodeParameters& next) {
     return false;
   }
   params_ = next;
+  mission_link_.set_corner_radius(next.corner_radius_m);
   output_stage_.configure(autopilot_.config().limits);
   if (path_id_ != path_id::kNone) {  // configure() forgets the path
     (void)autopilot_.set_path(paths_.find(path_id_));

@@ -12,6 +12,9 @@ using protocol::AckResult;
 
 constexpr float kSurgeRefMax_mps = 3.0f;  // NPS AUV II top speed 3.08 m/s
 constexpr float kSternRiseMax_rad = 0.349f;
+constexpr float kCornerRadiusMin_m = 10.0f;  // below the vehicle's 16 m at full rudder
+constexpr float kCornerRadiusMax_m = 200.0f;
+constexpr float kTurnPreviewMax_s = 10.0f;
 
 /// A choice of 0 .. last: the value must be exactly one of them.
 bool choice(float value, std::uint8_t& out, std::uint8_t last = 1) {
@@ -76,6 +79,18 @@ AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
       }
       p.failsafe_stern_rise_rad = value;
       return AckResult::Accepted;
+    case param::kCornerRadius:
+      if (!(value == 0.0f || within(value, kCornerRadiusMin_m, kCornerRadiusMax_m))) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.corner_radius_m = value;
+      return AckResult::Accepted;
+    case param::kTurnPreview:
+      if (!within(value, 0.0f, kTurnPreviewMax_s)) {
+        return AckResult::ValueOutOfRange;
+      }
+      p.turn_preview_s = value;
+      return AckResult::Accepted;
     default:
       return AckResult::UnknownId;
   }
@@ -97,6 +112,10 @@ float parameter_value(const NodeParameters& p, std::uint8_t id) {
       return p.propeller == PropellerKind::kStock ? 1.0f : 0.0f;
     case param::kFailsafeSternRise:
       return p.failsafe_stern_rise_rad;
+    case param::kCornerRadius:
+      return p.corner_radius_m;
+    case param::kTurnPreview:
+      return p.turn_preview_s;
     default:
       return 0.0f;
   }
@@ -107,6 +126,8 @@ core::AutopilotConfig make_autopilot_config(const NodeParameters& p) {
   c.surge_ref_mps = p.surge_ref_mps;
   c.guidance.los.lookahead_factor = p.lookahead_factor;
   core::guidance::use_law(c.guidance, p.guidance_law);
+  c.guidance.corner_radius_m = p.corner_radius_m;
+  c.guidance.turn_preview_s = p.turn_preview_s;
   if (p.propeller == PropellerKind::kStock) {
     c.use_propellers(core::control::PropellerMapConfig::nps_auv2_stock());
   }

@@ -11,6 +11,8 @@
 // | 4  | guidance_law               | 0 LOS, 1 integral LOS, 2 adaptive LOS | 0  |
 // | 5  | propeller                  | 0 paper (2450 rpm), 1 stock (1500 rpm) | 0 |
 // | 6  | failsafe_stern_rise_rad    | [0, 0.349] [rad] (20 deg fin limit) | 0.2618 (15 deg) |
+// | 7  | corner_radius_m            | 0 (corners not rounded) or [10, 200] [m] | 0 |
+// | 8  | turn_preview_s             | [0, 10] [s]                      | 0       |
 // Choices are sent as 0.0 / 1.0 (/ 2.0); anything else is VALUE_OUT_OF_RANGE.
 #pragma once
 
@@ -34,7 +36,9 @@ inline constexpr std::uint8_t kLookaheadFactor = 3;
 inline constexpr std::uint8_t kGuidanceLaw = 4;
 inline constexpr std::uint8_t kPropeller = 5;
 inline constexpr std::uint8_t kFailsafeSternRise = 6;
-inline constexpr std::uint8_t kCount = 7;
+inline constexpr std::uint8_t kCornerRadius = 7;
+inline constexpr std::uint8_t kTurnPreview = 8;
+inline constexpr std::uint8_t kCount = 9;
 }  // namespace param
 
 struct NodeParameters {
@@ -45,6 +49,11 @@ struct NodeParameters {
   core::guidance::GuidanceLaw guidance_law = core::guidance::GuidanceLaw::kLos;
   PropellerKind propeller = PropellerKind::kPaper;
   float failsafe_stern_rise_rad = 0.2618f;  ///< the failsafe puts the stern plane to -this
+  /// Corners between two legs rounded into arcs of this radius [m], 0 = flown as the paper
+  /// does (core/guidance/corner_rounding.hpp).
+  float corner_radius_m = 0.0f;
+  /// The turn-rate feedforward's preview [s] (GuidanceConfig::turn_preview_s).
+  float turn_preview_s = 0.0f;
 };
 
 /// Sets one parameter. Accepted: it is set. UnknownId / ValueOutOfRange: nothing changes.

@@ -133,6 +133,8 @@ std::string_view to_string(MissionResult result) {
       return "position beyond what the node carries";
     case MissionResult::kDegenerate:
       return "segment of no length";
+    case MissionResult::kCornerTooTight:
+      return "leg too short for its rounded corners";
     case MissionResult::kNoMission:
       return "no mission stored";
     case MissionResult::kBusy:

@@ -117,9 +117,11 @@ enum class MissionResult : std::uint8_t {
   kTooSteep = 23,            ///< a slope the vehicle cannot hold
   kDepthOutOfRange = 24,     ///< above the surface or below the mission's or the vehicle's limit
   kPositionOutOfRange = 25,  ///< beyond what the wire and both cores carry
-  kDegenerate = 26,          ///< a line of no horizontal length, an arc of no radius or sweep
-  kNoMission = 30,           ///< read-back with nothing stored
-  kBusy = 31,                ///< not in IDLE: a mission in flight is not replaced by an upload
+  kDegenerate = 26,
+  kCornerTooTight = 27,  ///< a leg shorter than the tangents of its rounded corners          ///< a
+                         ///< line of no horizontal length, an arc of no radius or sweep
+  kNoMission = 30,       ///< read-back with nothing stored
+  kBusy = 31,            ///< not in IDLE: a mission in flight is not replaced by an upload
 };
 
 [[nodiscard]] std::string_view to_string(MissionResult result);

@@ -14,6 +14,8 @@ core::AutopilotSetup autopilot_setup_for(const Scenario& scenario, const Mission
   s.lookahead_factor = static_cast<float>(scenario.lookahead_factor);
   s.guidance_law = scenario.guidance_law;
   s.stock_propellers = scenario.propeller == "stock";
+  s.corner_radius_m = static_cast<float>(scenario.corner_radius_m);
+  s.turn_preview_s = static_cast<float>(scenario.turn_preview_s);
   return s;
 }
 

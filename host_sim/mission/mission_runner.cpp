@@ -60,6 +60,8 @@ node::NodeParameters node_parameters_for(const Scenario& scenario, const Mission
   n.gains = options.gains;
   n.surge_ref_mps = static_cast<float>(scenario.surge_ref_mps);
   n.lookahead_factor = static_cast<float>(scenario.lookahead_factor);
+  n.corner_radius_m = static_cast<float>(scenario.corner_radius_m);
+  n.turn_preview_s = static_cast<float>(scenario.turn_preview_s);
   n.guidance_law = scenario.guidance_law;
   n.propeller =
       scenario.propeller == "stock" ? node::PropellerKind::kStock : node::PropellerKind::kPaper;

@@ -336,8 +336,15 @@ ScenarioResult read_scenario(const toml::table& root, const std::string& path) {
       r.fail("current.time_constant_s", "must be > 0");
   }
   if (const toml::table* t = root.get_as<toml::table>("guidance")) {
-    r.known_keys(*t, "guidance.", {"lookahead_factor", "law", "ilos"});
+    r.known_keys(*t, "guidance.",
+                 {"lookahead_factor", "law", "ilos", "corner_radius_m", "turn_preview_s"});
     s.lookahead_factor = r.number(*t, "guidance.", "lookahead_factor", 2.0);
+    s.corner_radius_m = r.number(*t, "guidance.", "corner_radius_m", 0.0);
+    s.turn_preview_s = r.number(*t, "guidance.", "turn_preview_s", 0.0);
+    if (!(s.corner_radius_m == 0.0 || (s.corner_radius_m >= 10.0 && s.corner_radius_m <= 200.0)))
+      r.fail("guidance.corner_radius_m", "must be 0 (corners not rounded) or in [10, 200] m");
+    if (!(s.turn_preview_s >= 0.0 && s.turn_preview_s <= 10.0))
+      r.fail("guidance.turn_preview_s", "must be in [0, 10] s");
     // `ilos = true` is the older spelling of law = "ilos"; both may be given if they agree.
     const bool ilos = r.boolean(*t, "guidance.", "ilos", false);
     const std::string law = r.text(*t, "guidance.", "law", ilos ? "ilos" : "los");

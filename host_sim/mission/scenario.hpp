@@ -29,6 +29,8 @@ struct Scenario {
   double settle_after_switch_s = 0;  ///< and leave out this long after each segment switch
   std::string propeller = "paper";   ///< "paper" (2450 rpm) or "stock" (1500 rpm)
   double lookahead_factor = 2.0;
+  double corner_radius_m = 0.0;  ///< [guidance] corner_radius_m: corners rounded, 0 = not
+  double turn_preview_s = 0.0;   ///< [guidance] turn_preview_s: the turn-rate feedforward's preview
   core::guidance::GuidanceLaw guidance_law = core::guidance::GuidanceLaw::kLos;
   CurrentConfig current{};
   std::vector<core::guidance::PathSegment> path;

@@ -66,7 +66,8 @@ void write_scenario_toml(std::ostream& os, const Scenario& s) {
      << "\ndirection_sigma_deg = " << num(c.direction_sigma_rad / kDeg)
      << "\nmax_speed_mps = " << num(c.max_speed_mps) << "\nseed = " << c.seed << "\n\n";
   os << "[guidance]\nlookahead_factor = " << num(s.lookahead_factor) << "\nlaw = \""
-     << guidance_law_name(s.guidance_law) << "\"\n\n";
+     << guidance_law_name(s.guidance_law) << "\"\ncorner_radius_m = " << num(s.corner_radius_m)
+     << "\nturn_preview_s = " << num(s.turn_preview_s) << "\n\n";
   const node::MonitorLimits& l = s.supervision;
   os << "[supervision]\narm_tracking_after_s = " << num(l.arm_tracking_after_s)
      << "\ncross_track_limit_m = " << num(l.cross_track_limit_m)

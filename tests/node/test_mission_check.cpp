@@ -179,6 +179,18 @@ TEST(MissionCheck, CountsBeyondTheStoreAreRefused) {
   check_refused(many, MissionResult::kTooManySegments, kNoIndex);
 }
 
+TEST(MissionCheck, WithCornersRoundedEachLegMustHoldItsCornersTangents) {
+  // Two 90 deg corners 30 m apart: 20 m corners need 40 m of the middle leg, 15 m ones 30 m.
+  const WireMission m = mission_of(
+      {line(0, 0, 10, 100, 0, 10), line(100, 0, 10, 100, 30, 10), line(100, 30, 10, 0, 30, 10)});
+  CHECK(check_mission(m, MissionLimits{}).result == MissionResult::kOk);  // not rounded: kinks
+  MissionLimits rounded;
+  rounded.corner_radius_m = 20.0f;
+  check_refused(m, MissionResult::kCornerTooTight, 1, rounded);
+  rounded.corner_radius_m = 15.0f;
+  CHECK(check_mission(m, rounded).result == MissionResult::kOk);
+}
+
 TEST(MissionCheck, TheFirstFaultIsTheAnswer) {
   // Segment 1 does not join and segment 2 is too tight: the gap is reported.
   check_refused(mission_of({line(0, 0, 10, 100, 0, 10), line(101, 0, 10, 200, 0, 10),

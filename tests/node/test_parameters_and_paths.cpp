@@ -36,6 +36,10 @@ TEST(Parameters, RangesAreEnforcedAndNothingChangesOnRefusal) {
   CHECK_TRUE(set_parameter(params, param::kSurgeRef, 3.5f) == p::ValueOutOfRange);
   CHECK_TRUE(set_parameter(params, param::kLookaheadFactor, 1.9f) == p::ValueOutOfRange);
   CHECK_TRUE(set_parameter(params, param::kFailsafeSternRise, -0.1f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kCornerRadius, 5.0f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kCornerRadius, 201.0f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kTurnPreview, -0.5f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kTurnPreview, 10.5f) == p::ValueOutOfRange);
   DOUBLES_EQUAL(1.8, params.surge_ref_mps, 1e-6);
   CHECK_TRUE(set_parameter(params, param::kLookaheadFactor, 5.0f) == p::Accepted);
   DOUBLES_EQUAL(5.0, parameter_value(params, param::kLookaheadFactor), 0.0);
@@ -43,7 +47,7 @@ TEST(Parameters, RangesAreEnforcedAndNothingChangesOnRefusal) {
 }
 
 TEST(Parameters, EveryParameterReadsBackWhatWasSet) {
-  const float values[param::kCount] = {1.0f, 0.0f, 1.25f, 3.0f, 2.0f, 1.0f, 0.1f};
+  const float values[param::kCount] = {1.0f, 0.0f, 1.25f, 3.0f, 2.0f, 1.0f, 0.1f, 20.0f, 2.5f};
   for (std::uint8_t id = 0; id < param::kCount; ++id) {
     CHECK_TRUE(set_parameter(params, id, values[id]) == p::Accepted);
     DOUBLES_EQUAL(values[id], parameter_value(params, id), 0.0);

@@ -49,6 +49,8 @@ AutopilotConfig make_autopilot_config(const AutopilotSetup& setup) {
   c.surge_ref_mps = setup.surge_ref_mps;
   c.guidance.los.lookahead_factor = setup.lookahead_factor;
   guidance::use_law(c.guidance, setup.guidance_law);
+  c.guidance.corner_radius_m = setup.corner_radius_m;
+  c.guidance.turn_preview_s = setup.turn_preview_s;
   if (setup.stock_propellers) {
     c.use_propellers(control::PropellerMapConfig::nps_auv2_stock());
   }

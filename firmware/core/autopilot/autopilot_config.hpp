@@ -67,6 +67,8 @@ struct AutopilotSetup {
   Real lookahead_factor = R(2);  ///< n, Delta = n L
   guidance::GuidanceLaw guidance_law = guidance::GuidanceLaw::kLos;
   bool stock_propellers = false;  ///< the published 1500 rpm limit instead of 2450
+  Real corner_radius_m = R(0);    ///< GuidanceConfig::corner_radius_m, 0 = corners not rounded
+  Real turn_preview_s = R(0);     ///< GuidanceConfig::turn_preview_s
 };
 
 /// The preset of the setup's controller and gains with its overrides applied.

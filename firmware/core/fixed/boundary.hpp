@@ -27,6 +27,8 @@ struct Setup {
   float lookahead_factor = 2.0f;
   std::uint8_t guidance_law = 0;  ///< GuidanceLaw
   bool stock_propellers = false;
+  float corner_radius_m = 0.0f;
+  float turn_preview_s = 0.0f;
 };
 
 struct Nav {

@@ -27,6 +27,8 @@ AutopilotError FixedCoreAutopilot::configure(const AutopilotSetup& setup) {
   s.lookahead_factor = setup.lookahead_factor;
   s.guidance_law = static_cast<std::uint8_t>(setup.guidance_law);
   s.stock_propellers = setup.stock_propellers;
+  s.corner_radius_m = setup.corner_radius_m;
+  s.turn_preview_s = setup.turn_preview_s;
   return static_cast<AutopilotError>(boundary::fixed_configure(storage_, s));
 }
 

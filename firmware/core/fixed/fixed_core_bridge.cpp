@@ -53,6 +53,8 @@ std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const Setup& s) {
   setup.lookahead_factor = real(s.lookahead_factor);
   setup.guidance_law = static_cast<guidance::GuidanceLaw>(s.guidance_law);
   setup.stock_propellers = s.stock_propellers;
+  setup.corner_radius_m = real(s.corner_radius_m);
+  setup.turn_preview_s = real(s.turn_preview_s);
   return static_cast<std::uint8_t>(autopilot(storage).configure(make_autopilot_config(setup)));
 }
 

@@ -1,6 +1,7 @@
 // Guidance: tracking, LOS / ILOS, crab compensation, heading reference and depth.
 #include "firmware/core/guidance/guidance.hpp"
 
+#include "firmware/core/guidance/corner_rounding.hpp"
 #include "firmware/core/math.hpp"
 
 namespace auv::core::inline AUV_CORE_VARIANT::guidance {
@@ -38,6 +39,12 @@ GuidanceError validate(const GuidanceConfig& config) {
   if (!m::is_finite(config.depth_rate_slew_mps2) || config.depth_rate_slew_mps2 < R(0) ||
       !m::is_finite(config.depth_rate_smoothing_s) || config.depth_rate_smoothing_s < R(0)) {
     return GuidanceError::kBadDepthRateSlew;
+  }
+  if (!m::is_finite(config.corner_radius_m) || config.corner_radius_m < R(0)) {
+    return GuidanceError::kBadCornerRadius;
+  }
+  if (!m::is_finite(config.turn_preview_s) || config.turn_preview_s < R(0)) {
+    return GuidanceError::kBadTurnPreview;
   }
   if (!m::is_finite(config.position_filter_rps) || config.position_filter_rps < R(0) ||
       !m::is_finite(config.position_filter_reset_m) || !(config.position_filter_reset_m > R(0))) {
@@ -90,9 +97,26 @@ GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
       return GuidanceError::kBadPathSegment;
     }
   }
+  if (config_.corner_radius_m > R(0)) {
+    // Checked before the path is touched: a refused path leaves the last one in place.
+    if (check_corners(segments, config_.corner_radius_m).error != CornerError::kOk) {
+      return GuidanceError::kCornerTooTight;
+    }
+    std::size_t arcs = 0;
+    for (std::size_t i = 1; i < segments.size(); ++i) {
+      arcs += corner_between(segments[i - 1], segments[i], config_.corner_radius_m).rounded ? 1 : 0;
+    }
+    if (segments.size() + arcs > kMaxPathSegments) {
+      return GuidanceError::kPathTooLong;
+    }
+  }
   path_.clear();
-  for (const PathSegment& segment : segments) {
-    (void)path_.add(segment);  // validated and within capacity: cannot refuse
+  if (config_.corner_radius_m > R(0)) {
+    (void)round_corners(segments, config_.corner_radius_m, path_);  // checked: cannot refuse
+  } else {
+    for (const PathSegment& segment : segments) {
+      (void)path_.add(segment);  // validated and within capacity: cannot refuse
+    }
   }
   tracker_.reset();
   los_.reset();
@@ -140,6 +164,36 @@ NedPoint Guidance::filtered_position(const GuidanceInputs& inputs, Real dt_s) {
   last_ground_east_mps_ = inputs.ground_east_mps;
   position_filtered_ = true;
   return position;
+}
+
+Real Guidance::curvature_ahead(const TrackResult& track, Real progress_rate_mps) const {
+  const SegmentQuery& q = track.query;
+  if (!(config_.turn_preview_s > R(0))) {
+    return q.curvature_per_m;
+  }
+  // The point turn_preview_s of travel ahead along the path: the same curvature profile,
+  // shifted in time, so a short arc still gets only its own turn.
+  const auto segments = path_.segments();
+  Real ahead_m = config_.turn_preview_s * m::abs(progress_rate_mps);
+  Real left_m = segment_length_m(segments[track.segment_index]) - q.along_track_m;
+  std::size_t i = track.segment_index;
+  if (left_m > ahead_m) {
+    return q.curvature_per_m;
+  }
+  while (i + 1 < segments.size()) {
+    ahead_m = ahead_m - left_m;
+    ++i;
+    left_m = segment_length_m(segments[i]);
+    if (left_m > ahead_m) {
+      break;
+    }
+  }
+  const PathSegment& s = segments[i];
+  if (s.kind != SegmentKind::kArc) {
+    return R(0);
+  }
+  const Real k = R(1) / s.arc.radius_m;
+  return s.arc.direction == TurnDirection::kClockwise ? k : -k;
 }
 
 GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
@@ -231,7 +285,7 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
     depth_rate_started_ = true;
     out.depth_rate_desired_mps = smooth;
   }
-  out.path_turn_rate_rps = q.curvature_per_m * out.progress_rate_mps;
+  out.path_turn_rate_rps = curvature_ahead(track, out.progress_rate_mps) * out.progress_rate_mps;
 
   // Heading reference model, started from the vehicle's own heading so that the first
   // reference is not a step.

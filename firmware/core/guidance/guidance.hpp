@@ -68,6 +68,12 @@ struct GuidanceConfig {
   /// constant), 2.5 m/s^3 at 0.05 m/s^2 and 0.02 s. After the low-pass the jerk is at most
   /// slew / depth_rate_smoothing_s.
   Real depth_rate_smoothing_s = R(0);
+  /// Corners between two straight legs rounded into tangent arcs of this radius [m], 0 =
+  /// none (the paper's: the vehicle switches leg at the waypoint). corner_rounding.hpp.
+  Real corner_radius_m = R(0);
+  /// The heading reference's turn-rate feedforward takes the path's curvature this far ahead
+  /// [s of travel at the progress rate], 0 = at the closest point (the paper's).
+  Real turn_preview_s = R(0);
 };
 
 enum class GuidanceError : std::uint8_t {
@@ -79,9 +85,12 @@ enum class GuidanceError : std::uint8_t {
   kTwoLaws,             ///< ILOS and ALOS both enabled
   kBadPositionFilter,   ///< position_filter_rps < 0 or position_filter_reset_m <= 0
   kBadDepthRateSlew,    ///< depth_rate_slew_mps2 or depth_rate_smoothing_s < 0 or not finite
+  kBadCornerRadius,     ///< corner_radius_m < 0 or not finite
+  kBadTurnPreview,      ///< turn_preview_s < 0 or not finite
   kEmptyPath,
   kPathTooLong,     ///< more than kMaxPathSegments
   kBadPathSegment,  ///< a segment fails validate(PathSegment)
+  kCornerTooTight,  ///< a leg is shorter than its rounded corners' tangents
 };
 
 [[nodiscard]] GuidanceError validate(const GuidanceConfig& config);
@@ -173,6 +182,9 @@ class Guidance {
  private:
   /// The position the tracker reads: the measurement, or through the pre-filter.
   NedPoint filtered_position(const GuidanceInputs& inputs, Real dt_s);
+  /// The path's curvature [1/m] where the turn-rate feedforward takes it (turn_preview_s).
+  [[nodiscard]] Real curvature_ahead(const TrackResult& track, Real progress_rate_mps) const;
+
   GuidanceConfig config_{};
   Path<kMaxPathSegments> path_{};
   PathTracker tracker_{};
