@@ -49,6 +49,16 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+void write_header(Writer& w, const WireMission& mission) {
+  w.u8(kServiceUpload);
+  w.u8(kFormatVersion);
+  w.u16(mission.id);
+  w.u8(mission.count);
+  w.u8(0);  // flags
+  w.u16(mission.speed_mmps);
+  w.u16(mission.max_depth_cm);
+}
+
 void write_segment(Writer& w, const WireSegment& s) {
   w.u8(static_cast<std::uint8_t>(s.kind));
   if (s.kind == SegmentKind::kLine) {
@@ -149,13 +159,7 @@ std::size_t encode(const WireMission& mission, std::span<std::uint8_t> out) {
     return 0;
   }
   Writer w(out);
-  w.u8(kServiceUpload);
-  w.u8(kFormatVersion);
-  w.u16(mission.id);
-  w.u8(mission.count);
-  w.u8(0);
-  w.u16(mission.speed_mmps);
-  w.u16(mission.max_depth_cm);
+  write_header(w, mission);
   for (const WireSegment& s : mission.active()) {
     write_segment(w, s);
   }
@@ -170,13 +174,7 @@ std::uint32_t crc_of(const WireMission& mission) {
   // The encoding a piece at a time (no 1.9 KB buffer on a node's stack).
   std::array<std::uint8_t, kHeaderBytes> header{};
   Writer h(header);
-  h.u8(kServiceUpload);
-  h.u8(kFormatVersion);
-  h.u16(mission.id);
-  h.u8(mission.count);
-  h.u8(0);
-  h.u16(mission.speed_mmps);
-  h.u16(mission.max_depth_cm);
+  write_header(h, mission);
   std::uint32_t state = crc32_ieee::update(crc32_ieee::kInit, header);
   for (const WireSegment& s : mission.active()) {
     std::array<std::uint8_t, kSegmentBytes> bytes{};
