@@ -116,7 +116,6 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
 
   g::NedPoint last_end{};
   g::PathSegment previous{};
-  float tangent_before_m = 0.0f;  // of the corner at the start of segment i
   for (std::size_t i = 0; i < mission.count(); ++i) {
     const auto index = static_cast<std::uint8_t>(i);
     const WireSegment s = mission.segment(i);
@@ -151,19 +150,12 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
         return {MissionResult::kTooSteep, index};
       }
     }
-    if (limits.corner_radius_m > 0.0f && segment.kind == g::SegmentKind::kLine) {
-      float tangent_after_m = 0.0f;
+    if (limits.corner_radius_m > 0.0f) {
       g::PathSegment next{};
-      if (i + 1 < mission.count() &&
-          to_segment(mission.segment(i + 1), next) == MissionResult::kOk) {
-        const g::Corner c = g::corner_between(segment, next, limits.corner_radius_m);
-        tangent_after_m = c.rounded ? static_cast<float>(c.tangent_m) : 0.0f;
-      }
-      if (i > 0) {
-        const g::Corner c = g::corner_between(previous, segment, limits.corner_radius_m);
-        tangent_before_m = c.rounded ? static_cast<float>(c.tangent_m) : 0.0f;
-      }
-      if (!(tangent_before_m + tangent_after_m <= length_m + 0.001f)) {
+      const bool has_next =
+          i + 1 < mission.count() && to_segment(mission.segment(i + 1), next) == MissionResult::kOk;
+      if (!g::leg_holds_corners(i > 0 ? &previous : nullptr, segment, has_next ? &next : nullptr,
+                                limits.corner_radius_m)) {
         return {MissionResult::kCornerTooTight, index};
       }
     }

@@ -81,21 +81,36 @@ CornerArc corner_arc(const PathSegment& a, const PathSegment& b, Real radius_m) 
   return out;
 }
 
+bool leg_holds_corners(const PathSegment* before, const PathSegment& leg, const PathSegment* after,
+                       Real radius_m) {
+  if (leg.kind != SegmentKind::kLine) {
+    return true;
+  }
+  Real used = R(0);
+  if (before != nullptr) {
+    const Corner c = corner_between(*before, leg, radius_m);
+    used = used + (c.rounded ? c.tangent_m : R(0));
+  }
+  if (after != nullptr) {
+    const Corner c = corner_between(leg, *after, radius_m);
+    used = used + (c.rounded ? c.tangent_m : R(0));
+  }
+  return used <= leg_of(leg).length_m + R(0.001);
+}
+
+std::size_t rounded_corners(std::span<const PathSegment> in, Real radius_m) {
+  std::size_t arcs = 0;
+  for (std::size_t i = 1; i < in.size(); ++i) {
+    arcs += corner_between(in[i - 1], in[i], radius_m).rounded ? 1u : 0u;
+  }
+  return arcs;
+}
+
 CornerResult check_corners(std::span<const PathSegment> in, Real radius_m) {
   for (std::size_t i = 0; i < in.size(); ++i) {
-    if (in[i].kind != SegmentKind::kLine) {
-      continue;
-    }
-    Real used = R(0);
-    if (i > 0) {
-      const Corner before = corner_between(in[i - 1], in[i], radius_m);
-      used = used + (before.rounded ? before.tangent_m : R(0));
-    }
-    if (i + 1 < in.size()) {
-      const Corner after = corner_between(in[i], in[i + 1], radius_m);
-      used = used + (after.rounded ? after.tangent_m : R(0));
-    }
-    if (!(used <= leg_of(in[i]).length_m + R(0.001))) {
+    const PathSegment* before = i > 0 ? &in[i - 1] : nullptr;
+    const PathSegment* after = i + 1 < in.size() ? &in[i + 1] : nullptr;
+    if (!leg_holds_corners(before, in[i], after, radius_m)) {
       return {CornerError::kLegTooShort, i};
     }
   }

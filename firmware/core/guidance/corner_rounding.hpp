@@ -54,6 +54,14 @@ struct CornerArc {
 /// Precondition: corner_between(a, b, radius_m).rounded.
 [[nodiscard]] CornerArc corner_arc(const PathSegment& a, const PathSegment& b, Real radius_m);
 
+/// Whether line `leg` holds the tangents of the corners at its two ends: `before` ends where
+/// it starts, `after` starts where it ends (nullptr: no segment there). Not a line: true.
+[[nodiscard]] bool leg_holds_corners(const PathSegment* before, const PathSegment& leg,
+                                     const PathSegment* after, Real radius_m);
+
+/// How many corners of `in` get an arc.
+[[nodiscard]] std::size_t rounded_corners(std::span<const PathSegment> in, Real radius_m);
+
 /// Whether every leg of `in` holds the tangents of its corners (the check a mission needs,
 /// without building the rounded path).
 [[nodiscard]] CornerResult check_corners(std::span<const PathSegment> in, Real radius_m);

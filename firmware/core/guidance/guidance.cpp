@@ -102,11 +102,7 @@ GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
     if (check_corners(segments, config_.corner_radius_m).error != CornerError::kOk) {
       return GuidanceError::kCornerTooTight;
     }
-    std::size_t arcs = 0;
-    for (std::size_t i = 1; i < segments.size(); ++i) {
-      arcs += corner_between(segments[i - 1], segments[i], config_.corner_radius_m).rounded ? 1 : 0;
-    }
-    if (segments.size() + arcs > kMaxPathSegments) {
+    if (segments.size() + rounded_corners(segments, config_.corner_radius_m) > kMaxPathSegments) {
       return GuidanceError::kPathTooLong;
     }
   }
