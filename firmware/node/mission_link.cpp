@@ -137,23 +137,6 @@ m::DecodeResult MissionLink::store_checked(const m::MissionView& view) {
   return check;
 }
 
-m::DecodeResult MissionLink::store(const m::WireMission& mission) {
-  m::DecodeResult check = check_mission(mission, limits_);
-  if (check.result == m::MissionResult::kOk) {
-    // Encoded into the node's own copy only once it passed: a refused one changes nothing.
-    stored_size_ = m::encode(mission, stored_bytes_);
-    check = m::MissionView::parse(std::span<const std::uint8_t>(stored_bytes_.data(), stored_size_),
-                                  stored_);
-    if (check.result != m::MissionResult::kOk) {  // not canonical (a reserved field set)
-      stored_size_ = 0;
-    } else {
-      changed_ = true;
-    }
-  }
-  count_result(check);
-  return check;
-}
-
 void MissionLink::on_message(std::span<const std::uint8_t> bytes, hal::Micros now_us,
                              MissionGate gate) {
   if (bytes.size() == 1 && bytes[0] == m::kServiceReadBack) {

@@ -63,11 +63,6 @@ class MissionLink {
   /// The corner radius the guidance rounds with (node parameter 7), for the check.
   void set_corner_radius(float radius_m) { limits_.corner_radius_m = radius_m; }
 
-  /// Stores mission as an upload would (the checks included), without the bus: the bench's
-  /// and the tests' way in. The answer an upload would have had.
-  [[nodiscard]] protocol::mission::DecodeResult store(
-      const protocol::mission::WireMission& mission);
-
   /// Set after every stored mission; the node clears it once it has taken the mission.
   [[nodiscard]] bool mission_changed() const { return changed_; }
   void clear_mission_changed() { changed_ = false; }

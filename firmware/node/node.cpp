@@ -206,10 +206,6 @@ void Node::take_mission() {
   mission_link_.clear_mission_changed();
   // The link stores only in IDLE and only what converts (mission_check.hpp).
   const bool stored = paths_.store_upload(mission_link_.mission());
-  reselect_upload(stored);
-}
-
-void Node::reselect_upload(bool stored) {
   if (path_id_ == path_id::kUploaded) {
     // The selected path changed under the autopilot: select it again (or lose it).
     path_id_ = path_id::kNone;
@@ -218,15 +214,6 @@ void Node::reselect_upload(bool stored) {
       path_id_ = path_id::kUploaded;
     }
   }
-}
-
-bool Node::store_uploaded_path(std::span<const core::guidance::PathSegment> segments) {
-  if (mode_ != NodeMode::Idle) {
-    return false;
-  }
-  const bool stored = paths_.store_upload(segments);
-  reselect_upload(stored);
-  return stored;
 }
 
 core::ActuatorCommand Node::run_tick(const hal::NavReading& reading, NavHealth health,

@@ -127,10 +127,6 @@ class Node {
   void flush() { sender_.flush(); }
   [[nodiscard]] bool has_backlog() const { return sender_.has_backlog(); }
 
-  /// The bench's way to fly a path that is not built in (path_id::kUploaded). Only in
-  /// IDLE; false when refused (mode, size, invalid segment).
-  [[nodiscard]] bool store_uploaded_path(std::span<const core::guidance::PathSegment> segments);
-
   /// The mission transfer (mission_link.hpp): its stored mission and counters.
   [[nodiscard]] const MissionLink& mission_link() const { return mission_link_; }
 
@@ -163,7 +159,6 @@ class Node {
   [[nodiscard]] bool apply_configuration(const NodeParameters& p);
   /// A mission the link stored becomes the upload slot's path (and stays selected if it was).
   void take_mission();
-  void reselect_upload(bool stored);
   [[nodiscard]] core::ActuatorCommand run_tick(const hal::NavReading& reading, NavHealth health,
                                                hal::Micros node_time_us);
   /// The monitors on this tick; a trip moves the node to ABORT.

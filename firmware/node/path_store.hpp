@@ -1,11 +1,10 @@
 // The paths a node can fly, by CMD_PATH id. The firmware has no file system, so its paths
-// are built in; one more slot takes the mission uploaded over the bus (mission_link.hpp),
-// or a path that the in-process bench loads directly.
+// are built in; one more slot takes the mission uploaded over the bus (mission_link.hpp).
 //
 // | id  | path                                                        |
 // |-----|-------------------------------------------------------------|
 // | 1   | paper-spiral: the paper's 3-turn helix (guidance/paper_mission.hpp) |
-// | 255 | uploaded: the last mission stored, or what the bench put there (empty until then) |
+// | 255 | uploaded: the last mission stored (empty until then) |
 #pragma once
 
 #include <cstdint>

@@ -221,12 +221,3 @@ TEST(NodeModes, AStrangersCommandWithACorrectCrcIsNeverExecuted) {
   CHECK_TRUE(b.node.mode() == NodeMode::Run);
   LONGS_EQUAL(1, b.node.rx_counters().bad_seal);
 }
-
-TEST(NodeModes, AnUploadedPathCanBeFlownOnlyFromIdle) {
-  b.boot(path_id::kNone);
-  const core::guidance::SegmentResult line = core::guidance::make_line({0, 0, 5}, {100, 0, 5});
-  CHECK_TRUE(b.node.store_uploaded_path({&line.segment, 1}));
-  CHECK_TRUE(b.command(p::CmdPath{path_id::kUploaded}).result == AckResult::Accepted);
-  CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::Accepted);
-  CHECK_FALSE(b.node.store_uploaded_path({&line.segment, 1}));
-}
