@@ -12,7 +12,7 @@
 // | 5  | propeller                  | 0 paper (2450 rpm), 1 stock (1500 rpm) | 0 |
 // | 6  | failsafe_stern_rise_rad    | [0, 0.349] [rad] (20 deg fin limit) | 0.2618 (15 deg) |
 // | 7  | corner_radius_m            | 0 (corners not rounded) or [10, 200] [m] | 0 |
-// | 8  | turn_preview_s             | [0, 10] [s]                      | 0       |
+// | 8  | turn_preview_s             | [0, 10] [s]                      | 2.5     |
 // Choices are sent as 0.0 / 1.0 (/ 2.0); anything else is VALUE_OUT_OF_RANGE.
 #pragma once
 
@@ -53,7 +53,7 @@ struct NodeParameters {
   /// does (core/guidance/corner_rounding.hpp).
   float corner_radius_m = 0.0f;
   /// The turn-rate feedforward's preview [s] (GuidanceConfig::turn_preview_s).
-  float turn_preview_s = 0.0f;
+  float turn_preview_s = core::guidance_defaults::kTurnPreview_s;
 };
 
 /// Sets one parameter. Accepted: it is set. UnknownId / ValueOutOfRange: nothing changes.

@@ -340,7 +340,7 @@ ScenarioResult read_scenario(const toml::table& root, const std::string& path) {
                  {"lookahead_factor", "law", "ilos", "corner_radius_m", "turn_preview_s"});
     s.lookahead_factor = r.number(*t, "guidance.", "lookahead_factor", 2.0);
     s.corner_radius_m = r.number(*t, "guidance.", "corner_radius_m", 0.0);
-    s.turn_preview_s = r.number(*t, "guidance.", "turn_preview_s", 0.0);
+    s.turn_preview_s = r.number(*t, "guidance.", "turn_preview_s", s.turn_preview_s);
     if (!(s.corner_radius_m == 0.0 || (s.corner_radius_m >= 10.0 && s.corner_radius_m <= 200.0)))
       r.fail("guidance.corner_radius_m", "must be 0 (corners not rounded) or in [10, 200] m");
     if (!(s.turn_preview_s >= 0.0 && s.turn_preview_s <= 10.0))

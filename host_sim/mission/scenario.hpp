@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "firmware/core/guidance/guidance.hpp"
+#include "firmware/core/guidance/guidance_defaults.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/node/mission_monitor.hpp"
 #include "host_sim/plant/ocean_current.hpp"
@@ -30,7 +31,9 @@ struct Scenario {
   std::string propeller = "paper";   ///< "paper" (2450 rpm) or "stock" (1500 rpm)
   double lookahead_factor = 2.0;
   double corner_radius_m = 0.0;  ///< [guidance] corner_radius_m: corners rounded, 0 = not
-  double turn_preview_s = 0.0;   ///< [guidance] turn_preview_s: the turn-rate feedforward's preview
+  double turn_preview_s =
+      auv::core::guidance_defaults::kTurnPreview_s;  ///< [guidance] turn_preview_s: the turn-rate
+                                                     ///< feedforward's preview
   core::guidance::GuidanceLaw guidance_law = core::guidance::GuidanceLaw::kLos;
   CurrentConfig current{};
   std::vector<core::guidance::PathSegment> path;

@@ -13,6 +13,7 @@
 #include "firmware/core/control/speed_controller.hpp"
 #include "firmware/core/control/steering_controller.hpp"
 #include "firmware/core/guidance/guidance.hpp"
+#include "firmware/core/guidance/guidance_defaults.hpp"
 #include "firmware/core/real.hpp"
 
 namespace auv::core::inline AUV_CORE_VARIANT {
@@ -68,7 +69,7 @@ struct AutopilotSetup {
   guidance::GuidanceLaw guidance_law = guidance::GuidanceLaw::kLos;
   bool stock_propellers = false;  ///< the published 1500 rpm limit instead of 2450
   Real corner_radius_m = R(0);    ///< GuidanceConfig::corner_radius_m, 0 = corners not rounded
-  Real turn_preview_s = R(0);     ///< GuidanceConfig::turn_preview_s
+  Real turn_preview_s = R(guidance_defaults::kTurnPreview_s);  ///< GuidanceConfig::turn_preview_s
 };
 
 /// The preset of the setup's controller and gains with its overrides applied.

@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/core/guidance/guidance_defaults.hpp"
+
 namespace auv::core::boundary {
 
 inline constexpr std::size_t kNavValues = 16;
@@ -28,7 +30,7 @@ struct Setup {
   std::uint8_t guidance_law = 0;  ///< GuidanceLaw
   bool stock_propellers = false;
   float corner_radius_m = 0.0f;
-  float turn_preview_s = 0.0f;
+  float turn_preview_s = guidance_defaults::kTurnPreview_s;
 };
 
 struct Nav {
