@@ -221,3 +221,39 @@ TEST(CornerRounding, AShortArcGetsItsOwnTurnOnlyFromThePreview) {
   in.ground_north_mps = R(1.8);
   DOUBLES_EQUAL(0.0, double(g.update(in, R(0.1)).path_turn_rate_rps), 1e-6);
 }
+
+TEST(CornerRounding, TheTurnEasesWithAShorterPreviewThanItStarts) {
+  // The 90 deg corner rounded with 20 m: the arc about (80, 20) from (80, 0) to (100, 20).
+  // The preview is 2 s (3.6 m at 1.8 m/s) where the turn starts; where it ends ahead, 0.8 of
+  // that (2.88 m): the vehicle takes a yaw rate off faster than it builds one.
+  GuidanceConfig config;
+  config.corner_radius_m = R(20);
+  config.turn_preview_s = R(2);
+  DOUBLES_EQUAL(0.8, double(config.turn_preview_exit_fraction), 1e-6);
+  Guidance g;
+  const auto rate_before_end = [&g](double left_m) {
+    g.reset();
+    const double b = -left_m / 20.0;  // bearing from the centre, 0 at the arc's end
+    GuidanceInputs in;
+    in.position = NedPoint{R(80.0 + 20.0 * std::cos(b)), R(20.0 + 20.0 * std::sin(b)), R(10)};
+    in.heading_rad = R(b + kPi / 2);
+    in.surge_mps = R(1.8);
+    in.ground_north_mps = R(-1.8 * std::sin(b));
+    in.ground_east_mps = R(1.8 * std::cos(b));
+    const GuidanceOutput out = g.update(in, R(0.1));
+    LONGS_EQUAL(1, out.segment_index);
+    return double(out.path_turn_rate_rps);
+  };
+  CHECK(g.configure(config) == GuidanceError::kOk);
+  CHECK(g.set_path(corner(90.0)) == GuidanceError::kOk);
+  DOUBLES_EQUAL(1.8 / 20.0, rate_before_end(3.2), 1e-3);  // inside 3.6 m, outside 2.88 m
+  DOUBLES_EQUAL(0.0, rate_before_end(2.6), 1e-6);
+  config.turn_preview_exit_fraction = R(1);  // the entry's preview at the exit too
+  CHECK(g.configure(config) == GuidanceError::kOk);
+  CHECK(g.set_path(corner(90.0)) == GuidanceError::kOk);
+  DOUBLES_EQUAL(0.0, rate_before_end(3.2), 1e-6);
+  config.turn_preview_exit_fraction = R(1.01);
+  CHECK(validate(config) == GuidanceError::kBadTurnPreview);
+  config.turn_preview_exit_fraction = R(-0.01);
+  CHECK(validate(config) == GuidanceError::kBadTurnPreview);
+}

@@ -43,7 +43,8 @@ GuidanceError validate(const GuidanceConfig& config) {
   if (!m::is_finite(config.corner_radius_m) || config.corner_radius_m < R(0)) {
     return GuidanceError::kBadCornerRadius;
   }
-  if (!m::is_finite(config.turn_preview_s) || config.turn_preview_s < R(0)) {
+  if (!m::is_finite(config.turn_preview_s) || config.turn_preview_s < R(0) ||
+      !(config.turn_preview_exit_fraction >= R(0) && config.turn_preview_exit_fraction <= R(1))) {
     return GuidanceError::kBadTurnPreview;
   }
   if (!m::is_finite(config.position_filter_rps) || config.position_filter_rps < R(0) ||
@@ -163,14 +164,24 @@ NedPoint Guidance::filtered_position(const GuidanceInputs& inputs, Real dt_s) {
 }
 
 Real Guidance::curvature_ahead(const TrackResult& track, Real progress_rate_mps) const {
+  const Real entry = curvature_previewed(track, config_.turn_preview_s, progress_rate_mps);
+  if (m::abs(entry) >= m::abs(track.query.curvature_per_m)) {
+    return entry;  // the turn starts, tightens, reverses or holds ahead
+  }
+  return curvature_previewed(track, config_.turn_preview_s * config_.turn_preview_exit_fraction,
+                             progress_rate_mps);
+}
+
+Real Guidance::curvature_previewed(const TrackResult& track, Real preview_s,
+                                   Real progress_rate_mps) const {
   const SegmentQuery& q = track.query;
-  if (!(config_.turn_preview_s > R(0))) {
+  if (!(preview_s > R(0))) {
     return q.curvature_per_m;
   }
-  // The point turn_preview_s of travel ahead along the path: the same curvature profile,
+  // The point preview_s of travel ahead along the path: the same curvature profile,
   // shifted in time, so a short arc still gets only its own turn.
   const auto segments = path_.segments();
-  Real ahead_m = config_.turn_preview_s * m::abs(progress_rate_mps);
+  Real ahead_m = preview_s * m::abs(progress_rate_mps);
   Real left_m = segment_length_m(segments[track.segment_index]) - q.along_track_m;
   std::size_t i = track.segment_index;
   if (left_m > ahead_m) {

@@ -74,6 +74,12 @@ struct GuidanceConfig {
   /// The heading reference's turn-rate feedforward takes the path's curvature this far ahead
   /// [s of travel at the progress rate], 0 = at the closest point (the paper's).
   Real turn_preview_s = R(0);
+  /// Where the turn eases ahead (the curvature there smaller in magnitude than here: an arc's
+  /// end), the preview is this fraction of turn_preview_s, in [0, 1]. The vehicle needs more
+  /// lead to build a yaw rate than to take one off: with the entry's 2.5 s at the exits too
+  /// it straightened out early and left the lawnmower's half circles 0.4 m outside them
+  /// (docs/autopilot.md "Corners").
+  Real turn_preview_exit_fraction = R(0.8);
 };
 
 enum class GuidanceError : std::uint8_t {
@@ -86,7 +92,7 @@ enum class GuidanceError : std::uint8_t {
   kBadPositionFilter,   ///< position_filter_rps < 0 or position_filter_reset_m <= 0
   kBadDepthRateSlew,    ///< depth_rate_slew_mps2 or depth_rate_smoothing_s < 0 or not finite
   kBadCornerRadius,     ///< corner_radius_m < 0 or not finite
-  kBadTurnPreview,      ///< turn_preview_s < 0 or not finite
+  kBadTurnPreview,      ///< turn_preview_s < 0, exit fraction outside [0, 1], or not finite
   kEmptyPath,
   kPathTooLong,     ///< more than kMaxPathSegments
   kBadPathSegment,  ///< a segment fails validate(PathSegment)
@@ -184,6 +190,9 @@ class Guidance {
   NedPoint filtered_position(const GuidanceInputs& inputs, Real dt_s);
   /// The path's curvature [1/m] where the turn-rate feedforward takes it (turn_preview_s).
   [[nodiscard]] Real curvature_ahead(const TrackResult& track, Real progress_rate_mps) const;
+  /// The path's curvature [1/m] preview_s of travel ahead of the closest point.
+  [[nodiscard]] Real curvature_previewed(const TrackResult& track, Real preview_s,
+                                         Real progress_rate_mps) const;
 
   GuidanceConfig config_{};
   Path<kMaxPathSegments> path_{};
