@@ -4,7 +4,7 @@
 // build at full rudder; with the turn-rate feedforward taking the curvature at the closest
 // point the vehicle enters each half circle behind it (steady cross-track RMS 0.67 m ann,
 // 0.71 m pid). With the default preview (guidance_defaults::kTurnPreview_s, 2.5 s of
-// travel) the turn starts early enough: 0.097 m ann, 0.089 m pid.
+// travel, eased with 0.8 of it) the turn starts and ends in time: 0.067 m ann, 0.084 m pid.
 #include <cstdio>
 
 #include "firmware/core/guidance/guidance_defaults.hpp"
@@ -47,8 +47,8 @@ Flown fly(ControllerKind controller, double turn_preview_s) {
 void check_previewed(const Flown& f) {
   CHECK_TRUE(f.result.completed);
   CHECK_TRUE(f.steady.samples > 2000);        // 120 s .. 364 s at 10 Hz
-  CHECK(f.steady.cross_track_rms_m <= 0.15);  // measured 0.089-0.097 m
-  CHECK(f.steady.cross_track_max_m <= 0.6);   // measured 0.39-0.45 m, at the arc exits
+  CHECK(f.steady.cross_track_rms_m <= 0.1);   // measured 0.067-0.084 m
+  CHECK(f.steady.cross_track_max_m <= 0.45);  // measured 0.32-0.34 m, after the arc exits
 }
 
 }  // namespace

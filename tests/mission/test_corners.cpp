@@ -2,10 +2,11 @@
 // waypoints, turns of 5-35 deg with slope changes up to 15 deg, a 0.3 m/s cross current)
 // through the node, both autopilots, measured as the horizontal distance of the truth from
 // the waypoint polyline itself. With the corners rounded (20 m) and the turn-rate preview
-// (2.5 s) the run's RMS is within the 0.3 m and the 35 deg corner within its bound
-// 1.2 R (1 - cos(theta/2)) + 0.1 m (R = 16.2 m at full rudder); the paper's guidance (the leg
-// switched at the waypoint) overshoots that corner by metres. The other corners' bounds are
-// not all met yet (docs/autopilot.md "Corners" has the numbers); they are printed.
+// (2.5 s, eased with 2.0 s) the run's RMS is within the 0.3 m and the 25 and 35 deg
+// corners within their bounds 1.2 R (1 - cos(theta/2)) + 0.1 m (R = 16.2 m at full rudder);
+// the paper's guidance (the leg switched at the waypoint) overshoots them by metres. The other
+// corners' bounds are not all met yet (docs/autopilot.md "Corners" has the numbers); they are
+// printed.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -98,9 +99,10 @@ Corners fly(ControllerKind controller, bool rounded) {
 void check_rounded(const Corners& c) {
   CHECK_TRUE(c.result.completed);
   CHECK(c.rms_m <= 0.3);               // the bound for the whole run
+  CHECK(c.peak_m[1] <= c.bound_m[1]);  // the 25 deg corner
   CHECK(c.peak_m[2] <= c.bound_m[2]);  // the 35 deg corner
   for (const double peak : c.peak_m) {
-    CHECK(peak <= 0.8);  // measured 0.08-0.77 m: a regression's margin, not the bound
+    CHECK(peak <= 0.8);  // measured 0.07-0.77 m: a regression's margin, not the bound
   }
 }
 
