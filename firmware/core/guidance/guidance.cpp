@@ -47,6 +47,9 @@ GuidanceError validate(const GuidanceConfig& config) {
       !(config.turn_preview_exit_fraction >= R(0) && config.turn_preview_exit_fraction <= R(1))) {
     return GuidanceError::kBadTurnPreview;
   }
+  if (!m::is_finite(config.turn_accel_smoothing_s) || config.turn_accel_smoothing_s < R(0)) {
+    return GuidanceError::kBadTurnAccel;
+  }
   if (!m::is_finite(config.position_filter_rps) || config.position_filter_rps < R(0) ||
       !m::is_finite(config.position_filter_reset_m) || !(config.position_filter_reset_m > R(0))) {
     return GuidanceError::kBadPositionFilter;
@@ -132,6 +135,8 @@ void Guidance::reset() {
   east_filter_.reset();
   position_filtered_ = false;
   depth_rate_started_ = false;
+  turn_accel_started_ = false;
+  turn_accel_rps2_ = RF(0);
   reference_started_ = false;
   last_ = GuidanceOutput{};
 }
@@ -201,6 +206,36 @@ Real Guidance::curvature_previewed(const TrackResult& track, Real preview_s,
   }
   const Real k = R(1) / s.arc.radius_m;
   return s.arc.direction == TurnDirection::kClockwise ? k : -k;
+}
+
+namespace {
+
+/// The turn acceleration counts within this fraction of the look-ahead of the path (0.53 m
+/// at Delta = 10.6 m, the convergence band's 0.5 m).
+constexpr Real kTurnAccelBand = R(0.05);
+
+}  // namespace
+
+Real Guidance::smoothed_turn_accel(Real curvature_per_m, Real progress_rate_mps, Real cross_track_m,
+                                   Real dt_s) {
+  if (!(config_.turn_accel_smoothing_s > R(0))) {
+    return R(0);
+  }
+  if (turn_accel_started_) {
+    Real raw = curvature_per_m * (progress_rate_mps - last_progress_rate_mps_) / dt_s;
+    // Off the path the closest point's rate changes with the distance (R / rho) and the
+    // intercept angle, not with the current: an approach and its overshoot are LOS's to fly
+    // (fed there, the paper mission's overshoot after the approach grew from 0.66 to 0.70 m).
+    if (m::abs(cross_track_m) > kTurnAccelBand * los_.lookahead_m()) {
+      raw = R(0);
+    }
+    // Backward Euler: stable for any dt.
+    const Real gain = dt_s / (config_.turn_accel_smoothing_s + dt_s);
+    turn_accel_rps2_ = turn_accel_rps2_ + m::mul<FineReal>(gain, raw - Real(turn_accel_rps2_));
+  }
+  last_progress_rate_mps_ = progress_rate_mps;
+  turn_accel_started_ = true;
+  return Real(turn_accel_rps2_);
 }
 
 GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
@@ -292,7 +327,10 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
     depth_rate_started_ = true;
     out.depth_rate_desired_mps = smooth;
   }
-  out.path_turn_rate_rps = curvature_ahead(track, out.progress_rate_mps) * out.progress_rate_mps;
+  const Real curvature_per_m = curvature_ahead(track, out.progress_rate_mps);
+  out.path_turn_rate_rps = curvature_per_m * out.progress_rate_mps;
+  const Real turn_accel_rps2 =
+      smoothed_turn_accel(curvature_per_m, out.progress_rate_mps, q.cross_track_m, dt_s);
 
   // Heading reference model, started from the vehicle's own heading so that the first
   // reference is not a step.
@@ -303,7 +341,8 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
   out.heading_rate_ff_rps =
       config_.path_rate_feedforward ? out.path_turn_rate_rps - out.crab_rate_rps : R(0);
   const ReferenceOutput ref =
-      reference_.update(out.heading_desired_rad, out.heading_rate_ff_rps, dt_s);
+      reference_.update(out.heading_desired_rad, out.heading_rate_ff_rps, dt_s,
+                        config_.path_rate_feedforward ? turn_accel_rps2 : R(0));
   out.heading_ref_rad = ref.angle_rad;
   out.heading_rate_ref_rps = ref.rate_rps;
   out.heading_accel_ref_rps2 = ref.accel_rps2;

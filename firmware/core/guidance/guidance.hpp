@@ -80,6 +80,15 @@ struct GuidanceConfig {
   /// it straightened out early and left the lawnmower's half circles 0.4 m outside them
   /// (docs/autopilot.md "Corners").
   Real turn_preview_exit_fraction = R(0.8);
+  /// The path's turn acceleration, kappa d(ds/dt)/dt (the ground speed along the path changes
+  /// in a current as the path turns), fed forward to the heading reference through a
+  /// first-order low-pass of this time constant [s] (ds/dt carries the INS's velocity noise),
+  /// 0 = not fed (the paper's). With the turn rate alone the reference lags psi_d by that
+  /// acceleration / omega^2: on the helix in the 0.25 m/s current ~0.002 rad once per turn,
+  /// which the look-ahead turns into cross-track. The crab's own acceleration is left out:
+  /// differentiated twice from the INS it saturated the ANN's rudder (docs/robustness.md).
+  /// The curvature's steps are left to the rate feedforward (kappa changes, ds/dt does not).
+  Real turn_accel_smoothing_s = R(0);
 };
 
 enum class GuidanceError : std::uint8_t {
@@ -93,6 +102,7 @@ enum class GuidanceError : std::uint8_t {
   kBadDepthRateSlew,    ///< depth_rate_slew_mps2 or depth_rate_smoothing_s < 0 or not finite
   kBadCornerRadius,     ///< corner_radius_m < 0 or not finite
   kBadTurnPreview,      ///< turn_preview_s < 0, exit fraction outside [0, 1], or not finite
+  kBadTurnAccel,        ///< turn_accel_smoothing_s < 0 or not finite
   kEmptyPath,
   kPathTooLong,     ///< more than kMaxPathSegments
   kBadPathSegment,  ///< a segment fails validate(PathSegment)
@@ -190,6 +200,9 @@ class Guidance {
   NedPoint filtered_position(const GuidanceInputs& inputs, Real dt_s);
   /// The path's curvature [1/m] where the turn-rate feedforward takes it (turn_preview_s).
   [[nodiscard]] Real curvature_ahead(const TrackResult& track, Real progress_rate_mps) const;
+  /// kappa d(ds/dt)/dt, low-passed (GuidanceConfig::turn_accel_smoothing_s); 0 when off.
+  Real smoothed_turn_accel(Real curvature_per_m, Real progress_rate_mps, Real cross_track_m,
+                           Real dt_s);
   /// The path's curvature [1/m] preview_s of travel ahead of the closest point.
   [[nodiscard]] Real curvature_previewed(const TrackResult& track, Real preview_s,
                                          Real progress_rate_mps) const;
@@ -209,6 +222,10 @@ class Guidance {
   Real depth_rate_mps_ = R(0);         ///< the slewed depth rate reference of the last tick
   Real depth_rate_smooth_mps_ = R(0);  ///< the same after the low-pass
   bool depth_rate_started_ = false;
+  /// kappa d(ds/dt)/dt after its low-pass (its steps, gain x input, are below Real's LSB).
+  FineReal turn_accel_rps2_ = RF(0);
+  Real last_progress_rate_mps_ = R(0);  ///< ds/dt of the last tick
+  bool turn_accel_started_ = false;
   HeadingReferenceModel reference_{};
   bool reference_started_ = false;
   GuidanceOutput last_{};

@@ -49,7 +49,8 @@ void HeadingReferenceModel::reset(Real angle_rad, Real rate_rps) {
   output_ = state_;
 }
 
-ReferenceOutput HeadingReferenceModel::update(Real target_rad, Real target_rate_rps, Real dt_s) {
+ReferenceOutput HeadingReferenceModel::update(Real target_rad, Real target_rate_rps, Real dt_s,
+                                              Real target_accel_rps2) {
   if (!(dt_s > R(0))) {
     return output_;
   }
@@ -70,7 +71,8 @@ ReferenceOutput HeadingReferenceModel::update(Real target_rad, Real target_rate_
   Real rate = state_.rate_rps;
   for (int k = 0; k < substeps; ++k) {
     const Real error_rad = m::wrap_pi(target_rad - angle);  // the short way round
-    Real accel = m::square(omega) * error_rad + R(2) * zeta * omega * (target_rate_rps - rate);
+    Real accel = target_accel_rps2 + m::square(omega) * error_rad +
+                 R(2) * zeta * omega * (target_rate_rps - rate);
     if (config_.max_accel_rps2 > R(0)) {
       accel = m::clamp(accel, -config_.max_accel_rps2, config_.max_accel_rps2);
     }

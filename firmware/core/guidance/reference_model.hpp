@@ -1,13 +1,15 @@
 // Second-order heading reference model: psi_d -> psi_ref, dpsi_ref/dt, d2psi_ref/dt2.
 //
-//   d2psi_ref/dt2 = omega^2 wrap(psi_d - psi_ref) + 2 zeta omega (r_ff - dpsi_ref/dt)
+//   d2psi_ref/dt2 = a_ff + omega^2 wrap(psi_d - psi_ref) + 2 zeta omega (r_ff - dpsi_ref/dt)
 //
 // critically damped by default (zeta = 1). The error is wrapped, so the reference always
 // turns the short way round across +-pi, and psi_ref itself is kept in (-pi, pi].
 // r_ff is an optional rate feedforward of psi_d (the guidance passes the turn rate of the
 // path tangent): with r_ff = 0 this is the textbook model, which lags a ramp such as a
 // circle's tangent by 2 zeta r / omega; with the feedforward a steady turn is followed
-// without lag. Optional limits clamp the acceleration and then the rate.
+// without lag. With the rate alone, a turn whose rate changes is followed with the lag
+// (d r_ff/dt) / omega^2; a_ff, the feedforward of that change, removes it. Optional limits
+// clamp the acceleration and then the rate.
 //
 // Timing: update(target at t_k) returns the reference at t_k (angle and rate of the state,
 // and the acceleration the model has with this target), then advances the state to
@@ -58,9 +60,11 @@ class HeadingReferenceModel {
   /// Starts the model at `angle_rad` turning at `rate_rps` (e.g. the measured heading).
   void reset(Real angle_rad, Real rate_rps);
 
-  /// Reference now for `target_rad` with feedforward rate `target_rate_rps`, then advances
-  /// the state by dt_s > 0. For dt_s <= 0 the previous output is returned, nothing moves.
-  ReferenceOutput update(Real target_rad, Real target_rate_rps, Real dt_s);
+  /// Reference now for `target_rad` with feedforward rate `target_rate_rps` and
+  /// acceleration `target_accel_rps2`, then advances the state by dt_s > 0. For dt_s <= 0
+  /// the previous output is returned, nothing moves.
+  ReferenceOutput update(Real target_rad, Real target_rate_rps, Real dt_s,
+                         Real target_accel_rps2 = R(0));
 
   /// The state (angle, rate) at the next sample; accel_rps2 is the last applied one.
   [[nodiscard]] const ReferenceOutput& state() const { return state_; }
