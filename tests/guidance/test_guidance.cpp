@@ -153,6 +153,58 @@ TEST(Guidance, ReferenceFeedforwardIsPathTurnRateMinusCrabRate) {
                 0.0);
 }
 
+namespace {
+
+/// RMS over t >= 100 s of psi_d - psi_ref for a vehicle flying the paper spiral `rho_m` from
+/// its axis, on its tangent, at a ground speed that swings as a current's would (1.8 +- 0.25
+/// m/s once per turn), heading along the track (no crab).
+double heading_reference_lag_rms(const GuidanceConfig& config, double rho_m) {
+  const auto path = paper_spiral();
+  Guidance guidance = with_path(path, config);
+  double bearing = 90.0 * kDeg;  // the helix starts east of its axis, 0.5 m deep
+  double sum2 = 0.0;
+  int n = 0;
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = k * kDt;
+    const double speed = 1.8 + 0.25 * std::sin(0.06 * t);
+    const double course = bearing + kPi / 2;  // clockwise seen from above
+    const double depth = 0.5 + 10.0 * (bearing - 90.0 * kDeg) / (2 * kPi);
+    GuidanceInputs in =
+        at(rho_m * std::cos(bearing), rho_m * std::sin(bearing), depth,
+           std::remainder(course, 2 * kPi), speed * std::cos(course), speed * std::sin(course));
+    in.surge_mps = R(speed);
+    const GuidanceOutput out = guidance.update(in, R(kDt));
+    if (t >= 100.0) {
+      const double lag =
+          std::remainder(double(out.heading_desired_rad - out.heading_ref_rad), 2 * kPi);
+      sum2 += lag * lag;
+      ++n;
+    }
+    bearing += speed * kDt / rho_m;  // along its own circle
+  }
+  return std::sqrt(sum2 / n);
+}
+
+}  // namespace
+
+TEST(Guidance, TheTurnAccelerationFedForwardHalvesTheReferencesLagOnTheHelix) {
+  // The turn rate kappa ds/dt swings with the ground speed; fed its rate alone, the reference
+  // lags psi_d by (d/dt kappa ds/dt) / omega^2, 0.002 rad here. Fed through the 10 s low-pass
+  // too, about half of that is left (|j w tau / (1 + j w tau)| = 0.51 at 0.06 rad/s).
+  GuidanceConfig rate_only;
+  GuidanceConfig with_accel;
+  with_accel.turn_accel_smoothing_s = R(10);
+  const double lag_rate_only = heading_reference_lag_rms(rate_only, 30.0);
+  const double lag_with_accel = heading_reference_lag_rms(with_accel, 30.0);
+  CHECK(lag_rate_only > 0.001);
+  CHECK(lag_with_accel < 0.6 * lag_rate_only);
+  // 2 m off the path (beyond 0.05 Delta) the closest point's rate is not fed: the same reference.
+  DOUBLES_EQUAL(heading_reference_lag_rms(rate_only, 32.0),
+                heading_reference_lag_rms(with_accel, 32.0), 0.0);
+  with_accel.turn_accel_smoothing_s = R(-1);
+  CHECK(validate(with_accel) == GuidanceError::kBadTurnAccel);
+}
+
 TEST(Guidance, HeadingIsCourseMinusTheMeasuredCrab) {
   GuidanceConfig config;
   config.crab.filter_time_constant_s = R(0);

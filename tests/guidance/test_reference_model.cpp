@@ -141,6 +141,28 @@ TEST(ReferenceModel, RampIsFollowedWithoutLagOnlyWithTheRateFeedforward) {
   DOUBLES_EQUAL(rate, with_ff.output().rate_rps, 1e-4);
 }
 
+TEST(ReferenceModel, AChangingTurnRateIsFollowedWithoutLagOnlyWithTheAccelerationFeedforward) {
+  // A turn whose rate grows steadily: psi_d = a t^2 / 2, rate a t. With the rate alone the
+  // model lags by a / omega^2 (e'' + 2 zeta omega e' + omega^2 e = a); with a fed forward too,
+  // by nothing.
+  const double accel = 0.001;  // rad/s^2, the helix's in the 0.25 m/s current
+  HeadingReferenceModel with_accel = model(0.5, 1.0);
+  HeadingReferenceModel rate_only = model(0.5, 1.0);
+  double target = 0.0;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = k * kDt;
+    target = wrap(0.5 * accel * t * t);
+    (void)with_accel.update(R(target), R(accel * t), R(kDt), R(accel));
+    (void)rate_only.update(R(target), R(accel * t), R(kDt));
+  }
+  // (0.0038 at T = 0.1 s: the sampled model's lag differs from the continuous one by O(T).)
+  DOUBLES_EQUAL(accel / (0.5 * 0.5), wrap(target - rate_only.output().angle_rad), 4e-4);
+  // What is left with the feedforward is the sampling's O(T) (0.0002 rad, ahead): a twentieth.
+  const double lag_rate_only = wrap(target - rate_only.output().angle_rad);
+  CHECK(std::fabs(wrap(target - with_accel.output().angle_rad)) < 0.1 * lag_rate_only);
+  DOUBLES_EQUAL(accel, with_accel.output().accel_rps2, 1e-5);
+}
+
 TEST(ReferenceModel, LargeStepsAreSubSteppedAndStayStable) {
   // omega dt = 2: a single Euler step would oscillate; sub-steps keep it monotonic.
   HeadingReferenceModel m = model(4.0, 1.0);
