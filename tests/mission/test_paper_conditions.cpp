@@ -119,8 +119,9 @@ void check_ideal_run(const Flown& f) {
 
 TEST_GROUP(PaperConditions){};
 
-// Measured: 0.064 / 0.116 m, 3.3 / 5.3 mm, 2.7 / 3.2 mm/s, cross-track converged at 58.4 s
-// (at 10 Hz through the node: 0.081 / 0.141 m, 3.9 / 5.0 mm, 78.9 s).
+// Measured: 0.054 / 0.098 m, 3.5 / 5.5 mm, 2.0 / 3.4 mm/s, cross-track converged at 60.1 s
+// (at 10 Hz through the node: 0.062 / 0.114 m, 4 / 6 mm, 89 s; 0.064 / 0.116 m before the
+// turn acceleration was fed forward).
 TEST(PaperConditions, AnnTunedWithIdealServosOnRealFinsConvergesFromRestInTheCurrent) {
   const Flown f = fly(spiral(0.25, 0.0),
                       paper_conditions(ControllerKind::kAdaptive, 20.0 * std::numbers::pi / 180.0));
@@ -135,7 +136,7 @@ TEST(PaperConditions, AnnTunedWithIdealServosOnRealFinsConvergesFromRestInTheCur
   CHECK(f.convergence.depth_s >= 0.0 && f.convergence.speed_s >= 0.0);
 }
 
-// Measured: 0.064 / 0.119 m, 3.3 / 5.3 mm, 2.7 / 3.2 mm/s, converged at 69.3 s; the rudder is
+// Measured: 0.054 / 0.103 m, 3.5 / 5.5 mm, 2.0 / 3.4 mm/s, converged at 69.2 s; the rudder is
 // commanded to 310 deg in the first seconds (no limit is what the paper assumes). Converged at
 // 58.1 s with the sideslip and the current's crab filtered together (1 s): the approach now
 // overshoots to +0.547 m at 66.5 s, 5 cm outside the 0.5 m band, and the band is entered for
@@ -153,7 +154,7 @@ TEST(PaperConditions, AnnTunedWithoutAnyActuatorLimitConvergesFromCruiseSpeedInT
   CHECK(f.convergence.cross_track_s > 0.0 && f.convergence.cross_track_s <= 72.0);
 }
 
-// Measured: 0.096 / 0.168 m, 15 / 27 mm, converged at 57.0 s, rudder commanded to 79 deg.
+// Measured: 0.073 / 0.132 m, 16 / 27 mm, converged at 57.7 s, rudder commanded to 90 deg.
 TEST(PaperConditions, BaselineWithoutAnyActuatorLimitConvergesFromRestInTheCurrent) {
   const Flown f = fly(spiral(0.25, 0.0), paper_conditions(ControllerKind::kBaseline, kInfinite));
   print("pid, 0.01 s, ideal actuators without limits, from rest, 0.25 m/s", f);
