@@ -35,7 +35,7 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   c.guidance.depth_rate_slew_mps2 = tuned_guidance ? R(0.05) : R(0);
   c.guidance.depth_rate_smoothing_s = tuned_guidance ? R(0.5) : R(0);
   // The heading reference takes the path's turn acceleration too (10 s low-pass): on the
-  // spiral in the current, cross-track -14 % for both laws (docs/robustness.md, session 7).
+  // spiral in the current, cross-track -15 % for both laws (docs/robustness.md, session 7).
   c.guidance.turn_accel_smoothing_s = tuned_guidance ? R(10) : R(0);
   if (preset == GainPreset::kPaper) {
     c.diving = control::DivingControllerConfig::paper();
