@@ -31,9 +31,8 @@ struct Scenario {
   std::string propeller = "paper";   ///< "paper" (2450 rpm) or "stock" (1500 rpm)
   double lookahead_factor = 2.0;
   double corner_radius_m = 0.0;  ///< [guidance] corner_radius_m: corners rounded, 0 = not
-  double turn_preview_s =
-      auv::core::guidance_defaults::kTurnPreview_s;  ///< [guidance] turn_preview_s: the turn-rate
-                                                     ///< feedforward's preview
+  /// [guidance] turn_preview_s: the turn-rate feedforward's preview [s]
+  double turn_preview_s = static_cast<double>(auv::core::guidance_defaults::kTurnPreview_s);
   core::guidance::GuidanceLaw guidance_law = core::guidance::GuidanceLaw::kLos;
   CurrentConfig current{};
   std::vector<core::guidance::PathSegment> path;

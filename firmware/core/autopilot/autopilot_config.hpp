@@ -69,7 +69,8 @@ struct AutopilotSetup {
   guidance::GuidanceLaw guidance_law = guidance::GuidanceLaw::kLos;
   bool stock_propellers = false;  ///< the published 1500 rpm limit instead of 2450
   Real corner_radius_m = R(0);    ///< GuidanceConfig::corner_radius_m, 0 = corners not rounded
-  Real turn_preview_s = R(guidance_defaults::kTurnPreview_s);  ///< GuidanceConfig::turn_preview_s
+  /// GuidanceConfig::turn_preview_s
+  Real turn_preview_s = R(static_cast<double>(guidance_defaults::kTurnPreview_s));
 };
 
 /// The preset of the setup's controller and gains with its overrides applied.
