@@ -214,6 +214,12 @@ namespace {
 /// at Delta = 10.6 m, the convergence band's 0.5 m).
 constexpr Real kTurnAccelBand = R(0.05);
 
+/// Gain of a first-order low-pass of time constant tau_s stepped by dt_s, backward Euler:
+/// stable for any dt.
+Real low_pass_gain(Real tau_s, Real dt_s) {
+  return dt_s / (tau_s + dt_s);
+}
+
 }  // namespace
 
 Real Guidance::smoothed_turn_accel(Real curvature_per_m, Real progress_rate_mps, Real cross_track_m,
@@ -229,8 +235,7 @@ Real Guidance::smoothed_turn_accel(Real curvature_per_m, Real progress_rate_mps,
     if (m::abs(cross_track_m) > kTurnAccelBand * los_.lookahead_m()) {
       raw = R(0);
     }
-    // Backward Euler: stable for any dt.
-    const Real gain = dt_s / (config_.turn_accel_smoothing_s + dt_s);
+    const Real gain = low_pass_gain(config_.turn_accel_smoothing_s, dt_s);
     turn_accel_rps2_ = turn_accel_rps2_ + m::mul<FineReal>(gain, raw - Real(turn_accel_rps2_));
   }
   last_progress_rate_mps_ = progress_rate_mps;
@@ -317,8 +322,7 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
       }
       smooth = slewed;
       if (config_.depth_rate_smoothing_s > R(0)) {
-        // Backward Euler: stable for any dt.
-        const Real gain = dt_s / (config_.depth_rate_smoothing_s + dt_s);
+        const Real gain = low_pass_gain(config_.depth_rate_smoothing_s, dt_s);
         smooth = depth_rate_smooth_mps_ + gain * (slewed - depth_rate_smooth_mps_);
       }
     }
