@@ -24,11 +24,21 @@ bool take_part(const Frame& frame, hal::NavReading& r, std::uint8_t part, Apply 
   return true;
 }
 
+/// Whether NAV_POSITION can carry the position: beyond its range the codec saturates.
+bool position_carried(float north_m, float east_m) {
+  const float limit = p::kNavPositionLimit_m;
+  return north_m >= -limit && north_m <= limit && east_m >= -limit && east_m <= limit;
+}
+
 }  // namespace
 
 NavMessages nav_messages(const core::NavSample& n) {
   NavMessages m;
-  m.position = {n.north_m, n.east_m, n.valid};
+  // A position beyond the wire's range goes out invalid rather than saturated, so the node
+  // treats it as lost navigation (its failsafe) instead of flying the range's edge.
+  m.position = {
+      n.north_m, n.east_m,
+      n.valid && position_carried(static_cast<float>(n.north_m), static_cast<float>(n.east_m))};
   m.depth = {n.depth_m, n.valid};
   m.attitude = {n.roll_rad, n.pitch_rad, n.yaw_rad, n.valid};
   m.velocity = {n.surge_mps, n.sway_mps, n.heave_mps, n.valid};

@@ -10,8 +10,11 @@
 // - slopes: |dz/ds| <= tan 20 deg, the diving law's pitch command limit;
 // - depths: 0.3 m (a hull below the surface) to the shallower of the mission's own limit
 //   and the vehicle's 100 m;
-// - positions: within +-30 km of the mission's origin, which both cores carry (the fixed
-//   core's Q15.16 holds +-32,768 m); every coordinate of a segment, and an arc's extent;
+// - positions: within +-8 km of the mission's origin: NAV_POSITION carries +-8,388 m
+//   (protocol/messages.hpp), and the 388 m left keep the vehicle's excursions off the path
+//   (the cross-track monitor trips at 25 m) inside what the node can be told; both cores
+//   carry more (the fixed core's Q15.16 +-32,768 m). Every coordinate of a segment, and an
+//   arc's extent;
 // - joins: each segment starts within 0.5 m (3-D) of where the one before ends;
 // - corners, when the node rounds them: each leg longer than its corners' tangents.
 #pragma once
@@ -21,6 +24,7 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 
 namespace auv::node {
@@ -34,11 +38,14 @@ struct MissionLimits {
   float min_depth_m = 0.3f;
   float max_depth_m = 100.0f;
   float join_tolerance_m = 0.5f;
-  float max_position_m = 30000.0f;
+  float max_position_m = 8000.0f;
   /// The node's corner radius (parameter 7), 0 = corners not rounded: each leg must hold
   /// the tangents of the corners at its ends (core/guidance/corner_rounding.hpp).
   float corner_radius_m = 0.0f;
 };
+
+static_assert(MissionLimits{}.max_position_m < protocol::kNavPositionLimit_m,
+              "a mission must stay inside what NAV_POSITION carries");
 
 /// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or
 /// kBadKind.

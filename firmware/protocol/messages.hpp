@@ -71,6 +71,12 @@ struct Sync {
   }
 };
 
+/// The farthest north or east of the mission origin NAV_POSITION carries (s24 at 1 mm;
+/// table_checks.cpp holds it to the table). Beyond it the codec would saturate and the node
+/// would fly a position that is not the vehicle's: nav_messages sends such a sample with its
+/// position marked invalid, and the node's mission check refuses paths that reach near it.
+inline constexpr float kNavPositionLimit_m = 8388.607f;
+
 struct NavPosition {
   static constexpr std::uint16_t kId = ids::kNavPosition;
   float north_m = 0.0f;  ///< [m] local NED, from the mission origin

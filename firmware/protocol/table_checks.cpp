@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/seal.hpp"
 #include "firmware/protocol/table.hpp"
 
@@ -136,11 +137,27 @@ constexpr bool groups_valid() {
   return true;
 }
 
+// NAV_POSITION's north and east ranges are what kNavPositionLimit_m says (messages.hpp).
+constexpr bool nav_position_limit_matches() {
+  const Message& m = kMessages[message_index(ids::kNavPosition)];
+  int found = 0;
+  for (const Signal& s : m.signals) {
+    if (s.name == "north_m" || s.name == "east_m") {
+      // Within a millimetre: the limit is a float, the table's range a double.
+      const double d = s.max - static_cast<double>(kNavPositionLimit_m);
+      found += d < 1e-3 && d > -1e-3 && s.min == -s.max ? 1 : 0;
+    }
+  }
+  return found == 2;
+}
+
 static_assert(ids_ascending_and_standard(), "ids must be 11-bit and listed in ascending order");
 static_assert(message_names_unique(), "message names must be unique");
 static_assert(all_layouts_valid(),
               "every signal must fit its DLC after the E2E header, without overlap, with a "
               "range that is on its grid and representable, and a unique name");
+static_assert(nav_position_limit_matches(),
+              "kNavPositionLimit_m must be NAV_POSITION's north_m and east_m range (+-)");
 static_assert(groups_valid(),
               "every message must name a seal of its own sender; a seal has 1..16 members and "
               "the members/digest layout");

@@ -148,14 +148,24 @@ TEST(MissionCheck, DepthsOutsideTheLimitsAreRefused) {
                 0);
 }
 
-TEST(MissionCheck, PositionsBeyondWhatBothCoresCarryAreRefused) {
-  CHECK(check_mission(mission_of({line(29900, 0, 10, 30000, 0, 10)}), MissionLimits{}).result ==
+TEST(MissionCheck, PositionsBeyondWhatNavigationCarriesAreRefused) {
+  // NAV_POSITION carries +-8,388.607 m; the check keeps paths within 8 km (388 m for the
+  // vehicle's excursions), north and east, each end of a line.
+  CHECK(check_mission(mission_of({line(7900, 0, 10, 8000, 0, 10)}), MissionLimits{}).result ==
         MissionResult::kOk);
-  check_refused(mission_of({line(29950, 0, 10, 30000.01, 0, 10)}),
+  CHECK(check_mission(mission_of({line(0, -7900, 10, 0, -8000, 10)}), MissionLimits{}).result ==
+        MissionResult::kOk);
+  check_refused(mission_of({line(7950, 0, 10, 8000.01, 0, 10)}), MissionResult::kPositionOutOfRange,
+                0);
+  check_refused(mission_of({line(0, -8000.01, 10, 0, -7950, 10)}),
                 MissionResult::kPositionOutOfRange, 0);
+  // Within the fixed core's +-32 km but beyond the wire's range: refused (it was accepted
+  // when the check held paths to what the cores carry, and flown on past its end).
+  check_refused(mission_of({line(8300, 0, 10, 8400, 0, 10)}), MissionResult::kPositionOutOfRange,
+                0);
   // An arc whose centre is inside but whose circle reaches beyond.
-  check_refused(mission_of({arc(0, 29990, 30, 0, 90, true, 10)}),
-                MissionResult::kPositionOutOfRange, 0);
+  check_refused(mission_of({arc(0, 7990, 30, 0, 90, true, 10)}), MissionResult::kPositionOutOfRange,
+                0);
 }
 
 TEST(MissionCheck, SpeedsBeyondTheVehicleAreRefused) {

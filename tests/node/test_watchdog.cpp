@@ -101,6 +101,26 @@ TEST(Failsafe, InvalidNavigationEngagesTheFailsafeAtOnce) {
   check_failsafe_command(out);
 }
 
+TEST(Failsafe, APositionBeyondTheWiresRangeIsLostNavigationNotTheRangesEdge) {
+  // Within range the sample goes out valid; a metre beyond it (north or east), NAV_POSITION
+  // says its value is unusable rather than carrying the saturated edge, and the node fails
+  // safe at once instead of flying a position that is not the vehicle's.
+  core::NavSample n = start_pose_nav();
+  n.north_m = p::kNavPositionLimit_m - 1.0f;
+  CHECK_TRUE(nav_messages(n).position.valid);
+  n.north_m = p::kNavPositionLimit_m + 1.0f;
+  CHECK_FALSE(nav_messages(n).position.valid);
+  CHECK_TRUE(nav_messages(n).depth.valid);
+  n.north_m = 0.0f;
+  n.east_m = -p::kNavPositionLimit_m - 1.0f;
+  CHECK_FALSE(nav_messages(n).position.valid);
+  b.send_nav(n);
+  const TickOutput out = b.tick();
+  CHECK_TRUE(out.status.mode == NodeMode::Failsafe);
+  CHECK((out.status.fault_bits & p::fault::kNavInvalid) != 0);
+  check_failsafe_command(out);
+}
+
 TEST(Failsafe, AbortFromFailsafeNeedsIdleToLeave) {
   for (int i = 0; i < 4; ++i) {
     (void)b.tick();
