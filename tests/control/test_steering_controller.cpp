@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 
 #include "firmware/core/control/steering_controller.hpp"
 #include "reduced_models.hpp"
@@ -318,4 +320,98 @@ TEST(SteeringController, TunedLowPassesTheReferenceAccelerationThePaperLawDoesNo
   const auto whole = paper.update({R(0), R(0), R(0), R(0.02), R(0), R(1.8), R(0)}, R(0.1));
   DOUBLES_EQUAL(0.02, paper.state().accel_ff_rps2, 1e-6);
   DOUBLES_EQUAL(0.02 / bp, whole.rudder_rad, 1e-4);
+}
+
+namespace {
+
+struct ObservedTurn {
+  double used_error_rms_rps = 0.0;      ///< r as the law used it against the true r
+  double measured_error_rms_rps = 0.0;  ///< the noisy measurement against the true r
+  double heading_error_rms_rad = 0.0;
+};
+
+/// The spiral's turn (0.06 rad/s) on the mismatched plant with white noise of sigma on the
+/// measured yaw rate (MEMS grade: 0.3 deg/s), statistics over 100..300 s.
+ObservedTurn fly_noisy_turn(SteeringController& c, double sigma_rps) {
+  YawPlant p = mismatched_plant();
+  std::uint32_t lcg = 12345u;
+  const auto uniform = [&lcg] {
+    lcg = lcg * 1664525u + 1013904223u;
+    return (static_cast<double>(lcg >> 8) + 0.5) / 16777216.0;
+  };
+  ObservedTurn o;
+  int n = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = 0.1 * k;
+    // Sum of 12 uniforms: unit variance, close enough to normal for this.
+    double z = -6.0;
+    for (int i = 0; i < 12; ++i)
+      z += uniform();
+    const double r_measured = p.r + sigma_rps * z;
+    const Ref ref{wrap_pi(kTurnRate * t), kTurnRate, 0.0};
+    const auto out =
+        c.update({static_cast<Real>(p.psi), static_cast<Real>(ref.psi), static_cast<Real>(ref.rate),
+                  R(0), static_cast<Real>(r_measured), static_cast<Real>(kU), R(0)},
+                 R(0.1));
+    CHECK(out.status == ControlStatus::kOk);
+    if (t >= 100.0) {
+      const double used = c.state().yaw_rate_used_rps - p.r;
+      o.used_error_rms_rps += used * used;
+      o.measured_error_rms_rps += (r_measured - p.r) * (r_measured - p.r);
+      const double e = wrap_pi(p.psi - ref.psi);
+      o.heading_error_rms_rad += e * e;
+      ++n;
+    }
+    p.step(out.rudder_rad);
+  }
+  o.used_error_rms_rps = std::sqrt(o.used_error_rms_rps / n);
+  o.measured_error_rms_rps = std::sqrt(o.measured_error_rms_rps / n);
+  o.heading_error_rms_rad = std::sqrt(o.heading_error_rms_rad / n);
+  return o;
+}
+
+}  // namespace
+
+TEST(SteeringController, TheRateObserverIsOffInThePresetsAndRefusesANegativeGain) {
+  DOUBLES_EQUAL(0.0, tuned.config().rate_observer_gain_per_s, 0.0);
+  DOUBLES_EQUAL(0.0, paper.config().rate_observer_gain_per_s, 0.0);
+  DOUBLES_EQUAL(0.0, tuned.config().rate_observer_adaptation_weight, 0.0);
+  SteeringControllerConfig bad = SteeringControllerConfig::tuned();
+  bad.rate_observer_gain_per_s = R(-1);
+  CHECK(tuned.configure(bad) == ConfigError::kBadGain);
+  bad = SteeringControllerConfig::tuned();
+  bad.rate_observer_adaptation_weight = R(-1);
+  CHECK(tuned.configure(bad) == ConfigError::kBadGain);
+}
+
+TEST(SteeringController, TheRateObserverUsesLessOfTheYawRateNoise) {
+  const double sigma = 0.3 * 3.141592653589793 / 180.0;
+  SteeringControllerConfig cfg = SteeringControllerConfig::tuned();
+  SteeringController measured(cfg);
+  const ObservedTurn off = fly_noisy_turn(measured, sigma);
+  cfg.rate_observer_gain_per_s = R(3);
+  SteeringController observer_only(cfg);
+  const ObservedTurn alone = fly_noisy_turn(observer_only, sigma);
+  cfg.rate_observer_adaptation_weight = R(3);
+  SteeringController composite(cfg);
+  const ObservedTurn both = fly_noisy_turn(composite, sigma);
+  std::printf(
+      "\n  r used - true r RMS: measured %.5f, observer %.5f, observer + composite %.5f rad/s "
+      "(noise %.5f); heading error RMS %.5f / %.5f / %.5f rad",
+      off.used_error_rms_rps, alone.used_error_rms_rps, both.used_error_rms_rps,
+      off.measured_error_rms_rps, off.heading_error_rms_rad, alone.heading_error_rms_rad,
+      both.heading_error_rms_rad);
+  // Without the observer the law uses the measurement itself.
+  DOUBLES_EQUAL(off.measured_error_rms_rps, off.used_error_rms_rps, 1e-9);
+  // With it, less than half of the noise (the model's bias is what it adds), and the same
+  // with the network and b_hat adapting on the observer's error too (on this reduced model,
+  // a steady turn, composite adaptation does not improve the estimate; on the 6-DOF
+  // campaigns it helped at the transitions: docs/robustness.md, session 8).
+  CHECK(alone.used_error_rms_rps < 0.5 * off.used_error_rms_rps);
+  CHECK(both.used_error_rms_rps < 0.5 * off.used_error_rms_rps);
+  CHECK(alone.heading_error_rms_rad < deg(0.5));
+  CHECK(both.heading_error_rms_rad < deg(0.5));
+  // The composite term acts: the weights differ from the observer-only law's.
+  CHECK(std::fabs(static_cast<double>(composite.state().weight_norm) -
+                  static_cast<double>(observer_only.state().weight_norm)) > 1e-4);
 }

@@ -63,13 +63,18 @@ SteeringControllerConfig SteeringControllerConfig::tuned() {
   // The reference's acceleration low-passed (1 s): it is omega^2 times the noise on psi_d,
   // and with a MEMS INS it alone saturated the rudder a third of the time on the spiral.
   c.accel_ff_time_constant_s = R(0.3);
+  // The yaw-rate observer and composite adaptation stay off here until they hold the paper
+  // conditions' convergence from rest (L = 3, w = 3: 71 s against 60 s) and the 10 / 100 Hz
+  // equivalence (docs/robustness.md, session 8).
   return c;
 }
 
 ConfigError validate(const SteeringControllerConfig& c) {
   if (!positive(c.k_per_s) || !positive(c.lyapunov_q) || !non_negative(c.kappa_rps2) ||
       !positive(c.lambda_psi_rps) || !non_negative(c.gamma1) || !non_negative(c.gamma2) ||
-      !valid_scale(c.saturated_adaptation_scale) || !non_negative(c.accel_ff_time_constant_s)) {
+      !valid_scale(c.saturated_adaptation_scale) || !non_negative(c.accel_ff_time_constant_s) ||
+      !non_negative(c.rate_observer_gain_per_s) ||
+      !non_negative(c.rate_observer_adaptation_weight)) {
     return ConfigError::kBadGain;
   }
   const Real b0 = c.b_initial_rps2_per_rad;
@@ -110,12 +115,46 @@ void SteeringController::reset() {
   b_hat_ = FineReal(config_.b_initial_rps2_per_rad);
   accel_ff_ = R(0);
   accel_ff_started_ = false;
+  rate_hat_rps_ = R(0);
+  rate_innovation_rps_ = R(0);
+  rate_observer_g_ = R(0);
+  rate_observer_dt_s_ = R(0);
+  rate_observer_started_ = false;
   state_ = State{};
   state_.weight_norm = network_.weight_norm();
   state_.b_hat_rps2_per_rad = Real(b_hat_);
   state_.b_effective_rps2_per_rad = Real(b_hat_);
   last_ = Output{};
   last_.status = configured_ ? ControlStatus::kOk : ControlStatus::kNotConfigured;
+}
+
+Real SteeringController::observed_rate(Real r_measured, Real sway_mps, Real dt_s) {
+  const Real gain = config_.rate_observer_gain_per_s;
+  if (!(gain > R(0))) {
+    return r_measured;
+  }
+  if (!rate_observer_started_) {
+    rate_hat_rps_ = r_measured;
+    rate_observer_started_ = true;
+    return rate_hat_rps_;
+  }
+  // Eq. 46 with the law's estimates and the rudder it applied last step (b_eff of that
+  // step), corrected towards the measurement.
+  const Real f_hat = network_.output(network_.basis({rate_hat_rps_, sway_mps}));
+  const Real predicted_accel = f_hat + state_.b_effective_rps2_per_rad * state_.rudder_rad;
+  // dr_hat/dt = a + L (r - r_hat) over one period with a and r held (zero-order hold),
+  // solved exactly: r_hat += g (r - r_hat) + (g / L) a, g = 1 - exp(-L T). Euler's L T
+  // (0.3 at 10 Hz) made the law differ between 10 and 100 Hz by more than its other O(T)
+  // terms (tests/autopilot/test_control_period.cpp). g is kept while T stays the same.
+  if (!(dt_s == rate_observer_dt_s_)) {
+    rate_observer_g_ = R(1) - math::exp(-gain * dt_s);
+    rate_observer_dt_s_ = dt_s;
+  }
+  const Real g = rate_observer_g_;
+  rate_hat_rps_ = limit(
+      rate_hat_rps_ + g * (r_measured - rate_hat_rps_) + (g / gain) * predicted_accel, kMaxRateRps);
+  rate_innovation_rps_ = r_measured - rate_hat_rps_;
+  return rate_hat_rps_;
 }
 
 SteeringController::Output SteeringController::update(const Inputs& in, Real dt_s) {
@@ -129,7 +168,9 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   Output out = last_;
   const Config& c = config_;
 
-  const Real r = limit(in.yaw_rate_rps, kMaxRateRps);
+  const Real surge = limit(in.surge_mps, kMaxSpeedMps);
+  const Real sway = limit(in.sway_mps, kMaxSpeedMps);
+  const Real r = observed_rate(limit(in.yaw_rate_rps, kMaxRateRps), sway, dt_s);
   const Real r_ref = limit(in.heading_ref_rate_rps, kMaxRateRps);
   const Real accel_ref_in = limit(in.heading_ref_accel_rps2, kMaxAccel);
   if (!accel_ff_started_ || !(c.accel_ff_time_constant_s > R(0))) {
@@ -140,8 +181,6 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
     accel_ff_ += alpha * (accel_ref_in - accel_ff_);
   }
   const Real accel_ref = accel_ff_;
-  const Real surge = limit(in.surge_mps, kMaxSpeedMps);
-  const Real sway = limit(in.sway_mps, kMaxSpeedMps);
 
   // Eqs. 47-49: heading error (wrapped: the short way round) and the filtered error.
   const Real e = math::wrap_pi(math::wrap_pi(in.heading_rad) - math::wrap_pi(in.heading_ref_rad));
@@ -168,14 +207,17 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   // Eq. 59, with the applied rudder; projections keep |W| <= w0 and b_hat in [b_min, b_max].
   const Real scale = low_speed ? R(0) : (saturated ? c.saturated_adaptation_scale : R(1));
   if (scale > R(0)) {
-    network_.adapt(phi, ps, c.gamma1 * scale, R(0), dt_s);
-    const FineReal b_rate = math::mul<FineReal>(c.gamma2 * scale * rho * rudder, ps);
+    const Real adapt_on =
+        ps + c.rate_observer_adaptation_weight * c.rate_observer_gain_per_s * rate_innovation_rps_;
+    network_.adapt(phi, adapt_on, c.gamma1 * scale, R(0), dt_s);
+    const FineReal b_rate = math::mul<FineReal>(c.gamma2 * scale * rho * rudder, adapt_on);
     b_hat_ = math::clamp(b_hat_ + math::mul<FineReal>(b_rate, dt_s), FineReal(c.b_min_rps2_per_rad),
                          FineReal(c.b_max_rps2_per_rad));
   }
 
   state_.heading_error_rad = e;
   state_.heading_error_rate_rps = e_rate;
+  state_.yaw_rate_used_rps = r;
   state_.filtered_error_rps = s;
   state_.robust_term_rps2 = nu;
   state_.accel_ff_rps2 = accel_ref;

@@ -52,6 +52,16 @@ struct SteeringControllerConfig {
   /// none (the paper's law). The heading reference's acceleration is omega^2 times the
   /// noise on psi_d, which INS position and velocity noise put there (docs/autopilot.md).
   Real accel_ff_time_constant_s = R(0);
+  /// Gain L [1/s] of the yaw-rate observer, 0 = the measured r used as it is (the paper's
+  /// law). The observer predicts r with the law's own model, dr/dt = f_hat(r_hat, v) +
+  /// b_eff delta_r (eq. 46, the network and b_hat as adapted), and corrects with
+  /// L (r - r_hat): the law then differentiates less of the INS's rate noise, with less lag
+  /// than a low-pass of the same bandwidth (docs/autopilot.md, "Steering").
+  Real rate_observer_gain_per_s = R(0);
+  /// Weight of the observer's error in the adaptation (composite adaptation): the network
+  /// and b_hat adapt on P s + w L (r - r_hat), so that they learn the yaw dynamics the
+  /// observer predicts with, not only what zeroes s. 0 = on P s alone.
+  Real rate_observer_adaptation_weight = R(0);
   Network::Config network{};
 
   /// The paper's gains (Sec. 4, printed under "diving", PAPER_NOTES section 5): K = 2.8,
@@ -84,7 +94,8 @@ class SteeringController {
 
   struct State {
     Real heading_error_rad = R(0);         ///< e = wrap(psi - psi_d)
-    Real heading_error_rate_rps = R(0);    ///< de/dt = r - dpsi_d/dt
+    Real heading_error_rate_rps = R(0);    ///< de/dt = r - dpsi_d/dt (r: the observer's if on)
+    Real yaw_rate_used_rps = R(0);         ///< r as the law used it (observed or measured)
     Real filtered_error_rps = R(0);        ///< s = de/dt + K e (the paper's e_psi in 49-66)
     Real robust_term_rps2 = R(0);          ///< nu
     Real accel_ff_rps2 = R(0);             ///< d2psi_d/dt2 as used (after its low-pass)
@@ -113,12 +124,21 @@ class SteeringController {
   [[nodiscard]] const Config::Network& network() const { return network_; }
 
  private:
+  /// The yaw rate the law uses this step: the measured one, or the observer's estimate
+  /// (Config::rate_observer_gain_per_s), updated here.
+  Real observed_rate(Real r_measured, Real sway_mps, Real dt_s);
+
   Config config_{};
   Config::Network network_{};
   Real p_ = R(0);           ///< P = Q / (2K)
   FineReal b_hat_ = RF(0);  ///< at u_ref (adapted in steps far below Real's LSB)
   Real accel_ff_ = R(0);    ///< the low-passed d2psi_d/dt2
   bool accel_ff_started_ = false;
+  Real rate_hat_rps_ = R(0);         ///< the observer's r
+  Real rate_innovation_rps_ = R(0);  ///< r - r_hat after this step's correction
+  Real rate_observer_g_ = R(0);      ///< 1 - exp(-L T) for T = rate_observer_dt_s_
+  Real rate_observer_dt_s_ = R(0);
+  bool rate_observer_started_ = false;
   State state_{};
   Output last_{};
   bool configured_ = false;
