@@ -1,6 +1,7 @@
 // Mission wire encoding.
 #include "firmware/protocol/mission_wire.hpp"
 
+#include "firmware/contract/contract.hpp"
 #include "firmware/protocol/crc32_ieee.hpp"
 
 namespace auv::protocol::mission {
@@ -244,10 +245,15 @@ std::uint16_t MissionView::max_depth_cm() const {
 }
 
 WireSegment MissionView::segment(std::size_t index) const {
+  AUV_EXPECTS(index < count());
+  if (index >= count()) {
+    return WireSegment{};  // past the view: subspan would be undefined
+  }
   Reader r(bytes_.subspan(kHeaderBytes + kSegmentBytes * index, kSegmentBytes));
   WireSegment s;
-  (void)read_segment(r, s);  // parse() checked it
-  return s;
+  const bool read = read_segment(r, s);
+  AUV_EXPECTS(read);  // parse() checked every segment
+  return read ? s : WireSegment{};
 }
 
 std::uint32_t MissionView::crc() const {
