@@ -55,8 +55,8 @@ struct SteeringControllerConfig {
   /// Gain L [1/s] of the yaw-rate observer, 0 = the measured r used as it is (the paper's
   /// law). The observer predicts r with the law's own model, dr/dt = f_hat(r_hat, v) +
   /// b_eff delta_r (eq. 46, the network and b_hat as adapted), and corrects with
-  /// L (r - r_hat): the law then differentiates less of the INS's rate noise, with less lag
-  /// than a low-pass of the same bandwidth (docs/autopilot.md, "Steering").
+  /// L (r - r_hat): the law then acts on less of the INS's rate noise (docs/autopilot.md,
+  /// "Steering"; a model that is wrong delays the estimate instead).
   Real rate_observer_gain_per_s = R(0);
   /// Weight of the observer's error in the adaptation (composite adaptation): the network
   /// and b_hat adapt on P s + w L (r - r_hat), so that they learn the yaw dynamics the
