@@ -9,6 +9,7 @@
 #   HIL_SIM_BUS       auv-sim options that put it on vcan0
 #   HIL_FW_SYNC       auv-fw options for lockstep;  HIL_FW_RT: for real time
 #   HIL_NAVCUT_OPTS   auv-sim options that cut navigation
+#   HIL_ABORT_OPTS    auv-sim options that cut navigation long enough for the abort
 #   HIL_RT_SIM_OPTS   auv-sim options of the real-time run (with --tick realtime)
 #   HIL_LAWNMOWER_OPTS auv-sim mission options of the uploaded-mission run
 #   HIL_GARBAGE_OPTS  can-garbage options of the run under garbage
@@ -216,6 +217,9 @@ run_isotp() {
 }
 
 run_navcut() { bus_mission navcut "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS $HIL_NAVCUT_OPTS"; }
+# abort: navigation cut for longer than the node's navigation-lost monitor allows (10 s in
+# failsafe): the node aborts and flies its open-loop ascent to the surface (issue 12).
+run_abort() { bus_mission abort "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS $HIL_ABORT_OPTS"; }
 run_realtime() { bus_mission realtime "$HIL_FW_RT" "$HIL_RT_SIM_OPTS $HIL_SIM_BUS"; }
 
 for run in $HIL_RUNS; do
