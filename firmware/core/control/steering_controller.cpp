@@ -116,7 +116,6 @@ void SteeringController::reset() {
   accel_ff_ = R(0);
   accel_ff_started_ = false;
   rate_hat_rps_ = R(0);
-  rate_innovation_rps_ = R(0);
   rate_observer_g_ = R(0);
   rate_observer_dt_s_ = R(0);
   rate_observer_started_ = false;
@@ -153,7 +152,6 @@ Real SteeringController::observed_rate(Real r_measured, Real sway_mps, Real dt_s
   const Real g = rate_observer_g_;
   rate_hat_rps_ = limit(
       rate_hat_rps_ + g * (r_measured - rate_hat_rps_) + (g / gain) * predicted_accel, kMaxRateRps);
-  rate_innovation_rps_ = r_measured - rate_hat_rps_;
   return rate_hat_rps_;
 }
 
@@ -170,7 +168,8 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
 
   const Real surge = limit(in.surge_mps, kMaxSpeedMps);
   const Real sway = limit(in.sway_mps, kMaxSpeedMps);
-  const Real r = observed_rate(limit(in.yaw_rate_rps, kMaxRateRps), sway, dt_s);
+  const Real r_measured = limit(in.yaw_rate_rps, kMaxRateRps);
+  const Real r = observed_rate(r_measured, sway, dt_s);
   const Real r_ref = limit(in.heading_ref_rate_rps, kMaxRateRps);
   const Real accel_ref_in = limit(in.heading_ref_accel_rps2, kMaxAccel);
   if (!accel_ff_started_ || !(c.accel_ff_time_constant_s > R(0))) {
@@ -208,7 +207,7 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   const Real scale = low_speed ? R(0) : (saturated ? c.saturated_adaptation_scale : R(1));
   if (scale > R(0)) {
     const Real adapt_on =
-        ps + c.rate_observer_adaptation_weight * c.rate_observer_gain_per_s * rate_innovation_rps_;
+        ps + c.rate_observer_adaptation_weight * c.rate_observer_gain_per_s * (r_measured - r);
     network_.adapt(phi, adapt_on, c.gamma1 * scale, R(0), dt_s);
     const FineReal b_rate = math::mul<FineReal>(c.gamma2 * scale * rho * rudder, adapt_on);
     b_hat_ = math::clamp(b_hat_ + math::mul<FineReal>(b_rate, dt_s), FineReal(c.b_min_rps2_per_rad),

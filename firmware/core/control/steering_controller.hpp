@@ -134,9 +134,8 @@ class SteeringController {
   FineReal b_hat_ = RF(0);  ///< at u_ref (adapted in steps far below Real's LSB)
   Real accel_ff_ = R(0);    ///< the low-passed d2psi_d/dt2
   bool accel_ff_started_ = false;
-  Real rate_hat_rps_ = R(0);         ///< the observer's r
-  Real rate_innovation_rps_ = R(0);  ///< r - r_hat after this step's correction
-  Real rate_observer_g_ = R(0);      ///< 1 - exp(-L T) for T = rate_observer_dt_s_
+  Real rate_hat_rps_ = R(0);     ///< the observer's r
+  Real rate_observer_g_ = R(0);  ///< 1 - exp(-L T) for T = rate_observer_dt_s_
   Real rate_observer_dt_s_ = R(0);
   bool rate_observer_started_ = false;
   State state_{};
