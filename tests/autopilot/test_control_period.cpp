@@ -41,8 +41,11 @@ NavSample off_the_path() {
 
 /// The adaptive preset at period_s with every actuator limit out of reach, so that no law
 /// saturates (a saturated law freezes its adaptation, which would hide the period).
-AutopilotConfig unlimited(GainPreset preset, Real period_s) {
+AutopilotConfig unlimited(GainPreset preset, Real period_s, bool composite) {
   AutopilotConfig c = AutopilotConfig::make(ControllerKind::kAdaptive, preset);
+  if (!composite) {
+    c.steering.rate_observer_adaptation_weight = R(0);
+  }
   c.use_period(period_s);
   control::PropellerMapConfig map = c.propellers;
   map.rpm_max = R(1e6);
@@ -59,9 +62,9 @@ struct AfterOneSecond {
   double heading_ref_change_rad, speed_w, dive_w1, steer_w, b_hat_change;
 };
 
-AfterOneSecond fly_one_second(GainPreset preset, Real period_s, int steps) {
+AfterOneSecond fly_one_second(GainPreset preset, Real period_s, int steps, bool composite = true) {
   Autopilot ap;
-  CHECK(ap.configure(unlimited(preset, period_s)) == AutopilotError::kOk);
+  CHECK(ap.configure(unlimited(preset, period_s, composite)) == AutopilotError::kOk);
   const auto path = north_line();
   CHECK(ap.set_path(path) == AutopilotError::kOk);
   NavSample nav = off_the_path();
@@ -109,13 +112,14 @@ TEST(ControlPeriod, ThePresetsAreForTenHertzAndUsePeriodMovesTheDivingFilters) {
 }
 
 TEST(ControlPeriod, OneSecondOfControlIsTheSameAtTenAndAtOneHundredHertz) {
+  // The tuned law without its composite adaptation here; with it in the next test.
   for (const GainPreset preset : {GainPreset::kPaper, GainPreset::kTuned}) {
-    const AfterOneSecond slow = fly_one_second(preset, R(0.1), 10);
-    const AfterOneSecond fast = fly_one_second(preset, R(0.01), 100);
+    const AfterOneSecond slow = fly_one_second(preset, R(0.1), 10, false);
+    const AfterOneSecond fast = fly_one_second(preset, R(0.01), 100, false);
     std::printf(
         "\n  %s, after 1 s at 0.1 / 0.01 s: psi_ref moved %.5f / %.5f rad, |W_u| %.5f / "
         "%.5f, |W1| %.6f / %.6f, |W_psi| %.5f / %.5f, b_hat moved %.6f / %.6f",
-        preset == GainPreset::kPaper ? "paper" : "tuned", slow.heading_ref_change_rad,
+        preset == GainPreset::kPaper ? "paper" : "tuned w = 0", slow.heading_ref_change_rad,
         fast.heading_ref_change_rad, slow.speed_w, fast.speed_w, slow.dive_w1, fast.dive_w1,
         slow.steer_w, fast.steer_w, slow.b_hat_change, fast.b_hat_change);
     // Euler steps at both rates: what differs is O(T) over one second, a few per cent (the
@@ -132,4 +136,32 @@ TEST(ControlPeriod, OneSecondOfControlIsTheSameAtTenAndAtOneHundredHertz) {
     close(fast.steer_w, slow.steer_w, 0.05, "steering weights");
     close(fast.b_hat_change, slow.b_hat_change, 0.1, "steering b_hat");
   }
+}
+
+TEST(ControlPeriod, TheCompositeTermIntegratesItsGrowingErrorLikeTheReferenceModel) {
+  // The tuned steering law adapts on P s + w L (r - r_hat) (docs/autopilot.md, "Steering").
+  // The observer starts on the measurement, so with the navigation held the second term
+  // starts at 0 and grows through the second, like the reference model from rest: Euler's
+  // left sum of a ramp over 1 s falls short of the integral by T / 1 s (10 steps: 0.45 of
+  // 0.5; 100: 0.495), so the 10 Hz weights are the smaller by up to 9 %. b_hat adapts on
+  // the rudder times that term, a product of two ramps: t^2 falls short by up to 14.5 %
+  // (0.285 of 1/3). Both are held to the reference model's 15 % (the law without the term:
+  // 5 % and 10 %, above); a term integrated over a fixed 0.1 s would differ tenfold.
+  const AfterOneSecond slow = fly_one_second(GainPreset::kTuned, R(0.1), 10);
+  const AfterOneSecond fast = fly_one_second(GainPreset::kTuned, R(0.01), 100);
+  const AfterOneSecond without = fly_one_second(GainPreset::kTuned, R(0.1), 10, false);
+  std::printf(
+      "\n  tuned, after 1 s at 0.1 / 0.01 s: |W_psi| %.5f / %.5f, b_hat moved %.6f / %.6f "
+      "(w = 0: %.5f, %.6f)",
+      slow.steer_w, fast.steer_w, slow.b_hat_change, fast.b_hat_change, without.steer_w,
+      without.b_hat_change);
+  // The term acts: the weights grow several times faster with it.
+  CHECK(slow.steer_w > 2.0 * without.steer_w);
+  // The left sum's shortfall: 10 Hz below 100 Hz, by less than the reference model's 15 %.
+  CHECK(slow.steer_w < fast.steer_w);
+  close(fast.steer_w, slow.steer_w, 0.15, "steering weights, composite");
+  close(fast.b_hat_change, slow.b_hat_change, 0.15, "steering b_hat, composite");
+  // The other laws do not see the term.
+  close(fast.speed_w, slow.speed_w, 0.05, "speed weights");
+  close(fast.dive_w1, slow.dive_w1, 0.05, "diving W1");
 }

@@ -5,7 +5,9 @@
 // in depth (median ratio 1.41 over 500 draws, docs/robustness.md): this fails then. And
 // with a MEMS-grade INS: before the position pre-filter and the steering law's low-passed
 // reference acceleration the ANN was behind in depth (1.81) and its rudder saturated 36.5 %
-// of the spiral (pid 10 %).
+// of the spiral (pid 10 %). Since the steering law observes the yaw rate and adapts on the
+// observer's error too (session 9) the ANN is ahead in cross-track as well: without those,
+// these 12 draws gave a median cross-track ratio of 0.94 and 8 wins; with them 0.82 and 12.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -64,13 +66,13 @@ double median(std::vector<double> v) {
 
 TEST_GROUP(CampaignOrdering){};
 
-TEST(CampaignOrdering, TheAnnIsAheadInDepthUnderNavGradeNoise) {
+TEST(CampaignOrdering, TheAnnIsAheadInDepthAndCrossTrackUnderNavGradeNoise) {
   const auto path = std::filesystem::temp_directory_path() / "auv_campaign_ordering.toml";
   std::ofstream(path) << kSpec;
   const SpecResult loaded = load_campaign_spec(path.string(), AUV_SCENARIO_DIR);
   CHECK_TRUE_TEXT(loaded.ok, loaded.error.c_str());
-  std::vector<double> ratios;
-  int wins = 0;
+  std::vector<double> ratios, cross_track_ratios;
+  int wins = 0, cross_track_wins = 0;
   for (int draw = 0; draw < kDraws; ++draw) {
     const FlownRun ann = fly_run(loaded.spec, RunKey{draw, 0, 0});
     const FlownRun pid = fly_run(loaded.spec, RunKey{draw, 0, 1});
@@ -78,16 +80,24 @@ TEST(CampaignOrdering, TheAnnIsAheadInDepthUnderNavGradeNoise) {
     const double ratio = ann.steady.depth_rms_m / pid.steady.depth_rms_m;
     ratios.push_back(ratio);
     wins += ratio < 1.0 ? 1 : 0;
+    const double cross_track = ann.steady.cross_track_rms_m / pid.steady.cross_track_rms_m;
+    cross_track_ratios.push_back(cross_track);
+    cross_track_wins += cross_track < 1.0 ? 1 : 0;
     std::printf(
         "\n  draw %2d: depth RMS ann %.4f m, pid %.4f m (ratio %.2f); cross-track %.3f / %.3f m",
         draw, ann.steady.depth_rms_m, pid.steady.depth_rms_m, ratio, ann.steady.cross_track_rms_m,
         pid.steady.cross_track_rms_m);
   }
   const double m = median(ratios);
-  std::printf("\n  median depth ratio ann / pid %.2f, ann ahead in %d of %d draws", m, wins,
-              kDraws);
+  const double m_cross_track = median(cross_track_ratios);
+  std::printf(
+      "\n  median depth ratio ann / pid %.2f, ann ahead in %d of %d draws; cross-track %.2f, "
+      "ahead in %d",
+      m, wins, kDraws, m_cross_track, cross_track_wins);
   CHECK_TRUE(m <= 0.6);
   CHECK_TRUE(wins >= kDraws - 2);
+  CHECK_TRUE(m_cross_track <= 0.88);
+  CHECK_TRUE(cross_track_wins >= kDraws - 2);
 }
 
 TEST(CampaignOrdering, UnderMemsGradeNoiseTheAnnIsLevelInDepthAndItsRudderMostlyFree) {

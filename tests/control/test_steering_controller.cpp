@@ -372,10 +372,11 @@ ObservedTurn fly_noisy_turn(SteeringController& c, double sigma_rps) {
 
 }  // namespace
 
-TEST(SteeringController, TheRateObserverIsOffInThePresetsAndRefusesANegativeGain) {
-  DOUBLES_EQUAL(0.0, tuned.config().rate_observer_gain_per_s, 0.0);
+TEST(SteeringController, TheRateObserverIsOnInTheTunedLawOffInThePapersAndRefusesANegativeGain) {
+  DOUBLES_EQUAL(3.0, tuned.config().rate_observer_gain_per_s, 1e-6);
+  DOUBLES_EQUAL(3.0, tuned.config().rate_observer_adaptation_weight, 1e-6);
   DOUBLES_EQUAL(0.0, paper.config().rate_observer_gain_per_s, 0.0);
-  DOUBLES_EQUAL(0.0, tuned.config().rate_observer_adaptation_weight, 0.0);
+  DOUBLES_EQUAL(0.0, paper.config().rate_observer_adaptation_weight, 0.0);
   SteeringControllerConfig bad = SteeringControllerConfig::tuned();
   bad.rate_observer_gain_per_s = R(-1);
   CHECK(tuned.configure(bad) == ConfigError::kBadGain);
@@ -386,14 +387,16 @@ TEST(SteeringController, TheRateObserverIsOffInThePresetsAndRefusesANegativeGain
 
 TEST(SteeringController, TheRateObserverUsesLessOfTheYawRateNoise) {
   const double sigma = 0.3 * 3.141592653589793 / 180.0;
+  // The tuned law with the observer switched off, then on alone, then as tuned (L 3, w 3).
   SteeringControllerConfig cfg = SteeringControllerConfig::tuned();
+  cfg.rate_observer_gain_per_s = R(0);
+  cfg.rate_observer_adaptation_weight = R(0);
   SteeringController measured(cfg);
   const ObservedTurn off = fly_noisy_turn(measured, sigma);
   cfg.rate_observer_gain_per_s = R(3);
   SteeringController observer_only(cfg);
   const ObservedTurn alone = fly_noisy_turn(observer_only, sigma);
-  cfg.rate_observer_adaptation_weight = R(3);
-  SteeringController composite(cfg);
+  SteeringController composite(SteeringControllerConfig::tuned());
   const ObservedTurn both = fly_noisy_turn(composite, sigma);
   std::printf(
       "\n  r used - true r RMS: measured %.5f, observer %.5f, observer + composite %.5f rad/s "
@@ -406,7 +409,7 @@ TEST(SteeringController, TheRateObserverUsesLessOfTheYawRateNoise) {
   // With it, less than half of the noise (the model's bias is what it adds), and the same
   // with the network and b_hat adapting on the observer's error too (on this reduced model,
   // a steady turn, composite adaptation does not improve the estimate; on the 6-DOF
-  // campaigns it helped at the transitions: docs/robustness.md, session 8).
+  // campaigns it helped at the transitions: docs/robustness.md, sessions 8 and 9).
   CHECK(alone.used_error_rms_rps < 0.5 * off.used_error_rms_rps);
   CHECK(both.used_error_rms_rps < 0.5 * off.used_error_rms_rps);
   CHECK(alone.heading_error_rms_rad < deg(0.5));

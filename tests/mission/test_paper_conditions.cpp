@@ -119,9 +119,13 @@ void check_ideal_run(const Flown& f) {
 
 TEST_GROUP(PaperConditions){};
 
-// Measured: 0.054 / 0.098 m, 3.5 / 5.5 mm, 2.0 / 3.4 mm/s, cross-track converged at 60.1 s
-// (at 10 Hz through the node: 0.062 / 0.114 m, 4 / 6 mm, 89 s; 0.064 / 0.116 m before the
-// turn acceleration was fed forward).
+// Measured: 0.056 / 0.092 m, 3.5 / 5.6 mm, 2.0 / 3.5 mm/s, cross-track converged at 71.0 s.
+// The bound was 65 s until the tuned steering law observed the yaw rate and adapted on the
+// observer's error (session 9): the approach now overshoots to 0.567 m at 68 s, 6.7 cm
+// outside the 0.5 m band (0.48 m without the composite term, in the band for good at
+// 60.1 s; steady 0.054 / 0.098 m), so the band is entered for good 11 s later. 72 s as for
+// the approach from cruise speed below, which overshoots the same band the same way; the
+// trade (the +-30 % campaigns' cross-track ratio 0.89 -> 0.79) is in docs/robustness.md.
 TEST(PaperConditions, AnnTunedWithIdealServosOnRealFinsConvergesFromRestInTheCurrent) {
   const Flown f = fly(spiral(0.25, 0.0),
                       paper_conditions(ControllerKind::kAdaptive, 20.0 * std::numbers::pi / 180.0));
@@ -132,7 +136,7 @@ TEST(PaperConditions, AnnTunedWithIdealServosOnRealFinsConvergesFromRestInTheCur
   CHECK(f.steady.depth_rms_m <= 0.005);
   CHECK(f.steady.depth_max_m <= 0.007);
   CHECK(f.steady.speed_rms_mps <= 0.004);
-  CHECK(f.convergence.cross_track_s > 0.0 && f.convergence.cross_track_s <= 65.0);
+  CHECK(f.convergence.cross_track_s > 0.0 && f.convergence.cross_track_s <= 72.0);
   CHECK(f.convergence.depth_s >= 0.0 && f.convergence.speed_s >= 0.0);
 }
 

@@ -63,9 +63,14 @@ SteeringControllerConfig SteeringControllerConfig::tuned() {
   // The reference's acceleration low-passed (1 s): it is omega^2 times the noise on psi_d,
   // and with a MEMS INS it alone saturated the rudder a third of the time on the spiral.
   c.accel_ff_time_constant_s = R(0.3);
-  // The yaw-rate observer and composite adaptation stay off here until they hold the paper
-  // conditions' convergence from rest (L = 3, w = 3: 71 s against 60 s) and the 10 / 100 Hz
-  // equivalence (docs/robustness.md, session 8).
+  // The yaw rate observed (L = 3 1/s) and the network and b_hat adapting on its error too
+  // (w = 3): the law acts on less of the INS's rate noise, and the network learns the yaw
+  // dynamics the observer predicts with. On the +-30 % campaigns the median cross-track
+  // ratio against the PID went 0.89 -> 0.79 (nav-grade spiral) and 1.10 -> 0.99 (MEMS);
+  // from rest under the paper's conditions the approach overshoots 7 cm further
+  // (docs/robustness.md, session 9).
+  c.rate_observer_gain_per_s = R(3);
+  c.rate_observer_adaptation_weight = R(3);
   return c;
 }
 
@@ -127,7 +132,7 @@ void SteeringController::reset() {
   last_.status = configured_ ? ControlStatus::kOk : ControlStatus::kNotConfigured;
 }
 
-Real SteeringController::observed_rate(Real r_measured, Real sway_mps, Real dt_s) {
+Real SteeringController::observed_rate(Real r_measured, Real dt_s) {
   const Real gain = config_.rate_observer_gain_per_s;
   if (!(gain > R(0))) {
     return r_measured;
@@ -137,10 +142,12 @@ Real SteeringController::observed_rate(Real r_measured, Real sway_mps, Real dt_s
     rate_observer_started_ = true;
     return rate_hat_rps_;
   }
-  // Eq. 46 with the law's estimates and the rudder it applied last step (b_eff of that
-  // step), corrected towards the measurement.
-  const Real f_hat = network_.output(network_.basis({rate_hat_rps_, sway_mps}));
-  const Real predicted_accel = f_hat + state_.b_effective_rps2_per_rad * state_.rudder_rad;
+  // Eq. 46 as the law used it last step, f_hat + b_eff delta_r: the acceleration it
+  // expected over the period just flown, with the rudder it applied; corrected towards the
+  // measurement. (The law's own f_hat, not the network evaluated again at r_hat: one basis
+  // of 15 exponentials per step instead of two.)
+  const Real predicted_accel =
+      state_.f_hat_rps2 + state_.b_effective_rps2_per_rad * state_.rudder_rad;
   // dr_hat/dt = a + L (r - r_hat) over one period with a and r held (zero-order hold),
   // solved exactly: r_hat += g (r - r_hat) + (g / L) a, g = 1 - exp(-L T). Euler's L T
   // (0.3 at 10 Hz) made the law differ between 10 and 100 Hz by more than its other O(T)
@@ -169,7 +176,7 @@ SteeringController::Output SteeringController::update(const Inputs& in, Real dt_
   const Real surge = limit(in.surge_mps, kMaxSpeedMps);
   const Real sway = limit(in.sway_mps, kMaxSpeedMps);
   const Real r_measured = limit(in.yaw_rate_rps, kMaxRateRps);
-  const Real r = observed_rate(r_measured, sway, dt_s);
+  const Real r = observed_rate(r_measured, dt_s);
   const Real r_ref = limit(in.heading_ref_rate_rps, kMaxRateRps);
   const Real accel_ref_in = limit(in.heading_ref_accel_rps2, kMaxAccel);
   if (!accel_ff_started_ || !(c.accel_ff_time_constant_s > R(0))) {

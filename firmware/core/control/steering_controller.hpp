@@ -126,7 +126,7 @@ class SteeringController {
  private:
   /// The yaw rate the law uses this step: the measured one, or the observer's estimate
   /// (Config::rate_observer_gain_per_s), updated here.
-  Real observed_rate(Real r_measured, Real sway_mps, Real dt_s);
+  Real observed_rate(Real r_measured, Real dt_s);
 
   Config config_{};
   Config::Network network_{};
