@@ -1,6 +1,7 @@
 // The node: command handling, the mode machine and the tick.
 #include "firmware/node/node.hpp"
 
+#include "firmware/contract/contract.hpp"
 #include "firmware/node/telemetry_frames.hpp"
 #include "firmware/protocol/codec.hpp"
 
@@ -183,8 +184,25 @@ void Node::on_path(const p::CmdPath& m, std::uint8_t counter) {
     result = AckResult::ValueOutOfRange;
   } else {
     path_id_ = m.path_id;
+    fly_mission_speed();
   }
   ack(result, CommandKind::Path, counter, m.path_id, 0.0f);
+}
+
+void Node::fly_mission_speed() {
+  // The uploaded mission says at what speed to fly it: selecting it, or storing a new one
+  // while it is selected, sets parameter 2 to that speed. A CMD_PARAM 2 after that still
+  // sets the speed, until the mission is selected or replaced again.
+  const float speed_mps = paths_.upload_speed_mps();
+  if (path_id_ != path_id::kUploaded || !(speed_mps > 0.0f) || speed_mps == params_.surge_ref_mps) {
+    return;
+  }
+  NodeParameters next = params_;
+  next.surge_ref_mps = speed_mps;
+  // The mission check held the speed to 0.5-2.5 m/s, inside parameter 2's (0, 3]: this
+  // configuration is the current one with another valid speed.
+  const bool applied = apply_configuration(next);
+  AUV_EXPECTS(applied);
 }
 
 void Node::on_param(const p::CmdParam& m, std::uint8_t counter) {
@@ -212,6 +230,7 @@ void Node::take_mission() {
     if (stored &&
         autopilot_.set_path(paths_.find(path_id::kUploaded)) == core::AutopilotError::kOk) {
       path_id_ = path_id::kUploaded;
+      fly_mission_speed();
     }
   }
 }

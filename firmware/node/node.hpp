@@ -159,6 +159,8 @@ class Node {
   [[nodiscard]] bool apply_configuration(const NodeParameters& p);
   /// A mission the link stored becomes the upload slot's path (and stays selected if it was).
   void take_mission();
+  /// With the uploaded mission selected: its speed as parameter 2.
+  void fly_mission_speed();
   [[nodiscard]] core::ActuatorCommand run_tick(const hal::NavReading& reading, NavHealth health,
                                                hal::Micros node_time_us);
   /// The monitors on this tick; a trip moves the node to ABORT.

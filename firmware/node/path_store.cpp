@@ -49,6 +49,7 @@ std::span<const g::PathSegment> PathStore::find(std::uint8_t id) const {
 
 bool PathStore::store_upload(std::span<const g::PathSegment> segments) {
   upload_.clear();
+  upload_speed_mps_ = 0.0f;
   if (segments.size() > upload_.capacity()) {
     return false;
   }
@@ -62,7 +63,11 @@ bool PathStore::store_upload(std::span<const g::PathSegment> segments) {
 }
 
 bool PathStore::store_upload(const protocol::mission::MissionView& mission) {
-  return to_path(mission, upload_);
+  const bool stored = to_path(mission, upload_);
+  // Divided, not multiplied by 0.001f: the quotient is correctly rounded, so 1800 mm/s is
+  // 1.8f exactly as parameter 2 would hold it.
+  upload_speed_mps_ = stored ? static_cast<float>(mission.speed_mmps()) / 1000.0f : 0.0f;
+  return stored;
 }
 
 std::uint8_t builtin_path_id(std::span<const g::PathSegment> segments) {

@@ -38,13 +38,18 @@ class PathStore {
   /// segment that does not validate.
   [[nodiscard]] bool store_upload(std::span<const core::guidance::PathSegment> segments);
 
-  /// Replaces the upload slot with a mission's segments (mission_check.hpp converts them).
-  /// false (the slot emptied): a segment that does not convert, or too many.
+  /// Replaces the upload slot with a mission's segments (mission_check.hpp converts them)
+  /// and its speed. false (the slot emptied): a segment that does not convert, or too many.
   [[nodiscard]] bool store_upload(const protocol::mission::MissionView& mission);
+
+  /// The speed the uploaded mission is to be flown at [m/s]; 0 when the slot holds none
+  /// (empty, or segments stored without a mission).
+  [[nodiscard]] float upload_speed_mps() const { return upload_speed_mps_; }
 
  private:
   core::guidance::Path<1> paper_spiral_{};
   core::guidance::Path<core::guidance::kMaxPathSegments> upload_{};
+  float upload_speed_mps_ = 0.0f;
 };
 
 }  // namespace auv::node
