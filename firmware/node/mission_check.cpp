@@ -116,6 +116,7 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
 
   g::NedPoint last_end{};
   g::PathSegment previous{};
+  std::size_t corners = 0;  // the arcs the guidance will add (parameter 7)
   for (std::size_t i = 0; i < mission.count(); ++i) {
     const auto index = static_cast<std::uint8_t>(i);
     const WireSegment s = mission.segment(i);
@@ -158,6 +159,10 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
                                 limits.corner_radius_m)) {
         return {MissionResult::kCornerTooTight, index};
       }
+      // Joined (checked above), so corner_between's precondition holds.
+      if (i > 0 && g::corner_between(previous, segment, limits.corner_radius_m).rounded) {
+        ++corners;
+      }
     }
     previous = segment;
     // Depth is linear along every segment: its ends bound it.
@@ -165,6 +170,11 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
         !depth_ok(static_cast<float>(end.down_m), deepest_m, limits)) {
       return {MissionResult::kDepthOutOfRange, index};
     }
+  }
+  // With its corners rounded the path must still fit the guidance's: refused here, not
+  // accepted and then refused by CMD_PATH.
+  if (mission.count() + corners > core::guidance::kMaxPathSegments) {
+    return {MissionResult::kTooManySegments, kNoIndex};
   }
   return {MissionResult::kOk, kNoIndex};
 }

@@ -197,13 +197,23 @@ TEST(MissionLink, BadUploadsAreRefusedWithTheirReasonAndTheStoredMissionStays) {
   ack = op.upload(std::vector<std::uint8_t>(truncated.begin(), truncated.end() - 1));
   check_result(m::MissionResult::kTruncated, ack);
 
-  m::WireMission many = lawnmower(5);
-  many.count = 33;  // more than the guidance holds (32)
-  for (std::size_t i = 5; i < 33; ++i) {
-    many.segments[i] = many.segments[4];
+  // 33 legs of a staircase and, with corners of 10 m rounded (parameter 7), their 32 arcs:
+  // 65 segments, one more than the guidance holds (64). Without corners it fits.
+  m::WireMission many;
+  many.id = 5;
+  many.speed_mmps = 1800;
+  many.max_depth_cm = 5000;
+  double n = 0, e = 0;
+  for (int i = 0; i < 33; ++i) {
+    const double n1 = i % 2 == 0 ? n + 100 : n, e1 = i % 2 == 0 ? e : e + 100;
+    many.segments[many.count++] = line(n, e, n1, e1, 10);
+    n = n1, e = e1;
   }
+  CHECK(bench.command(auv::protocol::CmdParam{7, 10.0f}).result ==
+        auv::protocol::AckResult::Accepted);
   ack = op.upload(bytes_of(many));
   check_result(m::MissionResult::kTooManySegments, ack);
+  LONGS_EQUAL(first.crc, ack.crc);
 
   LONGS_EQUAL(1, bench.node.mission_link().counters().missions_stored);
   LONGS_EQUAL(4, bench.node.mission_link().counters().missions_refused);
@@ -212,6 +222,14 @@ TEST(MissionLink, BadUploadsAreRefusedWithTheirReasonAndTheStoredMissionStays) {
   CHECK(m::decode(std::span<const std::uint8_t>(data).subspan(1), back).result ==
         m::MissionResult::kOk);
   LONGS_EQUAL(1, back.id);
+
+  // The same 33 legs without corners are 33 segments: stored, and flown by CMD_PATH 255.
+  CHECK(bench.command(auv::protocol::CmdParam{7, 0.0f}).result ==
+        auv::protocol::AckResult::Accepted);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(many)));
+  auv::protocol::CmdPath path;
+  path.path_id = path_id::kUploaded;
+  CHECK(bench.command(path).result == auv::protocol::AckResult::Accepted);
 }
 
 TEST(MissionLink, ANewTransferDropsTheOneInProgress) {

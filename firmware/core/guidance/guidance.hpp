@@ -35,7 +35,7 @@
 
 namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
-inline constexpr std::size_t kMaxPathSegments = 32;
+inline constexpr std::size_t kMaxPathSegments = 64;
 
 /// The guidance law, as a mission chooses it (node parameter 4, scenario, campaign).
 enum class GuidanceLaw : std::uint8_t {
