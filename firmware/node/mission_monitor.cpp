@@ -24,12 +24,6 @@ const char* validate(const MonitorLimits& l) {
       return "a monitor limit is negative or not a number";
     }
   }
-  if (l.cross_track_time_s > 0.0f && !(l.cross_track_limit_m > 0.0f)) {
-    return "the cross-track monitor needs a limit above 0 m";
-  }
-  if (l.progress_window_s > 0.0f && !(l.progress_min_m > 0.0f)) {
-    return "the progress monitor needs a minimum above 0 m";
-  }
   if (!(l.box_north_min_m <= l.box_north_max_m) || !(l.box_east_min_m <= l.box_east_max_m)) {
     return "the operating box has a minimum above its maximum";
   }
@@ -77,7 +71,7 @@ AbortReason MissionMonitor::check(const MonitorInputs& in) {
   if (in.run_time_s < l.arm_tracking_after_s) {
     return AbortReason::None;
   }
-  if (l.cross_track_time_s > 0.0f) {
+  if (l.cross_track_time_s > 0.0f && l.cross_track_limit_m > 0.0f) {
     if (magnitude(in.cross_track_m) > l.cross_track_limit_m) {
       if (!cross_track_high_) {
         cross_track_high_ = true;
@@ -89,7 +83,7 @@ AbortReason MissionMonitor::check(const MonitorInputs& in) {
       cross_track_high_ = false;
     }
   }
-  if (l.progress_window_s > 0.0f) {
+  if (l.progress_window_s > 0.0f && l.progress_min_m > 0.0f) {
     if (!window_open_) {
       window_open_ = true;
       window_start_s_ = in.run_time_s;

@@ -4,8 +4,10 @@
 // monitors (cross-track above a limit for a time, along-track progress) and the operational
 // limits every AUV keeps (depth, operating box, attitude, mission time).
 //
-// Time is the time since RUN began (the node's tick time), in seconds. A monitor whose limit
-// is 0 is off (the operating box: when its north or east span is empty). The defaults are
+// Time is the time since RUN began (the node's tick time), in seconds. A monitor with a limit
+// of 0 is off (cross-track: its limit or its time; progress: its window or its minimum; the
+// operating box: when its north or east span is empty), so that each limit can be set alone
+// over the bus (node_parameters.hpp, parameters 9-22). The defaults are
 // for a vehicle that is lost, not one that tracks badly: 25 m off the path for a minute, less
 // than 10 m of progress in a minute (the paper mission makes 108).
 #pragma once

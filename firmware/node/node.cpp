@@ -42,13 +42,12 @@ BootResult Node::boot(const NodeConfig& config) {
   if (mode_ != NodeMode::Boot) {
     return BootResult::kOk;
   }
-  if (validate(config.monitors)[0] != '\0' || core::validate(config.ascent)[0] != '\0') {
+  if (validate(config.parameters.monitors)[0] != '\0' || core::validate(config.ascent)[0] != '\0') {
     return BootResult::kBadSupervision;
   }
   if (!apply_configuration(config.parameters)) {
     return BootResult::kBadConfiguration;
   }
-  monitor_.configure(config.monitors);
   ascent_.configure(config.ascent);
   if (config.path_id != path_id::kNone) {
     const auto segments = paths_.find(config.path_id);
@@ -67,6 +66,7 @@ bool Node::apply_configuration(const NodeParameters& next) {
     return false;
   }
   params_ = next;
+  monitor_.configure(next.monitors);
   mission_link_.set_corner_radius(next.corner_radius_m);
   output_stage_.configure(autopilot_.config().limits);
   if (path_id_ != path_id::kNone) {  // configure() forgets the path

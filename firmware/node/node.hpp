@@ -63,7 +63,6 @@ inline constexpr std::array<hal::CanFilter, 4> kNodeFilters{{
 struct NodeConfig {
   NodeParameters parameters{};
   std::uint8_t path_id = path_id::kNone;  ///< selected at boot; kNone: wait for CMD_PATH
-  MonitorLimits monitors{};               ///< the mission's supervision (mission_monitor.hpp)
   core::AscentConfig ascent{};            ///< the way up after an abort (core/autopilot/ascent.hpp)
 };
 

@@ -2,6 +2,7 @@
 #include "firmware/node/node_parameters.hpp"
 
 #include <cmath>
+#include <iterator>
 
 #include "firmware/core/guidance/los.hpp"
 
@@ -15,6 +16,40 @@ constexpr float kSternRiseMax_rad = 0.349f;
 constexpr float kCornerRadiusMin_m = 10.0f;  // below the vehicle's 16 m at full rudder
 constexpr float kCornerRadiusMax_m = 200.0f;
 constexpr float kTurnPreviewMax_s = 10.0f;
+
+/// A monitor's limit: its field, and the range one value may take.
+struct MonitorParameter {
+  float MonitorLimits::*field;
+  float low, high;
+};
+
+/// Parameters 9-22 in id order. Positions within what NAV_POSITION carries (+-8 km); times
+/// up to a day (mission time: a week), distances to what the vehicle could make of them.
+constexpr MonitorParameter kMonitorParameters[] = {
+    {&MonitorLimits::arm_tracking_after_s, 0.0f, 86400.0f},
+    {&MonitorLimits::cross_track_limit_m, 0.0f, 1000.0f},
+    {&MonitorLimits::cross_track_time_s, 0.0f, 86400.0f},
+    {&MonitorLimits::progress_window_s, 0.0f, 86400.0f},
+    {&MonitorLimits::progress_min_m, 0.0f, 10000.0f},
+    {&MonitorLimits::max_depth_m, 0.0f, 1000.0f},
+    {&MonitorLimits::box_north_min_m, -8000.0f, 8000.0f},
+    {&MonitorLimits::box_north_max_m, -8000.0f, 8000.0f},
+    {&MonitorLimits::box_east_min_m, -8000.0f, 8000.0f},
+    {&MonitorLimits::box_east_max_m, -8000.0f, 8000.0f},
+    {&MonitorLimits::max_roll_rad, 0.0f, 3.1416f},
+    {&MonitorLimits::max_pitch_rad, 0.0f, 3.1416f},
+    {&MonitorLimits::mission_time_s, 0.0f, 604800.0f},
+    {&MonitorLimits::navigation_lost_time_s, 0.0f, 3600.0f},
+};
+static_assert(param::kArmTrackingAfter + std::size(kMonitorParameters) == param::kCount);
+
+/// The monitor parameter of an id, or nullptr.
+const MonitorParameter* monitor_parameter(std::uint8_t id) {
+  if (id < param::kArmTrackingAfter || id >= param::kCount) {
+    return nullptr;
+  }
+  return &kMonitorParameters[id - param::kArmTrackingAfter];
+}
 
 /// A choice of 0 .. last: the value must be exactly one of them.
 bool choice(float value, std::uint8_t& out, std::uint8_t last = 1) {
@@ -34,6 +69,13 @@ bool within(float value, float low, float high) {
 }  // namespace
 
 AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
+  if (const MonitorParameter* m = monitor_parameter(id)) {
+    if (!within(value, m->low, m->high)) {
+      return AckResult::ValueOutOfRange;
+    }
+    p.monitors.*(m->field) = value;
+    return AckResult::Accepted;
+  }
   std::uint8_t pick = 0;
   switch (id) {
     case param::kController:
@@ -97,6 +139,9 @@ AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
 }
 
 float parameter_value(const NodeParameters& p, std::uint8_t id) {
+  if (const MonitorParameter* m = monitor_parameter(id)) {
+    return p.monitors.*(m->field);
+  }
   switch (id) {
     case param::kController:
       return p.controller == core::ControllerKind::kBaseline ? 1.0f : 0.0f;

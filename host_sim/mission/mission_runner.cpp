@@ -65,6 +65,7 @@ node::NodeParameters node_parameters_for(const Scenario& scenario, const Mission
   n.guidance_law = scenario.guidance_law;
   n.propeller =
       scenario.propeller == "stock" ? node::PropellerKind::kStock : node::PropellerKind::kPaper;
+  n.monitors = scenario.supervision;  // sent as parameters 9-22, over any bus
   return n;
 }
 
@@ -247,8 +248,8 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
   }
   if (options.bus == "loopback") {
     node::NodeConfig config;
-    config.monitors = scenario.supervision;
-    if (const char* problem = node::validate(config.monitors); problem[0] != '\0') {
+    config.parameters.monitors = scenario.supervision;
+    if (const char* problem = node::validate(config.parameters.monitors); problem[0] != '\0') {
       MissionResult result;
       result.error = std::string("the scenario's supervision: ") + problem;
       return result;

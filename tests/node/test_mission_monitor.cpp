@@ -218,7 +218,36 @@ TEST(MissionMonitor, BadLimitsAreRefusedWithAReason) {
   box.box_east_min_m = 10.0f;
   box.box_east_max_m = -10.0f;
   STRCMP_EQUAL("the operating box has a minimum above its maximum", auv::node::validate(box));
-  MonitorLimits no_limit;
-  no_limit.cross_track_limit_m = 0.0f;
-  STRCMP_EQUAL("the cross-track monitor needs a limit above 0 m", auv::node::validate(no_limit));
+}
+
+TEST(MissionMonitor, ALimitOfZeroTurnsItsMonitorOff) {
+  // Each limit alone can switch its monitor off, so that the limits can be set one at a time
+  // over the bus (node parameters 9-22) without an order that passes through a refusal.
+  MonitorInputs in;
+  in.navigation = true;
+  in.run_time_s = 200.0f;
+  in.cross_track_m = 30.0f;  // beyond the default 25 m
+  in.progress_m = 0.0f;      // and no progress
+  for (const int off : {0, 1, 2, 3}) {
+    MonitorLimits l;
+    l.cross_track_time_s = 1.0f;
+    l.progress_window_s = 5.0f;
+    if (off == 0)
+      l.cross_track_limit_m = 0.0f;
+    if (off == 1)
+      l.cross_track_time_s = 0.0f;
+    if (off == 2)
+      l.progress_min_m = 0.0f;
+    if (off == 3)
+      l.progress_window_s = 0.0f;
+    STRCMP_EQUAL("", auv::node::validate(l));
+    MissionMonitor m(l);
+    AbortReason first = AbortReason::None;
+    for (int k = 0; k < 100 && first == AbortReason::None; ++k) {
+      in.run_time_s = 200.0f + 0.1f * static_cast<float>(k);
+      first = m.update(in);
+    }
+    // The other monitor still trips: progress when cross-track is off, and the reverse.
+    CHECK(first == (off < 2 ? AbortReason::NoProgress : AbortReason::CrossTrack));
+  }
 }

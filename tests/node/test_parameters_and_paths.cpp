@@ -8,6 +8,8 @@
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
 
+#include <cmath>
+
 using namespace auv;
 using namespace auv::node;
 using p = protocol::AckResult;
@@ -47,11 +49,28 @@ TEST(Parameters, RangesAreEnforcedAndNothingChangesOnRefusal) {
 }
 
 TEST(Parameters, EveryParameterReadsBackWhatWasSet) {
-  const float values[param::kCount] = {1.0f, 0.0f, 1.25f, 3.0f, 2.0f, 1.0f, 0.1f, 20.0f, 2.5f};
+  const float values[param::kCount] = {
+      1.0f,  0.0f, 1.25f, 3.0f,    2.0f,   1.0f,    0.1f,   20.0f, 2.5f, 90.0f,   12.5f, 30.0f,
+      45.0f, 5.0f, 80.0f, -500.0f, 500.0f, -400.0f, 400.0f, 0.5f,  0.6f, 3600.0f, 20.0f};
   for (std::uint8_t id = 0; id < param::kCount; ++id) {
     CHECK_TRUE(set_parameter(params, id, values[id]) == p::Accepted);
     DOUBLES_EQUAL(values[id], parameter_value(params, id), 0.0);
   }
+}
+
+TEST(Parameters, TheMonitorsLimitsAreParametersCheckedOneByOne) {
+  CHECK_TRUE(set_parameter(params, param::kCrossTrackLimit, 40.0f) == p::Accepted);
+  DOUBLES_EQUAL(40.0, params.monitors.cross_track_limit_m, 0.0);
+  CHECK_TRUE(set_parameter(params, param::kMaxDepth, -1.0f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kNavigationLostTime, std::nanf("")) ==
+             p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kBoxNorthMax, 8001.0f) == p::ValueOutOfRange);
+  DOUBLES_EQUAL(120.0, params.monitors.max_depth_m, 0.0);
+  // A box edge before the other: accepted, and the box stays off until min < max.
+  CHECK_TRUE(set_parameter(params, param::kBoxNorthMin, 100.0f) == p::Accepted);
+  CHECK_TRUE(set_parameter(params, param::kBoxNorthMax, 200.0f) == p::Accepted);
+  DOUBLES_EQUAL(100.0, parameter_value(params, param::kBoxNorthMin), 0.0);
+  DOUBLES_EQUAL(200.0, parameter_value(params, param::kBoxNorthMax), 0.0);
 }
 
 TEST(Parameters, TheConfigurationFollowsTheParameters) {

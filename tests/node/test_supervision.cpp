@@ -15,7 +15,7 @@ namespace {
 NodeConfig config_with(const MonitorLimits& limits) {
   NodeConfig c;
   c.path_id = path_id::kPaperSpiral;
-  c.monitors = limits;
+  c.parameters.monitors = limits;
   return c;
 }
 
@@ -43,6 +43,28 @@ TEST(Supervision, ADepthBeyondTheLimitAbortsOnTheTickItIsSeen) {
   CHECK(out.act.stern_plane_rad < 0.0);
   // RUN is refused until the operator has seen it and commanded IDLE.
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::RejectedInMode);
+}
+
+TEST(Supervision, TheLimitsAreSetOverTheBusAsParameters) {
+  // Booted with the defaults (as auv-fw is), then told over the bus: the depth limit of the
+  // test above, as parameter 14, trips the same way; the ack reads the value back.
+  b.boot(config_with(MonitorLimits{}));
+  const p::CmdAck set = b.command(p::CmdParam{auv::node::param::kMaxDepth, 5.0f});
+  CHECK_TRUE(set.result == AckResult::Accepted);
+  DOUBLES_EQUAL(5.0, set.value, 0.0);
+  DOUBLES_EQUAL(5.0, b.node.parameters().monitors.max_depth_m, 0.0);
+  CHECK_TRUE(b.command(p::CmdParam{auv::node::param::kMaxDepth, -5.0f}).result ==
+             AckResult::ValueOutOfRange);
+  CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::Accepted);
+  (void)b.tick_with_nav();
+  // Not in RUN.
+  CHECK_TRUE(b.command(p::CmdParam{auv::node::param::kMaxDepth, 50.0f}).result ==
+             AckResult::RejectedInMode);
+  auv::core::fl::NavSample deep = start_pose_nav();
+  deep.depth_m = 5.5f;
+  b.send_nav(deep);
+  CHECK_TRUE(b.tick().status.mode == NodeMode::Abort);
+  CHECK_TRUE(b.node.abort_reason() == AbortReason::Depth);
 }
 
 TEST(Supervision, AtTheSurfaceThePropellersStop) {
