@@ -13,23 +13,25 @@
 // | 6  | failsafe_stern_rise_rad    | [0, 0.349] [rad] (20 deg fin limit) | 0.2618 (15 deg) |
 // | 7  | corner_radius_m            | 0 (corners not rounded) or [10, 200] [m] | 0 |
 // | 8  | turn_preview_s             | [0, 10] [s]                      | 2.5     |
-// | 9  | monitor: arm_tracking_after_s | [0, 86400] [s]                | 120     |
-// | 10 | monitor: cross_track_limit_m  | [0, 1000] [m], 0 off          | 25      |
-// | 11 | monitor: cross_track_time_s   | [0, 86400] [s], 0 off         | 60      |
-// | 12 | monitor: progress_window_s    | [0, 86400] [s], 0 off         | 60      |
-// | 13 | monitor: progress_min_m       | [0, 10000] [m], 0 off         | 10      |
-// | 14 | monitor: max_depth_m          | [0, 1000] [m], 0 off          | 120     |
-// | 15 | monitor: box_north_min_m      | [-8000, 8000] [m]             | 0       |
-// | 16 | monitor: box_north_max_m      | [-8000, 8000] [m]; the box is off while a min >= its max |
-// 0 | | 17 | monitor: box_east_min_m       | [-8000, 8000] [m]             | 0       | | 18 |
-// monitor: box_east_max_m       | [-8000, 8000] [m]             | 0       | | 19 | monitor:
-// max_roll_rad         | [0, 3.1416] [rad], 0 off      | 0.6981  | | 20 | monitor: max_pitch_rad |
-// [0, 3.1416] [rad], 0 off      | 0.6981  | | 21 | monitor: mission_time_s       | [0, 604800] [s],
-// 0 off        | 0       | | 22 | monitor: navigation_lost_time_s | [0, 3600] [s], 0 off        |
-// 10      | Choices are sent as 0.0 / 1.0 (/ 2.0); anything else is VALUE_OUT_OF_RANGE. The
-// monitors' limits (mission_monitor.hpp) are parameters so that an operator, and the bench over a
-// real bus, can set what the scenario's [supervision] says: each is checked alone (a box edge set
-// before the other one is not refused: the box is off until min < max on both axes).
+// | 9  | monitor arm_tracking_after_s | [0, 86400] [s]               | 120     |
+// | 10 | monitor cross_track_limit_m  | [0, 1000] [m], 0 off           | 25      |
+// | 11 | monitor cross_track_time_s   | [0, 86400] [s], 0 off          | 60      |
+// | 12 | monitor progress_window_s    | [0, 86400] [s], 0 off          | 60      |
+// | 13 | monitor progress_min_m       | [0, 10000] [m], 0 off          | 10      |
+// | 14 | monitor max_depth_m          | [0, 1000] [m], 0 off           | 120     |
+// | 15 | monitor box_north_min_m      | [-8000, 8000] [m]              | 0       |
+// | 16 | monitor box_north_max_m      | [-8000, 8000] [m]              | 0       |
+// | 17 | monitor box_east_min_m       | [-8000, 8000] [m]              | 0       |
+// | 18 | monitor box_east_max_m       | [-8000, 8000] [m]              | 0       |
+// | 19 | monitor max_roll_rad         | [0, 3.1416] [rad], 0 off       | 0.6981  |
+// | 20 | monitor max_pitch_rad        | [0, 3.1416] [rad], 0 off       | 0.6981  |
+// | 21 | monitor mission_time_s       | [0, 604800] [s], 0 off         | 0       |
+// | 22 | monitor navigation_lost_time_s | [0, 3600] [s], 0 off         | 10      |
+//
+// Choices are sent as 0.0 / 1.0 (/ 2.0); anything else is VALUE_OUT_OF_RANGE. The monitors'
+// limits (mission_monitor.hpp) are parameters so that an operator, and the bench over a real
+// bus, can set what a scenario's [supervision] says. Each is checked alone: the box is off
+// while a minimum is not below its maximum, so one edge set before the other is not refused.
 #pragma once
 
 #include <cstdint>
