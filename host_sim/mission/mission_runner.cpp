@@ -247,14 +247,9 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     return run_fixed_core_mission(scenario, options, on_tick);
   }
   if (options.bus == "loopback") {
-    node::NodeConfig config;
-    config.parameters.monitors = scenario.supervision;
-    if (const char* problem = node::validate(config.parameters.monitors); problem[0] != '\0') {
-      MissionResult result;
-      result.error = std::string("the scenario's supervision: ") + problem;
-      return result;
-    }
-    InProcessFirmware firmware(config);
+    // Booted with the defaults, as auv-fw is: the scenario's configuration, its supervision
+    // included (parameters 9-22), reaches the node over the bus either way.
+    InProcessFirmware firmware;
     return run_mission_on(firmware, &firmware.node(), scenario, options, on_tick);
   }
   hal::SocketCanBus socketcan;

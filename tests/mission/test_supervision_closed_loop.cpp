@@ -2,7 +2,7 @@
 // uncertain bench's actuator faults): a stuck rudder trips the cross-track monitor, lost
 // propulsion the progress monitor, and the ascent brings the vehicle to z < 0.5 m within the
 // time docs/node.md states, within the attitude monitor's pitch limit. The scenario's
-// [supervision] table is read and refused with its key.
+// [supervision] table is read, refused with its key, and reaches the node over the bus.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -125,6 +125,16 @@ TEST(SupervisionClosedLoop, LostPropulsionTripsTheProgressMonitorAndTheVehicleSu
   // Without thrust the ascent cannot climb: the propellers are stopped. The node still flies
   // it (and reports it); this vehicle is neutrally buoyant, so it stays where it is.
   CHECK(f.result.reached_surface_at_s < 0.0);
+}
+
+TEST(SupervisionClosedLoop, TheScenariosLimitsReachTheNodeOverTheBus) {
+  // The node boots with the defaults (as auv-fw does) and gets the table as parameters 9-22
+  // before RUN: the mission time is off by default, so only a limit that arrived trips it.
+  const Flight f = fly("[supervision]\nmission_time_s = 50.0\n");
+  CHECK_TRUE(f.result.aborted);
+  CHECK_TRUE(f.result.abort_reason == p::AbortReason::MissionTime);
+  DOUBLES_EQUAL(50.1, f.result.aborted_at_s, 0.15);
+  check_ascent(f);
 }
 
 TEST(SupervisionClosedLoop, TheSupervisionTableIsReadAndRefusedWithItsKey) {
