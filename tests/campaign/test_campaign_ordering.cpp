@@ -8,6 +8,9 @@
 // of the spiral (pid 10 %). Since the steering law observes the yaw rate and adapts on the
 // observer's error too (session 9) the ANN is ahead in cross-track as well: without those,
 // these 12 draws gave a median cross-track ratio of 0.94 and 8 wins; with them 0.82 and 12.
+// Since the speed law's basis sees the surge low-passed and the fins' drag is fed forward
+// (session 10) the ANN's speed is ahead under MEMS-grade noise too: without those, these
+// 12 draws gave a median speed ratio of 1.08 and 5 wins; with them 0.95 and 10.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -100,28 +103,39 @@ TEST(CampaignOrdering, TheAnnIsAheadInDepthAndCrossTrackUnderNavGradeNoise) {
   CHECK_TRUE(cross_track_wins >= kDraws - 2);
 }
 
-TEST(CampaignOrdering, UnderMemsGradeNoiseTheAnnIsLevelInDepthAndItsRudderMostlyFree) {
+TEST(CampaignOrdering, UnderMemsGradeNoiseTheAnnIsLevelInDepthAheadInSpeedAndItsRudderMostlyFree) {
   const auto path = std::filesystem::temp_directory_path() / "auv_campaign_ordering_mems.toml";
   std::ofstream(path) << with_profile("mems-grade");
   const SpecResult loaded = load_campaign_spec(path.string(), AUV_SCENARIO_DIR);
   CHECK_TRUE_TEXT(loaded.ok, loaded.error.c_str());
-  std::vector<double> ratios;
+  std::vector<double> ratios, speed_ratios;
+  int speed_wins = 0;
   double ann_saturated = 0.0, pid_saturated = 0.0;
   for (int draw = 0; draw < kDraws; ++draw) {
     const FlownRun ann = fly_run(loaded.spec, RunKey{draw, 0, 0});
     const FlownRun pid = fly_run(loaded.spec, RunKey{draw, 0, 1});
     CHECK_TRUE(ann.status == RunStatus::kOk && pid.status == RunStatus::kOk);
     ratios.push_back(ann.steady.depth_rms_m / pid.steady.depth_rms_m);
+    const double speed = ann.steady.speed_rms_mps / pid.steady.speed_rms_mps;
+    speed_ratios.push_back(speed);
+    speed_wins += speed < 1.0 ? 1 : 0;
     ann_saturated += ann.steady.rudder_saturated_fraction / kDraws;
     pid_saturated += pid.steady.rudder_saturated_fraction / kDraws;
     std::printf(
-        "\n  draw %2d: depth RMS ann %.4f m, pid %.4f m; rudder saturated ann %.1f %%, pid %.1f %%",
-        draw, ann.steady.depth_rms_m, pid.steady.depth_rms_m,
-        100.0 * ann.steady.rudder_saturated_fraction, 100.0 * pid.steady.rudder_saturated_fraction);
+        "\n  draw %2d: depth RMS ann %.4f m, pid %.4f m; speed RMS ann %.4f, pid %.4f m/s; rudder "
+        "saturated ann %.1f %%, pid %.1f %%",
+        draw, ann.steady.depth_rms_m, pid.steady.depth_rms_m, ann.steady.speed_rms_mps,
+        pid.steady.speed_rms_mps, 100.0 * ann.steady.rudder_saturated_fraction,
+        100.0 * pid.steady.rudder_saturated_fraction);
   }
   const double m = median(ratios);
-  std::printf("\n  median depth ratio ann / pid %.2f; rudder saturated ann %.1f %%, pid %.1f %%", m,
-              100.0 * ann_saturated, 100.0 * pid_saturated);
+  const double m_speed = median(speed_ratios);
+  std::printf(
+      "\n  median depth ratio ann / pid %.2f; speed %.2f, ahead in %d; rudder saturated ann %.1f "
+      "%%, pid %.1f %%",
+      m, m_speed, speed_wins, 100.0 * ann_saturated, 100.0 * pid_saturated);
   CHECK_TRUE(m <= 1.3);
   CHECK_TRUE(ann_saturated <= 0.25);
+  CHECK_TRUE(m_speed <= 1.0);
+  CHECK_TRUE(speed_wins >= kDraws / 2);
 }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "firmware/core/control/speed_controller.hpp"
 #include "reduced_models.hpp"
@@ -41,6 +43,53 @@ double expected_steady_error(const SpeedController& c, double u) {
   const auto& cfg = c.config();
   const double f_nominal = (n.x_uu * u * u + kDisturbanceN) / cfg.surge_mass_kg;
   return f_nominal / (cfg.feedback_gain_per_s + phi2 / cfg.leakage_s);
+}
+
+// Flies `c` for `steps` periods with the fins moving as a square wave between 0 and
+// `fin_rad` (period 2 s, both fins), the plant dragged by them with the nominal X_dd;
+// returns the standard deviation of the true speed over the second half (the network's
+// slow convergence on the constant disturbance is in the mean, not in it).
+double speed_sd_with_moving_fins(SpeedController& c, double fin_rad, int steps) {
+  const double x_dd = auv::core::control::nps_auv2_nominal().fin_drag_n_per_mps2_rad2;
+  SurgePlant plant = mismatched_plant(kUd);
+  double sum = 0.0;
+  double sum2 = 0.0;
+  int count = 0;
+  for (int k = 0; k < steps; ++k) {
+    const double fin = (k / 10) % 2 == 0 ? 0.0 : fin_rad;
+    SpeedController::Inputs in{static_cast<Real>(plant.u), static_cast<Real>(kUd), R(0)};
+    in.rudder_rad = static_cast<Real>(fin);
+    in.stern_plane_rad = static_cast<Real>(fin);
+    const auto out = c.update(in, R(0.1));
+    CHECK(out.status == ControlStatus::kOk);
+    plant.disturbance_n = kDisturbanceN + x_dd * plant.u * std::fabs(plant.u) * 2.0 * fin * fin;
+    plant.step(out.thrust_n);
+    if (k >= steps / 2) {
+      sum += plant.u;
+      sum2 += plant.u * plant.u;
+      ++count;
+    }
+  }
+  const double mean = sum / count;
+  return std::sqrt(std::max(0.0, sum2 / count - mean * mean));
+}
+
+// Mean of the true speed error over the last half of `steps` periods while the controller
+// sees the surge with white noise of `sigma_mps` (a fixed seed).
+double mean_error_with_surge_noise(SpeedController& c, double sigma_mps, int steps) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, sigma_mps);
+  SurgePlant plant = mismatched_plant(kUd);
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 0; k < steps; ++k) {
+    plant.step(step(c, plant.u + noise(rng), kUd));
+    if (k >= steps / 2) {
+      sum += plant.u - kUd;
+      ++count;
+    }
+  }
+  return sum / count;
 }
 
 }  // namespace
@@ -210,6 +259,68 @@ TEST(SpeedController, ResetRestoresTheInitialState) {
   DOUBLES_EQUAL(step(fresh, 1.3, kUd), step(c, 1.3, kUd), 0.0);
 }
 
+TEST(SpeedController, TunedPresetFeedsTheFinDragOfTheAppliedFinsForward) {
+  SpeedController tuned(SpeedControllerConfig::tuned());
+  SpeedControllerConfig without_cfg = SpeedControllerConfig::tuned();
+  without_cfg.fin_drag_n_per_mps2_rad2 = R(0);
+  SpeedController without(without_cfg);
+  // First step from reset: the same basis and error, so the thrusts differ by the drag of
+  // the fins alone, -X_dd u|u| (0.3^2 + 0.1^2) = 143.96 * 3.24 * 0.1 ~ 46.6 N.
+  SpeedController::Inputs in{R(1.8), R(1.8), R(0)};
+  in.rudder_rad = R(0.3);
+  in.stern_plane_rad = R(-0.1);
+  const Real with_fins = tuned.update(in, R(0.1)).thrust_n;
+  const Real plain = without.update(in, R(0.1)).thrust_n;
+  const double x_dd = auv::core::control::nps_auv2_nominal().fin_drag_n_per_mps2_rad2;
+  DOUBLES_EQUAL(-x_dd * 1.8 * 1.8 * 0.1, with_fins - plain, 0.01);
+  DOUBLES_EQUAL(143.96, -x_dd, 0.01);
+  CHECK(SpeedControllerConfig::paper().fin_drag_n_per_mps2_rad2 == R(0));  // the paper's law
+}
+
+TEST(SpeedController, FinDragFedForwardHoldsTheSpeedWhileTheFinsWork) {
+  SpeedController tuned(SpeedControllerConfig::tuned());
+  SpeedControllerConfig without_cfg = SpeedControllerConfig::tuned();
+  without_cfg.fin_drag_n_per_mps2_rad2 = R(0);
+  SpeedController without(without_cfg);
+  // Fins swinging 0 <-> 0.3 rad every second: ~84 N of drag on and off (both fins).
+  const double sd_with = speed_sd_with_moving_fins(tuned, 0.3, 3000);
+  const double sd_without = speed_sd_with_moving_fins(without, 0.3, 3000);
+  std::printf(
+      "\n  fins 0 <-> 0.3 rad: speed standard deviation %.5f m/s fed forward, %.5f m/s "
+      "without",
+      sd_with, sd_without);
+  CHECK(sd_without > 0.001);  // the disturbance is felt without the term
+  CHECK(sd_with < 0.1 * sd_without);
+}
+
+TEST(SpeedController, TunedBasisSeesTheSurgeLowPassed) {
+  SpeedController tuned(SpeedControllerConfig::tuned());
+  DOUBLES_EQUAL(0.5, tuned.config().basis_surge_time_constant_s, 0.0);
+  (void)step(tuned, 1.8, kUd);
+  DOUBLES_EQUAL(1.8, tuned.state().basis_surge_mps, 1e-6);  // starts at the first sample
+  (void)step(tuned, 2.4, kUd);                              // one noisy sample, 0.6 m/s off
+  DOUBLES_EQUAL(1.8 + 0.6 * 0.1 / 0.6, tuned.state().basis_surge_mps, 1e-5);
+  (void)step(c, 1.8, kUd);
+  (void)step(c, 2.4, kUd);
+  DOUBLES_EQUAL(2.4, c.state().basis_surge_mps, 1e-6);  // paper(): the measured u
+}
+
+TEST(SpeedController, LowPassedBasisTakesTheNoiseBiasOutOfTheSteadySpeed) {
+  // Phi(u + n) e_u correlates the surge noise n with itself: the weights settle on a
+  // biased estimate and the true speed sits off the noise-free equilibrium.
+  SpeedControllerConfig raw_cfg = SpeedControllerConfig::tuned();
+  raw_cfg.basis_surge_time_constant_s = R(0);
+  SpeedController raw(raw_cfg);
+  SpeedController tuned(SpeedControllerConfig::tuned());
+  const double reference = mean_error_with_surge_noise(tuned, 0.0, 12000);
+  const double bias_raw = mean_error_with_surge_noise(raw, 0.03, 12000) - reference;
+  const double bias_low_passed = mean_error_with_surge_noise(tuned, 0.03, 12000) - reference;
+  std::printf("\n  3 cm/s surge noise: mean speed bias %.5f m/s raw basis, %.5f m/s low-passed",
+              bias_raw, bias_low_passed);
+  CHECK(std::fabs(bias_raw) > 5e-4);
+  CHECK(std::fabs(bias_low_passed) < 0.5 * std::fabs(bias_raw));
+}
+
 TEST(SpeedController, InvalidConfigurationIsRefused) {
   SpeedControllerConfig bad = SpeedControllerConfig::paper();
   bad.thrust_min_n = bad.thrust_max_n;
@@ -223,6 +334,12 @@ TEST(SpeedController, InvalidConfigurationIsRefused) {
   bad = SpeedControllerConfig::paper();
   bad.saturated_adaptation_scale = R(2);
   CHECK(c.configure(bad) == ConfigError::kBadGain);
+  bad = SpeedControllerConfig::paper();
+  bad.basis_surge_time_constant_s = R(-0.5);
+  CHECK(c.configure(bad) == ConfigError::kBadGain);
+  bad = SpeedControllerConfig::paper();
+  bad.fin_drag_n_per_mps2_rad2 = R(10);  // a fin that pushes
+  CHECK(c.configure(bad) == ConfigError::kBadPlantData);
   DOUBLES_EQUAL(2.5, c.config().feedback_gain_per_s, 0.0);  // the old one is kept
   SpeedController never;
   CHECK(never.update({R(1), R(1), R(0)}, R(0.1)).status == ControlStatus::kNotConfigured);

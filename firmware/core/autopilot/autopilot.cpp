@@ -111,7 +111,12 @@ Autopilot::LawOutput Autopilot::run_adaptive(const NavSample& nav,
                                              const guidance::GuidanceOutput& g,
                                              AutopilotTelemetry& t) {
   const Real dt = config_.period_s;
-  const auto speed = speed_.update({nav.surge_mps, config_.surge_ref_mps, R(0)}, dt);
+  control::SpeedController::Inputs uin;
+  uin.surge_mps = nav.surge_mps;
+  uin.surge_ref_mps = config_.surge_ref_mps;
+  uin.rudder_rad = last_.command.rudder_rad;  // applied (shaped) the tick before
+  uin.stern_plane_rad = last_.command.stern_rad;
+  const auto speed = speed_.update(uin, dt);
   control::DivingController::Inputs din;
   din.depth_m = nav.depth_m;
   din.depth_ref_m = g.depth_desired_m;

@@ -69,6 +69,7 @@ inline constexpr Real kMaxAccel = R(100);           ///< reference accelerations
 inline constexpr Real kMaxDepthErrorM = R(10000);   ///< |z - z_d|
 inline constexpr Real kMaxDepthRateMps = R(100);    ///< |dz_d/dt|
 inline constexpr Real kMaxPitchOffsetRad = R(0.5);  ///< |pitch offset| (ALOS's bound is 0.2)
+inline constexpr Real kMaxFinRad = R(1.6);          ///< |fin angle| (a fin turned across the flow)
 
 /// x clamped to [-bound, bound].
 [[nodiscard]] constexpr Real limit(Real x, Real bound) {

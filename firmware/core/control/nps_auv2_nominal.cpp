@@ -38,6 +38,7 @@ NpsAuv2Nominal nps_auv2_nominal() {
   n.surge_drag_n_per_mps2 = math::mul<Real>(-q2, cd0);
   n.thrust_coeff_total_n_per_rpm2 =
       math::mul<SmallReal>(math::mul<SmallReal>(math::mul<Real>(q2, cd0), advance), advance);
+  n.fin_drag_n_per_mps2_rad2 = math::mul<Real>(RS(-1.0e-2), q2);
   n.pitch_inertia_kgm2 = LargeReal(iy_kgm2) - math::mul<LargeReal>(RS(-1.7e-2), q5);
   n.pitch_damping_nms_per_mps = math::mul<LargeReal>(RS(-6.8e-2), q4);
   n.stern_moment_nm_per_rad_mps2 = math::mul<Real>(RS(-4.1e-2), q3);

@@ -19,6 +19,8 @@ struct NpsAuv2Nominal {
   Real surge_mass_kg;                       ///< m_u = m - X_udot ~ 6023 kg
   Real surge_drag_n_per_mps2;               ///< X_u|u| = -1/2 rho L^2 Cd0 ~ -55.43 N/(m/s)^2 (< 0)
   SmallReal thrust_coeff_total_n_per_rpm2;  ///< both propellers: T = k n|n|, ~8.753e-5 N/rpm^2
+  Real fin_drag_n_per_mps2_rad2;  ///< X_drdr = X_dsds = 1/2 rho L^2 X'_dd ~ -143.96 (< 0): the
+                                  ///< drag of a turned fin, X = X_dd u|u| delta^2
 
   // Pitch (Sec. 3.2).
   LargeReal pitch_inertia_kgm2;         ///< I_y - M_qdot ~ 50022 kg m^2 (b = 1 / this)

@@ -41,6 +41,11 @@ SpeedControllerConfig SpeedControllerConfig::tuned() {
   c.feedback_gain_per_s = R(0.5);
   c.adaptation_gain = R(0.1);
   c.leakage_s = R(0.01);
+  // The basis at the surge low-passed 0.5 s and the fins' drag fed forward (the header;
+  // docs/autopilot.md "Speed"): the MEMS-grade spiral's speed error against the PID's
+  // 1.09 -> 0.95 (median ratio, +-30 % model error, 500 draws), nav-grade 0.95 -> 0.79.
+  c.basis_surge_time_constant_s = R(0.5);
+  c.fin_drag_n_per_mps2_rad2 = nps_auv2_nominal().fin_drag_n_per_mps2_rad2;
   return c;
 }
 
@@ -49,8 +54,12 @@ ConfigError validate(const SpeedControllerConfig& c) {
     return ConfigError::kBadPlantData;
   }
   if (!positive(c.feedback_gain_per_s) || !non_negative(c.adaptation_gain) ||
-      !non_negative(c.leakage_s) || !valid_scale(c.saturated_adaptation_scale)) {
+      !non_negative(c.leakage_s) || !valid_scale(c.saturated_adaptation_scale) ||
+      !non_negative(c.basis_surge_time_constant_s)) {
     return ConfigError::kBadGain;
+  }
+  if (!math::is_finite(c.fin_drag_n_per_mps2_rad2) || c.fin_drag_n_per_mps2_rad2 > R(0)) {
+    return ConfigError::kBadPlantData;
   }
   if (!math::is_finite(c.thrust_min_n) || !math::is_finite(c.thrust_max_n) ||
       !(c.thrust_min_n < c.thrust_max_n)) {
@@ -78,13 +87,16 @@ void SpeedController::reset() {
   network_.reset();
   state_ = State{};
   state_.weight_norm = network_.weight_norm();
+  basis_surge_valid_ = false;
   last_ = Output{};
   last_.status = configured_ ? ControlStatus::kOk : ControlStatus::kNotConfigured;
 }
 
 SpeedController::Output SpeedController::update(const Inputs& in, Real dt_s) {
   if (const ControlStatus pre =
-          precheck<3>(configured_, dt_s, {in.surge_mps, in.surge_ref_mps, in.surge_ref_accel_mps2});
+          precheck<5>(configured_, dt_s,
+                      {in.surge_mps, in.surge_ref_mps, in.surge_ref_accel_mps2, in.rudder_rad,
+                       in.stern_plane_rad});
       pre != ControlStatus::kOk) {
     return held(last_, pre);
   }
@@ -94,8 +106,24 @@ SpeedController::Output SpeedController::update(const Inputs& in, Real dt_s) {
   const Real u_ref = limit(in.surge_ref_mps, kMaxSpeedMps);
   const Real u_ref_accel = limit(in.surge_ref_accel_mps2, kMaxAccel);
   const Real error = u - u_ref;
-  const auto phi = network_.basis({u});
-  const Real f_hat = network_.output(phi);
+
+  // The basis's input: u low-passed (first order, backward Euler), or u itself.
+  const Real tau = config_.basis_surge_time_constant_s;
+  if (!basis_surge_valid_ || !(tau > R(0))) {
+    state_.basis_surge_mps = u;
+    basis_surge_valid_ = true;
+  } else {
+    state_.basis_surge_mps += (u - state_.basis_surge_mps) * math::div<Real>(dt_s, tau + dt_s);
+  }
+  const auto phi = network_.basis({state_.basis_surge_mps});
+
+  // The fin-drag regressor u|u| (delta_r^2 + delta_s^2) [m^2/s^2 rad^2].
+  const Real rudder = limit(in.rudder_rad, kMaxFinRad);
+  const Real stern = limit(in.stern_plane_rad, kMaxFinRad);
+  const Real fin_regressor = u * math::abs(u) * (rudder * rudder + stern * stern);
+  const Real fin_drag = math::div<Real>(config_.fin_drag_n_per_mps2_rad2, config_.surge_mass_kg) *
+                        fin_regressor;  // [m/s^2]
+  const Real f_hat = network_.output(phi) + fin_drag;
 
   // Eq. 7 on the error: cancel the estimate, feed back the error, feed forward du_d/dt.
   const Real thrust_unsat =
@@ -111,6 +139,7 @@ SpeedController::Output SpeedController::update(const Inputs& in, Real dt_s) {
 
   state_.error_mps = error;
   state_.f_hat_mps2 = f_hat;
+  state_.fin_drag_mps2 = fin_drag;
   state_.weight_norm = network_.weight_norm();
   state_.thrust_unsat_n = thrust_unsat;
   state_.thrust_n = thrust;

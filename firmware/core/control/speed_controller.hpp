@@ -10,6 +10,16 @@
 // V = 1/2 e_u^2 + 1/2 W~^T Gamma^-1 W~ (W~ = W* - W) gives dV/dt = -k_u e_u^2 + e_u eps
 // - lambda W~^T (W - W0): uniformly ultimately bounded (eqs. 12-15).
 //
+// Two departures in the tuned preset (docs/autopilot.md, "Speed"), both off in paper():
+// - The basis is evaluated at the surge low-passed with `basis_surge_time_constant_s`, not
+//   at the measured u: Phi(u + n) e_u correlates the INS's surge noise n with itself
+//   (a bias of ~Phi' sigma^2 in W) and W^T Phi(u + n) passes n to the thrust.
+// - The fin drag, a known part of d_u (X_drdr u|u| delta_r^2 + X_dsds u|u| delta_s^2 in
+//   Healey's model), is added to the estimate with the nominal coefficient, on the fin
+//   angles applied the tick before: f_hat = W^T Phi + X_dd u|u| (delta_r^2 + delta_s^2) /
+//   m_u. The steering and diving laws work the fins against the navigation noise; without
+//   the term that drag reaches the speed as a disturbance the network is too slow for.
+//
 // Output: total surge thrust of the two propellers [N], clamped to [thrust_min, thrust_max];
 // PropellerMap turns it into rpm. While the thrust saturates the adaptation gain is
 // multiplied by `saturated_adaptation_scale` (0: frozen, the default), because the
@@ -23,17 +33,19 @@
 namespace auv::core::inline AUV_CORE_VARIANT::control {
 
 struct SpeedControllerConfig {
-  /// Input: surge speed u [m/s].
+  /// Input: surge speed u [m/s] (measured, or low-passed: basis_surge_time_constant_s).
   using Network = RbfNetwork<1, 7>;
 
-  Real surge_mass_kg = R(0);               ///< m_u_nom = m - X_udot [kg] > 0
-  Real feedback_gain_per_s = R(0);         ///< k_u [1/s] > 0
-  Real adaptation_gain = R(0);             ///< Gamma [1/s^2] (W in m/s^2, e_u in m/s) >= 0
-  Real leakage_s = R(0);                   ///< lambda [s] >= 0 (sigma-modification)
-  Real thrust_min_n = R(0);                ///< lower thrust limit [N] (< thrust_max)
-  Real thrust_max_n = R(0);                ///< upper thrust limit [N]
-  Real saturated_adaptation_scale = R(0);  ///< gain factor while saturated, in [0, 1]
-  Network::Config network{};               ///< basis over u; W0 = initial_weights
+  Real surge_mass_kg = R(0);                ///< m_u_nom = m - X_udot [kg] > 0
+  Real feedback_gain_per_s = R(0);          ///< k_u [1/s] > 0
+  Real adaptation_gain = R(0);              ///< Gamma [1/s^2] (W in m/s^2, e_u in m/s) >= 0
+  Real leakage_s = R(0);                    ///< lambda [s] >= 0 (sigma-modification)
+  Real thrust_min_n = R(0);                 ///< lower thrust limit [N] (< thrust_max)
+  Real thrust_max_n = R(0);                 ///< upper thrust limit [N]
+  Real saturated_adaptation_scale = R(0);   ///< gain factor while saturated, in [0, 1]
+  Network::Config network{};                ///< basis over u; W0 = initial_weights
+  Real basis_surge_time_constant_s = R(0);  ///< low-pass of u before the basis [s] (0: u)
+  Real fin_drag_n_per_mps2_rad2 = R(0);     ///< X_dd = X_drdr = X_dsds, nominal (<= 0; 0: none)
 
   /// The paper's gains (Sec. 4: lambda_u = 1.2, k_u = 2.5, gamma_u = 1.8, W0 = 0) on the
   /// NPS AUV II: m_u = 6023 kg, thrust +-525.4 N (two propellers at +-2450 rpm).
@@ -52,6 +64,8 @@ class SpeedController {
     Real surge_mps = R(0);             ///< u, measured (relative to the water) [m/s]
     Real surge_ref_mps = R(0);         ///< u_d [m/s]
     Real surge_ref_accel_mps2 = R(0);  ///< du_d/dt [m/s^2]
+    Real rudder_rad = R(0);            ///< rudder angle applied the tick before [rad]
+    Real stern_plane_rad = R(0);       ///< stern plane angle applied the tick before [rad]
   };
 
   struct Output {
@@ -62,7 +76,9 @@ class SpeedController {
 
   struct State {
     Real error_mps = R(0);         ///< e_u = u - u_d
-    Real f_hat_mps2 = R(0);        ///< W^T Phi
+    Real f_hat_mps2 = R(0);        ///< W^T Phi + fin_drag_mps2
+    Real basis_surge_mps = R(0);   ///< the surge the basis was evaluated at
+    Real fin_drag_mps2 = R(0);     ///< X_dd u|u| (delta_r^2 + delta_s^2) / m_u, fed forward
     Real weight_norm = R(0);       ///< |W|
     Real thrust_unsat_n = R(0);    ///< X_prop before the limits
     Real thrust_n = R(0);          ///< X_prop applied
@@ -94,6 +110,7 @@ class SpeedController {
   State state_{};
   Output last_{};
   bool configured_ = false;
+  bool basis_surge_valid_ = false;  ///< false until the first update after a reset
 };
 
 [[nodiscard]] ConfigError validate(const SpeedControllerConfig& config);
