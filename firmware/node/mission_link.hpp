@@ -40,8 +40,8 @@ struct MissionLinkCounters {
   std::uint8_t last_index = protocol::mission::kNoIndex;
 };
 
-/// Whether the node takes a new mission now (it does in IDLE only: a mission in flight is
-/// replaced only by an explicit switch, which is not there yet).
+/// Whether the node takes a new mission now (in IDLE and RUN; in RUN it is stored, and the
+/// flown path changes only on CMD_PATH).
 enum class MissionGate : std::uint8_t { kOpen, kClosed };
 
 class MissionLink {

@@ -67,6 +67,9 @@ class MissionMonitor {
 
   /// A new run: every timer and window starts again.
   void reset();
+  /// The flown path was switched in flight: the progress window starts again on the new
+  /// path's progress (the other monitors go on: a new approach is no new run).
+  void restart_progress() { window_open_ = false; }
 
   /// One tick. The first monitor that trips gives the reason; kNone while all hold. After
   /// a trip the reason stays until reset().

@@ -77,7 +77,9 @@ bool Node::apply_configuration(const NodeParameters& next) {
 
 Handled Node::handle(const p::CanFrame& frame) {
   // The mission transfer's frames carry ISO-TP's PCI in byte 0, not the E2E header.
-  const MissionGate gate = mode_ == NodeMode::Idle ? MissionGate::kOpen : MissionGate::kClosed;
+  // In RUN a mission is stored for a CMD_PATH switch; the flown path is the autopilot's copy.
+  const MissionGate gate =
+      mode_ == NodeMode::Idle || mode_ == NodeMode::Run ? MissionGate::kOpen : MissionGate::kClosed;
   if (mission_link_.on_frame(frame, clock_.now_us(), gate)) {
     take_mission();
     return {FrameKind::kMission, 0};
@@ -149,6 +151,8 @@ void Node::on_mode(const p::CmdMode& m, std::uint8_t counter) {
       case p::ModeRequest::Idle:
         mode_ = NodeMode::Idle;
         abort_reason_ = AbortReason::None;
+        switch_pending_ = false;
+        reselect_uploaded();  // a mission stored in flight is path 255 from now on
         break;
       case p::ModeRequest::Abort:
         enter_abort(AbortReason::Operator);
@@ -176,7 +180,9 @@ void Node::on_mode(const p::CmdMode& m, std::uint8_t counter) {
 void Node::on_path(const p::CmdPath& m, std::uint8_t counter) {
   AckResult result = AckResult::Accepted;
   const auto segments = paths_.find(m.path_id);
-  if (mode_ != NodeMode::Idle) {
+  if (mode_ == NodeMode::Run) {
+    result = switch_in_flight(m);
+  } else if (mode_ != NodeMode::Idle) {
     result = AckResult::RejectedInMode;
   } else if (segments.empty()) {
     result = AckResult::UnknownId;
@@ -187,6 +193,46 @@ void Node::on_path(const p::CmdPath& m, std::uint8_t counter) {
     fly_mission_speed();
   }
   ack(result, CommandKind::Path, counter, m.path_id, 0.0f);
+}
+
+AckResult Node::switch_in_flight(const p::CmdPath& m) {
+  const auto segments = paths_.find(m.path_id);
+  if (segments.empty()) {
+    return AckResult::UnknownId;
+  }
+  if (autopilot_.check_path(segments) != core::AutopilotError::kOk) {
+    return AckResult::ValueOutOfRange;
+  }
+  if (m.when == p::PathSwitch::SegmentEnd) {
+    // The latest command wins: a pending switch is replaced, an AT_ONCE one cancels it.
+    switch_pending_ = true;
+    switch_path_id_ = m.path_id;
+    switch_from_segment_ = autopilot_out_.telemetry.segment_index;
+    return AckResult::Accepted;
+  }
+  switch_pending_ = false;
+  return switch_path(m.path_id) ? AckResult::Accepted : AckResult::ValueOutOfRange;
+}
+
+bool Node::switch_path(std::uint8_t id) {
+  if (autopilot_.switch_path(paths_.find(id)) != core::AutopilotError::kOk) {
+    return false;
+  }
+  path_id_ = id;
+  monitor_.restart_progress();  // the progress counts along the new path from zero
+  fly_mission_speed();
+  return true;
+}
+
+void Node::reselect_uploaded() {
+  if (path_id_ != path_id::kUploaded) {
+    return;
+  }
+  path_id_ = path_id::kNone;
+  if (autopilot_.set_path(paths_.find(path_id::kUploaded)) == core::AutopilotError::kOk) {
+    path_id_ = path_id::kUploaded;
+    fly_mission_speed();
+  }
 }
 
 void Node::fly_mission_speed() {
@@ -200,7 +246,16 @@ void Node::fly_mission_speed() {
   NodeParameters next = params_;
   next.surge_ref_mps = speed_mps;
   // The mission check held the speed to 0.5-2.5 m/s, inside parameter 2's (0, 3]: this
-  // configuration is the current one with another valid speed.
+  // configuration is the current one with another valid speed. In flight only the speed
+  // changes (a new configuration would reset the laws).
+  if (mode_ == NodeMode::Run) {
+    const bool applied = autopilot_.set_surge_ref(speed_mps) == core::AutopilotError::kOk;
+    AUV_EXPECTS(applied);
+    if (applied) {
+      params_ = next;
+    }
+    return;
+  }
   const bool applied = apply_configuration(next);
   AUV_EXPECTS(applied);
 }
@@ -222,15 +277,14 @@ void Node::take_mission() {
     return;
   }
   mission_link_.clear_mission_changed();
-  // The link stores only in IDLE and only what converts (mission_check.hpp).
+  // The link stores only in IDLE or RUN and only what converts (mission_check.hpp).
   const bool stored = paths_.store_upload(mission_link_.mission());
-  if (path_id_ == path_id::kUploaded) {
+  if (mode_ == NodeMode::Idle) {
     // The selected path changed under the autopilot: select it again (or lose it).
-    path_id_ = path_id::kNone;
-    if (stored &&
-        autopilot_.set_path(paths_.find(path_id::kUploaded)) == core::AutopilotError::kOk) {
-      path_id_ = path_id::kUploaded;
-      fly_mission_speed();
+    if (stored) {
+      reselect_uploaded();
+    } else if (path_id_ == path_id::kUploaded) {
+      path_id_ = path_id::kNone;
     }
   }
 }
@@ -247,6 +301,17 @@ core::ActuatorCommand Node::run_tick(const hal::NavReading& reading, NavHealth h
   core::NavSample sample = reading.sample;
   sample.time_s = static_cast<float>(static_cast<double>(node_time_us) * 1e-6);
   autopilot_out_ = autopilot_.step(sample);
+  core::AutopilotTelemetry& flown = autopilot_out_.telemetry;
+  if (switch_pending_ && (flown.segment_index != switch_from_segment_ || flown.complete)) {
+    switch_pending_ = false;
+    // The segment just ended (or the path): the next tick flies the new path, so this one
+    // did not complete the mission, it went on. (The path was checked when commanded, or
+    // by the mission check if path 255 was stored again since, and the parameters cannot
+    // change in RUN: the autopilot has no reason left to refuse it.)
+    const bool switched = switch_path(switch_path_id_);
+    AUV_EXPECTS(switched);
+    flown.complete = false;
+  }
   const core::ShapedCommand shaped =
       output_stage_.shape(autopilot_out_.command, autopilot_.config().period_s);
   const core::AutopilotTelemetry& t = autopilot_out_.telemetry;

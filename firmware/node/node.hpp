@@ -7,7 +7,9 @@
 //   IDLE      neutral outputs (propellers stopped, fins centred); path and parameters may
 //             change; RUN starts the path from its beginning (autopilot reset)
 //   RUN       the autopilot steps on each complete, valid navigation reading; a tick with
-//             an incomplete reading holds the last command
+//             an incomplete reading holds the last command. A mission may be uploaded (it
+//             is stored, not flown); CMD_PATH switches the flown path, at once or at the
+//             end of the active segment, the laws' adaptive state going on
 //   FAILSAFE  entered from RUN when navigation is lost (none for 0.3 s, or invalid):
 //             propellers stop, rudder centred, stern plane to rise (core::failsafe_command).
 //             Left for RUN only by a RUN command after a fresh reading; the autopilot then
@@ -156,10 +158,17 @@ class Node {
            std::uint8_t argument, float value);
   /// Applies parameters (and re-selects the path); on refusal nothing changes.
   [[nodiscard]] bool apply_configuration(const NodeParameters& p);
-  /// A mission the link stored becomes the upload slot's path (and stays selected if it was).
+  /// A mission the link stored becomes the upload slot's path (and stays selected if it was,
+  /// in IDLE; in RUN the flown path changes only on CMD_PATH).
   void take_mission();
+  /// Path 255 selected again from the store (IDLE: the stored mission is the selected one).
+  void reselect_uploaded();
   /// With the uploaded mission selected: its speed as parameter 2.
   void fly_mission_speed();
+  /// CMD_PATH in RUN: the path in place of the flown one, now or at the segment's end.
+  [[nodiscard]] protocol::AckResult switch_in_flight(const protocol::CmdPath& m);
+  /// The switch itself; false (nothing changed) when the autopilot refuses the path.
+  bool switch_path(std::uint8_t path_id);
   [[nodiscard]] core::ActuatorCommand run_tick(const hal::NavReading& reading, NavHealth health,
                                                hal::Micros node_time_us);
   /// The monitors on this tick; a trip moves the node to ABORT.
@@ -186,6 +195,9 @@ class Node {
   MissionLink mission_link_;
   NodeParameters params_{};
   std::uint8_t path_id_ = path_id::kNone;
+  bool switch_pending_ = false;           ///< a CMD_PATH SEGMENT_END waits for its segment's end
+  std::uint8_t switch_path_id_ = 0;       ///< ... to this path
+  std::uint8_t switch_from_segment_ = 0;  ///< ... leaving this segment (the guidance's index)
   protocol::NodeMode mode_ = protocol::NodeMode::Boot;
   core::AutopilotOutput autopilot_out_{};  ///< the last step's output (telemetry source)
   core::ActuatorCommand command_{};        ///< what went to the actuators last

@@ -11,6 +11,13 @@ enum class NodeMode : std::uint8_t { Boot = 0, Idle = 1, Run = 2, Abort = 3, Fai
 /// Mode an operator asks for in CMD_MODE (the same numbers as NodeMode).
 enum class ModeRequest : std::uint8_t { Idle = 1, Run = 2, Abort = 3 };
 
+/// When CMD_PATH in RUN puts its path in the place of the one being flown (in IDLE a
+/// CMD_PATH selects the path for the next run, whatever this says).
+enum class PathSwitch : std::uint8_t {
+  AtOnce = 0,      ///< on the tick after the command
+  SegmentEnd = 1,  ///< when the vehicle leaves the segment it is on (or completes the path)
+};
+
 /// Which command a CMD_ACK answers.
 enum class CommandKind : std::uint8_t { Mode = 0, Path = 1, Param = 2 };
 

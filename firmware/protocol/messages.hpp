@@ -26,9 +26,11 @@ struct CmdMode {
 struct CmdPath {
   static constexpr std::uint16_t kId = ids::kCmdPath;
   std::uint8_t path_id = 0;
+  PathSwitch when = PathSwitch::AtOnce;  ///< in RUN only
   template <class Self, class F>
   static constexpr void visit(Self& m, F&& f) {
     f(m.path_id);
+    f(m.when);
   }
 };
 

@@ -149,7 +149,7 @@ std::string_view to_string(MissionResult result) {
     case MissionResult::kNoMission:
       return "no mission stored";
     case MissionResult::kBusy:
-      return "the node takes missions in IDLE only";
+      return "the node takes missions in IDLE or RUN only";
   }
   return "invalid result";
 }

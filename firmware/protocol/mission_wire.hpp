@@ -121,7 +121,7 @@ enum class MissionResult : std::uint8_t {
   kCornerTooTight = 27,  ///< a leg shorter than the tangents of its rounded corners          ///< a
                          ///< line of no horizontal length, an arc of no radius or sweep
   kNoMission = 30,       ///< read-back with nothing stored
-  kBusy = 31,            ///< not in IDLE: a mission in flight is not replaced by an upload
+  kBusy = 31,            ///< not in IDLE or RUN: no upload is taken (BOOT, FAILSAFE, ABORT)
 };
 
 [[nodiscard]] std::string_view to_string(MissionResult result);

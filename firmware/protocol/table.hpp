@@ -24,7 +24,7 @@ namespace auv::protocol {
 
 /// Goes into every frame's data id (so into every CRC): peers of different versions reject
 /// each other's frames as bad CRC instead of misreading them.
-inline constexpr std::uint8_t kProtocolVersion = 4;
+inline constexpr std::uint8_t kProtocolVersion = 5;
 
 namespace ids {
 inline constexpr std::uint16_t kCmdMode = 0x040;
@@ -112,6 +112,8 @@ inline constexpr auto kNodeModeNames =
     std::to_array<ValueName>({{0, "BOOT"}, {1, "IDLE"}, {2, "RUN"}, {3, "ABORT"}, {4, "FAILSAFE"}});
 inline constexpr auto kModeRequestNames =
     std::to_array<ValueName>({{1, "IDLE"}, {2, "RUN"}, {3, "ABORT"}});
+inline constexpr auto kPathSwitchNames =
+    std::to_array<ValueName>({{0, "AT_ONCE"}, {1, "SEGMENT_END"}});
 inline constexpr auto kCommandKindNames =
     std::to_array<ValueName>({{0, "MODE"}, {1, "PATH"}, {2, "PARAM"}});
 inline constexpr auto kAbortReasonNames = std::to_array<ValueName>({{0, "NONE"},
@@ -136,7 +138,8 @@ inline constexpr auto kCmdMode = std::to_array<Signal>({
     integer("mode", 16, 8, 1, 3, "", "Requested mode", kModeRequestNames),
 });
 inline constexpr auto kCmdPath = std::to_array<Signal>({
-    integer("path_id", 16, 8, 0, 255, "", "Path to follow on the next run"),
+    integer("path_id", 16, 8, 0, 255, "", "Path to follow: on the next run (IDLE), or instead of the flown one (RUN)"),
+    integer("switch", 24, 8, 0, 1, "", "In RUN: when the path takes the flown one's place", kPathSwitchNames),
 });
 inline constexpr auto kCmdParam = std::to_array<Signal>({
     integer("param_id", 16, 8, 0, 255, "", "Parameter number (node's parameter list)"),
@@ -262,8 +265,8 @@ inline constexpr auto kNodeSeal = seal_signals(13);
 inline constexpr auto kMessages = std::to_array<Message>({
     {ids::kCmdMode, "CMD_MODE", 3, Node::Sim, Node::Autopilot, 0, table_detail::kCmdMode,
      "Operator: change mode (idle, run, abort); answered by CMD_ACK", ids::kCmdSeal},
-    {ids::kCmdPath, "CMD_PATH", 3, Node::Sim, Node::Autopilot, 0, table_detail::kCmdPath,
-     "Operator: choose the path; answered by CMD_ACK", ids::kCmdSeal},
+    {ids::kCmdPath, "CMD_PATH", 4, Node::Sim, Node::Autopilot, 0, table_detail::kCmdPath,
+     "Operator: choose the path, or switch the flown one; answered by CMD_ACK", ids::kCmdSeal},
     {ids::kCmdParam, "CMD_PARAM", 7, Node::Sim, Node::Autopilot, 0, table_detail::kCmdParam,
      "Operator: set one parameter; answered by CMD_ACK", ids::kCmdSeal},
     {ids::kCmdSeal, "CMD_SEAL", 8, Node::Sim, Node::Autopilot, 0, table_detail::kCmdSeal,

@@ -249,17 +249,176 @@ TEST(MissionLink, ANewTransferDropsTheOneInProgress) {
   LONGS_EQUAL(1, bench.node.mission_link().counters().missions_stored);
 }
 
-TEST(MissionLink, NoUploadIsTakenInRun) {
-  Operator op(bench);
-  auv::protocol::CmdMode run;
-  run.mode = auv::protocol::ModeRequest::Run;
+namespace {
+
+namespace pr = auv::protocol;
+
+/// The vehicle at (north, east), 10 m deep, heading north at 1.8 m/s.
+auv::core::NavSample at(double north_m, double east_m) {
+  auv::core::NavSample n;
+  n.north_m = static_cast<float>(north_m);
+  n.east_m = static_cast<float>(east_m);
+  n.depth_m = 10.0f;
+  n.surge_mps = 1.8f;
+  n.ground_north_mps = 1.8f;
+  n.valid = true;
+  return n;
+}
+
+void start_run(NodeBench& bench) {
   (void)bench.tick_with_nav();
-  CHECK(bench.command(run).result == auv::protocol::AckResult::Accepted);
-  CHECK(bench.node.mode() == auv::protocol::NodeMode::Run);
-  const m::Ack ack = op.upload(bytes_of(lawnmower()));
-  check_result(m::MissionResult::kBusy, ack);
-  CHECK_FALSE(bench.node.mission_link().has_mission());
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  CHECK(bench.node.mode() == pr::NodeMode::Run);
+}
+
+pr::CmdPath switch_to(std::uint8_t path_id, pr::PathSwitch when) {
+  pr::CmdPath m;
+  m.path_id = path_id;
+  m.when = when;
+  return m;
+}
+
+}  // namespace
+
+TEST(MissionLink, AnUploadInRunIsStoredAndFlownOnlyAfterACmdPath) {
+  Operator op(bench);
+  start_run(bench);
+  auv::core::NavSample slow = at(0.0, 35.0);
+  slow.surge_mps = 1.7f;  // 0.1 m/s short: the speed law adapts until its thrust saturates
+  for (int k = 0; k < 30; ++k) {
+    bench.send_nav(slow);
+    (void)bench.tick();
+  }
+  const auto spiral = bench.node.autopilot().guidance().path().size();
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  CHECK(bench.node.mission_link().has_mission());
+  bench.send_nav(slow);
+  (void)bench.tick();
+  // Stored, not flown: the autopilot follows the spiral it had.
   LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+  LONGS_EQUAL(spiral, bench.node.autopilot().guidance().path().size());
+  const float speed_weights = bench.node.autopilot().speed().network().weight_norm();
+  CHECK(speed_weights > 0.0f);
+
+  const pr::CmdAck ack = bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce));
+  CHECK(ack.result == pr::AckResult::Accepted);
+  LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+  // The laws went on: no reset of what they learnt, and still in RUN.
+  DOUBLES_EQUAL(speed_weights, bench.node.autopilot().speed().network().weight_norm(), 0.0);
+  CHECK(bench.node.mode() == pr::NodeMode::Run);
+  bench.send_nav(slow);
+  const TickOutput out = bench.tick();
+  LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
+  CHECK(out.has_act);
+  CHECK(bench.node.autopilot().speed().network().weight_norm() >= speed_weights);  // not reset
+
+  // An unknown path or one in ABORT is refused, and the flown one stays.
+  CHECK(bench.command(switch_to(7, pr::PathSwitch::AtOnce)).result == pr::AckResult::UnknownId);
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Abort}).result == pr::AckResult::Accepted);
+  CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::RejectedInMode);
+  check_result(m::MissionResult::kBusy, op.upload(bytes_of(lawnmower(9))));
+  LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+}
+
+TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
+  Operator op(bench);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);  // in IDLE: selects the path for the run
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  // Along the lawnmower's first leg, (0, 0) -> (150, 0).
+  for (int k = 0; k < 10; ++k) {
+    bench.send_nav(at(100.0 + k, 0.0));
+    (void)bench.tick();
+  }
+  LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
+  // A second mission, uploaded in flight, to take the place of the first at the leg's end:
+  // two legs, the first one eastward from the origin (across the lawnmower's first leg).
+  m::WireMission east;
+  east.id = 43;
+  east.speed_mmps = 1800;
+  east.max_depth_cm = 5000;
+  east.segments[east.count++] = line(0, 0, 0, 150, 10);
+  east.segments[east.count++] = line(0, 150, 150, 150, 10);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(east)));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::SegmentEnd)).result ==
+        pr::AckResult::Accepted);
+  for (int k = 0; k < 10; ++k) {
+    bench.send_nav(at(120.0 + k, 0.0));
+    (void)bench.tick();
+    // Still on the first mission's first leg (on the second's, the progress would be 0).
+    CHECK(bench.node.autopilot().guidance().last_output().progress_m > 100.0f);
+    LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+  }
+  // Past the leg's end: the guidance moves to the arc, and on that tick the node switches;
+  // the next tick tracks the new mission from its first leg, near its start again.
+  bench.send_nav(at(151.0, 1.0));
+  const TickOutput leaving = bench.tick();
+  CHECK_FALSE(leaving.tracking.cross_track_m != leaving.tracking.cross_track_m);  // finite
+  LONGS_EQUAL(2, bench.node.autopilot().guidance().path().size());
+  bench.send_nav(at(0.0, 10.0));
+  (void)bench.tick();
+  LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
+  DOUBLES_EQUAL(10.0, bench.node.autopilot().guidance().last_output().progress_m, 0.5);
+  CHECK(bench.node.mode() == pr::NodeMode::Run);
+}
+
+TEST(MissionLink, ASegmentEndSwitchOnTheLastSegmentGoesOnInsteadOfCompleting) {
+  Operator op(bench);
+  m::WireMission one;
+  one.id = 45;
+  one.speed_mmps = 1800;
+  one.max_depth_cm = 5000;
+  one.segments[one.count++] = line(0, 0, 150, 0, 10);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(one)));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  bench.send_nav(at(140.0, 0.0));
+  CHECK_FALSE(bench.tick().guidance.complete);
+  CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::SegmentEnd)).result ==
+        pr::AckResult::Accepted);
+  // Past the end of the only segment: without the switch this tick would complete the path.
+  bench.send_nav(at(151.0, 0.0));
+  const TickOutput end = bench.tick();
+  CHECK_FALSE(end.guidance.complete);
+  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+  CHECK(bench.node.mode() == pr::NodeMode::Run);
+}
+
+TEST(MissionLink, AnAtOnceSwitchCancelsAPendingSegmentEndOne) {
+  Operator op(bench);
+  start_run(bench);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::SegmentEnd)).result ==
+        pr::AckResult::Accepted);
+  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());  // waiting
+  CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  // The spiral again, at once; the pending switch is gone: leaving the spiral's first
+  // segment later changes nothing.
+  for (int k = 0; k < 50; ++k) {
+    (void)bench.tick_with_nav();
+  }
+  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+}
+
+TEST(MissionLink, BackInIdleTheMissionStoredInFlightIsPath255) {
+  Operator op(bench);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  start_run(bench);
+  m::WireMission three = lawnmower(44);
+  three.count = 3;  // a shorter one, stored in flight, not flown
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(three)));
+  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Idle}).result == pr::AckResult::Accepted);
+  // IDLE: path 255 is what the store holds, as a CMD_PATH 255 would select it.
+  LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+  LONGS_EQUAL(3, bench.node.autopilot().guidance().path().size());
 }
 
 TEST(MissionLink, StrangersOnTheNodesOwnAnswerIdChangeNothing) {

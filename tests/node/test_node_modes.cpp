@@ -71,10 +71,12 @@ TEST(NodeModes, RunAbortIdleAndWhatEachRefuses) {
   b.boot();
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::Accepted);
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::Accepted);  // no-op
-  CHECK_TRUE(b.command(p::CmdPath{path_id::kPaperSpiral}).result == AckResult::RejectedInMode);
+  // In RUN a CMD_PATH switches the flown path (test_mission_link.cpp); parameters wait.
+  CHECK_TRUE(b.command(p::CmdPath{path_id::kPaperSpiral}).result == AckResult::Accepted);
   CHECK_TRUE(b.command(p::CmdParam{param::kGains, 0.0f}).result == AckResult::RejectedInMode);
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Abort}).result == AckResult::Accepted);
   CHECK_TRUE(b.node.mode() == NodeMode::Abort);
+  CHECK_TRUE(b.command(p::CmdPath{path_id::kPaperSpiral}).result == AckResult::RejectedInMode);
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::RejectedInMode);
   const TickOutput aborted = b.tick_with_nav();
   CHECK_TRUE(aborted.status.mode == NodeMode::Abort);

@@ -65,7 +65,7 @@ void print_seal(std::uint16_t seal_id, unsigned counter) {
 
 int main() {
   print(CmdMode{ModeRequest::Abort}, 0);
-  print(CmdPath{3}, 1);
+  print(CmdPath{255, PathSwitch::SegmentEnd}, 1);
   print(CmdParam{7, 2.5f}, 2);
   print_seal(ids::kCmdSeal, 6);
   print(CmdAck{AckResult::ValueOutOfRange, CommandKind::Param, 9, 7, -1.25f}, 3);

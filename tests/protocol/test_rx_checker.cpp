@@ -329,7 +329,7 @@ TEST(RxChecker, StrangersFramesPushOutOnlyTheOldestHeldFrames) {
   const auto strangers = [&](unsigned n, unsigned salt) {
     for (unsigned i = 0; i < n; ++i) {
       const std::uint64_t word = std::uint64_t{(salt * 64 + i) & 0xFFu} << 16;  // path_id
-      EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kCmdPath, 3, word, i & 0x0F)));
+      EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kCmdPath, 4, word, i & 0x0F)));
     }
   };
   // Room for the group and the strangers: it goes through.

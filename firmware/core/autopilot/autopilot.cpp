@@ -90,6 +90,35 @@ AutopilotError Autopilot::set_path(std::span<const guidance::PathSegment> segmen
   return AutopilotError::kOk;
 }
 
+AutopilotError Autopilot::switch_path(std::span<const guidance::PathSegment> segments) {
+  if (!configured_ || !has_path_) {
+    return AutopilotError::kNotConfigured;
+  }
+  if (guidance_.set_path(segments) != guidance::GuidanceError::kOk) {
+    return AutopilotError::kBadPath;  // the guidance checked first: the old path stands
+  }
+  return AutopilotError::kOk;
+}
+
+AutopilotError Autopilot::check_path(std::span<const guidance::PathSegment> segments) const {
+  if (!configured_) {
+    return AutopilotError::kNotConfigured;
+  }
+  return guidance_.check_path(segments) == guidance::GuidanceError::kOk ? AutopilotError::kOk
+                                                                        : AutopilotError::kBadPath;
+}
+
+AutopilotError Autopilot::set_surge_ref(Real surge_ref_mps) {
+  if (!configured_) {
+    return AutopilotError::kNotConfigured;
+  }
+  if (!(surge_ref_mps > R(0)) || !math::is_finite(surge_ref_mps)) {
+    return AutopilotError::kBadSpeedRef;
+  }
+  config_.surge_ref_mps = surge_ref_mps;
+  return AutopilotError::kOk;
+}
+
 void Autopilot::reset() {
   reset(last_.command);
 }

@@ -86,6 +86,14 @@ class Autopilot {
   AutopilotError configure(const AutopilotConfig& config);
   /// Sets the path to follow and resets.
   AutopilotError set_path(std::span<const guidance::PathSegment> segments);
+  /// In flight: the path takes the place of the one being followed, tracked from its first
+  /// segment; the laws, their adaptive states and the guidance's references go on (no
+  /// reset). A refused path leaves the old one in place.
+  AutopilotError switch_path(std::span<const guidance::PathSegment> segments);
+  /// What set_path or switch_path would answer about the path (configured, path valid).
+  [[nodiscard]] AutopilotError check_path(std::span<const guidance::PathSegment> segments) const;
+  /// The surge speed to fly [m/s] > 0, without a reset (a mission's own speed in flight).
+  AutopilotError set_surge_ref(Real surge_ref_mps);
 
   /// One control period. The command is held when the sample is invalid.
   AutopilotOutput step(const NavSample& nav);

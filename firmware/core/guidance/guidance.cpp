@@ -90,6 +90,25 @@ GuidanceError Guidance::configure(const GuidanceConfig& config) {
 }
 
 GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
+  if (const GuidanceError error = check_path(segments); error != GuidanceError::kOk) {
+    return error;
+  }
+  path_.clear();
+  if (config_.corner_radius_m > R(0)) {
+    (void)round_corners(segments, config_.corner_radius_m, path_);  // checked: cannot refuse
+  } else {
+    for (const PathSegment& segment : segments) {
+      (void)path_.add(segment);  // validated and within capacity: cannot refuse
+    }
+  }
+  tracker_.reset();
+  los_.reset();
+  alos_.reset();
+  last_ = GuidanceOutput{};
+  return GuidanceError::kOk;
+}
+
+GuidanceError Guidance::check_path(std::span<const PathSegment> segments) const {
   if (segments.empty()) {
     return GuidanceError::kEmptyPath;
   }
@@ -110,18 +129,6 @@ GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
       return GuidanceError::kPathTooLong;
     }
   }
-  path_.clear();
-  if (config_.corner_radius_m > R(0)) {
-    (void)round_corners(segments, config_.corner_radius_m, path_);  // checked: cannot refuse
-  } else {
-    for (const PathSegment& segment : segments) {
-      (void)path_.add(segment);  // validated and within capacity: cannot refuse
-    }
-  }
-  tracker_.reset();
-  los_.reset();
-  alos_.reset();
-  last_ = GuidanceOutput{};
   return GuidanceError::kOk;
 }
 

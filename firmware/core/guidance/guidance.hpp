@@ -170,8 +170,12 @@ class Guidance {
   /// Validates the whole configuration and applies all of it or none; resets the state.
   [[nodiscard]] GuidanceError configure(const GuidanceConfig& config);
 
-  /// Copies the path in and restarts tracking from its first segment.
+  /// Copies the path in and restarts tracking from its first segment. What does not depend
+  /// on the path (the heading and depth references, the crab, the position filter) goes on,
+  /// so that a path can take another's place in flight. A refused path leaves the old one.
   [[nodiscard]] GuidanceError set_path(std::span<const PathSegment> segments);
+  /// What set_path would answer, without touching anything.
+  [[nodiscard]] GuidanceError check_path(std::span<const PathSegment> segments) const;
   template <std::size_t kCapacity>
   [[nodiscard]] GuidanceError set_path(const Path<kCapacity>& path) {
     return set_path(path.segments());
