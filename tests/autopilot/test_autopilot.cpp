@@ -2,6 +2,7 @@
 // the signs of the commands for simple situations on a straight path.
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "firmware/core/autopilot/autopilot.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
@@ -114,6 +115,53 @@ TEST(Autopilot, ANewPathInFlightDoesNotStepThePropellers) {
   const AutopilotOutput after = ap.step(slow);
   // The slew limit (2000 rpm/s) goes on from the last command: at most 200 rpm per tick.
   CHECK(std::fabs(after.command.rpm_port - before.command.rpm_port) <= R(200.01));
+}
+
+TEST(Autopilot, ASwitchInFlightKeepsTheLawsAndReferencesWhereASetPathResetsThem) {
+  // Three autopilots fly the same motion (north along the line, 1.5 m to starboard, 0.2
+  // m/s slow, turning back); after 30 s one switches to the same line in flight, one is
+  // given it by set_path. The switch restarts only the tracking, which on the line's first
+  // segment finds the same point: its commands stay those of the one left alone.
+  Autopilot alone = ready(ControllerKind::kAdaptive);
+  Autopilot switched = ready(ControllerKind::kAdaptive);
+  Autopilot reset = ready(ControllerKind::kAdaptive);
+  const auto nav = [](int k) {
+    NavSample n = on_path(R(0.18) * static_cast<Real>(k), R(1.5), R(10.5), R(-0.02));
+    n.surge_mps = R(1.6);
+    return n;
+  };
+  int k = 0;
+  for (; k < 300; ++k) {
+    (void)alone.step(nav(k));
+    (void)switched.step(nav(k));
+    (void)reset.step(nav(k));
+  }
+  const float weights = switched.steering().network().weight_norm();
+  CHECK(weights > 0.0f);
+  const auto path = north_line();
+  CHECK(switched.switch_path(path) == AutopilotError::kOk);
+  CHECK(reset.set_path(path) == AutopilotError::kOk);
+  DOUBLES_EQUAL(weights, switched.steering().network().weight_norm(), 0.0);
+  DOUBLES_EQUAL(0.0, reset.steering().network().weight_norm(), 0.0);
+  double switched_diff = 0.0, reset_diff = 0.0;
+  for (; k < 350; ++k) {
+    const AutopilotOutput a = alone.step(nav(k));
+    const AutopilotOutput b = switched.step(nav(k));
+    const AutopilotOutput c = reset.step(nav(k));
+    switched_diff =
+        std::fmax(switched_diff, std::fabs(b.command.rudder_rad - a.command.rudder_rad) +
+                                     std::fabs(b.command.stern_rad - a.command.stern_rad));
+    reset_diff = std::fmax(reset_diff, std::fabs(c.command.rudder_rad - a.command.rudder_rad) +
+                                           std::fabs(c.command.stern_rad - a.command.stern_rad));
+  }
+  std::printf("\n  fins after the switch differ by %.2e rad at most; after set_path by %.2e rad",
+              switched_diff, reset_diff);
+  CHECK(switched_diff < 1e-4);
+  CHECK(reset_diff > 1e-2);
+  // Refused paths leave the old one in place.
+  CHECK(switched.switch_path({}) == AutopilotError::kBadPath);
+  LONGS_EQUAL(1, switched.guidance().path().size());
+  CHECK(switched.ready());
 }
 
 TEST(Autopilot, InvalidNavigationHoldsThePreviousCommand) {
