@@ -40,6 +40,18 @@ void MissionLink::send(const protocol::CanFrame& frame) {
   }
 }
 
+protocol::NodeHealth health_report(const MissionLinkCounters& link,
+                                   std::uint32_t contract_violations) {
+  const auto low8 = [](std::uint32_t x) { return static_cast<std::uint8_t>(x & 0xFFu); };
+  protocol::NodeHealth h;
+  h.missions_stored = low8(link.missions_stored);
+  h.missions_refused = low8(link.missions_refused);
+  h.transfers_dropped = low8(link.transfers_dropped);
+  h.frames_ignored = low8(link.frames_ignored);
+  h.contract_violations = static_cast<std::uint16_t>(contract_violations & 0xFFFFu);
+  return h;
+}
+
 bool MissionLink::on_frame(const protocol::CanFrame& frame, hal::Micros now_us, MissionGate gate) {
   if (frame.id == kMissionTxId) {
     return true;  // our own id: another sender on it is a stranger's, and not ours to use

@@ -18,6 +18,7 @@
 #include "firmware/node/mission_check.hpp"
 #include "firmware/protocol/isotp_receiver.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/frame_queue.hpp"
@@ -39,6 +40,11 @@ struct MissionLinkCounters {
   protocol::mission::MissionResult last_result = protocol::mission::MissionResult::kOk;
   std::uint8_t last_index = protocol::mission::kNoIndex;
 };
+
+/// NODE_HEALTH: the link's counters and the broken contracts, each modulo its field's width
+/// (8 and 16 bits; the receiver takes differences, as with NODE_RX_*).
+[[nodiscard]] protocol::NodeHealth health_report(const MissionLinkCounters& link,
+                                                 std::uint32_t contract_violations);
 
 /// Whether the node takes a new mission now (in IDLE and RUN; in RUN it is stored, and the
 /// flown path changes only on CMD_PATH).

@@ -459,6 +459,7 @@ void Node::send_outputs(const TickTime& time, const NavStatus& nav) {
       (void)sender_.send(r.errors);
       (void)sender_.send(r.content);
       (void)sender_.send(r.sequence);
+      (void)sender_.send(health_report(mission_link_.counters(), contract::violation_count()));
     }
   }
   if (mode_ == NodeMode::Abort) {

@@ -249,6 +249,24 @@ struct NodeAbort {
   }
 };
 
+/// Counters since start, sent modulo their width (the receiver takes differences).
+struct NodeHealth {
+  static constexpr std::uint16_t kId = ids::kNodeHealth;
+  std::uint8_t missions_stored = 0;
+  std::uint8_t missions_refused = 0;
+  std::uint8_t transfers_dropped = 0;
+  std::uint8_t frames_ignored = 0;
+  std::uint16_t contract_violations = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.missions_stored);
+    f(m.missions_refused);
+    f(m.transfers_dropped);
+    f(m.frames_ignored);
+    f(m.contract_violations);
+  }
+};
+
 struct TlmTracking {
   static constexpr std::uint16_t kId = ids::kTlmTracking;
   float cross_track_m = 0.0f;     ///< [m]

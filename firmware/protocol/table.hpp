@@ -46,6 +46,7 @@ inline constexpr std::uint16_t kNodeRxErrors = 0x201;
 inline constexpr std::uint16_t kNodeRxContent = 0x202;
 inline constexpr std::uint16_t kNodeRxSequence = 0x203;
 inline constexpr std::uint16_t kNodeAbort = 0x204;
+inline constexpr std::uint16_t kNodeHealth = 0x205;
 inline constexpr std::uint16_t kTlmTracking = 0x300;
 inline constexpr std::uint16_t kTlmAdaptive = 0x301;
 inline constexpr std::uint16_t kTlmSteering = 0x302;
@@ -222,6 +223,13 @@ inline constexpr auto kNodeAbort = std::to_array<Signal>({
     integer("reason", 16, 4, 0, 8, "", "Why the node is in ABORT", kAbortReasonNames),
     integer("ascent", 20, 2, 0, 2, "", "Which way up it flies", kAscentPhaseNames),
 });
+inline constexpr auto kNodeHealth = std::to_array<Signal>({
+    integer("missions_stored",     16, 8,  0, 255,   "", "Missions checked and stored (modulo 256)"),
+    integer("missions_refused",    24, 8,  0, 255,   "", "Missions refused by the check (modulo 256)"),
+    integer("transfers_dropped",   32, 8,  0, 255,   "", "Mission transfers dropped: sequence, timeout, overflow, interrupted (modulo 256)"),
+    integer("frames_ignored",      40, 8,  0, 255,   "", "Frames of the mission link's id it could not use (modulo 256)"),
+    integer("contract_violations", 48, 16, 0, 65535, "", "Broken contracts, programming errors found at run time (modulo 65536)"),
+});
 inline constexpr auto kTlmTracking = std::to_array<Signal>({
     scaled("cross_track_m",    12, 18, kS, 0.001, 0, -131.071, 131.071, "m",   "Signed cross-track error e_y (> 0: starboard of the path)"),
     scaled("vertical_track_m", 30, 17, kS, 0.001, 0, -65.535,  65.535,  "m",   "Signed vertical-track error z - z_d"),
@@ -256,7 +264,7 @@ inline constexpr auto kTlmControl = std::to_array<Signal>({
     scaled("surge_ref_mps",     48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge reference u_d"),
 });
 
-inline constexpr auto kNodeSeal = seal_signals(13);
+inline constexpr auto kNodeSeal = seal_signals(14);
 
 }  // namespace table_detail
 // clang-format on
@@ -308,6 +316,9 @@ inline constexpr auto kMessages = std::to_array<Message>({
      "Receive side: counter sequence and accepted frames, since start", ids::kNodeSeal},
     {ids::kNodeAbort, "NODE_ABORT", 3, Node::Autopilot, Node::Sim, 0, table_detail::kNodeAbort,
      "In ABORT, every tick before NODE_STATUS: the reason and the ascent", ids::kNodeSeal},
+    {ids::kNodeHealth, "NODE_HEALTH", 8, Node::Autopilot, Node::Sim, 1000,
+     table_detail::kNodeHealth, "The mission link's counters and the broken contracts, since start",
+     ids::kNodeSeal},
     {ids::kTlmTracking, "TLM_TRACKING", 8, Node::Autopilot, Node::Sim, 100,
      table_detail::kTlmTracking, "Path-following errors", ids::kNodeSeal},
     {ids::kTlmAdaptive, "TLM_ADAPTIVE", 8, Node::Autopilot, Node::Sim, 100,

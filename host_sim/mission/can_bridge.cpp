@@ -13,8 +13,8 @@ namespace {
 
 namespace p = protocol;
 
-/// The node's frames: CMD_ACK, ACT_COMMAND, NODE_STATUS, NODE_RX_* and NODE_ABORT 0x200..0x204, TLM
-/// and NODE_SEAL 0x300..0x307.
+/// The node's frames: CMD_ACK, ACT_COMMAND, NODE_STATUS, NODE_RX_*, NODE_ABORT, NODE_HEALTH
+/// 0x200..0x205, TLM and NODE_SEAL 0x300..0x307.
 constexpr std::array<hal::CanFilter, 4> kSimFilters{{
     {0x048, 0x7FF},
     {0x100, 0x7FF},

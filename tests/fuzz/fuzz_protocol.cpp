@@ -198,8 +198,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     exercise_all<CmdMode, CmdPath, CmdParam, CmdSeal, CmdAck, Sync, ActCommand, NavPosition,
                  NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity, NavSeal,
-                 NodeStatus, NodeRxErrors, NodeRxContent, NodeRxSequence, TlmTracking, TlmAdaptive,
-                 TlmSteering, TlmGuidance, TlmHeading, TlmControl, NodeSeal>(frame, stateless);
+                 NodeStatus, NodeRxErrors, NodeRxContent, NodeRxSequence, NodeAbort, NodeHealth,
+                 TlmTracking, TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading, TlmControl,
+                 NodeSeal>(frame, stateless);
   }
   return 0;
 }

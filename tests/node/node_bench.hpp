@@ -29,9 +29,11 @@ struct TickOutput {
   p::TlmGuidance guidance{};
   p::TlmTracking tracking{};
   p::RxReport rx{};  ///< NODE_RX_ERRORS, NODE_RX_CONTENT, NODE_RX_SEQUENCE
+  p::NodeHealth health{};
   bool has_act = false;
   bool has_status = false;
   bool has_rx_errors = false;  ///< the three NODE_RX_* came (every tenth tick)
+  bool has_health = false;     ///< NODE_HEALTH came (every tenth tick)
 };
 
 /// The vehicle at the paper mission's start pose, at rest, every part valid.
@@ -172,6 +174,10 @@ class NodeBench {
         break;
       case p::ids::kNodeRxSequence:
         out.rx.sequence = p::decode<p::NodeRxSequence>(f).message;
+        break;
+      case p::ids::kNodeHealth:
+        out.health = p::decode<p::NodeHealth>(f).message;
+        out.has_health = true;
         break;
       default:
         break;

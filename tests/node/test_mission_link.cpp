@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/contract/contract.hpp"
 #include "firmware/node/mission_link.hpp"
 #include "firmware/protocol/crc32_ieee.hpp"
 #include "firmware/protocol/isotp_receiver.hpp"
@@ -162,6 +163,36 @@ TEST(MissionLink, AnUploadedLawnmowerIsAckedWithItsCrcReadBackAndFlown) {
   const auv::protocol::CmdAck path_ack = bench.command(path);
   CHECK(path_ack.result == auv::protocol::AckResult::Accepted);
   LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+}
+
+TEST(MissionLink, NodeHealthCountsTheLinkAndTheBrokenContracts) {
+  Operator op(bench);
+  const auto report = [&] {
+    for (int k = 0; k < 10; ++k) {
+      const TickOutput out = bench.tick_with_nav();
+      if (out.has_health) {
+        return out.health;
+      }
+    }
+    FAIL("no NODE_HEALTH in ten ticks");
+    return auv::protocol::NodeHealth{};
+  };
+  const auto before = report();
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  m::WireMission apart = lawnmower(43);
+  apart.segments[2].north0_cm += 500;  // 5 m from where the leg before ends
+  check_result(m::MissionResult::kGap, op.upload(bytes_of(apart)));
+  check_result(m::MissionResult::kGap, op.upload(bytes_of(apart)));
+  // A contract broken once (the default handler counts; the tests' own aborts).
+  const auv::contract::Handler tests_handler = auv::contract::set_handler(nullptr);
+  auv::contract::violated({"a test", "test_mission_link.cpp", 1});
+  (void)auv::contract::set_handler(tests_handler);
+  const auto after = report();
+  LONGS_EQUAL(1, static_cast<std::uint8_t>(after.missions_stored - before.missions_stored));
+  LONGS_EQUAL(2, static_cast<std::uint8_t>(after.missions_refused - before.missions_refused));
+  LONGS_EQUAL(0, static_cast<std::uint8_t>(after.transfers_dropped - before.transfers_dropped));
+  LONGS_EQUAL(1,
+              static_cast<std::uint16_t>(after.contract_violations - before.contract_violations));
 }
 
 TEST(MissionLink, ReadBackWithNothingStoredSaysSo) {

@@ -62,9 +62,9 @@ TEST(SealDigest, GroupsAreTheTablesAndInIdOrder) {
   LONGS_EQUAL(message_index(ids::kSync), seal::member_index(nav_seal, 0));
   LONGS_EQUAL(message_index(ids::kNavGroundVelocity), seal::member_index(nav_seal, 6));
   LONGS_EQUAL(3, seal::member_count(message_index(ids::kCmdSeal)));
-  // ACT, NODE_STATUS, the three NODE_RX_*, NODE_ABORT, the six TLM and CMD_ACK.
-  LONGS_EQUAL(13, seal::member_count(message_index(ids::kNodeSeal)));
-  LONGS_EQUAL(13, seal::largest_group());
+  // ACT, NODE_STATUS, the three NODE_RX_*, NODE_ABORT, NODE_HEALTH, the six TLM and CMD_ACK.
+  LONGS_EQUAL(14, seal::member_count(message_index(ids::kNodeSeal)));
+  LONGS_EQUAL(14, seal::largest_group());
   LONGS_EQUAL(2, seal::kPlaces[message_index(ids::kCmdParam)].position);
 }
 
