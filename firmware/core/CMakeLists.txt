@@ -1,5 +1,6 @@
 # firmware/core: maths, RBF network, guidance, the three controllers, the autopilot step.
-# Depends on nothing but <cstdint>, <cmath>, <array>-level headers.
+# Depends on nothing but <cstdint>, <cmath>, <array>-level headers, and firmware/contract
+# (AUV_EXPECTS: the places where a refusal would be a bug of this code, not bad data).
 #
 # One static library per part so that each part builds and tests on its own:
 #   auv_core_math       maths facade, RBF network         (firmware/core/*.cpp)
@@ -45,7 +46,7 @@ add_library(auv_core_fixed STATIC fixed/q_math_kernels.cpp)
 target_include_directories(auv_core_fixed PUBLIC ${PROJECT_SOURCE_DIR})
 auv_firmware_target(auv_core_fixed)
 
-auv_core_part(auv_core_math ${CMAKE_CURRENT_SOURCE_DIR})
+auv_core_part(auv_core_math ${CMAKE_CURRENT_SOURCE_DIR} auv_contract)
 auv_core_part(auv_core_guidance ${CMAKE_CURRENT_SOURCE_DIR}/guidance auv_core_math)
 auv_core_part(auv_core_control ${CMAKE_CURRENT_SOURCE_DIR}/control auv_core_math)
 auv_core_part(auv_core_autopilot ${CMAKE_CURRENT_SOURCE_DIR}/autopilot
@@ -55,7 +56,7 @@ add_library(auv_core INTERFACE)
 target_link_libraries(auv_core INTERFACE auv_core_autopilot auv_core_guidance auv_core_control
   auv_core_math)
 
-auv_core_part(auv_core_fx_math ${CMAKE_CURRENT_SOURCE_DIR} FIXED)
+auv_core_part(auv_core_fx_math ${CMAKE_CURRENT_SOURCE_DIR} FIXED auv_contract)
 auv_core_part(auv_core_fx_guidance ${CMAKE_CURRENT_SOURCE_DIR}/guidance FIXED auv_core_fx_math)
 auv_core_part(auv_core_fx_control ${CMAKE_CURRENT_SOURCE_DIR}/control FIXED auv_core_fx_math)
 auv_core_part(auv_core_fx_autopilot ${CMAKE_CURRENT_SOURCE_DIR}/autopilot FIXED

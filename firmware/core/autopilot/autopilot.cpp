@@ -1,6 +1,7 @@
 // The autopilot step.
 #include "firmware/core/autopilot/autopilot.hpp"
 
+#include "firmware/contract/contract.hpp"
 #include "firmware/core/math.hpp"
 
 namespace auv::core::inline AUV_CORE_VARIANT {
@@ -62,10 +63,13 @@ AutopilotError Autopilot::configure(const AutopilotConfig& config) {
     return AutopilotError::kThrustAboveMap;
   }
   config_ = config;
-  (void)guidance_.configure(config.guidance);
-  (void)speed_.configure(config.speed);
-  (void)diving_.configure(config.diving);
-  (void)steering_.configure(config.steering);
+  // Validated above: none of these can refuse.
+  const guidance::GuidanceError guidance = guidance_.configure(config.guidance);
+  const control::ConfigError speed = speed_.configure(config.speed);
+  const control::ConfigError diving = diving_.configure(config.diving);
+  const control::ConfigError steering = steering_.configure(config.steering);
+  AUV_EXPECTS(guidance == guidance::GuidanceError::kOk && speed == control::ConfigError::kOk &&
+              diving == control::ConfigError::kOk && steering == control::ConfigError::kOk);
   baseline_speed_ = bs;
   baseline_depth_ = bd;
   baseline_heading_ = bh;

@@ -1,6 +1,7 @@
 // Guidance: tracking, LOS / ILOS, crab compensation, heading reference and depth.
 #include "firmware/core/guidance/guidance.hpp"
 
+#include "firmware/contract/contract.hpp"
 #include "firmware/core/guidance/corner_rounding.hpp"
 #include "firmware/core/math.hpp"
 
@@ -81,10 +82,12 @@ GuidanceError Guidance::configure(const GuidanceConfig& config) {
   }
   config_ = config;
   // Each part was validated above, so none of these can refuse.
-  (void)los_.configure(config.los);
-  (void)crab_.configure(config.crab);
-  (void)alos_.configure(config.alos);
-  (void)reference_.configure(config.heading_reference);
+  const LosConfigError los = los_.configure(config.los);
+  const CrabConfigError crab = crab_.configure(config.crab);
+  const AdaptiveLosConfigError alos = alos_.configure(config.alos);
+  const ReferenceModelConfigError reference = reference_.configure(config.heading_reference);
+  AUV_EXPECTS(los == LosConfigError::kOk && crab == CrabConfigError::kOk &&
+              alos == AdaptiveLosConfigError::kOk && reference == ReferenceModelConfigError::kOk);
   reset();
   return GuidanceError::kOk;
 }
@@ -95,10 +98,12 @@ GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
   }
   path_.clear();
   if (config_.corner_radius_m > R(0)) {
-    (void)round_corners(segments, config_.corner_radius_m, path_);  // checked: cannot refuse
+    const CornerResult rounded = round_corners(segments, config_.corner_radius_m, path_);
+    AUV_EXPECTS(rounded.error == CornerError::kOk);  // checked above: cannot refuse
   } else {
     for (const PathSegment& segment : segments) {
-      (void)path_.add(segment);  // validated and within capacity: cannot refuse
+      const PathError added = path_.add(segment);
+      AUV_EXPECTS(added == PathError::kOk);  // validated and within capacity: cannot refuse
     }
   }
   tracker_.reset();
