@@ -34,9 +34,17 @@ void MissionMonitor::reset() {
   tripped_ = AbortReason::None;
   cross_track_high_ = false;
   window_open_ = false;
+  rearm_pending_ = false;
+  tracking_from_s_ = 0.0f;
 }
 
 AbortReason MissionMonitor::update(const MonitorInputs& in) {
+  if (rearm_pending_) {
+    rearm_pending_ = false;
+    tracking_from_s_ = in.run_time_s;
+    cross_track_high_ = false;
+    window_open_ = false;
+  }
   if (tripped_ == AbortReason::None) {
     tripped_ = check(in);
   }
@@ -68,7 +76,7 @@ AbortReason MissionMonitor::check(const MonitorInputs& in) {
       (l.max_pitch_rad > 0.0f && magnitude(in.pitch_rad) > l.max_pitch_rad)) {
     return AbortReason::Attitude;
   }
-  if (in.run_time_s < l.arm_tracking_after_s) {
+  if (in.run_time_s - tracking_from_s_ < l.arm_tracking_after_s) {
     return AbortReason::None;
   }
   if (l.cross_track_time_s > 0.0f && l.cross_track_limit_m > 0.0f) {

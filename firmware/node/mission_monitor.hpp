@@ -67,9 +67,10 @@ class MissionMonitor {
 
   /// A new run: every timer and window starts again.
   void reset();
-  /// The flown path was switched in flight: the progress window starts again on the new
-  /// path's progress (the other monitors go on: a new approach is no new run).
-  void restart_progress() { window_open_ = false; }
+  /// The flown path was switched in flight: a new approach, like a start. The tracking
+  /// monitors (cross-track, progress) are armed again arm_tracking_after_s after the next
+  /// update, and the progress window opens on the new path's progress; the others go on.
+  void path_switched() { rearm_pending_ = true; }
 
   /// One tick. The first monitor that trips gives the reason; kNone while all hold. After
   /// a trip the reason stays until reset().
@@ -85,6 +86,8 @@ class MissionMonitor {
   bool cross_track_high_ = false;
   float cross_track_high_since_s_ = 0.0f;
   bool window_open_ = false;
+  bool rearm_pending_ = false;
+  float tracking_from_s_ = 0.0f;  ///< the run's start, or the last switch of the path
   float window_start_s_ = 0.0f;
   float window_start_progress_m_ = 0.0f;
 };

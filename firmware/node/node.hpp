@@ -22,10 +22,9 @@
 // the bus can neither fly the vehicle nor stop its tick. Commands are answered at once with
 // CMD_ACK and NODE_SEAL. Each tick sends, in this order: ACT_COMMAND, TLM_TRACKING,
 // TLM_ADAPTIVE, TLM_STEERING, TLM_GUIDANCE, TLM_HEADING, TLM_CONTROL, every tenth tick
-// NODE_RX_ERRORS, NODE_RX_CONTENT and NODE_RX_SEQUENCE, in ABORT NODE_ABORT (the reason and
-// the ascent), then NODE_STATUS and NODE_SEAL last
-// (the bench reads the sealed NODE_STATUS as "tick done"). In BOOT only NODE_STATUS and
-// NODE_SEAL go out.
+// NODE_RX_ERRORS, NODE_RX_CONTENT, NODE_RX_SEQUENCE and NODE_HEALTH, in ABORT NODE_ABORT (the
+// reason and the ascent), then NODE_STATUS and NODE_SEAL last (the bench reads the sealed
+// NODE_STATUS as "tick done"). In BOOT only NODE_STATUS and NODE_SEAL go out.
 #pragma once
 
 #include <array>
@@ -196,8 +195,12 @@ class Node {
   NodeParameters params_{};
   std::uint8_t path_id_ = path_id::kNone;
   bool switch_pending_ = false;           ///< a CMD_PATH SEGMENT_END waits for its segment's end
+  bool switch_due_ = false;               ///< ... which came: the next step flies the new path
   std::uint8_t switch_path_id_ = 0;       ///< ... to this path
   std::uint8_t switch_from_segment_ = 0;  ///< ... leaving this segment (the guidance's index)
+  /// In RUN a mission was stored in slot 255 while the slot's earlier one is flown: the
+  /// flown path 255 is no longer what a CMD_PATH 255 would fly.
+  bool slot_restored_ = false;
   protocol::NodeMode mode_ = protocol::NodeMode::Boot;
   core::AutopilotOutput autopilot_out_{};  ///< the last step's output (telemetry source)
   core::ActuatorCommand command_{};        ///< what went to the actuators last

@@ -383,14 +383,15 @@ TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
     CHECK(bench.node.autopilot().guidance().last_output().progress_m > 100.0f);
     LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
   }
-  // Past the leg's end: the guidance moves to the arc, and on that tick the node switches;
-  // the next tick tracks the new mission from its first leg, near its start again.
+  // Past the leg's end: the guidance moves to the arc on this tick; the next tick flies the
+  // new mission from its first leg, near its start again.
   bench.send_nav(at(151.0, 1.0));
-  const TickOutput leaving = bench.tick();
-  CHECK_FALSE(leaving.tracking.cross_track_m != leaving.tracking.cross_track_m);  // finite
-  LONGS_EQUAL(2, bench.node.autopilot().guidance().path().size());
+  (void)bench.tick();
+  LONGS_EQUAL(1, bench.node.autopilot().guidance().last_output().segment_index);
+  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
   bench.send_nav(at(0.0, 10.0));
   (void)bench.tick();
+  LONGS_EQUAL(2, bench.node.autopilot().guidance().path().size());
   LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
   DOUBLES_EQUAL(10.0, bench.node.autopilot().guidance().last_output().progress_m, 0.5);
   CHECK(bench.node.mode() == pr::NodeMode::Run);
@@ -411,29 +412,119 @@ TEST(MissionLink, ASegmentEndSwitchOnTheLastSegmentGoesOnInsteadOfCompleting) {
   CHECK_FALSE(bench.tick().guidance.complete);
   CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::SegmentEnd)).result ==
         pr::AckResult::Accepted);
-  // Past the end of the only segment: without the switch this tick would complete the path.
+  // Past the end of the only segment: without the switch this tick would complete the path;
+  // the next one flies the spiral.
   bench.send_nav(at(151.0, 0.0));
   const TickOutput end = bench.tick();
   CHECK_FALSE(end.guidance.complete);
+  bench.send_nav(at(152.0, 0.0));
+  CHECK_FALSE(bench.tick().guidance.complete);
   LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
   CHECK(bench.node.mode() == pr::NodeMode::Run);
 }
 
-TEST(MissionLink, AnAtOnceSwitchCancelsAPendingSegmentEndOne) {
+TEST(MissionLink, AfterASwitchTheMonitorsWatchTheNewPathFromItsStart) {
+  // A long first leg north, flown past the monitors' arming (120 s), then a segment-end
+  // switch to a mission that goes on north from there: its progress starts at 0, and the
+  // progress monitor (10 m a minute) must judge it from there, not from the old 250 m.
   Operator op(bench);
-  start_run(bench);
-  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  m::WireMission a;
+  a.id = 50;
+  a.speed_mmps = 1800;
+  a.max_depth_cm = 5000;
+  a.segments[a.count++] = line(0, 0, 250, 0, 10);
+  a.segments[a.count++] = line(250, 0, 250, 250, 10);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(a)));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  double north = 0.0;
+  const auto fly = [&](int ticks, double east_m) {
+    for (int k = 0; k < ticks; ++k) {
+      bench.send_nav(at(north, east_m));
+      (void)bench.tick();
+      north += 0.18;  // 1.8 m/s
+    }
+  };
+  fly(1300, 0.0);  // 130 s, 234 m: armed
+  m::WireMission b;
+  b.id = 51;
+  b.speed_mmps = 1800;
+  b.max_depth_cm = 5000;
+  b.segments[b.count++] = line(250, 0, 1250, 0, 10);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(b)));
   CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::SegmentEnd)).result ==
         pr::AckResult::Accepted);
-  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());  // waiting
-  CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::AtOnce)).result ==
+  fly(200, 0.0);  // past 250 m: switched
+  LONGS_EQUAL(1, bench.node.autopilot().guidance().path().size());
+  fly(700, 0.0);  // 70 s on the new path
+  CHECK(bench.node.mode() == pr::NodeMode::Run);
+  CHECK(bench.node.abort_reason() == AbortReason::None);
+
+  // An AT_ONCE switch to a path 40 m off is a new approach: the cross-track monitor (25 m
+  // for 60 s) is armed again only after 120 s.
+  m::WireMission c;
+  c.id = 52;
+  c.speed_mmps = 1800;
+  c.max_depth_cm = 5000;
+  c.segments[c.count++] = line(0, 40, 3000, 40, 10);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(c)));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
         pr::AckResult::Accepted);
-  // The spiral again, at once; the pending switch is gone: leaving the spiral's first
-  // segment later changes nothing.
-  for (int k = 0; k < 50; ++k) {
-    (void)bench.tick_with_nav();
+  fly(700, 0.0);  // 70 s, 40 m off
+  CHECK(bench.node.mode() == pr::NodeMode::Run);
+  fly(1200, 0.0);  // armed again after 120 s, then 60 s more 40 m off: that trips
+  CHECK(bench.node.mode() == pr::NodeMode::Abort);
+  CHECK(bench.node.abort_reason() == AbortReason::CrossTrack);
+}
+
+TEST(MissionLink, AnUploadCancelsAPendingSwitchToTheUploadSlot) {
+  // The switch flies what was commanded and acknowledged; the upload is not sealed.
+  Operator op(bench);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  bench.send_nav(at(100.0, 0.0));
+  (void)bench.tick();
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower(60))));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::SegmentEnd)).result ==
+        pr::AckResult::Accepted);
+  m::WireMission other = lawnmower(61);
+  other.count = 3;
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(other)));  // after the command
+  for (int k = 0; k < 3; ++k) {
+    bench.send_nav(at(151.0 + k, 1.0));  // past the first leg's end
+    (void)bench.tick();
   }
-  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+  // No switch: still the first mission (five segments), on its arc.
+  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+  LONGS_EQUAL(1, bench.node.autopilot().guidance().last_output().segment_index);
+}
+
+TEST(MissionLink, AnAtOnceSwitchOrASegmentEndOneToTheFlownPathCancelsAPendingSwitch) {
+  Operator op(bench);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  for (const pr::PathSwitch cancel : {pr::PathSwitch::AtOnce, pr::PathSwitch::SegmentEnd}) {
+    bench.send_nav(at(100.0, 0.0));  // on the lawnmower's first leg
+    (void)bench.tick();
+    CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::SegmentEnd)).result ==
+          pr::AckResult::Accepted);
+    CHECK(bench.command(switch_to(path_id::kUploaded, cancel)).result == pr::AckResult::Accepted);
+    for (int k = 0; k < 3; ++k) {
+      bench.send_nav(at(151.0 + k, 1.0));  // past the first leg's end
+      (void)bench.tick();
+    }
+    // Still the lawnmower, on its arc: the pending switch to the spiral is gone.
+    LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+    LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+    LONGS_EQUAL(1, bench.node.autopilot().guidance().last_output().segment_index);
+    CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Idle}).result == pr::AckResult::Accepted);
+    CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  }
 }
 
 TEST(MissionLink, BackInIdleTheMissionStoredInFlightIsPath255) {
