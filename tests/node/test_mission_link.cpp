@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -48,17 +49,22 @@ m::WireSegment half_circle(double cn, double ce, bool clockwise, double depth) {
   return s;
 }
 
-m::WireMission lawnmower(std::uint16_t id = 42) {
+/// A mission at 1.8 m/s, 50 m deep at most, of these segments.
+m::WireMission mission_of(std::uint16_t id, std::initializer_list<m::WireSegment> segments) {
   m::WireMission w;
   w.id = id;
   w.speed_mmps = 1800;
   w.max_depth_cm = 5000;
-  for (const m::WireSegment& s :
-       {line(0, 0, 150, 0, 10), half_circle(150, 25, true, 10), line(150, 50, 0, 50, 10),
-        half_circle(0, 75, false, 10), line(0, 100, 150, 100, 10)}) {
+  for (const m::WireSegment& s : segments) {
     w.segments[w.count++] = s;
   }
   return w;
+}
+
+m::WireMission lawnmower(std::uint16_t id = 42) {
+  return mission_of(
+      id, {line(0, 0, 150, 0, 10), half_circle(150, 25, true, 10), line(150, 50, 0, 50, 10),
+           half_circle(0, 75, false, 10), line(0, 100, 150, 100, 10)});
 }
 
 std::vector<std::uint8_t> bytes_of(const m::WireMission& w) {
@@ -309,6 +315,14 @@ pr::CmdPath switch_to(std::uint8_t path_id, pr::PathSwitch when) {
   return m;
 }
 
+/// Uploads the mission, selects it (path 255) and starts the run.
+void run_on(NodeBench& bench, Operator& op, const m::WireMission& mission) {
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(mission)));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+}
+
 }  // namespace
 
 TEST(MissionLink, AnUploadInRunIsStoredAndFlownOnlyAfterACmdPath) {
@@ -367,12 +381,7 @@ TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
   LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
   // A second mission, uploaded in flight, to take the place of the first at the leg's end:
   // two legs, the first one eastward from the origin (across the lawnmower's first leg).
-  m::WireMission east;
-  east.id = 43;
-  east.speed_mmps = 1800;
-  east.max_depth_cm = 5000;
-  east.segments[east.count++] = line(0, 0, 0, 150, 10);
-  east.segments[east.count++] = line(0, 150, 150, 150, 10);
+  const m::WireMission east = mission_of(43, {line(0, 0, 0, 150, 10), line(0, 150, 150, 150, 10)});
   check_result(m::MissionResult::kOk, op.upload(bytes_of(east)));
   CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::SegmentEnd)).result ==
         pr::AckResult::Accepted);
@@ -399,15 +408,8 @@ TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
 
 TEST(MissionLink, ASegmentEndSwitchOnTheLastSegmentGoesOnInsteadOfCompleting) {
   Operator op(bench);
-  m::WireMission one;
-  one.id = 45;
-  one.speed_mmps = 1800;
-  one.max_depth_cm = 5000;
-  one.segments[one.count++] = line(0, 0, 150, 0, 10);
-  check_result(m::MissionResult::kOk, op.upload(bytes_of(one)));
-  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
-        pr::AckResult::Accepted);
-  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  const m::WireMission one = mission_of(45, {line(0, 0, 150, 0, 10)});
+  run_on(bench, op, one);
   bench.send_nav(at(140.0, 0.0));
   CHECK_FALSE(bench.tick().guidance.complete);
   CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::SegmentEnd)).result ==
@@ -428,16 +430,8 @@ TEST(MissionLink, AfterASwitchTheMonitorsWatchTheNewPathFromItsStart) {
   // switch to a mission that goes on north from there: its progress starts at 0, and the
   // progress monitor (10 m a minute) must judge it from there, not from the old 250 m.
   Operator op(bench);
-  m::WireMission a;
-  a.id = 50;
-  a.speed_mmps = 1800;
-  a.max_depth_cm = 5000;
-  a.segments[a.count++] = line(0, 0, 250, 0, 10);
-  a.segments[a.count++] = line(250, 0, 250, 250, 10);
-  check_result(m::MissionResult::kOk, op.upload(bytes_of(a)));
-  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
-        pr::AckResult::Accepted);
-  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  const m::WireMission a = mission_of(50, {line(0, 0, 250, 0, 10), line(250, 0, 250, 250, 10)});
+  run_on(bench, op, a);
   double north = 0.0;
   const auto fly = [&](int ticks, double east_m) {
     for (int k = 0; k < ticks; ++k) {
@@ -447,11 +441,7 @@ TEST(MissionLink, AfterASwitchTheMonitorsWatchTheNewPathFromItsStart) {
     }
   };
   fly(1300, 0.0);  // 130 s, 234 m: armed
-  m::WireMission b;
-  b.id = 51;
-  b.speed_mmps = 1800;
-  b.max_depth_cm = 5000;
-  b.segments[b.count++] = line(250, 0, 1250, 0, 10);
+  const m::WireMission b = mission_of(51, {line(250, 0, 1250, 0, 10)});
   check_result(m::MissionResult::kOk, op.upload(bytes_of(b)));
   CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::SegmentEnd)).result ==
         pr::AckResult::Accepted);
@@ -463,11 +453,7 @@ TEST(MissionLink, AfterASwitchTheMonitorsWatchTheNewPathFromItsStart) {
 
   // An AT_ONCE switch to a path 40 m off is a new approach: the cross-track monitor (25 m
   // for 60 s) is armed again only after 120 s.
-  m::WireMission c;
-  c.id = 52;
-  c.speed_mmps = 1800;
-  c.max_depth_cm = 5000;
-  c.segments[c.count++] = line(0, 40, 3000, 40, 10);
+  const m::WireMission c = mission_of(52, {line(0, 40, 3000, 40, 10)});
   check_result(m::MissionResult::kOk, op.upload(bytes_of(c)));
   CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
         pr::AckResult::Accepted);
@@ -481,10 +467,7 @@ TEST(MissionLink, AfterASwitchTheMonitorsWatchTheNewPathFromItsStart) {
 TEST(MissionLink, AnUploadCancelsAPendingSwitchToTheUploadSlot) {
   // The switch flies what was commanded and acknowledged; the upload is not sealed.
   Operator op(bench);
-  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
-  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
-        pr::AckResult::Accepted);
-  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  run_on(bench, op, lawnmower());
   bench.send_nav(at(100.0, 0.0));
   (void)bench.tick();
   check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower(60))));
@@ -504,10 +487,7 @@ TEST(MissionLink, AnUploadCancelsAPendingSwitchToTheUploadSlot) {
 
 TEST(MissionLink, AnAtOnceSwitchOrASegmentEndOneToTheFlownPathCancelsAPendingSwitch) {
   Operator op(bench);
-  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
-  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
-        pr::AckResult::Accepted);
-  CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
+  run_on(bench, op, lawnmower());
   for (const pr::PathSwitch cancel : {pr::PathSwitch::AtOnce, pr::PathSwitch::SegmentEnd}) {
     bench.send_nav(at(100.0, 0.0));  // on the lawnmower's first leg
     (void)bench.tick();
