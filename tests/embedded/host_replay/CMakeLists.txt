@@ -13,6 +13,7 @@ list(APPEND CMAKE_MODULE_PATH ${AUV_ROOT}/cmake)
 include(AuvFirmwareFlags)
 add_compile_options(-ffp-contract=off)  # as the main project (top-level CMakeLists.txt)
 set(PROJECT_SOURCE_DIR ${AUV_ROOT})  # firmware/core's include root
+add_subdirectory(${AUV_ROOT}/firmware/contract ${CMAKE_BINARY_DIR}/contract)  # the core's AUV_EXPECTS
 add_subdirectory(${AUV_ROOT}/firmware/core ${CMAKE_BINARY_DIR}/core)
 
 add_executable(auv-nav-replay nav_replay_host.cpp)
