@@ -78,6 +78,8 @@ ConfigError SpeedController::configure(const Config& config) {
   }
   config_ = config;
   network_.configure(config.network);
+  basis_surge_filter_.set_time_constant(config.basis_surge_time_constant_s);
+  fin_drag_per_m_rad2_ = math::div<Real>(config.fin_drag_n_per_mps2_rad2, config.surge_mass_kg);
   configured_ = true;
   reset();
   return ConfigError::kOk;
@@ -87,7 +89,7 @@ void SpeedController::reset() {
   network_.reset();
   state_ = State{};
   state_.weight_norm = network_.weight_norm();
-  basis_surge_valid_ = false;
+  basis_surge_filter_.reset();
   last_ = Output{};
   last_.status = configured_ ? ControlStatus::kOk : ControlStatus::kNotConfigured;
 }
@@ -108,21 +110,15 @@ SpeedController::Output SpeedController::update(const Inputs& in, Real dt_s) {
   const Real error = u - u_ref;
 
   // The basis's input: u low-passed (first order, backward Euler), or u itself.
-  const Real tau = config_.basis_surge_time_constant_s;
-  if (!basis_surge_valid_ || !(tau > R(0))) {
-    state_.basis_surge_mps = u;
-    basis_surge_valid_ = true;
-  } else {
-    state_.basis_surge_mps += (u - state_.basis_surge_mps) * math::div<Real>(dt_s, tau + dt_s);
-  }
+  state_.basis_surge_mps =
+      config_.basis_surge_time_constant_s > R(0) ? basis_surge_filter_.update(u, dt_s).value : u;
   const auto phi = network_.basis({state_.basis_surge_mps});
 
   // The fin-drag regressor u|u| (delta_r^2 + delta_s^2) [m^2/s^2 rad^2].
   const Real rudder = limit(in.rudder_rad, kMaxFinRad);
   const Real stern = limit(in.stern_plane_rad, kMaxFinRad);
   const Real fin_regressor = u * math::abs(u) * (rudder * rudder + stern * stern);
-  const Real fin_drag = math::div<Real>(config_.fin_drag_n_per_mps2_rad2, config_.surge_mass_kg) *
-                        fin_regressor;  // [m/s^2]
+  const Real fin_drag = fin_drag_per_m_rad2_ * fin_regressor;  // [m/s^2]
   const Real f_hat = network_.output(phi) + fin_drag;
 
   // Eq. 7 on the error: cancel the estimate, feed back the error, feed forward du_d/dt.

@@ -26,6 +26,7 @@
 // cancellation in dV/dt assumed the computed thrust was applied.
 #pragma once
 
+#include "firmware/core/control/command_filter.hpp"
 #include "firmware/core/control/control_status.hpp"
 #include "firmware/core/rbf_network.hpp"
 #include "firmware/core/real.hpp"
@@ -110,7 +111,8 @@ class SpeedController {
   State state_{};
   Output last_{};
   bool configured_ = false;
-  bool basis_surge_valid_ = false;  ///< false until the first update after a reset
+  CommandFilter basis_surge_filter_{};  ///< u low-passed for the basis (its first sample: u)
+  Real fin_drag_per_m_rad2_ = R(0);     ///< X_dd / m_u_nom [1/(m rad^2)], from the config
 };
 
 [[nodiscard]] ConfigError validate(const SpeedControllerConfig& config);

@@ -17,7 +17,7 @@
 namespace auv::core::boundary {
 
 /// Bytes of a fixed-point Autopilot (checked against its sizeof in fixed_core_bridge.cpp).
-inline constexpr std::size_t kFixedAutopilotBytes = 7992;
+inline constexpr std::size_t kFixedAutopilotBytes = 8016;
 
 struct FixedAutopilotStorage {
   alignas(8) std::byte bytes[kFixedAutopilotBytes];
