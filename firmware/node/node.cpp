@@ -151,8 +151,7 @@ void Node::on_mode(const p::CmdMode& m, std::uint8_t counter) {
       case p::ModeRequest::Idle:
         mode_ = NodeMode::Idle;
         abort_reason_ = AbortReason::None;
-        switch_pending_ = false;
-        switch_due_ = false;
+        switch_ = PathSwitchState::kNone;
         reselect_uploaded();  // a mission stored in flight is path 255 from now on
         break;
       case p::ModeRequest::Abort:
@@ -208,18 +207,16 @@ AckResult Node::switch_in_flight(const p::CmdPath& m) {
     // The latest command wins: a pending switch is replaced, an AT_ONCE one cancels it, and
     // a SEGMENT_END to the path being flown cancels it and changes nothing else (so a
     // repeated command, whose first copy switched already, does not switch twice).
-    switch_due_ = false;
     const bool flown =
         m.path_id == path_id_ && !(m.path_id == path_id::kUploaded && slot_restored_);
-    switch_pending_ = !flown;
+    switch_ = flown ? PathSwitchState::kNone : PathSwitchState::kPending;
     switch_path_id_ = m.path_id;
     // The guidance's own index: after a switch the telemetry shows the old path's.
     switch_from_segment_ =
         static_cast<std::uint8_t>(autopilot_.guidance().last_output().segment_index);
     return AckResult::Accepted;
   }
-  switch_due_ = false;
-  switch_pending_ = false;
+  switch_ = PathSwitchState::kNone;
   return switch_path(m.path_id) ? AckResult::Accepted : AckResult::ValueOutOfRange;
 }
 
@@ -293,11 +290,10 @@ void Node::take_mission() {
   if (stored && mode_ == NodeMode::Run && path_id_ == path_id::kUploaded) {
     slot_restored_ = true;  // the flown copy of path 255 is no longer what the slot holds
   }
-  if (stored && switch_path_id_ == path_id::kUploaded && (switch_pending_ || switch_due_)) {
+  if (stored && switch_path_id_ == path_id::kUploaded && switch_ != PathSwitchState::kNone) {
     // A pending switch flies what was commanded and acknowledged, not a mission stored
     // since (the upload is not sealed): it is cancelled, the operator commands again.
-    switch_pending_ = false;
-    switch_due_ = false;
+    switch_ = PathSwitchState::kNone;
   }
   if (mode_ == NodeMode::Idle) {
     // The selected path changed under the autopilot: select it again (or lose it).
@@ -320,20 +316,20 @@ core::ActuatorCommand Node::run_tick(const hal::NavReading& reading, NavHealth h
   }
   core::NavSample sample = reading.sample;
   sample.time_s = static_cast<float>(static_cast<double>(node_time_us) * 1e-6);
-  if (switch_due_) {
+  if (switch_ == PathSwitchState::kDue) {
     // The last step left the segment: this one flies the new path (the switch between two
     // steps, as an AT_ONCE one, so that the monitors see the new path's progress next).
     // The path was checked when commanded, a new upload cancels a switch to 255, and the
     // parameters cannot change in RUN: the autopilot has no reason left to refuse it.
-    switch_due_ = false;
+    switch_ = PathSwitchState::kNone;
     const bool switched = switch_path(switch_path_id_);
     AUV_EXPECTS(switched);
   }
   autopilot_out_ = autopilot_.step(sample);
   core::AutopilotTelemetry& flown = autopilot_out_.telemetry;
-  if (switch_pending_ && (flown.segment_index != switch_from_segment_ || flown.complete)) {
-    switch_pending_ = false;
-    switch_due_ = true;
+  if (switch_ == PathSwitchState::kPending &&
+      (flown.segment_index != switch_from_segment_ || flown.complete)) {
+    switch_ = PathSwitchState::kDue;
     flown.complete = false;  // the path does not end here: it goes on on the new one
   }
   const core::ShapedCommand shaped =

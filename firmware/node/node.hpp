@@ -194,8 +194,10 @@ class Node {
   MissionLink mission_link_;
   NodeParameters params_{};
   std::uint8_t path_id_ = path_id::kNone;
-  bool switch_pending_ = false;           ///< a CMD_PATH SEGMENT_END waits for its segment's end
-  bool switch_due_ = false;               ///< ... which came: the next step flies the new path
+  /// kPending: a CMD_PATH SEGMENT_END waits for its segment's end; kDue: it came, the next
+  /// step flies the new path.
+  enum class PathSwitchState : std::uint8_t { kNone, kPending, kDue };
+  PathSwitchState switch_ = PathSwitchState::kNone;
   std::uint8_t switch_path_id_ = 0;       ///< ... to this path
   std::uint8_t switch_from_segment_ = 0;  ///< ... leaving this segment (the guidance's index)
   /// In RUN a mission was stored in slot 255 while the slot's earlier one is flown: the
