@@ -35,6 +35,8 @@ class ComplementaryFilter {
 
   /// Starts again at the next measurement.
   void reset() { started_ = false; }
+  /// The value held moves by `delta` (the measurement's origin moved by -delta).
+  void offset(Real delta) { value_ += delta; }
   [[nodiscard]] Real value() const { return value_; }
 
  private:

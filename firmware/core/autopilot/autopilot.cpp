@@ -104,6 +104,21 @@ AutopilotError Autopilot::switch_path(std::span<const guidance::PathSegment> seg
   return AutopilotError::kOk;
 }
 
+AutopilotError Autopilot::continue_path(std::span<const guidance::PathSegment> segments,
+                                        Real& dropped_progress_m) {
+  if (!configured_ || !has_path_) {
+    return AutopilotError::kNotConfigured;
+  }
+  if (guidance_.continue_path(segments, dropped_progress_m) != guidance::GuidanceError::kOk) {
+    return AutopilotError::kBadPath;
+  }
+  return AutopilotError::kOk;
+}
+
+void Autopilot::shift_origin(std::int32_t north_m, std::int32_t east_m) {
+  guidance_.shift_origin(north_m, east_m);
+}
+
 AutopilotError Autopilot::check_path(std::span<const guidance::PathSegment> segments) const {
   if (!configured_) {
     return AutopilotError::kNotConfigured;

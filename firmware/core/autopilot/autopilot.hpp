@@ -90,6 +90,13 @@ class Autopilot {
   /// segment; the laws, their adaptive states and the guidance's references go on (no
   /// reset). A refused path leaves the old one in place.
   AutopilotError switch_path(std::span<const guidance::PathSegment> segments);
+  /// A window of a longer mission moves on (Guidance::continue_path): nothing restarts; the
+  /// progress of the segments dropped is returned in dropped_progress_m.
+  AutopilotError continue_path(std::span<const guidance::PathSegment> segments,
+                               Real& dropped_progress_m);
+  /// The navigation's origin moved by whole metres (Guidance::shift_origin): the samples
+  /// from now on are relative to the new one. Before any path: nothing to move.
+  void shift_origin(std::int32_t north_m, std::int32_t east_m);
   /// What set_path or switch_path would answer about the path (configured, path valid).
   [[nodiscard]] AutopilotError check_path(std::span<const guidance::PathSegment> segments) const;
   /// The surge speed to fly [m/s] > 0, without a reset (a mission's own speed in flight).

@@ -32,10 +32,14 @@ AutopilotError FixedCoreAutopilot::configure(const AutopilotSetup& setup) {
   return static_cast<AutopilotError>(boundary::fixed_configure(storage_, s));
 }
 
-AutopilotError FixedCoreAutopilot::set_path(std::span<const guidance::PathSegment> segments) {
-  std::array<boundary::Segment, guidance::kMaxPathSegments> records{};
+namespace {
+
+using SegmentRecords = std::array<boundary::Segment, guidance::kMaxPathSegments>;
+
+/// The segments as the bridge's records; false when too many.
+bool to_records(std::span<const guidance::PathSegment> segments, SegmentRecords& records) {
   if (segments.size() > records.size()) {
-    return AutopilotError::kBadPath;
+    return false;
   }
   for (std::size_t i = 0; i < segments.size(); ++i) {
     guidance::PathSegment s = segments[i];
@@ -44,8 +48,33 @@ AutopilotError FixedCoreAutopilot::set_path(std::span<const guidance::PathSegmen
     std::size_t k = 0;
     boundary::visit_segment(s, [&](Real& v) { records[i].values[k++] = v; });
   }
+  return true;
+}
+
+}  // namespace
+
+AutopilotError FixedCoreAutopilot::set_path(std::span<const guidance::PathSegment> segments) {
+  SegmentRecords records{};
+  if (!to_records(segments, records)) {
+    return AutopilotError::kBadPath;
+  }
   return static_cast<AutopilotError>(boundary::fixed_set_path(
       storage_, std::span<const boundary::Segment>(records.data(), segments.size())));
+}
+
+AutopilotError FixedCoreAutopilot::continue_path(std::span<const guidance::PathSegment> segments,
+                                                 Real& dropped_progress_m) {
+  SegmentRecords records{};
+  if (!to_records(segments, records)) {
+    return AutopilotError::kBadPath;
+  }
+  return static_cast<AutopilotError>(boundary::fixed_continue_path(
+      storage_, std::span<const boundary::Segment>(records.data(), segments.size()),
+      dropped_progress_m));
+}
+
+void FixedCoreAutopilot::shift_origin(std::int32_t north_m, std::int32_t east_m) {
+  boundary::fixed_shift_origin(storage_, north_m, east_m);
 }
 
 AutopilotOutput FixedCoreAutopilot::step(const NavSample& nav) {

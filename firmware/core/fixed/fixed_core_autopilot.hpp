@@ -7,6 +7,7 @@
 // builds turn into their configuration with the same make_autopilot_config.
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include "firmware/core/autopilot/autopilot.hpp"
@@ -28,6 +29,10 @@ class FixedCoreAutopilot {
   /// configure(make_autopilot_config(setup)) on the fixed-point core.
   AutopilotError configure(const AutopilotSetup& setup);
   AutopilotError set_path(std::span<const guidance::PathSegment> segments);
+  /// Autopilot::continue_path and shift_origin, on the fixed-point core.
+  AutopilotError continue_path(std::span<const guidance::PathSegment> segments,
+                               Real& dropped_progress_m);
+  void shift_origin(std::int32_t north_m, std::int32_t east_m);
   /// One control period. A NavSample with a value that is not finite is passed on as
   /// invalid (the fixed-point core has no NaN): the command is held, as the float core does.
   AutopilotOutput step(const NavSample& nav);

@@ -58,10 +58,13 @@ std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const Setup& s) {
   return static_cast<std::uint8_t>(autopilot(storage).configure(make_autopilot_config(setup)));
 }
 
-std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments) {
-  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
+namespace {
+
+/// The records as the fixed-point core's segments, in `path`; false when too many.
+bool to_segments(std::span<const Segment> segments,
+                 std::array<guidance::PathSegment, guidance::kMaxPathSegments>& path) {
   if (segments.size() > path.size()) {
-    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
+    return false;
   }
   for (std::size_t i = 0; i < segments.size(); ++i) {
     guidance::PathSegment& p = path[i];
@@ -70,8 +73,35 @@ std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segm
     std::size_t k = 0;
     visit_segment(p, [&](Real& v) { v = real(segments[i].values[k++]); });
   }
+  return true;
+}
+
+}  // namespace
+
+std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments) {
+  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
+  if (!to_segments(segments, path)) {
+    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
+  }
   return static_cast<std::uint8_t>(autopilot(storage).set_path(
       std::span<const guidance::PathSegment>(path.data(), segments.size())));
+}
+
+std::uint8_t fixed_continue_path(FixedAutopilotStorage& storage, std::span<const Segment> segments,
+                                 float& dropped_progress_m) {
+  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
+  if (!to_segments(segments, path)) {
+    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
+  }
+  Real dropped = R(0);
+  const AutopilotError error = autopilot(storage).continue_path(
+      std::span<const guidance::PathSegment>(path.data(), segments.size()), dropped);
+  dropped_progress_m = fixed::to_float(dropped);
+  return static_cast<std::uint8_t>(error);
+}
+
+void fixed_shift_origin(FixedAutopilotStorage& storage, std::int32_t north_m, std::int32_t east_m) {
+  autopilot(storage).shift_origin(north_m, east_m);
 }
 
 void fixed_step(FixedAutopilotStorage& storage, const Nav& nav, Output& out) {

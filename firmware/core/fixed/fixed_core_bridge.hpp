@@ -29,6 +29,10 @@ void fixed_construct(FixedAutopilotStorage& storage);
 std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const Setup& setup);
 /// AutopilotError of set_path.
 std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments);
+/// AutopilotError of continue_path; the progress dropped [m] in dropped_progress_m.
+std::uint8_t fixed_continue_path(FixedAutopilotStorage& storage, std::span<const Segment> segments,
+                                 float& dropped_progress_m);
+void fixed_shift_origin(FixedAutopilotStorage& storage, std::int32_t north_m, std::int32_t east_m);
 /// One step: the record converted in, the output converted out.
 void fixed_step(FixedAutopilotStorage& storage, const Nav& nav, Output& out);
 void fixed_reset(FixedAutopilotStorage& storage);

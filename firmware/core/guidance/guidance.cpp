@@ -92,10 +92,7 @@ GuidanceError Guidance::configure(const GuidanceConfig& config) {
   return GuidanceError::kOk;
 }
 
-GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
-  if (const GuidanceError error = check_path(segments); error != GuidanceError::kOk) {
-    return error;
-  }
+void Guidance::load_path(std::span<const PathSegment> segments) {
   path_.clear();
   if (config_.corner_radius_m > R(0)) {
     const CornerResult rounded = round_corners(segments, config_.corner_radius_m, path_);
@@ -106,11 +103,57 @@ GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
       AUV_EXPECTS(added == PathError::kOk);  // validated and within capacity: cannot refuse
     }
   }
+}
+
+GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
+  if (const GuidanceError error = check_path(segments); error != GuidanceError::kOk) {
+    return error;
+  }
+  load_path(segments);
   tracker_.reset();
   los_.reset();
   alos_.reset();
   last_ = GuidanceOutput{};
   return GuidanceError::kOk;
+}
+
+GuidanceError Guidance::continue_path(std::span<const PathSegment> segments,
+                                      Real& dropped_progress_m) {
+  if (const GuidanceError error = check_path(segments); error != GuidanceError::kOk) {
+    return error;
+  }
+  if (path_.empty()) {
+    return GuidanceError::kNotAContinuation;
+  }
+  // The new first segment as rounding leaves it: its start as given (a window starts where
+  // no corner is rounded), its end trimmed if a corner follows it.
+  PathSegment first = segments.front();
+  if (config_.corner_radius_m > R(0) && segments.size() > 1 &&
+      corner_between(segments[0], segments[1], config_.corner_radius_m).rounded) {
+    first.line.end = corner_arc(segments[0], segments[1], config_.corner_radius_m).start;
+  }
+  const PathSegment& flown = path_.segments()[tracker_.segment_index()];
+  const NedPoint a = segment_start(flown);
+  const NedPoint b = segment_start(first);
+  const Real tolerance_m = R(0.01);
+  if (flown.kind != first.kind || m::abs(a.north_m - b.north_m) > tolerance_m ||
+      m::abs(a.east_m - b.east_m) > tolerance_m || m::abs(a.down_m - b.down_m) > tolerance_m ||
+      m::abs(segment_length_m(flown) - segment_length_m(first)) > tolerance_m) {
+    return GuidanceError::kNotAContinuation;
+  }
+  load_path(segments);
+  dropped_progress_m = tracker_.rebase();
+  return GuidanceError::kOk;
+}
+
+void Guidance::shift_origin(std::int32_t north_m, std::int32_t east_m) {
+  const Real north = Real(north_m);
+  const Real east = Real(east_m);
+  path_.translate(north, east);
+  north_filter_.offset(-north);
+  east_filter_.offset(-east);
+  last_.closest.north_m -= north;
+  last_.closest.east_m -= east;
 }
 
 GuidanceError Guidance::check_path(std::span<const PathSegment> segments) const {
@@ -269,8 +312,12 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
     none.status = GuidanceStatus::kNoPath;
     return none;
   }
-  if (track.switched) {
-    los_.reset_integral();  // the disturbance is seen from a new direction
+  // The disturbance is seen from a new direction, unless the new segment is the next piece
+  // of the same line or circle (a long segment split for the survey range).
+  if (track.switched &&
+      !(track.segment_index > 0 && continues(path_.segments()[track.segment_index - 1],
+                                             path_.segments()[track.segment_index]))) {
+    los_.reset_integral();
     alos_.reset();
   }
   const SegmentQuery& q = track.query;

@@ -104,9 +104,10 @@ enum class GuidanceError : std::uint8_t {
   kBadTurnPreview,      ///< turn_preview_s < 0, exit fraction outside [0, 1], or not finite
   kBadTurnAccel,        ///< turn_accel_smoothing_s < 0 or not finite
   kEmptyPath,
-  kPathTooLong,     ///< more than kMaxPathSegments
-  kBadPathSegment,  ///< a segment fails validate(PathSegment)
-  kCornerTooTight,  ///< a leg is shorter than its rounded corners' tangents
+  kPathTooLong,       ///< more than kMaxPathSegments
+  kBadPathSegment,    ///< a segment fails validate(PathSegment)
+  kCornerTooTight,    ///< a leg is shorter than its rounded corners' tangents
+  kNotAContinuation,  ///< continue_path: the first segment is not the one being flown
 };
 
 [[nodiscard]] GuidanceError validate(const GuidanceConfig& config);
@@ -181,6 +182,20 @@ class Guidance {
     return set_path(path.segments());
   }
 
+  /// A window of a longer mission moves on (docs/protocol.md "Survey range"): `segments`
+  /// take the path's place, and their first (after corner rounding) must be the segment
+  /// being flown now, unchanged within 1 cm: tracking goes on along it without a restart
+  /// (the arc history, ILOS and ALOS kept). The segments before it are dropped; their
+  /// progress is returned in dropped_progress_m (the caller's progress offset grows by it).
+  /// Refused (nothing changes): what set_path refuses, no path yet, kNotAContinuation.
+  [[nodiscard]] GuidanceError continue_path(std::span<const PathSegment> segments,
+                                            Real& dropped_progress_m);
+
+  /// The navigation's origin moved by (north_m, east_m), whole metres: the path and every
+  /// position held (the position filter, the last closest point) move by minus that, so that
+  /// nothing downstream sees the move. Exact in both builds.
+  void shift_origin(std::int32_t north_m, std::int32_t east_m);
+
   /// One guidance step of dt_s [s] > 0.
   GuidanceOutput update(const GuidanceInputs& inputs, Real dt_s);
 
@@ -200,6 +215,8 @@ class Guidance {
   [[nodiscard]] const GuidanceOutput& last_output() const { return last_; }
 
  private:
+  /// Copies a checked path in (check_path said kOk), its corners rounded.
+  void load_path(std::span<const PathSegment> segments);
   /// The position the tracker reads: the measurement, or through the pre-filter.
   NedPoint filtered_position(const GuidanceInputs& inputs, Real dt_s);
   /// The path's curvature [1/m] where the turn-rate feedforward takes it (turn_preview_s).

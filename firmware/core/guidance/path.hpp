@@ -43,6 +43,13 @@ class Path {
 
   void clear() { count_ = 0; }
 
+  /// Every segment seen from an origin moved by (north_m, east_m) (see translate()).
+  void translate(Real north_m, Real east_m) {
+    for (std::size_t i = 0; i < count_; ++i) {
+      guidance::translate(segments_[i], north_m, east_m);
+    }
+  }
+
   [[nodiscard]] std::size_t size() const { return count_; }
   [[nodiscard]] bool empty() const { return count_ == 0; }
   [[nodiscard]] static constexpr std::size_t capacity() { return kCapacity; }

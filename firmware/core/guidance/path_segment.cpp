@@ -248,6 +248,67 @@ NedPoint segment_end(const PathSegment& segment) {
   return NedPoint{};
 }
 
+void translate(PathSegment& segment, Real north_m, Real east_m) {
+  segment.line.start.north_m -= north_m;
+  segment.line.start.east_m -= east_m;
+  segment.line.end.north_m -= north_m;
+  segment.line.end.east_m -= east_m;
+  segment.arc.centre_north_m -= north_m;
+  segment.arc.centre_east_m -= east_m;
+}
+
+namespace {
+
+constexpr Real kContinuityM = R(0.01);
+constexpr Real kContinuityRad = R(1e-4);
+
+bool near(Real a, Real b, Real tolerance) {
+  return m::abs(a - b) <= tolerance;
+}
+
+bool lines_continue(const LineGeometry& a, const LineGeometry& b) {
+  if (!near(a.end.north_m, b.start.north_m, kContinuityM) ||
+      !near(a.end.east_m, b.start.east_m, kContinuityM) ||
+      !near(a.end.down_m, b.start.down_m, kContinuityM)) {
+    return false;
+  }
+  // Unit directions: the products of two kilometre legs would overflow the fixed-point Real.
+  const Real length_a = line_length_m(a);
+  const Real length_b = line_length_m(b);
+  const Real na = (a.end.north_m - a.start.north_m) / length_a;
+  const Real ea = (a.end.east_m - a.start.east_m) / length_a;
+  const Real nb = (b.end.north_m - b.start.north_m) / length_b;
+  const Real eb = (b.end.east_m - b.start.east_m) / length_b;
+  const Real slope_a = (a.end.down_m - a.start.down_m) / length_a;
+  const Real slope_b = (b.end.down_m - b.start.down_m) / length_b;
+  return near(na * eb - ea * nb, R(0), kContinuityRad) && na * nb + ea * eb > R(0) &&
+         near(slope_a, slope_b, kContinuityRad);
+}
+
+bool arcs_continue(const PathSegment& a, const PathSegment& b) {
+  const ArcGeometry& x = a.arc;
+  const ArcGeometry& y = b.arc;
+  if (x.direction != y.direction || !near(x.centre_north_m, y.centre_north_m, kContinuityM) ||
+      !near(x.centre_east_m, y.centre_east_m, kContinuityM) ||
+      !near(x.radius_m, y.radius_m, kContinuityM) ||
+      !near(arc_depth_slope(x), arc_depth_slope(y), kContinuityRad)) {
+    return false;
+  }
+  const Real end_bearing = x.start_bearing_rad + turn_sign(x.direction) * x.sweep_rad;
+  return near(m::wrap_pi(y.start_bearing_rad - end_bearing), R(0), kContinuityRad) &&
+         near(segment_end(a).down_m, y.start_depth_m, kContinuityM);
+}
+
+}  // namespace
+
+bool continues(const PathSegment& previous, const PathSegment& next) {
+  if (previous.kind != next.kind) {
+    return false;
+  }
+  return previous.kind == SegmentKind::kLine ? lines_continue(previous.line, next.line)
+                                             : arcs_continue(previous, next);
+}
+
 SegmentQuery query_segment(const PathSegment& segment, const NedPoint& position,
                            const ArcHint& hint) {
   switch (segment.kind) {

@@ -109,6 +109,16 @@ struct HelixSpec {
 [[nodiscard]] NedPoint segment_start(const PathSegment& segment);
 [[nodiscard]] NedPoint segment_end(const PathSegment& segment);
 
+/// The segment as seen from an origin moved by (north_m, east_m): its horizontal positions
+/// less that shift. Exact in both builds for whole metres within the Real's range.
+void translate(PathSegment& segment, Real north_m, Real east_m);
+
+/// Whether `next` goes on from where `previous` ends along the same line (the same course
+/// and slope) or the same circle (centre, radius, sense, depth per turn): two pieces of one
+/// longer segment, as a mission split for the survey range (docs/protocol.md). Within 1 cm
+/// and 1e-4 rad. Precondition: both validate.
+[[nodiscard]] bool continues(const PathSegment& previous, const PathSegment& next);
+
 /// Continuous swept angle of an arc carried between queries, so that a multi-turn helix
 /// is followed turn by turn (ignored for lines).
 struct ArcHint {

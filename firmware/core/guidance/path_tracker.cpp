@@ -14,6 +14,14 @@ void PathTracker::reset() {
   complete_ = false;
 }
 
+Real PathTracker::rebase() {
+  const Real dropped_m = segment_offset_m_;
+  segment_index_ = 0;
+  segment_offset_m_ = R(0);
+  complete_ = false;
+  return dropped_m;
+}
+
 TrackResult PathTracker::update(std::span<const PathSegment> path, const NedPoint& position) {
   TrackResult result;
   if (path.empty()) {

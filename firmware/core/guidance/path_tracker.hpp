@@ -37,6 +37,11 @@ class PathTracker {
  public:
   /// Back to the first segment, no angle history, not complete.
   void reset();
+  /// The path was replaced by one whose first segment is the current one (a window of a
+  /// longer mission moved on, guidance.hpp): index and offset back to 0, not complete (more may
+  /// follow), the arc history kept. Returns the offset dropped [m] (the progress of the segments
+  /// left).
+  Real rebase();
 
   /// Tracks `position` on `path`. The same path must be passed on every call until reset.
   [[nodiscard]] TrackResult update(std::span<const PathSegment> path, const NedPoint& position);
