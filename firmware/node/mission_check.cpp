@@ -19,8 +19,9 @@ namespace {
 
 constexpr float kTwoPi = 6.28318530718f;
 
-float metres(std::int32_t cm) {
-  return static_cast<float>(cm) * 0.01f;
+/// cm less an origin, in metres (exact below 2^24 cm, 167 km from the origin).
+float metres(std::int32_t cm, std::int64_t origin_cm = 0) {
+  return static_cast<float>(std::int64_t{cm} - origin_cm) * 0.01f;
 }
 
 bool within(std::int64_t cm, float bound_m) {
@@ -55,18 +56,25 @@ bool depth_ok(float depth_m, float deepest_m, const MissionLimits& limits) {
 }  // namespace
 
 MissionResult to_segment(const WireSegment& in, g::PathSegment& out) {
+  return to_segment(in, 0, 0, out);
+}
+
+MissionResult to_segment(const WireSegment& in, std::int64_t origin_north_cm,
+                         std::int64_t origin_east_cm, g::PathSegment& out) {
   out = g::PathSegment{};
   switch (in.kind) {
     case SegmentKind::kLine:
       out.kind = g::SegmentKind::kLine;
-      out.line.start = {metres(in.north0_cm), metres(in.east0_cm), metres(in.down0_cm)};
-      out.line.end = {metres(in.north1_cm), metres(in.east1_cm), metres(in.down1_cm)};
+      out.line.start = {metres(in.north0_cm, origin_north_cm), metres(in.east0_cm, origin_east_cm),
+                        metres(in.down0_cm)};
+      out.line.end = {metres(in.north1_cm, origin_north_cm), metres(in.east1_cm, origin_east_cm),
+                      metres(in.down1_cm)};
       break;
     case SegmentKind::kArcClockwise:
     case SegmentKind::kArcCounterClockwise:
       out.kind = g::SegmentKind::kArc;
-      out.arc.centre_north_m = metres(in.centre_north_cm);
-      out.arc.centre_east_m = metres(in.centre_east_cm);
+      out.arc.centre_north_m = metres(in.centre_north_cm, origin_north_cm);
+      out.arc.centre_east_m = metres(in.centre_east_cm, origin_east_cm);
       out.arc.radius_m = static_cast<float>(in.radius_cm) * 0.01f;
       out.arc.start_bearing_rad = static_cast<float>(in.start_bearing_urad) * 1e-6f;
       out.arc.sweep_rad = static_cast<float>(in.sweep_urad) * 1e-6f;

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path.hpp"
@@ -50,6 +51,11 @@ static_assert(MissionLimits{}.max_position_m < protocol::kNavPositionLimit_m,
 /// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or
 /// kBadKind.
 [[nodiscard]] protocol::mission::MissionResult to_segment(const protocol::mission::WireSegment& in,
+                                                          core::guidance::PathSegment& out);
+/// The same, relative to an origin [cm] (the survey range's window, mission_window.hpp).
+[[nodiscard]] protocol::mission::MissionResult to_segment(const protocol::mission::WireSegment& in,
+                                                          std::int64_t origin_north_cm,
+                                                          std::int64_t origin_east_cm,
                                                           core::guidance::PathSegment& out);
 
 /// kOk when the vehicle can fly mission within limits; else the first fault and its segment.

@@ -1,0 +1,343 @@
+// The survey range's window over a mission.
+#include "firmware/node/mission_window.hpp"
+
+#include <cmath>
+
+#include "firmware/contract/contract.hpp"
+#include "firmware/core/guidance/corner_rounding.hpp"
+#include "firmware/node/mission_check.hpp"
+
+namespace auv::node {
+
+namespace g = core::guidance;
+using protocol::mission::MissionResult;
+using protocol::mission::SegmentKind;
+using protocol::mission::WireSegment;
+
+namespace {
+
+constexpr std::int64_t kCmPerKm = 100'000;
+constexpr std::int64_t kMmPerKm = 1'000'000;
+constexpr int kFractionBits = 20;  // split points as fractions of 2^20 of a line
+constexpr float kTwoPi = 6.28318530718f;
+
+bool is_line(const WireSegment& s) {
+  return s.kind == SegmentKind::kLine;
+}
+
+float line_length_m(const WireSegment& s) {
+  const float dn = static_cast<float>(std::int64_t{s.north1_cm} - s.north0_cm) * 0.01f;
+  const float de = static_cast<float>(std::int64_t{s.east1_cm} - s.east0_cm) * 0.01f;
+  return std::hypot(dn, de);
+}
+
+float arc_length_m(const WireSegment& s) {
+  return static_cast<float>(s.radius_cm) * 0.01f * static_cast<float>(s.sweep_urad) * 1e-6f;
+}
+
+/// a + (b - a) q / 2^20, rounded to the nearest (an arithmetic shift floors).
+std::int64_t between(std::int64_t a, std::int64_t b, std::int64_t q) {
+  return a + (((b - a) * q + (std::int64_t{1} << (kFractionBits - 1))) >> kFractionBits);
+}
+
+/// sweep j / n [urad], rounded to the nearest.
+std::int64_t sweep_part(std::int64_t sweep, std::int64_t j, std::int64_t n) {
+  return (sweep * j + n / 2) / n;
+}
+
+bool within(float v, float bound) {
+  return v >= -bound && v <= bound;
+}
+
+/// Every coordinate of the piece within reach of its origin.
+bool in_reach(const g::PathSegment& s, float reach_m) {
+  if (s.kind == g::SegmentKind::kLine) {
+    return within(s.line.start.north_m, reach_m) && within(s.line.start.east_m, reach_m) &&
+           within(s.line.end.north_m, reach_m) && within(s.line.end.east_m, reach_m);
+  }
+  const float r = s.arc.radius_m;
+  return within(std::fabs(s.arc.centre_north_m) + r, reach_m) &&
+         within(std::fabs(s.arc.centre_east_m) + r, reach_m);
+}
+
+}  // namespace
+
+void MissionWindow::clear() {
+  mission_ = {};
+  local_ = {};
+  count_ = 0;
+  first_ = previous_first_ = PieceRef{};
+  at_end_ = false;
+  offset_mm_ = 0;
+}
+
+WindowResult MissionWindow::start(std::span<const WireSegment> mission, float corner_radius_m,
+                                  GridOrigin origin) {
+  clear();
+  if (mission.empty() || mission.size() > piece_counts_.size()) {
+    return mission.empty() ? WindowResult::kEmpty : WindowResult::kTooMany;
+  }
+  mission_ = mission;
+  corner_radius_m_ = corner_radius_m;
+  origin_ = origin;
+  for (std::size_t i = 0; i < mission.size(); ++i) {
+    piece_counts_[i] = 1;  // piece_count reads the counts of neither neighbour
+  }
+  for (std::size_t i = 0; i < mission.size(); ++i) {
+    piece_counts_[i] = piece_count(i);
+  }
+  if (!build(PieceRef{})) {
+    clear();
+    return WindowResult::kOutOfReach;
+  }
+  return WindowResult::kOk;
+}
+
+WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path, GridOrigin origin) {
+  clear();
+  if (path.empty() || path.size() > kMaxPieces) {
+    return path.empty() ? WindowResult::kEmpty : WindowResult::kTooMany;
+  }
+  local_ = path;
+  origin_ = origin;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    pieces_[i] = path[i];
+    if (origin.north_km != 0 || origin.east_km != 0) {
+      g::translate(pieces_[i], static_cast<float>(origin.north_km) * 1000.0f,
+                   static_cast<float>(origin.east_km) * 1000.0f);
+    }
+    refs_[i] = PieceRef{static_cast<std::uint8_t>(i), 0};
+  }
+  count_ = path.size();
+  at_end_ = true;
+  return WindowResult::kOk;
+}
+
+float MissionWindow::tangent_m(std::size_t segment, bool at_start) const {
+  if (!(corner_radius_m_ > 0.0f)) {
+    return 0.0f;
+  }
+  const std::size_t a = at_start ? segment - 1 : segment;
+  if ((at_start && segment == 0) || a + 1 >= mission_.size() || !is_line(mission_[a]) ||
+      !is_line(mission_[a + 1])) {
+    return 0.0f;
+  }
+  // In a frame at the waypoint: the corner does not depend on where the origin is.
+  const std::int64_t north_cm = mission_[a].north1_cm;
+  const std::int64_t east_cm = mission_[a].east1_cm;
+  g::PathSegment before;
+  g::PathSegment after;
+  if (to_segment(mission_[a], north_cm, east_cm, before) != MissionResult::kOk ||
+      to_segment(mission_[a + 1], north_cm, east_cm, after) != MissionResult::kOk) {
+    return 0.0f;
+  }
+  const g::Corner corner = g::corner_between(before, after, corner_radius_m_);
+  return corner.rounded ? corner.tangent_m : 0.0f;
+}
+
+std::uint16_t MissionWindow::piece_count(std::size_t segment) const {
+  const WireSegment& s = mission_[segment];
+  if (is_line(s)) {
+    const float length_m = line_length_m(s);
+    const float straight_m = length_m - tangent_m(segment, true) - tangent_m(segment, false);
+    if (!(straight_m >= kMinStraightM)) {
+      return 1;
+    }
+    const float n = std::ceil(length_m / kMaxPieceM);
+    return static_cast<std::uint16_t>(n < 2.0f ? 2.0f : n);
+  }
+  const float n = std::ceil(arc_length_m(s) / kMaxPieceM);
+  return static_cast<std::uint16_t>(n < 1.0f ? 1.0f : n);
+}
+
+g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
+  const WireSegment& s = mission_[ref.segment];
+  const std::int64_t origin_north_cm = std::int64_t{origin_.north_km} * kCmPerKm;
+  const std::int64_t origin_east_cm = std::int64_t{origin_.east_km} * kCmPerKm;
+  g::PathSegment out;
+  const MissionResult converted = to_segment(s, origin_north_cm, origin_east_cm, out);
+  AUV_EXPECTS(converted == MissionResult::kOk);  // checked when stored: every segment converts
+  const std::int64_t n = piece_counts_[ref.segment];
+  if (n <= 1) {
+    return out;
+  }
+  const std::int64_t j = ref.index;
+  if (is_line(s)) {
+    // Split evenly over the straight part, at exact points (mm) of the line.
+    const float length_m = line_length_m(s);
+    const float t_start_m = tangent_m(ref.segment, true);
+    const float straight_m = length_m - t_start_m - tangent_m(ref.segment, false);
+    const auto fraction = [&](std::int64_t k) -> std::int64_t {
+      if (k <= 0) {
+        return 0;
+      }
+      if (k >= n) {
+        return std::int64_t{1} << kFractionBits;
+      }
+      const float at_m = t_start_m + straight_m * static_cast<float>(k) / static_cast<float>(n);
+      return std::llround(at_m / length_m * static_cast<float>(std::int64_t{1} << kFractionBits));
+    };
+    const std::int64_t origin_north_mm = std::int64_t{origin_.north_km} * kMmPerKm;
+    const std::int64_t origin_east_mm = std::int64_t{origin_.east_km} * kMmPerKm;
+    const auto point = [&](std::int64_t q) {
+      const std::int64_t north_mm =
+          between(std::int64_t{s.north0_cm} * 10, std::int64_t{s.north1_cm} * 10, q);
+      const std::int64_t east_mm =
+          between(std::int64_t{s.east0_cm} * 10, std::int64_t{s.east1_cm} * 10, q);
+      const std::int64_t down_mm =
+          between(std::int64_t{s.down0_cm} * 10, std::int64_t{s.down1_cm} * 10, q);
+      return g::NedPoint{static_cast<float>(north_mm - origin_north_mm) * 0.001f,
+                         static_cast<float>(east_mm - origin_east_mm) * 0.001f,
+                         static_cast<float>(down_mm) * 0.001f};
+    };
+    if (j > 0) {
+      out.line.start = point(fraction(j));
+    }
+    if (j + 1 < n) {
+      out.line.end = point(fraction(j + 1));
+    }
+    return out;
+  }
+  // An arc by sweep, at exact bearings (urad).
+  const std::int64_t sweep = s.sweep_urad;
+  const std::int64_t from = sweep_part(sweep, j, n);
+  const std::int64_t to = sweep_part(sweep, j + 1, n);
+  const std::int64_t sign = s.kind == SegmentKind::kArcClockwise ? 1 : -1;
+  out.arc.start_bearing_rad =
+      static_cast<float>(std::int64_t{s.start_bearing_urad} + sign * from) * 1e-6f;
+  out.arc.sweep_rad = static_cast<float>(to - from) * 1e-6f;
+  out.arc.start_depth_m =
+      static_cast<float>(s.start_down_cm) * 0.01f +
+      static_cast<float>(s.down_per_turn_cm) * 0.01f * (static_cast<float>(from) * 1e-6f / kTwoPi);
+  return out;
+}
+
+bool MissionWindow::next(PieceRef& ref) const {
+  if (ref.index + 1 < piece_counts_[ref.segment]) {
+    ++ref.index;
+    return true;
+  }
+  if (static_cast<std::size_t>(ref.segment) + 1 < mission_.size()) {
+    ++ref.segment;
+    ref.index = 0;
+    return true;
+  }
+  return false;
+}
+
+bool MissionWindow::build(PieceRef from) {
+  count_ = 0;
+  at_end_ = false;
+  PieceRef ref = from;
+  float length_m = 0.0f;
+  bool reached_end = false;
+  while (count_ < kMaxPieces) {
+    const g::PathSegment piece = local_piece(ref);
+    const float piece_m = g::segment_length_m(piece);
+    if (!in_reach(piece, kReachM) || (count_ > 0 && length_m + piece_m > kMaxLengthM)) {
+      break;
+    }
+    pieces_[count_] = piece;
+    refs_[count_] = ref;
+    ++count_;
+    length_m += piece_m;
+    if (!next(ref)) {
+      reached_end = true;
+      break;
+    }
+  }
+  if (count_ == 0) {
+    return false;
+  }
+  for (std::size_t i = 0; i < count_; ++i) {
+    cut_before_[i] =
+        i == 0 || !g::corner_between(pieces_[i - 1], pieces_[i], corner_radius_m_).rounded;
+  }
+  if (reached_end) {
+    at_end_ = true;
+  } else {
+    // End at the last cut, with another cut before it for the next window to start at.
+    std::size_t end = 0;
+    std::size_t cuts = 0;
+    for (std::size_t i = 1; i < count_; ++i) {
+      if (cut_before_[i]) {
+        ++cuts;
+        if (cuts >= 2) {
+          end = i;
+        }
+      }
+    }
+    if (end == 0) {
+      count_ = 0;
+      return false;
+    }
+    count_ = end;
+  }
+  // The core's index of each piece once its corners are rounded (round_corners).
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < count_; ++i) {
+    rounded_index_[i] = static_cast<std::uint8_t>(index);
+    const bool rounded_after = i + 1 < count_ && !cut_before_[i + 1];
+    float trimmed_m = g::segment_length_m(pieces_[i]);
+    if (i > 0 && !cut_before_[i]) {
+      trimmed_m -= g::corner_between(pieces_[i - 1], pieces_[i], corner_radius_m_).tangent_m;
+    }
+    if (rounded_after) {
+      trimmed_m -= g::corner_between(pieces_[i], pieces_[i + 1], corner_radius_m_).tangent_m;
+    }
+    leg_kept_[i] = pieces_[i].kind != g::SegmentKind::kLine || trimmed_m > 0.001f;
+    index += (leg_kept_[i] ? 1 : 0) + (rounded_after ? 1 : 0);
+  }
+  return true;
+}
+
+bool MissionWindow::move_origin(GridOrigin to, std::int32_t& north_m, std::int32_t& east_m) {
+  north_m = (to.north_km - origin_.north_km) * 1000;
+  east_m = (to.east_km - origin_.east_km) * 1000;
+  origin_ = to;
+  // As the core moves its copy: the same operation on the same floats.
+  for (std::size_t i = 0; i < count_; ++i) {
+    g::translate(pieces_[i], static_cast<float>(north_m), static_cast<float>(east_m));
+  }
+  return count_ == 0 || in_reach(pieces_[0], kReachM);
+}
+
+bool MissionWindow::move_on(std::size_t core_index) {
+  if (mission_.empty()) {
+    return false;  // a local path, or nothing
+  }
+  for (std::size_t i = 1; i < count_; ++i) {
+    if (cut_before_[i] && leg_kept_[i] && rounded_index_[i] == core_index) {
+      previous_first_ = first_;
+      const PieceRef from = refs_[i];
+      if (!build(from)) {
+        const bool restored = build(previous_first_);
+        (void)restored;
+        return false;
+      }
+      first_ = from;
+      return true;
+    }
+  }
+  return false;
+}
+
+void MissionWindow::moved_on(float dropped_progress_m) {
+  offset_mm_ += std::llround(dropped_progress_m * 1000.0f);
+}
+
+void MissionWindow::stay() {
+  first_ = previous_first_;
+  const bool restored = build(first_);
+  (void)restored;
+}
+
+std::uint8_t MissionWindow::mission_segment(std::size_t core_index) const {
+  std::uint8_t segment = 0;
+  for (std::size_t i = 0; i < count_ && rounded_index_[i] <= core_index; ++i) {
+    segment = refs_[i].segment;
+  }
+  return segment;
+}
+
+}  // namespace auv::node

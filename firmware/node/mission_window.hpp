@@ -1,0 +1,131 @@
+// The survey range (issue 11 part 2; docs/protocol.md "Survey range"): a mission may reach
+// +-1,000 km from its origin, but the cores only ever see a window of it near the vehicle,
+// in coordinates relative to the navigation's origin (NAV_ORIGIN, a point of the 1 km grid
+// within ~1.5 km of the vehicle), so that both cores hold every position they compute with
+// (the fixed core's Q15.16 ends at 32 km, a float's step is 1 mm at 16 km).
+//
+// Pieces: each segment of the mission (integers, mission coordinates) is split into pieces
+// of at most kMaxPieceM: lines into at least two (so that every leg has a place where no
+// corner is rounded, a "cut"), evenly over their straight part (between the tangents of the
+// corners rounded at their ends, so that every piece holds its corner); arcs by sweep. The
+// split points are exact integers (mm on lines, urad on arcs) computed in a frame of the
+// segment's own, so the same piece is the same wherever the window and the origin are.
+//
+// The window: the pieces from one that starts at a cut, as many as fit (kMaxPieces, every
+// coordinate within kReachM of the origin, kMaxLengthM long), ending at a cut or at the
+// mission's end. When the core's tracker reaches a later piece that starts at a cut, the
+// window moves on to start there (Autopilot::continue_path: nothing restarts, the progress
+// of the pieces left behind joins progress_offset_mm()). When the origin moves by whole
+// kilometres the pieces are re-expressed and the core moved by the same whole metres
+// (Autopilot::shift_origin).
+//
+// A path given in local coordinates (the built-in paths) is its own window: it never moves
+// on, only with the origin.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/protocol/mission_wire.hpp"
+
+namespace auv::node {
+
+/// The navigation's origin, a point of the 1 km grid in mission coordinates (NAV_ORIGIN).
+struct GridOrigin {
+  std::int32_t north_km = 0;
+  std::int32_t east_km = 0;
+  friend bool operator==(const GridOrigin&, const GridOrigin&) = default;
+};
+
+/// A piece of a mission: piece `index` of segment `segment`.
+struct PieceRef {
+  std::uint8_t segment = 0;
+  std::uint16_t index = 0;
+  friend bool operator==(const PieceRef&, const PieceRef&) = default;
+};
+
+enum class WindowResult : std::uint8_t {
+  kOk = 0,
+  kEmpty,       ///< no segments
+  kTooMany,     ///< a local path beyond kMaxPieces
+  kOutOfReach,  ///< no window fits here: the mission's next pieces too far from the origin
+};
+
+class MissionWindow {
+ public:
+  static constexpr float kMaxPieceM = 2000.0f;
+  static constexpr std::size_t kMaxPieces = 32;  ///< 63 segments at most once rounded
+  static constexpr float kReachM = 16000.0f;
+  static constexpr float kMaxLengthM = 24000.0f;
+  /// A leg whose straight part (between its corners' tangents) is shorter is not split.
+  static constexpr float kMinStraightM = 1.0f;
+
+  /// A mission in mission coordinates, flown from its first piece. The segments must stay
+  /// where they are while it is flown (PathStore's). corner_radius_m: the core's (0: none).
+  [[nodiscard]] WindowResult start(std::span<const protocol::mission::WireSegment> mission,
+                                   float corner_radius_m, GridOrigin origin);
+  /// A path in the coordinates of the grid origin (0, 0): the whole of it is the window.
+  [[nodiscard]] WindowResult start_local(std::span<const core::guidance::PathSegment> path,
+                                         GridOrigin origin);
+  void clear();
+
+  /// The window's pieces relative to origin(), for Autopilot::set_path / continue_path.
+  [[nodiscard]] std::span<const core::guidance::PathSegment> pieces() const {
+    return std::span<const core::guidance::PathSegment>(pieces_.data(), count_);
+  }
+  [[nodiscard]] bool empty() const { return count_ == 0; }
+  [[nodiscard]] GridOrigin origin() const { return origin_; }
+
+  /// The origin moved to `to`: the pieces re-expressed; the core must shift_origin by
+  /// (north_m, east_m). false: the window does not fit around the new origin (nothing
+  /// changes; the shift is still due, and the next move_on builds what fits).
+  bool move_origin(GridOrigin to, std::int32_t& north_m, std::int32_t& east_m);
+
+  /// After a step on the core's (rounded) segment core_index: true when that segment is a
+  /// piece after a cut, and pieces() now hold the window from it (give them to
+  /// Autopilot::continue_path, then moved_on() or, if refused, stay()).
+  [[nodiscard]] bool move_on(std::size_t core_index);
+  void moved_on(float dropped_progress_m);
+  void stay();
+
+  /// The window ends where the mission does (the core's completion is the mission's).
+  [[nodiscard]] bool at_end() const { return at_end_; }
+  /// Progress of the pieces the window left behind [mm].
+  [[nodiscard]] std::int64_t progress_offset_mm() const { return offset_mm_; }
+  /// The mission's segment the core's segment core_index belongs to (a corner's arc to the
+  /// leg before it).
+  [[nodiscard]] std::uint8_t mission_segment(std::size_t core_index) const;
+  /// The piece the window starts at.
+  [[nodiscard]] PieceRef first() const { return first_; }
+
+ private:
+  /// Builds the window from `from` at origin_; false (count_ 0) when none fits.
+  bool build(PieceRef from);
+  [[nodiscard]] std::uint16_t piece_count(std::size_t segment) const;
+  /// The corner tangent [m] where segment i starts (`at_start`) or ends; 0 without a corner.
+  [[nodiscard]] float tangent_m(std::size_t segment, bool at_start) const;
+  [[nodiscard]] core::guidance::PathSegment local_piece(PieceRef ref) const;
+  [[nodiscard]] bool next(PieceRef& ref) const;
+
+  std::span<const protocol::mission::WireSegment> mission_{};
+  std::span<const core::guidance::PathSegment> local_{};
+  float corner_radius_m_ = 0.0f;
+  GridOrigin origin_{};
+  std::array<std::uint16_t, protocol::mission::kMaxSegments> piece_counts_{};
+
+  std::array<core::guidance::PathSegment, kMaxPieces> pieces_{};
+  std::array<PieceRef, kMaxPieces> refs_{};
+  std::array<std::uint8_t, kMaxPieces> rounded_index_{};  ///< the core's index of each leg
+  std::array<bool, kMaxPieces> cut_before_{};
+  std::array<bool, kMaxPieces> leg_kept_{};  ///< not consumed whole by its corners
+  std::size_t count_ = 0;
+  PieceRef first_{};
+  PieceRef previous_first_{};
+  bool at_end_ = false;
+  std::int64_t offset_mm_ = 0;
+};
+
+}  // namespace auv::node
