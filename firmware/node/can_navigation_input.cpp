@@ -32,8 +32,10 @@ bool position_carried(float north_m, float east_m) {
 
 }  // namespace
 
-NavMessages nav_messages(const core::NavSample& n) {
+NavMessages nav_messages(const core::NavSample& n, std::int32_t origin_north_km,
+                         std::int32_t origin_east_km) {
   NavMessages m;
+  m.origin = {static_cast<float>(origin_north_km), static_cast<float>(origin_east_km), n.valid};
   // A position beyond the wire's range goes out invalid rather than saturated, so the node
   // treats it as lost navigation (its failsafe) instead of flying the range's edge.
   m.position = {
@@ -91,6 +93,19 @@ bool accept_into(const Frame& frame, std::uint32_t id, hal::NavReading& reading_
                                                s.ground_east_mps = m.east_mps;
                                                s.ground_down_mps = m.down_mps;
                                              });
+    case p::ids::kNavOrigin: {
+      const p::Decoded<p::NavOrigin> d = p::decode<p::NavOrigin>(frame);
+      if (!d.ok()) {
+        return false;
+      }
+      // Whole kilometres on the wire (factor 1): the decoded float is an integer.
+      reading_.origin_north_km = static_cast<std::int32_t>(d.message.north_km);
+      reading_.origin_east_km = static_cast<std::int32_t>(d.message.east_km);
+      reading_.updated = static_cast<std::uint8_t>(reading_.updated | part::kOrigin);
+      reading_.valid = d.message.valid ? static_cast<std::uint8_t>(reading_.valid | part::kOrigin)
+                                       : static_cast<std::uint8_t>(reading_.valid & ~part::kOrigin);
+      return true;
+    }
     default:
       return false;
   }

@@ -12,8 +12,9 @@
 
 namespace auv::node {
 
-/// A navigation sample as the six NAV messages (each part with the sample's valid flag).
+/// A navigation sample as the seven NAV messages (each part with the sample's valid flag).
 struct NavMessages {
+  protocol::NavOrigin origin;
   protocol::NavPosition position;
   protocol::NavDepth depth;
   protocol::NavAttitude attitude;
@@ -22,20 +23,25 @@ struct NavMessages {
   protocol::NavGroundVelocity ground;
 };
 
-[[nodiscard]] NavMessages nav_messages(const core::NavSample& n);
+/// The sample's north and east are relative to the grid point (origin_north_km,
+/// origin_east_km) of mission coordinates.
+[[nodiscard]] NavMessages nav_messages(const core::NavSample& n, std::int32_t origin_north_km,
+                                       std::int32_t origin_east_km);
 
-/// Encodes the six NAV frames of a sample in id order with tx, so they join its NAV_SEAL
+/// Encodes the seven NAV frames of a sample in id order with tx, so they join its NAV_SEAL
 /// group (the caller sends tx.seal(ids::kNavSeal) after them, and after SYNC in lockstep),
 /// and hands each to send(const protocol::CanFrame&).
 template <class Send>
-void encode_navigation(protocol::TxSequencer& tx, const core::NavSample& n, Send&& send) {
-  const NavMessages m = nav_messages(n);
+void encode_navigation(protocol::TxSequencer& tx, const core::NavSample& n,
+                       std::int32_t origin_north_km, std::int32_t origin_east_km, Send&& send) {
+  const NavMessages m = nav_messages(n, origin_north_km, origin_east_km);
   send(tx.encode(m.position).frame);
   send(tx.encode(m.depth).frame);
   send(tx.encode(m.attitude).frame);
   send(tx.encode(m.velocity).frame);
   send(tx.encode(m.rates).frame);
   send(tx.encode(m.ground).frame);
+  send(tx.encode(m.origin).frame);
 }
 
 class CanNavigationInput final : public hal::NavigationInput {

@@ -98,6 +98,10 @@ class MissionWindow {
   /// The mission's segment the core's segment core_index belongs to (a corner's arc to the
   /// leg before it).
   [[nodiscard]] std::uint8_t mission_segment(std::size_t core_index) const;
+  /// Segments of the mission (or the local path) the window is over.
+  [[nodiscard]] std::size_t source_size() const {
+    return mission_.empty() ? local_.size() : mission_.size();
+  }
   /// The piece the window starts at.
   [[nodiscard]] PieceRef first() const { return first_; }
 

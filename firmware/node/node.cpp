@@ -50,8 +50,7 @@ BootResult Node::boot(const NodeConfig& config) {
   }
   ascent_.configure(config.ascent);
   if (config.path_id != path_id::kNone) {
-    const auto segments = paths_.find(config.path_id);
-    if (segments.empty() || autopilot_.set_path(segments) != core::AutopilotError::kOk) {
+    if (!select_path(config.path_id)) {
       return BootResult::kUnknownPath;
     }
     path_id_ = config.path_id;
@@ -69,8 +68,8 @@ bool Node::apply_configuration(const NodeParameters& next) {
   monitor_.configure(next.monitors);
   mission_link_.set_corner_radius(next.corner_radius_m);
   output_stage_.configure(autopilot_.config().limits);
-  if (path_id_ != path_id::kNone) {  // configure() forgets the path
-    (void)autopilot_.set_path(paths_.find(path_id_));
+  if (path_id_ != path_id::kNone && !select_path(path_id_)) {  // configure() forgets the path
+    path_id_ = path_id::kNone;
   }
   return true;
 }
@@ -158,9 +157,10 @@ void Node::on_mode(const p::CmdMode& m, std::uint8_t counter) {
         enter_abort(AbortReason::Operator);
         break;
       case p::ModeRequest::Run:
-        if (mode_ == NodeMode::Idle && autopilot_.ready()) {
-          // A fresh start of the path: adaptive states, filters and guidance from zero,
-          // the slew limits from the neutral command the actuators hold in IDLE.
+        // A fresh start of the path from its first piece (its window may have moved on in
+        // an earlier run): adaptive states, filters and guidance from zero, the slew limits
+        // from the neutral command the actuators hold in IDLE.
+        if (mode_ == NodeMode::Idle && autopilot_.ready() && select_path(path_id_)) {
           autopilot_.reset(command_);
           autopilot_out_ = core::AutopilotOutput{};
           monitor_.reset();
@@ -179,14 +179,13 @@ void Node::on_mode(const p::CmdMode& m, std::uint8_t counter) {
 
 void Node::on_path(const p::CmdPath& m, std::uint8_t counter) {
   AckResult result = AckResult::Accepted;
-  const auto segments = paths_.find(m.path_id);
   if (mode_ == NodeMode::Run) {
     result = switch_in_flight(m);
   } else if (mode_ != NodeMode::Idle) {
     result = AckResult::RejectedInMode;
-  } else if (segments.empty()) {
+  } else if (paths_.find(m.path_id).empty()) {
     result = AckResult::UnknownId;
-  } else if (autopilot_.set_path(segments) != core::AutopilotError::kOk) {
+  } else if (!select_path(m.path_id)) {
     result = AckResult::ValueOutOfRange;
   } else {
     path_id_ = m.path_id;
@@ -196,11 +195,13 @@ void Node::on_path(const p::CmdPath& m, std::uint8_t counter) {
 }
 
 AckResult Node::switch_in_flight(const p::CmdPath& m) {
-  const auto segments = paths_.find(m.path_id);
-  if (segments.empty()) {
+  if (paths_.find(m.path_id).empty()) {
     return AckResult::UnknownId;
   }
-  if (autopilot_.check_path(segments) != core::AutopilotError::kOk) {
+  // The pending window holds the new path from now until the switch (the latest command).
+  MissionWindow& next = pending_window();
+  if (!load(next, m.path_id) || autopilot_.check_path(next.pieces()) != core::AutopilotError::kOk) {
+    next.clear();
     return AckResult::ValueOutOfRange;
   }
   if (m.when == p::PathSwitch::SegmentEnd) {
@@ -211,9 +212,7 @@ AckResult Node::switch_in_flight(const p::CmdPath& m) {
         m.path_id == path_id_ && !(m.path_id == path_id::kUploaded && slot_restored_);
     switch_ = flown ? PathSwitchState::kNone : PathSwitchState::kPending;
     switch_path_id_ = m.path_id;
-    // The guidance's own index: after a switch the telemetry shows the old path's.
-    switch_from_segment_ =
-        static_cast<std::uint8_t>(autopilot_.guidance().last_output().segment_index);
+    switch_from_segment_ = autopilot_out_.telemetry.segment_index;  // the mission's
     return AckResult::Accepted;
   }
   switch_ = PathSwitchState::kNone;
@@ -221,9 +220,12 @@ AckResult Node::switch_in_flight(const p::CmdPath& m) {
 }
 
 bool Node::switch_path(std::uint8_t id) {
-  if (autopilot_.switch_path(paths_.find(id)) != core::AutopilotError::kOk) {
+  if (autopilot_.switch_path(pending_window().pieces()) != core::AutopilotError::kOk) {
     return false;
   }
+  flown_ = 1 - flown_;
+  pending_window().clear();
+  paths_.pin_upload(id == path_id::kUploaded);
   path_id_ = id;
   slot_restored_ = false;
   monitor_.path_switched();  // a new approach: the tracking monitors are armed again
@@ -237,9 +239,72 @@ void Node::reselect_uploaded() {
     return;
   }
   path_id_ = path_id::kNone;
-  if (autopilot_.set_path(paths_.find(path_id::kUploaded)) == core::AutopilotError::kOk) {
+  if (select_path(path_id::kUploaded)) {
     path_id_ = path_id::kUploaded;
     fly_mission_speed();
+  }
+}
+
+bool Node::load(MissionWindow& window, std::uint8_t id) {
+  const PathSource source = paths_.find(id);
+  const WindowResult result = source.mission.empty()
+                                  ? window.start_local(source.local, origin_)
+                                  : window.start(source.mission, params_.corner_radius_m, origin_);
+  return result == WindowResult::kOk;
+}
+
+bool Node::select_path(std::uint8_t id) {
+  MissionWindow& next = pending_window();
+  if (!load(next, id) || autopilot_.set_path(next.pieces()) != core::AutopilotError::kOk) {
+    next.clear();
+    return false;
+  }
+  flown_ = 1 - flown_;
+  pending_window().clear();
+  paths_.pin_upload(id == path_id::kUploaded);
+  return true;
+}
+
+void Node::follow_origin(const hal::NavReading& reading) {
+  if (!reading.complete() || (reading.valid & hal::nav_part::kOrigin) == 0) {
+    return;
+  }
+  const GridOrigin origin{reading.origin_north_km, reading.origin_east_km};
+  if (origin == origin_) {
+    return;
+  }
+  origin_ = origin;
+  std::int32_t north_m = 0;
+  std::int32_t east_m = 0;
+  if (!pending_window().empty()) {
+    (void)pending_window().move_origin(origin, north_m, east_m);
+  }
+  if (!flown_window().empty()) {
+    // Beyond the reach around the new origin the window only moves on later: the core's
+    // copy is moved all the same (the pieces it flies stay within its range).
+    (void)flown_window().move_origin(origin, north_m, east_m);
+    autopilot_.shift_origin(north_m, east_m);
+  }
+}
+
+void Node::step_window(core::AutopilotTelemetry& t) {
+  MissionWindow& window = flown_window();
+  const std::size_t core_index = t.segment_index;
+  t.progress_m = static_cast<float>(window.progress_offset_mm()) * 0.001f + t.progress_m;
+  t.complete = t.complete && window.at_end();
+  t.segment_index = window.mission_segment(core_index);
+  if (window.move_on(core_index)) {
+    float dropped_m = 0.0f;
+    const bool continued =
+        autopilot_.continue_path(window.pieces(), dropped_m) == core::AutopilotError::kOk;
+    // Refused, the window's rounding and the core's would disagree on this piece (the same
+    // code on the same floats): a programming error; the old window flies on.
+    AUV_EXPECTS(continued);
+    if (continued) {
+      window.moved_on(dropped_m);
+    } else {
+      window.stay();
+    }
   }
 }
 
@@ -327,6 +392,7 @@ core::ActuatorCommand Node::run_tick(const hal::NavReading& reading, NavHealth h
   }
   autopilot_out_ = autopilot_.step(sample);
   core::AutopilotTelemetry& flown = autopilot_out_.telemetry;
+  step_window(flown);
   if (switch_ == PathSwitchState::kPending &&
       (flown.segment_index != switch_from_segment_ || flown.complete)) {
     switch_ = PathSwitchState::kDue;
@@ -343,6 +409,7 @@ core::ActuatorCommand Node::run_tick(const hal::NavReading& reading, NavHealth h
 void Node::tick(const TickTime& time) {
   mission_link_.service(clock_.now_us());  // its timeouts, and what the bus could not take
   const hal::NavReading reading = navigation_.take();
+  follow_origin(reading);
   const NavStatus nav =
       watchdog_.update(time.node_time_us, reading.complete(), reading.sample.valid);
   limited_ = false;
@@ -404,8 +471,9 @@ void Node::supervise(const hal::NavReading& reading, const NavStatus& nav,
     in.cross_track_m = t.cross_track_m;
     in.progress_m = t.progress_m;
     in.depth_m = n.depth_m;
-    in.north_m = n.north_m;
-    in.east_m = n.east_m;
+    // The operating box is in mission coordinates.
+    in.north_m = n.north_m + static_cast<float>(origin_.north_km) * 1000.0f;
+    in.east_m = n.east_m + static_cast<float>(origin_.east_km) * 1000.0f;
     in.roll_rad = n.roll_rad;
     in.pitch_rad = n.pitch_rad;
   }

@@ -41,6 +41,7 @@
 #include "firmware/node/frame_sender.hpp"
 #include "firmware/node/mission_link.hpp"
 #include "firmware/node/mission_monitor.hpp"
+#include "firmware/node/mission_window.hpp"
 #include "firmware/node/nav_watchdog.hpp"
 #include "firmware/node/node_parameters.hpp"
 #include "firmware/node/path_store.hpp"
@@ -138,6 +139,13 @@ class Node {
   /// Frames waiting for their seal (every frame handled is accepted, rejected or held).
   [[nodiscard]] std::size_t rx_held() const { return checker_.held(); }
   [[nodiscard]] const core::Autopilot& autopilot() const { return autopilot_; }
+  /// The last step's telemetry in the mission's terms (TLM_*): its progress, completion and
+  /// segment, not the core's within its window.
+  [[nodiscard]] const core::AutopilotTelemetry& telemetry() const {
+    return autopilot_out_.telemetry;
+  }
+  /// Segments of the path flown (the mission's, or the built-in path's); 0 without one.
+  [[nodiscard]] std::size_t flown_segments() const { return windows_[flown_].source_size(); }
   [[nodiscard]] const core::ActuatorCommand& last_command() const { return command_; }
   [[nodiscard]] std::uint8_t last_fault_bits() const { return fault_bits_; }
   [[nodiscard]] const NavStatus& nav_status() const { return watchdog_.status(); }
@@ -166,8 +174,22 @@ class Node {
   void fly_mission_speed();
   /// CMD_PATH in RUN: the path in place of the flown one, now or at the segment's end.
   [[nodiscard]] protocol::AckResult switch_in_flight(const protocol::CmdPath& m);
-  /// The switch itself; false (nothing changed) when the autopilot refuses the path.
+  /// The switch itself to the pending window; false (nothing changed) when the autopilot
+  /// refuses the path.
   bool switch_path(std::uint8_t path_id);
+  /// Builds `window` for path `id` at the navigation's origin. false: unknown id, or no
+  /// window of it fits around the origin (the vehicle too far from the mission's start).
+  [[nodiscard]] bool load(MissionWindow& window, std::uint8_t id);
+  /// Selects path id for the next run (boot, IDLE): its window and the autopilot's path.
+  /// false: nothing changed (unknown id, or a path the autopilot refuses).
+  [[nodiscard]] bool select_path(std::uint8_t id);
+  /// The navigation's origin moved: the windows and the autopilot's path with it.
+  void follow_origin(const hal::NavReading& reading);
+  /// After a step: the telemetry in the mission's terms (progress, completion, segment),
+  /// and the window moved on where it can.
+  void step_window(core::AutopilotTelemetry& t);
+  [[nodiscard]] MissionWindow& flown_window() { return windows_[flown_]; }
+  [[nodiscard]] MissionWindow& pending_window() { return windows_[1 - flown_]; }
   [[nodiscard]] core::ActuatorCommand run_tick(const hal::NavReading& reading, NavHealth health,
                                                hal::Micros node_time_us);
   /// The monitors on this tick; a trip moves the node to ABORT.
@@ -191,6 +213,10 @@ class Node {
   core::Autopilot autopilot_{};
   core::CommandShaper output_stage_{};  ///< slews RUN outputs from whatever was sent before
   PathStore paths_{};
+  /// The flown path's window, and a path being selected or switched to (mission_window.hpp).
+  std::array<MissionWindow, 2> windows_{};
+  std::size_t flown_ = 0;
+  GridOrigin origin_{};  ///< the navigation's, from the last complete reading
   MissionLink mission_link_;
   NodeParameters params_{};
   std::uint8_t path_id_ = path_id::kNone;
@@ -199,7 +225,7 @@ class Node {
   enum class PathSwitchState : std::uint8_t { kNone, kPending, kDue };
   PathSwitchState switch_ = PathSwitchState::kNone;
   std::uint8_t switch_path_id_ = 0;       ///< ... to this path
-  std::uint8_t switch_from_segment_ = 0;  ///< ... leaving this segment (the guidance's index)
+  std::uint8_t switch_from_segment_ = 0;  ///< ... leaving this segment of the mission
   /// In RUN a mission was stored in slot 255 while the slot's earlier one is flown: the
   /// flown path 255 is no longer what a CMD_PATH 255 would fly.
   bool slot_restored_ = false;

@@ -1,9 +1,10 @@
 // Built-in paths and the upload slot.
 #include "firmware/node/path_store.hpp"
 
-#include "firmware/node/mission_check.hpp"
+#include <cstdint>
 
 #include "firmware/core/guidance/paper_mission.hpp"
+#include "firmware/node/mission_check.hpp"
 
 namespace auv::node {
 namespace {
@@ -36,38 +37,57 @@ PathStore::PathStore() {
   (void)paper_spiral_.add(g::make_paper_spiral());  // a valid helix: cannot refuse
 }
 
-std::span<const g::PathSegment> PathStore::find(std::uint8_t id) const {
+PathSource PathStore::find(std::uint8_t id) const {
+  PathSource source;
   switch (id) {
     case path_id::kPaperSpiral:
-      return paper_spiral_.segments();
-    case path_id::kUploaded:
-      return upload_.segments();
-    default:
-      return {};
-  }
-}
-
-bool PathStore::store_upload(std::span<const g::PathSegment> segments) {
-  upload_.clear();
-  upload_speed_mps_ = 0.0f;
-  if (segments.size() > upload_.capacity()) {
-    return false;
-  }
-  for (const g::PathSegment& s : segments) {
-    if (upload_.add(s) != g::PathError::kOk) {
-      upload_.clear();
-      return false;
+      source.local = paper_spiral_.segments();
+      break;
+    case path_id::kUploaded: {
+      const Slot& slot = slots_[stored_];
+      source.mission =
+          std::span<const protocol::mission::WireSegment>(slot.segments.data(), slot.count);
+      break;
     }
+    default:
+      break;
   }
-  return true;
+  return source;
 }
 
 bool PathStore::store_upload(const protocol::mission::MissionView& mission) {
-  const bool stored = to_path(mission, upload_);
+  const std::size_t target = pinned_ == stored_ ? 1 - stored_ : stored_;
+  stored_ = target;
+  Slot& slot = slots_[target];
+  slot.count = 0;
+  slot.speed_mps = 0.0f;
+  if (mission.count() > slot.segments.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < mission.count(); ++i) {
+    const protocol::mission::WireSegment s = mission.segment(i);
+    // Converted about its own first point: only whether it converts is asked here.
+    g::PathSegment converted;
+    const std::int64_t anchor_north_cm =
+        s.kind == protocol::mission::SegmentKind::kLine ? s.north0_cm : s.centre_north_cm;
+    const std::int64_t anchor_east_cm =
+        s.kind == protocol::mission::SegmentKind::kLine ? s.east0_cm : s.centre_east_cm;
+    if (to_segment(s, anchor_north_cm, anchor_east_cm, converted) !=
+        protocol::mission::MissionResult::kOk) {
+      slot.count = 0;
+      return false;
+    }
+    slot.segments[i] = s;
+  }
+  slot.count = mission.count();
   // Divided, not multiplied by 0.001f: the quotient is correctly rounded, so 1800 mm/s is
   // 1.8f exactly as parameter 2 would hold it.
-  upload_speed_mps_ = stored ? static_cast<float>(mission.speed_mmps()) / 1000.0f : 0.0f;
-  return stored;
+  slot.speed_mps = static_cast<float>(mission.speed_mmps()) / 1000.0f;
+  return true;
+}
+
+void PathStore::pin_upload(bool flown) {
+  pinned_ = flown ? stored_ : kNone;
 }
 
 std::uint8_t builtin_path_id(std::span<const g::PathSegment> segments) {

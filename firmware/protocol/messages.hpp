@@ -73,15 +73,15 @@ struct Sync {
   }
 };
 
-/// The farthest north or east of the mission origin NAV_POSITION carries (s24 at 1 mm;
+/// The farthest north or east of NAV_ORIGIN's grid point NAV_POSITION carries (s24 at 1 mm;
 /// table_checks.cpp holds it to the table). Beyond it the codec would saturate and the node
 /// would fly a position that is not the vehicle's: nav_messages sends such a sample with its
-/// position marked invalid, and the node's mission check refuses paths that reach near it.
+/// position marked invalid. The navigation moves the origin long before (within 1.5 km).
 inline constexpr float kNavPositionLimit_m = 8388.607f;
 
 struct NavPosition {
   static constexpr std::uint16_t kId = ids::kNavPosition;
-  float north_m = 0.0f;  ///< [m] local NED, from the mission origin
+  float north_m = 0.0f;  ///< [m] local NED, from NAV_ORIGIN's grid point
   float east_m = 0.0f;   ///< [m]
   bool valid = false;
   template <class Self, class F>
@@ -89,6 +89,22 @@ struct NavPosition {
     f(m.valid);
     f(m.north_m);
     f(m.east_m);
+  }
+};
+
+/// The point of the 1 km grid, in mission coordinates, that NAV_POSITION is relative to
+/// (docs/protocol.md "Survey range"): the navigation moves it with the vehicle, so that
+/// NAV_POSITION's +-8.4 km and both cores' ranges hold a mission of +-1,000 km and more.
+struct NavOrigin {
+  static constexpr std::uint16_t kId = ids::kNavOrigin;
+  float north_km = 0.0f;  ///< [km] whole
+  float east_km = 0.0f;   ///< [km] whole
+  bool valid = false;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.valid);
+    f(m.north_km);
+    f(m.east_km);
   }
 };
 

@@ -24,7 +24,7 @@ namespace auv::protocol {
 
 /// Goes into every frame's data id (so into every CRC): peers of different versions reject
 /// each other's frames as bad CRC instead of misreading them.
-inline constexpr std::uint8_t kProtocolVersion = 5;
+inline constexpr std::uint8_t kProtocolVersion = 6;
 
 namespace ids {
 inline constexpr std::uint16_t kCmdMode = 0x040;
@@ -41,6 +41,7 @@ inline constexpr std::uint16_t kNavBodyVelocity = 0x113;
 inline constexpr std::uint16_t kNavBodyRates = 0x114;
 inline constexpr std::uint16_t kNavGroundVelocity = 0x115;
 inline constexpr std::uint16_t kNavSeal = 0x116;
+inline constexpr std::uint16_t kNavOrigin = 0x117;
 inline constexpr std::uint16_t kNodeStatus = 0x200;
 inline constexpr std::uint16_t kNodeRxErrors = 0x201;
 inline constexpr std::uint16_t kNodeRxContent = 0x202;
@@ -157,7 +158,7 @@ inline constexpr auto kCmdAck = std::to_array<Signal>({
 inline constexpr auto kSync = std::to_array<Signal>({
     integer("tick", 16, 32, 0, 4294967295.0, "", "Lockstep tick number; the node steps once per SYNC"),
 });
-inline constexpr auto kNavSeal = seal_signals(7);
+inline constexpr auto kNavSeal = seal_signals(8);
 inline constexpr auto kActCommand = std::to_array<Signal>({
     scaled("port_rpm",        12, 13, kS, 1,    0, -4000, 4000, "rpm", "Port propeller speed"),
     scaled("starboard_rpm",   25, 13, kS, 1,    0, -4000, 4000, "rpm", "Starboard propeller speed"),
@@ -166,8 +167,8 @@ inline constexpr auto kActCommand = std::to_array<Signal>({
 });
 inline constexpr auto kNavPosition = std::to_array<Signal>({
     flag("valid", 12, "1: the navigation solution is usable"),
-    scaled("north_m", 16, 24, kS, 0.001, 0, -8388.607, 8388.607, "m", "North of the mission origin"),
-    scaled("east_m",  40, 24, kS, 0.001, 0, -8388.607, 8388.607, "m", "East of the mission origin"),
+    scaled("north_m", 16, 24, kS, 0.001, 0, -8388.607, 8388.607, "m", "North of NAV_ORIGIN's grid point"),
+    scaled("east_m",  40, 24, kS, 0.001, 0, -8388.607, 8388.607, "m", "East of NAV_ORIGIN's grid point"),
 });
 inline constexpr auto kNavDepth = std::to_array<Signal>({
     flag("valid", 12, "1: the depth is usable"),
@@ -196,6 +197,11 @@ inline constexpr auto kNavGroundVelocity = std::to_array<Signal>({
     scaled("north_mps", 16, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Velocity over ground, north"),
     scaled("east_mps",  32, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Velocity over ground, east"),
     scaled("down_mps",  48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Velocity over ground, down"),
+});
+inline constexpr auto kNavOrigin = std::to_array<Signal>({
+    flag("valid", 12, "1: the origin is usable"),
+    scaled("north_km", 16, 16, kS, 1, 0, -32767, 32767, "km", "North of the mission origin: the point of the 1 km grid NAV_POSITION is relative to"),
+    scaled("east_km",  32, 16, kS, 1, 0, -32767, 32767, "km", "East of the mission origin"),
 });
 inline constexpr auto kNodeStatus = std::to_array<Signal>({
     integer("mode",              12, 4,  0, 4,     "",   "Node mode", kNodeModeNames),
@@ -246,7 +252,7 @@ inline constexpr auto kTlmSteering = std::to_array<Signal>({
 });
 inline constexpr auto kTlmGuidance = std::to_array<Signal>({
     flag("complete", 12, "1: the end of the path was reached"),
-    scaled("progress_m",      16, 24, kS, 0.001, 0,   -8388.607, 8388.607, "m", "Progress along the path (horizontal arc length)"),
+    scaled("progress_m",      13, 27, kU, 0.01,  -1000, -1000, 1341177.27, "m", "Progress along the path (horizontal arc length), from 1 km before its start to 1,341 km"),
     scaled("depth_desired_m", 40, 24, kU, 0.001, -10, -10,       11000,    "m", "Desired depth z_d at the closest path point"),
 });
 inline constexpr auto kTlmHeading = std::to_array<Signal>({
@@ -287,8 +293,7 @@ inline constexpr auto kMessages = std::to_array<Message>({
     {ids::kActCommand, "ACT_COMMAND", 8, Node::Autopilot, Node::Sim, 100, table_detail::kActCommand,
      "Propeller and fin commands, after saturation and rate limits", ids::kNodeSeal},
     {ids::kNavPosition, "NAV_POSITION", 8, Node::Sim, Node::Autopilot, 100,
-     table_detail::kNavPosition, "Horizontal position in the local NED frame of the mission",
-     ids::kNavSeal},
+     table_detail::kNavPosition, "Horizontal position relative to NAV_ORIGIN, NED", ids::kNavSeal},
     {ids::kNavDepth, "NAV_DEPTH", 5, Node::Sim, Node::Autopilot, 100, table_detail::kNavDepth,
      "Depth", ids::kNavSeal},
     {ids::kNavAttitude, "NAV_ATTITUDE", 8, Node::Sim, Node::Autopilot, 100,
@@ -303,6 +308,8 @@ inline constexpr auto kMessages = std::to_array<Message>({
     {ids::kNavSeal, "NAV_SEAL", 8, Node::Sim, Node::Autopilot, 100, table_detail::kNavSeal,
      "Seal of the navigation set (and, in lockstep, the SYNC) sent since the last NAV_SEAL",
      kIsSeal},
+    {ids::kNavOrigin, "NAV_ORIGIN", 6, Node::Sim, Node::Autopilot, 100, table_detail::kNavOrigin,
+     "The 1 km grid point of mission coordinates NAV_POSITION is relative to", ids::kNavSeal},
     {ids::kNodeStatus, "NODE_STATUS", 8, Node::Autopilot, Node::Sim, 100, table_detail::kNodeStatus,
      "Heartbeat: mode, faults, cycle time", ids::kNodeSeal},
     {ids::kNodeRxErrors, "NODE_RX_ERRORS", 8, Node::Autopilot, Node::Sim, 1000,

@@ -48,12 +48,13 @@ void CanBridge::seal(std::uint16_t seal_id) {
   }
 }
 
-core::NavSample CanBridge::send_navigation(const core::NavSample& nav) {
+core::NavSample CanBridge::send_navigation(const core::NavSample& nav, node::GridOrigin origin) {
   node::CanNavigationInput input;
-  node::encode_navigation(sequencer_, nav, [&](const p::CanFrame& f) {
-    send_frame(f);
-    (void)input.accept(f);
-  });
+  node::encode_navigation(sequencer_, nav, origin.north_km, origin.east_km,
+                          [&](const p::CanFrame& f) {
+                            send_frame(f);
+                            (void)input.accept(f);
+                          });
   core::NavSample out = input.take().sample;
   out.time_s = nav.time_s;
   return out;
@@ -63,9 +64,10 @@ void CanBridge::send_sync(std::uint32_t tick) {
   send(p::Sync{tick});
 }
 
-core::NavSample CanBridge::as_received(const core::NavSample& nav) {
-  const node::NavMessages f = node::nav_messages(nav);
+core::NavSample CanBridge::as_received(const core::NavSample& nav, node::GridOrigin origin) {
+  const node::NavMessages f = node::nav_messages(nav, origin.north_km, origin.east_km);
   node::CanNavigationInput input;
+  (void)input.accept(p::encode(f.origin, 0).frame);
   (void)input.accept(p::encode(f.position, 0).frame);
   (void)input.accept(p::encode(f.depth, 0).frame);
   (void)input.accept(p::encode(f.attitude, 0).frame);

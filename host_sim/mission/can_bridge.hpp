@@ -11,6 +11,7 @@
 #include <string>
 
 #include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/node/mission_window.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
@@ -60,10 +61,10 @@ class CanBridge {
   CommandOutcome command(const protocol::CmdPath& m, int attempts, hal::Micros timeout_us);
   CommandOutcome command(const protocol::CmdParam& m, int attempts, hal::Micros timeout_us);
 
-  /// The six NAV frames of a navigation sample, and SYNC: both join the open NAV_SEAL
-  /// group, which the next wait (await_tick, collect_until, a command) seals first.
-  /// Returns the sample as those frames carry it (as_received, from the frames sent).
-  core::NavSample send_navigation(const core::NavSample& nav);
+  /// The seven NAV frames of a navigation sample (north and east from origin), and SYNC: both join
+  /// the open NAV_SEAL group, which the next wait (await_tick, collect_until, a command) seals
+  /// first. Returns the sample as those frames carry it (as_received, from the frames sent).
+  core::NavSample send_navigation(const core::NavSample& nav, node::GridOrigin origin);
   void send_sync(std::uint32_t tick);
 
   /// Lockstep: collects the node's frames until NODE_STATUS (then true) or the timeout.
@@ -73,7 +74,8 @@ class CanBridge {
   void collect_until(NodeReply& reply, hal::Micros deadline_us);
 
   /// What the node receives for a sample: the sample through the wire's quantisation.
-  [[nodiscard]] static core::NavSample as_received(const core::NavSample& nav);
+  [[nodiscard]] static core::NavSample as_received(const core::NavSample& nav,
+                                                   node::GridOrigin origin);
 
   [[nodiscard]] const protocol::RxCounters& rx_counters() const { return checker_.counters(); }
 

@@ -63,7 +63,8 @@ MissionResult run_core_mission(const Scenario& scenario, const MissionOptions& o
     tick.track = w.track;
     // A dropped tick: the core does not step and the last command holds, as in the node.
     tick.nav_sent = w.nav_available || k == 0;
-    tick.nav = loop.through_wire ? CanBridge::as_received(w.nav) : w.nav;
+    tick.nav = loop.through_wire ? CanBridge::as_received(w.nav, w.nav_origin) : w.nav;
+    tick.nav_origin = w.nav_origin;
     if (tick.nav_sent) {
       const core::AutopilotOutput out = step(tick.nav);
       last_output = loop.through_wire ? as_decoded(out) : out;

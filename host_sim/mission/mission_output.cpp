@@ -58,8 +58,10 @@ void write_log_row(std::ostream& os, const MissionTick& k, int time_decimals) {
       double(t.diving_w2_norm), double(t.steering_weight_norm), double(t.steering_b_hat),
       double(t.pitch_command_rad), t.rudder_saturated, t.stern_saturated, t.thrust_saturated,
       t.complete, k.surfaced, k.track.cross_track_m, k.track.depth_error_m, k.track.progress_m,
-      double(k.nav.north_m), double(k.nav.east_m), double(k.nav.depth_m), double(k.nav.yaw_rad),
-      k.nav_sent ? 1 : 0);
+      // Mission coordinates: the navigation's origin added back.
+      double(k.nav.north_m) + k.nav_origin.north_km * 1000.0,
+      double(k.nav.east_m) + k.nav_origin.east_km * 1000.0, double(k.nav.depth_m),
+      double(k.nav.yaw_rad), k.nav_sent ? 1 : 0);
   os << line;
 }
 

@@ -92,6 +92,7 @@ constexpr hal::Micros kCommandTimeoutUs = 200'000;
 std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
                           const Scenario& scenario, const MissionOptions& options,
                           std::uint8_t path_id, const core::NavSample& start_nav,
+                          node::GridOrigin start_origin,
                           const protocol::mission::WireMission* mission, hal::Clock& upload_clock) {
   const bool lockstep = options.tick == TickSource::kSync;
   const int first_attempts =
@@ -112,7 +113,7 @@ std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
       }
     }
     for (int attempt = 0; attempt < 3 && !reply.status_received; ++attempt) {
-      (void)bridge.send_navigation(start_nav);
+      (void)bridge.send_navigation(start_nav, start_origin);
       bridge.send_sync(0);
       (void)bridge.await_tick(reply, kCommandTimeoutUs * 5);
     }
@@ -313,9 +314,9 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
   hal::ManualClock instant_clock(clock.now_us());
   hal::Clock& upload_clock = local_node == nullptr ? static_cast<hal::Clock&>(clock)
                                                    : static_cast<hal::Clock&>(instant_clock);
-  result.error =
-      start_session(bridge, clock, local_node == nullptr, scenario, options, path_id, w.nav,
-                    path_id == node::path_id::kUploaded ? &mission.mission : nullptr, upload_clock);
+  result.error = start_session(
+      bridge, clock, local_node == nullptr, scenario, options, path_id, w.nav, w.nav_origin,
+      path_id == node::path_id::kUploaded ? &mission.mission : nullptr, upload_clock);
   if (!result.error.empty()) {
     return result;
   }
@@ -341,7 +342,7 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
     op.before_tick(tick.time_s, bridge, result);
     core::NavSample nav_on_wire{};
     if (tick.nav_sent) {
-      nav_on_wire = bridge.send_navigation(w.nav);
+      nav_on_wire = bridge.send_navigation(w.nav, w.nav_origin);
     }
     if (lockstep) {
       bridge.send_sync(static_cast<std::uint32_t>(k + 1));
@@ -363,7 +364,8 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
     }
     // The log's navigation is what the wire carried: the sent frames, or when nothing went
     // out this tick, the sample through the same quantisation.
-    tick.nav = tick.nav_sent ? nav_on_wire : CanBridge::as_received(w.nav);
+    tick.nav = tick.nav_sent ? nav_on_wire : CanBridge::as_received(w.nav, w.nav_origin);
+    tick.nav_origin = w.nav_origin;
     tick.autopilot = reply.autopilot;
     auto& t = tick.autopilot.telemetry;
     t.heading_error_rad = core::math::wrap_pi(tick.nav.yaw_rad - t.heading_ref_rad);

@@ -62,6 +62,7 @@ struct MissionTick {
   Vec3 current_ned = Vec3::Zero();  ///< at the vehicle's depth
   TrackError track;                 ///< the truth: the plant against the scenario's path
   core::NavSample nav;              ///< as the node received it (errors, wire-quantised)
+  node::GridOrigin nav_origin;      ///< nav's north and east are from this grid point
   core::AutopilotOutput autopilot;  ///< decoded from ACT_COMMAND and the TLM frames
   bool surfaced = false;
   bool nav_sent = true;  ///< false inside a navigation cut or when the INS dropped the tick

@@ -2,6 +2,7 @@
 #include "host_sim/mission/simulated_world.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "host_sim/uncertainty/model_error.hpp"
 
@@ -48,12 +49,22 @@ NavChannelValues nav_channels_from_truth(const PlantState& truth, const Vec3& cu
   return v;
 }
 
-core::NavSample nav_sample_from_channels(const NavChannelValues& v, double time_s) {
+node::GridOrigin follow_origin(node::GridOrigin origin, double north_m, double east_m) {
+  if (std::fabs(north_m - origin.north_km * 1000.0) <= kOriginFollowM &&
+      std::fabs(east_m - origin.east_km * 1000.0) <= kOriginFollowM) {
+    return origin;
+  }
+  return node::GridOrigin{static_cast<std::int32_t>(std::lround(north_m / 1000.0)),
+                          static_cast<std::int32_t>(std::lround(east_m / 1000.0))};
+}
+
+core::NavSample nav_sample_from_channels(const NavChannelValues& v, double time_s,
+                                         node::GridOrigin origin) {
   const auto f = [](double x) { return static_cast<float>(x); };
   core::NavSample n;
   n.time_s = f(time_s);
-  n.north_m = f(v[at(NavChannel::kNorth)]);
-  n.east_m = f(v[at(NavChannel::kEast)]);
+  n.north_m = f(v[at(NavChannel::kNorth)] - origin.north_km * 1000.0);
+  n.east_m = f(v[at(NavChannel::kEast)] - origin.east_km * 1000.0);
   n.depth_m = f(v[at(NavChannel::kDepth)]);
   n.roll_rad = f(v[at(NavChannel::kRoll)]);
   n.pitch_rad = f(v[at(NavChannel::kPitch)]);
@@ -97,7 +108,11 @@ WorldSample SimulatedWorld::sample(int k) {
   w.track = track_.at(w.truth.eta(0), w.truth.eta(1), w.truth.eta(2));
   const NavOutput out = nav_errors_.at_tick(k, nav_channels_from_truth(w.truth, w.current_ned));
   w.nav_available = out.send;
-  w.nav = nav_sample_from_channels(out.values, w.time_s);
+  // The navigation moves its origin with what it reports (its own, noisy, position).
+  nav_origin_ = follow_origin(nav_origin_, out.values[at(NavChannel::kNorth)],
+                              out.values[at(NavChannel::kEast)]);
+  w.nav_origin = nav_origin_;
+  w.nav = nav_sample_from_channels(out.values, w.time_s, nav_origin_);
   return w;
 }
 

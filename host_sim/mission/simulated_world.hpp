@@ -9,6 +9,7 @@
 
 #include "firmware/core/autopilot/autopilot.hpp"
 #include "firmware/core/autopilot/nav_sample.hpp"
+#include "firmware/node/mission_window.hpp"
 #include "host_sim/mission/scenario.hpp"
 #include "host_sim/mission/truth_track.hpp"
 #include "host_sim/plant/ocean_current.hpp"
@@ -26,13 +27,23 @@ struct WorldSample {
   double surge_rel_mps = 0.0;       ///< u relative to the water
   TrackError track;                 ///< against the scenario's path
   bool nav_available = true;        ///< false: the navigation unit dropped this tick
-  core::NavSample nav;              ///< what the navigation unit reports (errors included)
+  /// What the navigation unit reports (errors included), north and east relative to
+  /// nav_origin, the grid point it moves with the vehicle (docs/protocol.md "Survey range").
+  core::NavSample nav;
+  node::GridOrigin nav_origin;
 };
+
+/// The navigation's grid origin: kept while the position is within kOriginFollowM of it in
+/// north and east, else the grid point nearest the position.
+inline constexpr double kOriginFollowM = 1500.0;
+[[nodiscard]] node::GridOrigin follow_origin(node::GridOrigin origin, double north_m,
+                                             double east_m);
 
 /// The navigation channels of the truth (exact), SI units.
 NavChannelValues nav_channels_from_truth(const PlantState& truth, const Vec3& current_ned);
-/// A core NavSample (float) of channel values at time_s.
-core::NavSample nav_sample_from_channels(const NavChannelValues& v, double time_s);
+/// A core NavSample (float) of channel values at time_s, north and east from origin.
+core::NavSample nav_sample_from_channels(const NavChannelValues& v, double time_s,
+                                         node::GridOrigin origin = {});
 
 class SimulatedWorld {
  public:
@@ -61,6 +72,7 @@ class SimulatedWorld {
   TruthTrack track_;
   double period_s_;
   int steps_per_tick_;
+  node::GridOrigin nav_origin_{};
 };
 
 }  // namespace auv::sim

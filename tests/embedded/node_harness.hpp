@@ -62,7 +62,7 @@ class NodeHarness {
   void send(const protocol::Encoded& e) { (void)bus_.a().send(e.frame); }
 
   void send_nav(const core::NavSample& n) {
-    node::encode_navigation(tx_, n,
+    node::encode_navigation(tx_, n, 0, 0,
                             [this](const protocol::CanFrame& f) { (void)bus_.a().send(f); });
   }
 

@@ -110,7 +110,10 @@ void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool complet
   CHECK(bits_per_tick >= kLoad * kBitrate * 0.1);
   CHECK(bits_per_tick <= kLoad * kBitrate * 0.1 + 135.0);  // at most one frame more
   const protocol::RxCounters& rx = fw.node().rx_counters();
-  CHECK(rx.unknown_id > 0 && rx.wrong_dlc > 0 && rx.bad_crc > 0 && rx.out_of_range > 0);
+  CHECK(rx.wrong_dlc > 0 && rx.bad_crc > 0 && rx.out_of_range > 0);
+  // Every id the node's filters pass is in the table (since NAV_ORIGIN took 0x117): the
+  // unknown ids of the garbage never reach the node.
+  LONGS_EQUAL(0, rx.unknown_id);
   CHECK(rx.unsealed > 0 && rx.bad_seal > 0 && rx.repeated_counter > 0);
   CHECK(g.to_simulator > 0);
   std::printf(

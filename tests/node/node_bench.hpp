@@ -113,8 +113,12 @@ class NodeBench {
   }
 
   void send_nav(const core::NavSample& n) {
-    encode_navigation(tx, n, [this](const p::CanFrame& f) { send_frame(f); });
+    encode_navigation(tx, n, origin_north_km, origin_east_km,
+                      [this](const p::CanFrame& f) { send_frame(f); });
   }
+  /// The grid point the navigation sent is relative to (NAV_ORIGIN).
+  std::int32_t origin_north_km = 0;
+  std::int32_t origin_east_km = 0;
 
   /// One tick at node time tick_index * 100 ms, as a SYNC would start it.
   TickOutput tick(hal::Micros cycle_us = 0) {

@@ -334,27 +334,27 @@ TEST(MissionLink, AnUploadInRunIsStoredAndFlownOnlyAfterACmdPath) {
     bench.send_nav(slow);
     (void)bench.tick();
   }
-  const auto spiral = bench.node.autopilot().guidance().path().size();
+  const auto spiral = bench.node.flown_segments();
   check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
   CHECK(bench.node.mission_link().has_mission());
   bench.send_nav(slow);
   (void)bench.tick();
   // Stored, not flown: the autopilot follows the spiral it had.
   LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
-  LONGS_EQUAL(spiral, bench.node.autopilot().guidance().path().size());
+  LONGS_EQUAL(spiral, bench.node.flown_segments());
   const float speed_weights = bench.node.autopilot().speed().network().weight_norm();
   CHECK(speed_weights > 0.0f);
 
   const pr::CmdAck ack = bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce));
   CHECK(ack.result == pr::AckResult::Accepted);
   LONGS_EQUAL(path_id::kUploaded, bench.node.path());
-  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+  LONGS_EQUAL(5, bench.node.flown_segments());
   // The laws went on: no reset of what they learnt, and still in RUN.
   DOUBLES_EQUAL(speed_weights, bench.node.autopilot().speed().network().weight_norm(), 0.0);
   CHECK(bench.node.mode() == pr::NodeMode::Run);
   bench.send_nav(slow);
   const TickOutput out = bench.tick();
-  LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
+  LONGS_EQUAL(0, bench.node.telemetry().segment_index);
   CHECK(out.has_act);
   CHECK(bench.node.autopilot().speed().network().weight_norm() >= speed_weights);  // not reset
 
@@ -378,7 +378,7 @@ TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
     bench.send_nav(at(100.0 + k, 0.0));
     (void)bench.tick();
   }
-  LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
+  LONGS_EQUAL(0, bench.node.telemetry().segment_index);
   // A second mission, uploaded in flight, to take the place of the first at the leg's end:
   // two legs, the first one eastward from the origin (across the lawnmower's first leg).
   const m::WireMission east = mission_of(43, {line(0, 0, 0, 150, 10), line(0, 150, 150, 150, 10)});
@@ -389,20 +389,20 @@ TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
     bench.send_nav(at(120.0 + k, 0.0));
     (void)bench.tick();
     // Still on the first mission's first leg (on the second's, the progress would be 0).
-    CHECK(bench.node.autopilot().guidance().last_output().progress_m > 100.0f);
-    LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+    CHECK(bench.node.telemetry().progress_m > 100.0f);
+    LONGS_EQUAL(5, bench.node.flown_segments());
   }
   // Past the leg's end: the guidance moves to the arc on this tick; the next tick flies the
   // new mission from its first leg, near its start again.
   bench.send_nav(at(151.0, 1.0));
   (void)bench.tick();
-  LONGS_EQUAL(1, bench.node.autopilot().guidance().last_output().segment_index);
-  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+  LONGS_EQUAL(1, bench.node.telemetry().segment_index);
+  LONGS_EQUAL(5, bench.node.flown_segments());
   bench.send_nav(at(0.0, 10.0));
   (void)bench.tick();
-  LONGS_EQUAL(2, bench.node.autopilot().guidance().path().size());
-  LONGS_EQUAL(0, bench.node.autopilot().guidance().last_output().segment_index);
-  DOUBLES_EQUAL(10.0, bench.node.autopilot().guidance().last_output().progress_m, 0.5);
+  LONGS_EQUAL(2, bench.node.flown_segments());
+  LONGS_EQUAL(0, bench.node.telemetry().segment_index);
+  DOUBLES_EQUAL(10.0, bench.node.telemetry().progress_m, 0.5);
   CHECK(bench.node.mode() == pr::NodeMode::Run);
 }
 
@@ -446,7 +446,7 @@ TEST(MissionLink, AfterASwitchTheMonitorsWatchTheNewPathFromItsStart) {
   CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::SegmentEnd)).result ==
         pr::AckResult::Accepted);
   fly(200, 0.0);  // past 250 m: switched
-  LONGS_EQUAL(1, bench.node.autopilot().guidance().path().size());
+  LONGS_EQUAL(1, bench.node.flown_segments());
   fly(700, 0.0);  // 70 s on the new path
   CHECK(bench.node.mode() == pr::NodeMode::Run);
   CHECK(bench.node.abort_reason() == AbortReason::None);
@@ -481,8 +481,8 @@ TEST(MissionLink, AnUploadCancelsAPendingSwitchToTheUploadSlot) {
     (void)bench.tick();
   }
   // No switch: still the first mission (five segments), on its arc.
-  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
-  LONGS_EQUAL(1, bench.node.autopilot().guidance().last_output().segment_index);
+  LONGS_EQUAL(5, bench.node.flown_segments());
+  LONGS_EQUAL(1, bench.node.telemetry().segment_index);
 }
 
 TEST(MissionLink, AnAtOnceSwitchOrASegmentEndOneToTheFlownPathCancelsAPendingSwitch) {
@@ -500,8 +500,8 @@ TEST(MissionLink, AnAtOnceSwitchOrASegmentEndOneToTheFlownPathCancelsAPendingSwi
     }
     // Still the lawnmower, on its arc: the pending switch to the spiral is gone.
     LONGS_EQUAL(path_id::kUploaded, bench.node.path());
-    LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
-    LONGS_EQUAL(1, bench.node.autopilot().guidance().last_output().segment_index);
+    LONGS_EQUAL(5, bench.node.flown_segments());
+    LONGS_EQUAL(1, bench.node.telemetry().segment_index);
     CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Idle}).result == pr::AckResult::Accepted);
     CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Run}).result == pr::AckResult::Accepted);
   }
@@ -516,11 +516,11 @@ TEST(MissionLink, BackInIdleTheMissionStoredInFlightIsPath255) {
   m::WireMission three = lawnmower(44);
   three.count = 3;  // a shorter one, stored in flight, not flown
   check_result(m::MissionResult::kOk, op.upload(bytes_of(three)));
-  LONGS_EQUAL(5, bench.node.autopilot().guidance().path().size());
+  LONGS_EQUAL(5, bench.node.flown_segments());
   CHECK(bench.command(pr::CmdMode{pr::ModeRequest::Idle}).result == pr::AckResult::Accepted);
   // IDLE: path 255 is what the store holds, as a CMD_PATH 255 would select it.
   LONGS_EQUAL(path_id::kUploaded, bench.node.path());
-  LONGS_EQUAL(3, bench.node.autopilot().guidance().path().size());
+  LONGS_EQUAL(3, bench.node.flown_segments());
 }
 
 TEST(MissionLink, StrangersOnTheNodesOwnAnswerIdChangeNothing) {

@@ -1,9 +1,11 @@
 // Parameter bounds and the configuration they make; the path store and built-in ids.
 #include <cstdint>
+#include <vector>
 
 #include "firmware/core/guidance/paper_mission.hpp"
 #include "firmware/node/node_parameters.hpp"
 #include "firmware/node/path_store.hpp"
+#include "firmware/protocol/mission_wire.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -97,8 +99,9 @@ TEST_GROUP(PathStore) {
 };
 
 TEST(PathStore, ThePaperSpiralIsBuiltIn) {
-  const auto spiral = store.find(path_id::kPaperSpiral);
-  LONGS_EQUAL(1, spiral.size());
+  const PathSource spiral = store.find(path_id::kPaperSpiral);
+  LONGS_EQUAL(1, spiral.local.size());
+  CHECK_TRUE(spiral.mission.empty());
   const g::SegmentResult made = g::make_paper_spiral();
   LONGS_EQUAL(path_id::kPaperSpiral, builtin_path_id({&made.segment, 1}));
   CHECK_TRUE(store.find(path_id::kNone).empty());
@@ -113,17 +116,55 @@ TEST(PathStore, OtherPathsAreNotBuiltIn) {
   LONGS_EQUAL(path_id::kNone, builtin_path_id({&line.segment, 1}));
 }
 
-TEST(PathStore, TheUploadSlotTakesValidPathsWithinCapacity) {
-  const g::SegmentResult line = g::make_line({0, 0, 5}, {50, 0, 5});
-  CHECK_TRUE(store.store_upload({&line.segment, 1}));
-  LONGS_EQUAL(1, store.find(path_id::kUploaded).size());
-  g::PathSegment bad = line.segment;
-  bad.line.end = bad.line.start;  // zero length
-  CHECK_FALSE(store.store_upload({&bad, 1}));
+namespace {
+
+/// A mission of one line north from (north_m, 0), as an upload's bytes.
+std::vector<std::uint8_t> one_line(double north_m, double length_m) {
+  protocol::mission::WireMission m;
+  m.speed_mmps = 1500;
+  m.max_depth_cm = 5000;
+  m.count = 1;
+  auto& s = m.segments[0];
+  s.north0_cm = static_cast<std::int32_t>(north_m * 100.0);
+  s.north1_cm = static_cast<std::int32_t>((north_m + length_m) * 100.0);
+  s.down0_cm = s.down1_cm = 500;
+  std::vector<std::uint8_t> bytes(protocol::mission::kMaxMissionBytes);
+  bytes.resize(protocol::mission::encode(m, bytes));
+  return bytes;
+}
+
+bool store_bytes(PathStore& store, const std::vector<std::uint8_t>& bytes) {
+  protocol::mission::MissionView view;
+  CHECK(protocol::mission::MissionView::parse(bytes, view).result ==
+        protocol::mission::MissionResult::kOk);
+  return store.store_upload(view);
+}
+
+}  // namespace
+
+TEST(PathStore, TheUploadSlotTakesMissionsThatConvertAndNotOthers) {
+  CHECK_TRUE(store_bytes(store, one_line(900000.0, 50.0)));  // 900 km out: carried
+  const PathSource stored = store.find(path_id::kUploaded);
+  LONGS_EQUAL(1, stored.mission.size());
+  LONGS_EQUAL(90000000, stored.mission[0].north0_cm);
+  DOUBLES_EQUAL(1.5, store.upload_speed_mps(), 0.0);
+  CHECK_FALSE(store_bytes(store, one_line(0.0, 0.0)));  // no length
   CHECK_TRUE(store.find(path_id::kUploaded).empty());
-  g::PathSegment many[g::kMaxPathSegments + 1];
-  for (auto& s : many) {
-    s = line.segment;
-  }
-  CHECK_FALSE(store.store_upload(many));
+  DOUBLES_EQUAL(0.0, store.upload_speed_mps(), 0.0);
+}
+
+TEST(PathStore, AMissionUploadedInFlightNeverOverwritesTheOneFlown) {
+  CHECK_TRUE(store_bytes(store, one_line(0.0, 50.0)));
+  const PathSource flown = store.find(path_id::kUploaded);
+  store.pin_upload(true);
+  CHECK_TRUE(store_bytes(store, one_line(100.0, 50.0)));
+  CHECK_TRUE(store_bytes(store, one_line(200.0, 50.0)));  // the unpinned slot again
+  LONGS_EQUAL(0, flown.mission[0].north0_cm);
+  LONGS_EQUAL(20000, store.find(path_id::kUploaded).mission[0].north0_cm);
+  store.pin_upload(true);  // the switch to it: the first slot is free again
+  const PathSource switched = store.find(path_id::kUploaded);
+  CHECK_TRUE(store_bytes(store, one_line(300.0, 50.0)));
+  LONGS_EQUAL(30000, store.find(path_id::kUploaded).mission[0].north0_cm);
+  LONGS_EQUAL(20000, switched.mission[0].north0_cm);
+  CHECK_TRUE(flown.mission.data() != switched.mission.data());
 }

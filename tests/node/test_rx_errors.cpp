@@ -30,7 +30,9 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   wrong_dlc.dlc = 7;
   p::CanFrame bad_crc = f;
   bad_crc.data[3] ^= 0x40;
-  p::CanFrame unknown{0x117, 3, {}};  // inside the node's filter, not in the table
+  // Not in the table. Every id the node's filters pass is in it (NAV_ORIGIN took 0x117), so
+  // this one is handed to the node directly, as a bus without filters would.
+  p::CanFrame unknown{0x118, 3, {}};
   unknown.data[1] = 0;
   unknown.data[0] = p::e2e::compute_crc(unknown);
   p::CanFrame out_of_range = p::encode(p::NavAttitude{0.0f, 0.0f, 0.0f, true}, 4).frame;
@@ -43,9 +45,10 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   // A stranger's seal: correct CRC, the next counter, a digest of nothing the node holds.
   p::CanFrame seal =
       p::encode(p::NavSeal{0x7F, 0x12345678u}, b.tx.next_counter(p::ids::kNavSeal)).frame;
-  for (const p::CanFrame& bad : {wrong_dlc, bad_crc, unknown, out_of_range, repeat, seal}) {
+  for (const p::CanFrame& bad : {wrong_dlc, bad_crc, out_of_range, repeat, seal}) {
     b.send_frame(bad);
   }
+  CHECK_TRUE(b.node.handle(unknown).kind == FrameKind::kRejected);
   const TickOutput out = b.tick();
   const p::RxCounters& c = b.node.rx_counters();
   LONGS_EQUAL(1, c.wrong_dlc);
@@ -111,7 +114,7 @@ TEST(RxErrors, ALostGroupOrSealCostsOneTickAndTheStreamRecovers) {
   // Next tick every part arrives again and the node steps (the rpm ramps on).
   const TickOutput next = b.tick_with_nav();
   CHECK(next.act.port_rpm > held.act.port_rpm);
-  LONGS_EQUAL(6, b.node.rx_counters().unsealed);  // the frames whose seal was lost
+  LONGS_EQUAL(7, b.node.rx_counters().unsealed);  // the frames whose seal was lost
   LONGS_EQUAL(0, b.node.rx_counters().skipped_counter);
 }
 

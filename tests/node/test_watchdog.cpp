@@ -107,13 +107,13 @@ TEST(Failsafe, APositionBeyondTheWiresRangeIsLostNavigationNotTheRangesEdge) {
   // safe at once instead of flying a position that is not the vehicle's.
   core::NavSample n = start_pose_nav();
   n.north_m = p::kNavPositionLimit_m - 1.0f;
-  CHECK_TRUE(nav_messages(n).position.valid);
+  CHECK_TRUE(nav_messages(n, 0, 0).position.valid);
   n.north_m = p::kNavPositionLimit_m + 1.0f;
-  CHECK_FALSE(nav_messages(n).position.valid);
-  CHECK_TRUE(nav_messages(n).depth.valid);
+  CHECK_FALSE(nav_messages(n, 0, 0).position.valid);
+  CHECK_TRUE(nav_messages(n, 0, 0).depth.valid);
   n.north_m = 0.0f;
   n.east_m = -p::kNavPositionLimit_m - 1.0f;
-  CHECK_FALSE(nav_messages(n).position.valid);
+  CHECK_FALSE(nav_messages(n, 0, 0).position.valid);
   b.send_nav(n);
   const TickOutput out = b.tick();
   CHECK_TRUE(out.status.mode == NodeMode::Failsafe);

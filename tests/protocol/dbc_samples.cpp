@@ -77,6 +77,7 @@ int main() {
   print(NavBodyVelocity{1.8f, -0.02f, 0.0f, true}, 9);
   print(NavBodyRates{0.0123f, -0.0001f, 0.5f, false}, 10);
   print(NavGroundVelocity{0.25f, -1.5f, 0.001f, true}, 11);
+  print(NavOrigin{105.0f, -3.0f, true}, 12);
   print_seal(ids::kNavSeal, 12);
   print(NodeStatus{NodeMode::Run, 0x05, 1234, 56789, 3}, 12);
   print(NodeRxErrors{1, 2, 65535}, 13);
@@ -87,7 +88,7 @@ int main() {
   print(TlmTracking{1.234f, -0.456f, 0.0123f}, 14);
   print(TlmAdaptive{1.5f, 0.25f, 1.2345f}, 15);
   print(TlmSteering{-0.1234567f, 0.0352f}, 0);
-  print(TlmGuidance{123.456f, 20.5f, true}, 1);
+  print(TlmGuidance{1234567.8f, 20.5f, true}, 1);
   print(TlmHeading{-1.5708f, 0.25f, 3.1416f}, 2);
   print(TlmControl{525.4f, -0.0587f, 1.8f, true, true, false, true}, 3);
   print_seal(ids::kNodeSeal, 4);

@@ -45,9 +45,9 @@ inline std::uint8_t crc8(std::initializer_list<std::uint8_t> bytes, std::uint8_t
 }
 
 /// E2E CRC of a frame as the protocol defines it, from first principles: data id 0x5000 +
-/// id (protocol version 5), low byte then high byte, then bytes 1..dlc-1; init 0, no xor.
+/// id (protocol version 6), low byte then high byte, then bytes 1..dlc-1; init 0, no xor.
 inline std::uint8_t e2e_crc(const auv::protocol::CanFrame& frame) {
-  const unsigned data_id = 0x5000u + frame.id;
+  const unsigned data_id = 0x6000u + frame.id;
   unsigned crc = 0;
   auto feed = [&crc](unsigned byte) {
     for (int bit = 7; bit >= 0; --bit) {
@@ -89,14 +89,14 @@ inline std::uint32_t crc32p4(const std::uint8_t* bytes, unsigned count) {
 }
 
 /// A seal's digest as docs/protocol.md defines it: CRC-32P4 of the seal's data id (version
-/// 5, low byte first) and bytes 1..3, then of each member (in the order given: ascending
+/// 6, low byte first) and bytes 1..3, then of each member (in the order given: ascending
 /// id) its data id and bytes 0..DLC-1.
 inline std::uint32_t seal_digest(const auv::protocol::CanFrame& seal,
                                  std::initializer_list<auv::protocol::CanFrame> members) {
   std::uint8_t bytes[256];
   unsigned n = 0;
   const auto put = [&](const auv::protocol::CanFrame& f, unsigned from, unsigned to) {
-    const unsigned data_id = 0x5000u + f.id;
+    const unsigned data_id = 0x6000u + f.id;
     bytes[n++] = static_cast<std::uint8_t>(data_id & 0xFFu);
     bytes[n++] = static_cast<std::uint8_t>(data_id >> 8);
     for (unsigned i = from; i < to; ++i) {

@@ -58,9 +58,10 @@ TEST_GROUP(SealDigest){};
 
 TEST(SealDigest, GroupsAreTheTablesAndInIdOrder) {
   const std::size_t nav_seal = message_index(ids::kNavSeal);
-  LONGS_EQUAL(7, seal::member_count(nav_seal));  // SYNC and the six NAV parts
+  LONGS_EQUAL(8, seal::member_count(nav_seal));  // SYNC and the seven NAV parts
   LONGS_EQUAL(message_index(ids::kSync), seal::member_index(nav_seal, 0));
   LONGS_EQUAL(message_index(ids::kNavGroundVelocity), seal::member_index(nav_seal, 6));
+  LONGS_EQUAL(message_index(ids::kNavOrigin), seal::member_index(nav_seal, 7));
   LONGS_EQUAL(3, seal::member_count(message_index(ids::kCmdSeal)));
   // ACT, NODE_STATUS, the three NODE_RX_*, NODE_ABORT, NODE_HEALTH, the six TLM and CMD_ACK.
   LONGS_EQUAL(14, seal::member_count(message_index(ids::kNodeSeal)));

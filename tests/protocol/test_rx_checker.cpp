@@ -431,10 +431,10 @@ TEST(RxChecker, RejectsOutOfRangeRawValuesAndCountsThem) {
                 give(well_formed(ids::kCmdParam, 7, std::uint64_t{0x7FC00000} << 24, 0)));
   EXPECT_STATUS(RxStatus::kOutOfRange,
                 give(well_formed(ids::kCmdParam, 7, std::uint64_t{0x7F800000} << 24, 1)));
-  // A seal naming no member, or a member its group does not have (NAV_SEAL has 7).
+  // A seal naming no member, or a member its group does not have (NAV_SEAL has 8).
   EXPECT_STATUS(RxStatus::kOutOfRange, give(well_formed(ids::kNavSeal, 8, 0, 0)));
   EXPECT_STATUS(RxStatus::kOutOfRange,
-                give(well_formed(ids::kNavSeal, 8, std::uint64_t{0x80} << 16, 0)));
+                give(well_formed(ids::kNavSeal, 8, std::uint64_t{0x100} << 16, 0)));
   LONGS_EQUAL(9, checker.counters().out_of_range);
   LONGS_EQUAL(0, checker.counters().accepted);
 }

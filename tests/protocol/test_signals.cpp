@@ -71,6 +71,16 @@ TEST(Signals, NavPositionMillimetresOverPlusMinus8388m) {
   check(&NavPosition::east_m, -8388.606f, east, -8388606, 5e-4);
 }
 
+TEST(Signals, NavOriginWholeKilometresOverPlusMinus32767km) {
+  constexpr Field north{16, 16, true};
+  constexpr Field east{32, 16, true};
+  check(&NavOrigin::valid, true, kValid, 1);
+  check(&NavOrigin::north_km, -32767.0f, north, -32767);
+  check(&NavOrigin::north_km, 1000.0f, north, 1000);
+  check(&NavOrigin::east_km, 32767.0f, east, 32767);
+  check(&NavOrigin::east_km, -1.0f, east, -1);
+}
+
 TEST(Signals, NavDepthMillimetresWithTenMetreOffset) {
   constexpr Field depth{16, 24, false};
   check(&NavDepth::valid, true, kValid, 1);
@@ -265,10 +275,14 @@ TEST(Signals, TlmSteeringBHatAndWeightNorm) {
 
 TEST(Signals, TlmGuidanceProgressCompleteAndDesiredDepth) {
   check(&TlmGuidance::complete, true, kValid, 1);
-  constexpr Field progress{16, 24, true};
-  check(&TlmGuidance::progress_m, -8388.607f, progress, -8388607, 5e-4);
-  check(&TlmGuidance::progress_m, 8388.607f, progress, 8388607, 5e-4);
-  check(&TlmGuidance::progress_m, -8388.606f, progress, -8388606, 5e-4);
+  // u27 at 1 cm from -1 km: raw = (s + 1000 m) / 1 cm, up to 1,341 km (the survey range's
+  // 1,000 km and more), and the approach to the path's start before 0.
+  constexpr Field progress{13, 27, false};
+  check(&TlmGuidance::progress_m, -1000.0f, progress, 0, 5e-3);
+  check(&TlmGuidance::progress_m, -15.3f, progress, 98470, 5e-3);
+  check(&TlmGuidance::progress_m, 123.45f, progress, 112345, 5e-3);
+  check(&TlmGuidance::progress_m, 1000000.0f, progress, 100100000, 5e-3);
+  check(&TlmGuidance::progress_m, 1341177.0f, progress, 134217700, 5e-3);
   // Like NAV_DEPTH: raw = (z + 10 m) / 1 mm.
   constexpr Field depth{40, 24, false};
   check(&TlmGuidance::depth_desired_m, -10.0f, depth, 0, 5e-4);

@@ -24,7 +24,7 @@ void LoopbackStimulus::send_navigation() {
   n.depth_m = pose.position.down_m;
   n.yaw_rad = pose.heading_rad;
   n.valid = true;
-  node::encode_navigation(sequencer_, n, [this](const p::CanFrame& f) { send(f); });
+  node::encode_navigation(sequencer_, n, 0, 0, [this](const p::CanFrame& f) { send(f); });
 }
 
 void LoopbackStimulus::send_sync(std::uint32_t tick) {
