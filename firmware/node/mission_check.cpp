@@ -42,6 +42,17 @@ bool positions_carried(const WireSegment& s, float bound_m) {
          within(std::int64_t{s.centre_east_cm} + r, bound_m);
 }
 
+struct Anchor {
+  std::int64_t north_cm = 0;
+  std::int64_t east_cm = 0;
+};
+
+/// A point of the segment: a line's start, an arc's centre.
+Anchor anchor_of(const WireSegment& s) {
+  return s.kind == SegmentKind::kLine ? Anchor{s.north0_cm, s.east0_cm}
+                                      : Anchor{s.centre_north_cm, s.centre_east_cm};
+}
+
 float distance_m(const g::NedPoint& a, const g::NedPoint& b) {
   const float dn = static_cast<float>(a.north_m - b.north_m);
   const float de = static_cast<float>(a.east_m - b.east_m);
@@ -122,9 +133,7 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
   const float deepest_m =
       mission_deepest_m < limits.max_depth_m ? mission_deepest_m : limits.max_depth_m;
 
-  g::NedPoint last_end{};
-  g::PathSegment previous{};
-  std::size_t corners = 0;  // the arcs the guidance will add (parameter 7)
+  float total_m = 0.0f;
   for (std::size_t i = 0; i < mission.count(); ++i) {
     const auto index = static_cast<std::uint8_t>(i);
     const WireSegment s = mission.segment(i);
@@ -132,23 +141,37 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
     if (!positions_carried(s, limits.max_position_m)) {
       return {MissionResult::kPositionOutOfRange, index};
     }
+    // This segment and its neighbours seen from a point of it (float's centimetres hold a
+    // few hundred km around it, not 1,000 km around the mission's origin).
+    const Anchor anchor = anchor_of(s);
     g::PathSegment segment;
-    if (const MissionResult r = to_segment(s, segment); r != MissionResult::kOk) {
+    if (const MissionResult r = to_segment(s, anchor.north_cm, anchor.east_cm, segment);
+        r != MissionResult::kOk) {
       return {r, index};
     }
+    g::PathSegment previous{};
+    const bool has_previous =
+        i > 0 && to_segment(mission.segment(i - 1), anchor.north_cm, anchor.east_cm, previous) ==
+                     MissionResult::kOk;  // checked on its own turn
     const g::NedPoint start = g::segment_start(segment);
     const g::NedPoint end = g::segment_end(segment);
-    if (i > 0 && !(distance_m(last_end, start) <= limits.join_tolerance_m)) {
+    if (has_previous && !(distance_m(g::segment_end(previous), start) <= limits.join_tolerance_m)) {
       return {MissionResult::kGap, index};
     }
-    last_end = end;
     const float length_m = static_cast<float>(g::segment_length_m(segment));
+    total_m += length_m;
+    if (!(total_m <= limits.max_length_m)) {
+      return {MissionResult::kPositionOutOfRange, index};
+    }
     const float climb_m = std::fabs(static_cast<float>(end.down_m - start.down_m));
     if (!(climb_m <= limits.max_slope * length_m)) {
       return {MissionResult::kTooSteep, index};
     }
     if (segment.kind == g::SegmentKind::kArc) {
       const float radius_m = static_cast<float>(segment.arc.radius_m);
+      if (!(radius_m <= limits.max_radius_m)) {
+        return {MissionResult::kPositionOutOfRange, index};
+      }
       if (!(radius_m >= limits.min_radius_m) ||
           !(speed_mps <= limits.max_turn_rate_rps * radius_m)) {
         return {MissionResult::kTooTight, index};
@@ -162,28 +185,21 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
     if (limits.corner_radius_m > 0.0f) {
       g::PathSegment next{};
       const bool has_next =
-          i + 1 < mission.count() && to_segment(mission.segment(i + 1), next) == MissionResult::kOk;
-      if (!g::leg_holds_corners(i > 0 ? &previous : nullptr, segment, has_next ? &next : nullptr,
-                                limits.corner_radius_m)) {
+          i + 1 < mission.count() && to_segment(mission.segment(i + 1), anchor.north_cm,
+                                                anchor.east_cm, next) == MissionResult::kOk;
+      if (!g::leg_holds_corners(has_previous ? &previous : nullptr, segment,
+                                has_next ? &next : nullptr, limits.corner_radius_m)) {
         return {MissionResult::kCornerTooTight, index};
       }
-      // Joined (checked above), so corner_between's precondition holds.
-      if (i > 0 && g::corner_between(previous, segment, limits.corner_radius_m).rounded) {
-        ++corners;
-      }
     }
-    previous = segment;
     // Depth is linear along every segment: its ends bound it.
     if (!depth_ok(static_cast<float>(start.down_m), deepest_m, limits) ||
         !depth_ok(static_cast<float>(end.down_m), deepest_m, limits)) {
       return {MissionResult::kDepthOutOfRange, index};
     }
   }
-  // With its corners rounded the path must still fit the guidance's: refused here, not
-  // accepted and then refused by CMD_PATH.
-  if (mission.count() + corners > core::guidance::kMaxPathSegments) {
-    return {MissionResult::kTooManySegments, kNoIndex};
-  }
+  // Corners rounded add arcs, but the guidance never holds the whole mission: the window
+  // gives it 32 pieces at a time (mission_window.hpp), so no count of them is refused.
   return {MissionResult::kOk, kNoIndex};
 }
 

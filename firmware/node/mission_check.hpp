@@ -10,12 +10,13 @@
 // - slopes: |dz/ds| <= tan 20 deg, the diving law's pitch command limit;
 // - depths: 0.3 m (a hull below the surface) to the shallower of the mission's own limit
 //   and the vehicle's 100 m;
-// - positions: within +-8 km of the mission's origin: NAV_POSITION carries +-8,388 m
-//   (protocol/messages.hpp), and the 388 m left keep the vehicle's excursions off the path
-//   (the cross-track monitor trips at 25 m) inside what the node can be told; both cores
-//   carry more (the fixed core's Q15.16 +-32,768 m). Every coordinate of a segment, and an
-//   arc's extent;
-// - joins: each segment starts within 0.5 m (3-D) of where the one before ends;
+// - positions: within +-1,000 km of the mission's origin, every coordinate of a segment
+//   and an arc's extent: the cores see the mission through a window near the vehicle, in
+//   coordinates from NAV_ORIGIN's grid point (mission_window.hpp, docs/protocol.md "Survey
+//   range"); arcs of at most 5 km radius, so that a window's arc lies within its reach;
+//   and at most 1,341 km in all, what TLM_GUIDANCE's progress counts;
+// - joins: each segment starts within 0.5 m (3-D) of where the one before ends (both seen
+//   from a point of the segment, so that float keeps its centimetres 1,000 km out);
 // - corners, when the node rounds them: each leg longer than its corners' tangents.
 #pragma once
 
@@ -39,14 +40,13 @@ struct MissionLimits {
   float min_depth_m = 0.3f;
   float max_depth_m = 100.0f;
   float join_tolerance_m = 0.5f;
-  float max_position_m = 8000.0f;
+  float max_position_m = 1'000'000.0f;
+  float max_radius_m = 5000.0f;
+  float max_length_m = 1'341'000.0f;
   /// The node's corner radius (parameter 7), 0 = corners not rounded: each leg must hold
   /// the tangents of the corners at its ends (core/guidance/corner_rounding.hpp).
   float corner_radius_m = 0.0f;
 };
-
-static_assert(MissionLimits{}.max_position_m < protocol::kNavPositionLimit_m,
-              "a mission must stay inside what NAV_POSITION carries");
 
 /// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or
 /// kBadKind.

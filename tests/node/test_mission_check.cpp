@@ -148,24 +148,36 @@ TEST(MissionCheck, DepthsOutsideTheLimitsAreRefused) {
                 0);
 }
 
-TEST(MissionCheck, PositionsBeyondWhatNavigationCarriesAreRefused) {
-  // NAV_POSITION carries +-8,388.607 m; the check keeps paths within 8 km (388 m for the
-  // vehicle's excursions), north and east, each end of a line.
-  CHECK(check_mission(mission_of({line(7900, 0, 10, 8000, 0, 10)}), MissionLimits{}).result ==
+TEST(MissionCheck, PositionsBeyondTheSurveyRangeAreRefused) {
+  // +-1,000 km of the mission's origin, north and east, each end of a line: the window and
+  // NAV_ORIGIN carry it (mission_window.hpp), the wire's s32 cm far more.
+  CHECK(check_mission(mission_of({line(999900, 0, 10, 1000000, 0, 10)}), MissionLimits{}).result ==
         MissionResult::kOk);
-  CHECK(check_mission(mission_of({line(0, -7900, 10, 0, -8000, 10)}), MissionLimits{}).result ==
-        MissionResult::kOk);
-  check_refused(mission_of({line(7950, 0, 10, 8000.01, 0, 10)}), MissionResult::kPositionOutOfRange,
-                0);
-  check_refused(mission_of({line(0, -8000.01, 10, 0, -7950, 10)}),
+  CHECK(
+      check_mission(mission_of({line(0, -999900, 10, 0, -1000000, 10)}), MissionLimits{}).result ==
+      MissionResult::kOk);
+  check_refused(mission_of({line(999950, 0, 10, 1000000.01, 0, 10)}),
                 MissionResult::kPositionOutOfRange, 0);
-  // Within the fixed core's +-32 km but beyond the wire's range: refused (it was accepted
-  // when the check held paths to what the cores carry, and flown on past its end).
-  check_refused(mission_of({line(8300, 0, 10, 8400, 0, 10)}), MissionResult::kPositionOutOfRange,
-                0);
+  check_refused(mission_of({line(0, -1000000.01, 10, 0, -999950, 10)}),
+                MissionResult::kPositionOutOfRange, 0);
   // An arc whose centre is inside but whose circle reaches beyond.
-  check_refused(mission_of({arc(0, 7990, 30, 0, 90, true, 10)}), MissionResult::kPositionOutOfRange,
-                0);
+  check_refused(mission_of({arc(0, 999990, 30, 0, 90, true, 10)}),
+                MissionResult::kPositionOutOfRange, 0);
+  // An arc of more than 5 km radius: its centre would lie beyond the window's reach.
+  CHECK(check_mission(mission_of({arc(0, 0, 5000, 0, 10, true, 10)}), MissionLimits{}).result ==
+        MissionResult::kOk);
+  check_refused(mission_of({arc(0, 0, 5000.01, 0, 10, true, 10)}),
+                MissionResult::kPositionOutOfRange, 0);
+}
+
+TEST(MissionCheck, AMissionLongerThanTelemetryCountsIsRefused) {
+  // TLM_GUIDANCE's progress reaches 1,341 km: 1,000 km out and 400 km back are refused.
+  WireMission m =
+      mission_of({line(-900000, 0, 10, 100000, 0, 10), line(100000, 0, 10, 100000, 100, 10),
+                  line(100000, 100, 10, -300000, 100, 10)});
+  check_refused(m, MissionResult::kPositionOutOfRange, 2);
+  m.count = 2;  // 1,000.1 km
+  CHECK(check_mission(m, MissionLimits{}).result == MissionResult::kOk);
 }
 
 TEST(MissionCheck, SpeedsBeyondTheVehicleAreRefused) {

@@ -234,22 +234,13 @@ TEST(MissionLink, BadUploadsAreRefusedWithTheirReasonAndTheStoredMissionStays) {
   ack = op.upload(std::vector<std::uint8_t>(truncated.begin(), truncated.end() - 1));
   check_result(m::MissionResult::kTruncated, ack);
 
-  // 33 legs of a staircase and, with corners of 10 m rounded (parameter 7), their 32 arcs:
-  // 65 segments, one more than the guidance holds (64). Without corners it fits.
-  m::WireMission many;
-  many.id = 5;
-  many.speed_mmps = 1800;
-  many.max_depth_cm = 5000;
-  double n = 0, e = 0;
-  for (int i = 0; i < 33; ++i) {
-    const double n1 = i % 2 == 0 ? n + 100 : n, e1 = i % 2 == 0 ? e : e + 100;
-    many.segments[many.count++] = line(n, e, n1, e1, 10);
-    n = n1, e = e1;
-  }
-  CHECK(bench.command(auv::protocol::CmdParam{7, 10.0f}).result ==
-        auv::protocol::AckResult::Accepted);
-  ack = op.upload(bytes_of(many));
-  check_result(m::MissionResult::kTooManySegments, ack);
+  // A segment 1,000.01 km north of the mission's origin: beyond what the check takes.
+  m::WireMission far = lawnmower(5);
+  far.segments[4].north1_cm = 100'000'001;
+  far.segments[4].north0_cm = 100'000'001 - 15'000;
+  ack = op.upload(bytes_of(far));
+  check_result(m::MissionResult::kPositionOutOfRange, ack);
+  LONGS_EQUAL(4, ack.index);
   LONGS_EQUAL(first.crc, ack.crc);
 
   LONGS_EQUAL(1, bench.node.mission_link().counters().missions_stored);
@@ -260,13 +251,26 @@ TEST(MissionLink, BadUploadsAreRefusedWithTheirReasonAndTheStoredMissionStays) {
         m::MissionResult::kOk);
   LONGS_EQUAL(1, back.id);
 
-  // The same 33 legs without corners are 33 segments: stored, and flown by CMD_PATH 255.
-  CHECK(bench.command(auv::protocol::CmdParam{7, 0.0f}).result ==
+  // 33 legs of a staircase and, with corners of 10 m rounded (parameter 7), their 32 arcs:
+  // 65 segments, more than the guidance holds (64). It flies them through its window of the
+  // mission (mission_window.hpp): stored, and flown by CMD_PATH 255.
+  m::WireMission many;
+  many.id = 6;
+  many.speed_mmps = 1800;
+  many.max_depth_cm = 5000;
+  double n = 0, e = 0;
+  for (int i = 0; i < 33; ++i) {
+    const double n1 = i % 2 == 0 ? n + 100 : n, e1 = i % 2 == 0 ? e : e + 100;
+    many.segments[many.count++] = line(n, e, n1, e1, 10);
+    n = n1, e = e1;
+  }
+  CHECK(bench.command(auv::protocol::CmdParam{7, 10.0f}).result ==
         auv::protocol::AckResult::Accepted);
   check_result(m::MissionResult::kOk, op.upload(bytes_of(many)));
   auv::protocol::CmdPath path;
   path.path_id = path_id::kUploaded;
   CHECK(bench.command(path).result == auv::protocol::AckResult::Accepted);
+  LONGS_EQUAL(33, bench.node.flown_segments());
 }
 
 TEST(MissionLink, ANewTransferDropsTheOneInProgress) {
