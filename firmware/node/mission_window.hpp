@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/core/autopilot/autopilot.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 
@@ -131,5 +132,43 @@ class MissionWindow {
   bool at_end_ = false;
   std::int64_t offset_mm_ = 0;
 };
+
+/// The origin moved: the window and the autopilot's copy of its pieces with it. Autopilot:
+/// core::Autopilot, or core::FixedCoreAutopilot (the simulator's core in the node's place).
+template <class Autopilot>
+void move_origin(MissionWindow& window, Autopilot& autopilot, GridOrigin origin) {
+  if (window.empty() || origin == window.origin()) {
+    return;
+  }
+  std::int32_t north_m = 0;
+  std::int32_t east_m = 0;
+  // Beyond the reach around the new origin the window only moves on later: the core's copy
+  // moves all the same (the pieces it flies stay within its range).
+  (void)window.move_origin(origin, north_m, east_m);
+  autopilot.shift_origin(north_m, east_m);
+}
+
+/// After a step: the telemetry in the mission's terms (progress, completion, the mission's
+/// segment), then the window moved on where it can. false: the autopilot refused the next
+/// window (its rounding and the window's would disagree: a programming error); the old
+/// window flies on.
+template <class Autopilot>
+[[nodiscard]] bool follow_window(MissionWindow& window, Autopilot& autopilot,
+                                 core::AutopilotTelemetry& t) {
+  const std::size_t core_index = t.segment_index;
+  t.progress_m = static_cast<float>(window.progress_offset_mm()) * 0.001f + t.progress_m;
+  t.complete = t.complete && window.at_end();
+  t.segment_index = window.mission_segment(core_index);
+  if (!window.move_on(core_index)) {
+    return true;
+  }
+  float dropped_m = 0.0f;
+  if (autopilot.continue_path(window.pieces(), dropped_m) != core::AutopilotError::kOk) {
+    window.stay();
+    return false;
+  }
+  window.moved_on(dropped_m);
+  return true;
+}
 
 }  // namespace auv::node

@@ -274,38 +274,19 @@ void Node::follow_origin(const hal::NavReading& reading) {
     return;
   }
   origin_ = origin;
-  std::int32_t north_m = 0;
-  std::int32_t east_m = 0;
   if (!pending_window().empty()) {
-    (void)pending_window().move_origin(origin, north_m, east_m);
+    std::int32_t north_m = 0;
+    std::int32_t east_m = 0;
+    (void)pending_window().move_origin(origin, north_m, east_m);  // the core has not got it
   }
-  if (!flown_window().empty()) {
-    // Beyond the reach around the new origin the window only moves on later: the core's
-    // copy is moved all the same (the pieces it flies stay within its range).
-    (void)flown_window().move_origin(origin, north_m, east_m);
-    autopilot_.shift_origin(north_m, east_m);
-  }
+  move_origin(flown_window(), autopilot_, origin);
 }
 
 void Node::step_window(core::AutopilotTelemetry& t) {
-  MissionWindow& window = flown_window();
-  const std::size_t core_index = t.segment_index;
-  t.progress_m = static_cast<float>(window.progress_offset_mm()) * 0.001f + t.progress_m;
-  t.complete = t.complete && window.at_end();
-  t.segment_index = window.mission_segment(core_index);
-  if (window.move_on(core_index)) {
-    float dropped_m = 0.0f;
-    const bool continued =
-        autopilot_.continue_path(window.pieces(), dropped_m) == core::AutopilotError::kOk;
-    // Refused, the window's rounding and the core's would disagree on this piece (the same
-    // code on the same floats): a programming error; the old window flies on.
-    AUV_EXPECTS(continued);
-    if (continued) {
-      window.moved_on(dropped_m);
-    } else {
-      window.stay();
-    }
-  }
+  // Refused, the window's rounding and the core's would disagree on a piece (the same code
+  // on the same floats): a programming error; the old window flies on.
+  const bool followed = follow_window(flown_window(), autopilot_, t);
+  AUV_EXPECTS(followed);
 }
 
 void Node::fly_mission_speed() {

@@ -66,7 +66,7 @@ MissionResult run_core_mission(const Scenario& scenario, const MissionOptions& o
     tick.nav = loop.through_wire ? CanBridge::as_received(w.nav, w.nav_origin) : w.nav;
     tick.nav_origin = w.nav_origin;
     if (tick.nav_sent) {
-      const core::AutopilotOutput out = step(tick.nav);
+      const core::AutopilotOutput out = step(tick.nav, tick.nav_origin);
       last_output = loop.through_wire ? as_decoded(out) : out;
     }
     tick.autopilot = last_output;

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/node/mission_window.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario.hpp"
 #include "host_sim/plant/actuators.hpp"
@@ -27,8 +28,10 @@ struct CoreLoop {
   std::optional<ActuatorLimits> actuators;
 };
 
-/// One control period of the core: navigation in, command and telemetry out.
-using CoreStep = std::function<core::AutopilotOutput(const core::NavSample&)>;
+/// One control period of the core: navigation in (north and east from the grid origin),
+/// command and telemetry out (progress, completion and segment in the mission's terms).
+using CoreStep =
+    std::function<core::AutopilotOutput(const core::NavSample&, node::GridOrigin origin)>;
 
 /// An autopilot output as the simulator reads it back from the node's frames.
 core::AutopilotOutput as_decoded(const core::AutopilotOutput& out);

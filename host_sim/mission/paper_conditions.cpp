@@ -81,8 +81,18 @@ MissionResult run_paper_conditions_mission(const Scenario& scenario, const Missi
   loop.period_s = options.paper_period_s;
   loop.through_wire = false;
   loop.actuators = ideal_actuator_limits(options.paper_fin_limit_rad);
+  // Nothing quantised: the scenario's path itself, moved with the navigation's origin.
+  node::GridOrigin origin{};
   return run_core_mission(
-      scenario, options, loop, [&](const core::NavSample& nav) { return autopilot.step(nav); },
+      scenario, options, loop,
+      [&](const core::NavSample& nav, node::GridOrigin now) {
+        if (!(now == origin)) {
+          autopilot.shift_origin((now.north_km - origin.north_km) * 1000,
+                                 (now.east_km - origin.east_km) * 1000);
+          origin = now;
+        }
+        return autopilot.step(nav);
+      },
       on_tick);
 }
 
