@@ -23,7 +23,7 @@ struct MonitorParameter {
   float low, high;
 };
 
-/// Parameters 9-22 in id order. Positions within what NAV_POSITION carries (+-8 km); times
+/// Parameters 9-22 in id order. Positions within the survey range (+-1,000 km); times
 /// up to a day (mission time: a week), distances to what the vehicle could make of them.
 constexpr MonitorParameter kMonitorParameters[] = {
     {&MonitorLimits::arm_tracking_after_s, 0.0f, 86400.0f},
@@ -32,10 +32,10 @@ constexpr MonitorParameter kMonitorParameters[] = {
     {&MonitorLimits::progress_window_s, 0.0f, 86400.0f},
     {&MonitorLimits::progress_min_m, 0.0f, 10000.0f},
     {&MonitorLimits::max_depth_m, 0.0f, 1000.0f},
-    {&MonitorLimits::box_north_min_m, -8000.0f, 8000.0f},
-    {&MonitorLimits::box_north_max_m, -8000.0f, 8000.0f},
-    {&MonitorLimits::box_east_min_m, -8000.0f, 8000.0f},
-    {&MonitorLimits::box_east_max_m, -8000.0f, 8000.0f},
+    {&MonitorLimits::box_north_min_m, -1.0e6f, 1.0e6f},
+    {&MonitorLimits::box_north_max_m, -1.0e6f, 1.0e6f},
+    {&MonitorLimits::box_east_min_m, -1.0e6f, 1.0e6f},
+    {&MonitorLimits::box_east_max_m, -1.0e6f, 1.0e6f},
     {&MonitorLimits::max_roll_rad, 0.0f, 3.1416f},
     {&MonitorLimits::max_pitch_rad, 0.0f, 3.1416f},
     {&MonitorLimits::mission_time_s, 0.0f, 604800.0f},

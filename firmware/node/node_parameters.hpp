@@ -19,10 +19,10 @@
 // | 12 | monitor progress_window_s    | [0, 86400] [s], 0 off          | 60      |
 // | 13 | monitor progress_min_m       | [0, 10000] [m], 0 off          | 10      |
 // | 14 | monitor max_depth_m          | [0, 1000] [m], 0 off           | 120     |
-// | 15 | monitor box_north_min_m      | [-8000, 8000] [m]              | 0       |
-// | 16 | monitor box_north_max_m      | [-8000, 8000] [m]              | 0       |
-// | 17 | monitor box_east_min_m       | [-8000, 8000] [m]              | 0       |
-// | 18 | monitor box_east_max_m       | [-8000, 8000] [m]              | 0       |
+// | 15 | monitor box_north_min_m      | [-1e6, 1e6] [m], mission coords | 0       |
+// | 16 | monitor box_north_max_m      | [-1e6, 1e6] [m], mission coords | 0       |
+// | 17 | monitor box_east_min_m       | [-1e6, 1e6] [m], mission coords | 0       |
+// | 18 | monitor box_east_max_m       | [-1e6, 1e6] [m], mission coords | 0       |
 // | 19 | monitor max_roll_rad         | [0, 3.1416] [rad], 0 off       | 0.6981  |
 // | 20 | monitor max_pitch_rad        | [0, 3.1416] [rad], 0 off       | 0.6981  |
 // | 21 | monitor mission_time_s       | [0, 604800] [s], 0 off         | 0       |

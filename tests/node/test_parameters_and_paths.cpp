@@ -66,7 +66,9 @@ TEST(Parameters, TheMonitorsLimitsAreParametersCheckedOneByOne) {
   CHECK_TRUE(set_parameter(params, param::kMaxDepth, -1.0f) == p::ValueOutOfRange);
   CHECK_TRUE(set_parameter(params, param::kNavigationLostTime, std::nanf("")) ==
              p::ValueOutOfRange);
-  CHECK_TRUE(set_parameter(params, param::kBoxNorthMax, 8001.0f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kBoxNorthMax, 1000001.0f) == p::ValueOutOfRange);
+  CHECK_TRUE(set_parameter(params, param::kBoxNorthMax, 1000000.0f) == p::Accepted);
+  CHECK_TRUE(set_parameter(params, param::kBoxNorthMax, 0.0f) == p::Accepted);
   DOUBLES_EQUAL(120.0, params.monitors.max_depth_m, 0.0);
   // A box edge before the other: accepted, and the box stays off until min < max.
   CHECK_TRUE(set_parameter(params, param::kBoxNorthMin, 100.0f) == p::Accepted);
