@@ -40,9 +40,12 @@ std::int64_t between(std::int64_t a, std::int64_t b, std::int64_t q) {
   return a + (((b - a) * q + (std::int64_t{1} << (kFractionBits - 1))) >> kFractionBits);
 }
 
-/// sweep j / n [urad], rounded to the nearest.
-std::int64_t sweep_part(std::int64_t sweep, std::int64_t j, std::int64_t n) {
-  return (sweep * j + n / 2) / n;
+/// sweep j / n [urad] (j <= n <= 65535), rounded to the nearest; in 32 bits (a 64-bit
+/// division would link libgcc's __udivmoddi4 and its unwinding table into the images).
+std::int64_t sweep_part(std::uint32_t sweep, std::uint32_t j, std::uint32_t n) {
+  const std::uint32_t whole = sweep / n * j;               // <= sweep
+  const std::uint32_t rest = (sweep % n * j + n / 2) / n;  // (n - 1) j + n / 2 < 2^32
+  return std::int64_t{whole} + rest;
 }
 
 bool within(float v, float bound) {
@@ -199,9 +202,9 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
     return out;
   }
   // An arc by sweep, at exact bearings (urad).
-  const std::int64_t sweep = s.sweep_urad;
-  const std::int64_t from = sweep_part(sweep, j, n);
-  const std::int64_t to = sweep_part(sweep, j + 1, n);
+  const auto pieces = static_cast<std::uint32_t>(n);
+  const std::int64_t from = sweep_part(s.sweep_urad, static_cast<std::uint32_t>(j), pieces);
+  const std::int64_t to = sweep_part(s.sweep_urad, static_cast<std::uint32_t>(j + 1), pieces);
   const std::int64_t sign = s.kind == SegmentKind::kArcClockwise ? 1 : -1;
   out.arc.start_bearing_rad =
       static_cast<float>(std::int64_t{s.start_bearing_urad} + sign * from) * 1e-6f;
