@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "firmware/core/guidance/corner_rounding.hpp"
+#include "firmware/node/mission_window.hpp"
 
 namespace auv::node {
 
@@ -18,6 +19,10 @@ using protocol::mission::WireSegment;
 namespace {
 
 constexpr float kTwoPi = 6.28318530718f;
+/// A run of legs the window cannot start inside (see check_any): 12 legs and 2 km, so that
+/// a window holds two such runs and the pieces around them (32 pieces, 16 km of reach).
+constexpr std::size_t kMaxUncutLegs = 12;
+constexpr float kMaxUncutM = 2000.0f;
 
 /// cm less an origin, in metres (exact below 2^24 cm, 167 km from the origin).
 float metres(std::int32_t cm, std::int64_t origin_cm = 0) {
@@ -134,6 +139,8 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
       mission_deepest_m < limits.max_depth_m ? mission_deepest_m : limits.max_depth_m;
 
   float total_m = 0.0f;
+  std::size_t uncut_legs = 0;  // consecutive legs without a straight part, joined by corners
+  float uncut_m = 0.0f;
   for (std::size_t i = 0; i < mission.count(); ++i) {
     const auto index = static_cast<std::uint8_t>(i);
     const WireSegment s = mission.segment(i);
@@ -190,6 +197,27 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
       if (!g::leg_holds_corners(has_previous ? &previous : nullptr, segment,
                                 has_next ? &next : nullptr, limits.corner_radius_m)) {
         return {MissionResult::kCornerTooTight, index};
+      }
+      // A leg its corners leave no straight part of is not split (mission_window.hpp): no
+      // window may start inside it. A run of them must leave a window room for two places
+      // to start at (32 pieces, within reach): at most kMaxUncutLegs, kMaxUncutM long.
+      const g::Corner before =
+          has_previous ? g::corner_between(previous, segment, limits.corner_radius_m) : g::Corner{};
+      const g::Corner after =
+          has_next ? g::corner_between(segment, next, limits.corner_radius_m) : g::Corner{};
+      const bool uncut = segment.kind == g::SegmentKind::kLine &&
+                         !(length_m - static_cast<float>(before.tangent_m + after.tangent_m) >=
+                           MissionWindow::kMinStraightM);
+      if (!uncut || !before.rounded) {
+        uncut_legs = 0;
+        uncut_m = 0.0f;
+      }
+      if (uncut) {
+        ++uncut_legs;
+        uncut_m += length_m;
+        if (uncut_legs > kMaxUncutLegs || uncut_m > kMaxUncutM) {
+          return {MissionResult::kCornerTooTight, index};
+        }
       }
     }
     // Depth is linear along every segment: its ends bound it.

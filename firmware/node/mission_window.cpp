@@ -96,12 +96,14 @@ WindowResult MissionWindow::start(std::span<const WireSegment> mission, float co
   return WindowResult::kOk;
 }
 
-WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path, GridOrigin origin) {
+WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path, float corner_radius_m,
+                                        GridOrigin origin) {
   clear();
   if (path.empty() || path.size() > kMaxPieces) {
     return path.empty() ? WindowResult::kEmpty : WindowResult::kTooMany;
   }
   local_ = path;
+  corner_radius_m_ = corner_radius_m;
   origin_ = origin;
   for (std::size_t i = 0; i < path.size(); ++i) {
     pieces_[i] = path[i];
@@ -113,6 +115,7 @@ WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path, Gr
   }
   count_ = path.size();
   at_end_ = true;
+  index_pieces();
   return WindowResult::kOk;
 }
 
@@ -206,8 +209,13 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
   const std::int64_t from = sweep_part(s.sweep_urad, static_cast<std::uint32_t>(j), pieces);
   const std::int64_t to = sweep_part(s.sweep_urad, static_cast<std::uint32_t>(j + 1), pieces);
   const std::int64_t sign = s.kind == SegmentKind::kArcClockwise ? 1 : -1;
-  out.arc.start_bearing_rad =
-      static_cast<float>(std::int64_t{s.start_bearing_urad} + sign * from) * 1e-6f;
+  // Reduced to about (-pi, pi] before it becomes a float (after hundreds of turns a float's
+  // step would be 3e-5 rad): whole turns of 6,283,185 urad off in integers, their
+  // 0.307 urad each in float.
+  const std::int64_t bearing_urad = std::int64_t{s.start_bearing_urad} + sign * from;
+  const std::int64_t turns = std::llround(static_cast<float>(bearing_urad) / 6283185.307f);
+  out.arc.start_bearing_rad = static_cast<float>(bearing_urad - turns * 6283185) * 1e-6f -
+                              static_cast<float>(turns) * 3.07179586e-7f;
   out.arc.sweep_rad = static_cast<float>(to - from) * 1e-6f;
   out.arc.start_depth_m =
       static_cast<float>(s.start_down_cm) * 0.01f +
@@ -252,10 +260,7 @@ bool MissionWindow::build(PieceRef from) {
   if (count_ == 0) {
     return false;
   }
-  for (std::size_t i = 0; i < count_; ++i) {
-    cut_before_[i] =
-        i == 0 || !g::corner_between(pieces_[i - 1], pieces_[i], corner_radius_m_).rounded;
-  }
+  index_pieces();
   if (reached_end) {
     at_end_ = true;
   } else {
@@ -276,6 +281,15 @@ bool MissionWindow::build(PieceRef from) {
     }
     count_ = end;
   }
+  index_pieces();  // again, for the pieces kept
+  return true;
+}
+
+void MissionWindow::index_pieces() {
+  for (std::size_t i = 0; i < count_; ++i) {
+    cut_before_[i] =
+        i == 0 || !g::corner_between(pieces_[i - 1], pieces_[i], corner_radius_m_).rounded;
+  }
   // The core's index of each piece once its corners are rounded (round_corners).
   std::size_t index = 0;
   for (std::size_t i = 0; i < count_; ++i) {
@@ -291,7 +305,6 @@ bool MissionWindow::build(PieceRef from) {
     leg_kept_[i] = pieces_[i].kind != g::SegmentKind::kLine || trimmed_m > 0.001f;
     index += (leg_kept_[i] ? 1 : 0) + (rounded_after ? 1 : 0);
   }
-  return true;
 }
 
 bool MissionWindow::move_origin(GridOrigin to, std::int32_t& north_m, std::int32_t& east_m) {
@@ -336,11 +349,20 @@ void MissionWindow::stay() {
 }
 
 std::uint8_t MissionWindow::mission_segment(std::size_t core_index) const {
-  std::uint8_t segment = 0;
-  for (std::size_t i = 0; i < count_ && rounded_index_[i] <= core_index; ++i) {
-    segment = refs_[i].segment;
+  // A corner's arc leads into the segment after it: the leg before it has ended there (a
+  // SEGMENT_END switch happens where the arc starts).
+  for (std::size_t i = 0; i < count_; ++i) {
+    const std::size_t leg = rounded_index_[i];
+    const bool arc_after = i + 1 < count_ && !cut_before_[i + 1];
+    if (leg_kept_[i] && core_index == leg) {
+      return refs_[i].segment;
+    }
+    const std::size_t arc = leg + (leg_kept_[i] ? 1 : 0);
+    if (arc_after && core_index == arc) {
+      return refs_[i + 1].segment;
+    }
   }
-  return segment;
+  return count_ > 0 ? refs_[count_ - 1].segment : 0;
 }
 
 }  // namespace auv::node

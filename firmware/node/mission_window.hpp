@@ -70,7 +70,7 @@ class MissionWindow {
                                    float corner_radius_m, GridOrigin origin);
   /// A path in the coordinates of the grid origin (0, 0): the whole of it is the window.
   [[nodiscard]] WindowResult start_local(std::span<const core::guidance::PathSegment> path,
-                                         GridOrigin origin);
+                                         float corner_radius_m, GridOrigin origin);
   void clear();
 
   /// The window's pieces relative to origin(), for Autopilot::set_path / continue_path.
@@ -81,8 +81,8 @@ class MissionWindow {
   [[nodiscard]] GridOrigin origin() const { return origin_; }
 
   /// The origin moved to `to`: the pieces re-expressed; the core must shift_origin by
-  /// (north_m, east_m). false: the window does not fit around the new origin (nothing
-  /// changes; the shift is still due, and the next move_on builds what fits).
+  /// (north_m, east_m), whatever this returns. false: the window's first piece is beyond
+  /// the reach around the new origin (the vehicle far off its path).
   bool move_origin(GridOrigin to, std::int32_t& north_m, std::int32_t& east_m);
 
   /// After a step on the core's (rounded) segment core_index: true when that segment is a
@@ -97,7 +97,7 @@ class MissionWindow {
   /// Progress of the pieces the window left behind [mm].
   [[nodiscard]] std::int64_t progress_offset_mm() const { return offset_mm_; }
   /// The mission's segment the core's segment core_index belongs to (a corner's arc to the
-  /// leg before it).
+  /// segment after it: the leg before it ends where the arc starts).
   [[nodiscard]] std::uint8_t mission_segment(std::size_t core_index) const;
   /// Segments of the mission (or the local path) the window is over.
   [[nodiscard]] std::size_t source_size() const {
@@ -114,6 +114,8 @@ class MissionWindow {
   [[nodiscard]] float tangent_m(std::size_t segment, bool at_start) const;
   [[nodiscard]] core::guidance::PathSegment local_piece(PieceRef ref) const;
   [[nodiscard]] bool next(PieceRef& ref) const;
+  /// The cuts, the core's index of each piece once rounded, and the legs kept.
+  void index_pieces();
 
   std::span<const protocol::mission::WireSegment> mission_{};
   std::span<const core::guidance::PathSegment> local_{};
@@ -137,7 +139,7 @@ class MissionWindow {
 /// core::Autopilot, or core::FixedCoreAutopilot (the simulator's core in the node's place).
 template <class Autopilot>
 void move_origin(MissionWindow& window, Autopilot& autopilot, GridOrigin origin) {
-  if (window.empty() || origin == window.origin()) {
+  if (origin == window.origin()) {
     return;
   }
   std::int32_t north_m = 0;
@@ -150,17 +152,19 @@ void move_origin(MissionWindow& window, Autopilot& autopilot, GridOrigin origin)
 
 /// After a step: the telemetry in the mission's terms (progress, completion, the mission's
 /// segment), then the window moved on where it can. false: the autopilot refused the next
-/// window (its rounding and the window's would disagree: a programming error); the old
-/// window flies on.
+/// window (its rounding and the window's would disagree), or the core came to the end of a
+/// window that is not the mission's end (it could not move on): the path ahead is not
+/// flown as planned, and the caller must not fly on.
 template <class Autopilot>
 [[nodiscard]] bool follow_window(MissionWindow& window, Autopilot& autopilot,
                                  core::AutopilotTelemetry& t) {
   const std::size_t core_index = t.segment_index;
+  const bool stranded = t.complete && !window.at_end();
   t.progress_m = static_cast<float>(window.progress_offset_mm()) * 0.001f + t.progress_m;
   t.complete = t.complete && window.at_end();
   t.segment_index = window.mission_segment(core_index);
   if (!window.move_on(core_index)) {
-    return true;
+    return !stranded;
   }
   float dropped_m = 0.0f;
   if (autopilot.continue_path(window.pieces(), dropped_m) != core::AutopilotError::kOk) {

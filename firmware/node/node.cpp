@@ -201,7 +201,12 @@ AckResult Node::switch_in_flight(const p::CmdPath& m) {
   // The pending window holds the new path from now until the switch (the latest command).
   MissionWindow& next = pending_window();
   if (!load(next, m.path_id) || autopilot_.check_path(next.pieces()) != core::AutopilotError::kOk) {
+    // Refused: a pending switch stands, its window built again (the latest accepted
+    // command wins); if it cannot be, it is cancelled rather than flown empty.
     next.clear();
+    if (switch_ != PathSwitchState::kNone && !load(next, switch_path_id_)) {
+      switch_ = PathSwitchState::kNone;
+    }
     return AckResult::ValueOutOfRange;
   }
   if (m.when == p::PathSwitch::SegmentEnd) {
@@ -247,9 +252,9 @@ void Node::reselect_uploaded() {
 
 bool Node::load(MissionWindow& window, std::uint8_t id) {
   const PathSource source = paths_.find(id);
-  const WindowResult result = source.mission.empty()
-                                  ? window.start_local(source.local, origin_)
-                                  : window.start(source.mission, params_.corner_radius_m, origin_);
+  const WindowResult result =
+      source.mission.empty() ? window.start_local(source.local, params_.corner_radius_m, origin_)
+                             : window.start(source.mission, params_.corner_radius_m, origin_);
   return result == WindowResult::kOk;
 }
 
@@ -286,7 +291,12 @@ void Node::step_window(core::AutopilotTelemetry& t) {
   // Refused, the window's rounding and the core's would disagree on a piece (the same code
   // on the same floats): a programming error; the old window flies on.
   const bool followed = follow_window(flown_window(), autopilot_, t);
+  // The mission check refuses what no window can fly, so this is a programming error; and
+  // the vehicle must not fly on past a window's end: up it comes.
   AUV_EXPECTS(followed);
+  if (!followed) {
+    enter_abort(AbortReason::MissionWindow);
+  }
 }
 
 void Node::fly_mission_speed() {

@@ -40,6 +40,7 @@ enum class AbortReason : std::uint8_t {
   Attitude = 6,        ///< |roll| or |pitch| beyond its limit
   MissionTime = 7,     ///< RUN lasted longer than the mission time
   NavigationLost = 8,  ///< failsafe (navigation lost) lasted longer than its limit
+  MissionWindow = 9,   ///< the mission's window could not move on (mission_window.hpp)
 };
 
 /// Which way up the node flies in ABORT (NODE_ABORT.ascent).

@@ -126,7 +126,8 @@ inline constexpr auto kAbortReasonNames = std::to_array<ValueName>({{0, "NONE"},
                                                                     {5, "OPERATING_BOX"},
                                                                     {6, "ATTITUDE"},
                                                                     {7, "MISSION_TIME"},
-                                                                    {8, "NAVIGATION_LOST"}});
+                                                                    {8, "NAVIGATION_LOST"},
+                                                                    {9, "MISSION_WINDOW"}});
 inline constexpr auto kAscentPhaseNames =
     std::to_array<ValueName>({{0, "CONTROLLED"}, {1, "OPEN_LOOP"}, {2, "SURFACE"}});
 inline constexpr auto kAckResultNames = std::to_array<ValueName>(
@@ -226,7 +227,7 @@ inline constexpr auto kNodeRxSequence = std::to_array<Signal>({
     integer("accepted",         48, 16, 0, 65535, "", "Frames accepted (modulo 65536)"),
 });
 inline constexpr auto kNodeAbort = std::to_array<Signal>({
-    integer("reason", 16, 4, 0, 8, "", "Why the node is in ABORT", kAbortReasonNames),
+    integer("reason", 16, 4, 0, 9, "", "Why the node is in ABORT", kAbortReasonNames),
     integer("ascent", 20, 2, 0, 2, "", "Which way up it flies", kAscentPhaseNames),
 });
 inline constexpr auto kNodeHealth = std::to_array<Signal>({

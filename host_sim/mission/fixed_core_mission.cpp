@@ -52,7 +52,8 @@ MissionResult run_fixed_core_mission(const Scenario& scenario, const MissionOpti
   }
   node::MissionWindow window;
   const node::WindowResult started =
-      built_in ? window.start_local(scenario.path, node::GridOrigin{})
+      built_in ? window.start_local(scenario.path, static_cast<float>(scenario.corner_radius_m),
+                                    node::GridOrigin{})
                : window.start(wire.mission.active(), static_cast<float>(scenario.corner_radius_m),
                               node::GridOrigin{});
   if (started != node::WindowResult::kOk ||

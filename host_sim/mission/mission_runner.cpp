@@ -233,6 +233,8 @@ const char* abort_reason_name(p::AbortReason reason) {
       return "attitude";
     case p::AbortReason::MissionTime:
       return "mission_time";
+    case p::AbortReason::MissionWindow:
+      return "mission_window";
     case p::AbortReason::NavigationLost:
       return "navigation_lost";
   }

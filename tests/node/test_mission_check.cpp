@@ -219,3 +219,25 @@ TEST(MissionCheck, TheFirstFaultIsTheAnswer) {
                             arc(200, 10, 10, 270, 90, true, 10)}),
                 MissionResult::kGap, 1);
 }
+
+TEST(MissionCheck, ALongRunOfLegsWithoutAStraightPartIsRefused) {
+  // 15 m corners of 90 deg take 15 m of each 30.5 m leg at both ends: 0.5 m of straight,
+  // too little to split, so no window may start inside them (mission_window.hpp). Twelve
+  // such legs in a row are flown; the thirteenth is refused, naming it.
+  MissionLimits rounded;
+  rounded.corner_radius_m = 15.0f;
+  const auto staircase = [](int legs) {
+    WireMission m = mission_of({line(0, 0, 10, 5000, 0, 10)});
+    double n = 5000.0, e = 0.0;
+    for (int i = 0; i < legs; ++i) {
+      const double n1 = i % 2 == 0 ? n : n + 30.5, e1 = i % 2 == 0 ? e + 30.5 : e;
+      m.segments[m.count++] = line(n, e, 10, n1, e1, 10);
+      n = n1, e = e1;
+    }
+    m.segments[m.count++] = line(n, e, 10, n + 5000.0, e, 10);
+    return m;
+  };
+  CHECK(check_mission(staircase(12), rounded).result == MissionResult::kOk);
+  check_refused(staircase(13), MissionResult::kCornerTooTight, 13, rounded);
+  CHECK(check_mission(staircase(13), MissionLimits{}).result == MissionResult::kOk);  // kinks
+}

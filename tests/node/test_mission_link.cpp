@@ -580,3 +580,26 @@ TEST(MissionLink, TheMissionIsFlownAtItsOwnSpeed) {
   CHECK(bench.command(path).result == auv::protocol::AckResult::Accepted);
   CHECK(bench.node.autopilot().config().surge_ref_mps == 1.5f);
 }
+
+TEST(MissionLink, ARefusedCommandLeavesAPendingSwitchAsItWas) {
+  Operator op(bench);
+  run_on(bench, op, mission_of(45, {line(0, 0, 150, 0, 10), line(150, 0, 150, 150, 10)}));
+  bench.send_nav(at(100.0, 0.0));
+  (void)bench.tick();
+  CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::SegmentEnd)).result ==
+        pr::AckResult::Accepted);
+  // A mission 50 km north: the check stores it, but no window of it fits around the vehicle,
+  // so a switch to it is refused. The pending switch stands (it was built in the same
+  // window before, and the refusal emptied it: the switch then flew an empty path).
+  check_result(m::MissionResult::kOk,
+               op.upload(bytes_of(mission_of(46, {line(50000, 0, 50150, 0, 10)}))));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::ValueOutOfRange);
+  bench.send_nav(at(151.0, 1.0));  // past the first leg's end: the switch is due
+  (void)bench.tick();
+  bench.send_nav(at(152.0, 2.0));
+  (void)bench.tick();
+  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+  LONGS_EQUAL(1, bench.node.flown_segments());
+  CHECK(bench.node.mode() == pr::NodeMode::Run);
+}

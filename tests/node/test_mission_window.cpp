@@ -158,8 +158,8 @@ TEST(MissionWindow, LinesSplitAtExactPointsThatContinueAndArcsBySweep) {
   for (std::size_t i = 0; i + 1 < pieces.size(); ++i) {
     const g::NedPoint end = g::segment_end(pieces[i]);
     const g::NedPoint start = g::segment_start(pieces[i + 1]);
-    DOUBLES_EQUAL(end.north_m, start.north_m, i == 3 ? 2e-3 : 0.0);  // exact within a line
-    DOUBLES_EQUAL(end.east_m, start.east_m, i == 3 ? 2e-3 : 0.0);
+    DOUBLES_EQUAL(end.north_m, start.north_m, i < 3 ? 0.0 : 2e-3);  // exact within a line
+    DOUBLES_EQUAL(end.east_m, start.east_m, i < 3 ? 0.0 : 2e-3);
     CHECK_TRUE(g::segment_length_m(pieces[i]) <= MissionWindow::kMaxPieceM + 1.0f);
     CHECK_TRUE(i == 3 || g::continues(pieces[i], pieces[i + 1]));
   }
@@ -254,4 +254,41 @@ TEST(MissionWindow, ASurveyOf150KmReaches100KmWithEveryCoordinateInReach) {
   CHECK_TRUE(worst_progress_drop_m < 0.01);  // progress never steps back at a move
   CHECK_TRUE(worst_cross_m < 0.05);          // measured 0.020 m, on the half circle
   CHECK_TRUE(flight.moves > 70);
+}
+
+TEST(MissionWindow, ACornersArcBelongsToTheSegmentAfterIt) {
+  // Two legs and a rounded corner: pieces a0 a1 | arc | b0 b1, the core's 0 1 2 3 4.
+  const std::array<WireSegment, 2> mission{line(0, 0, 300, 0), line(300, 0, 300, 300)};
+  MissionWindow window;
+  CHECK(window.start(mission, kCornerRadiusM, GridOrigin{}) == WindowResult::kOk);
+  LONGS_EQUAL(4, window.pieces().size());
+  const std::uint8_t expected[] = {0, 0, 1, 1, 1};
+  for (std::size_t core = 0; core < 5; ++core) {
+    LONGS_EQUAL(expected[core], window.mission_segment(core));
+  }
+}
+
+TEST(MissionWindow, ARunOfLegsWithoutAStraightPartIsFlownThrough) {
+  // 5 km north, a staircase of 12 legs of 30.5 m whose 15 m corners leave 0.5 m of straight
+  // each (not split: no window starts inside them), 5 km north again. The mission check
+  // refuses a longer run (test_mission_check.cpp); this one the window moves through.
+  std::vector<WireSegment> mission{line(0, 0, 5000, 0)};
+  double n = 5000.0, e = 0.0;
+  for (int i = 0; i < 12; ++i) {
+    const double n1 = i % 2 == 0 ? n : n + 30.5, e1 = i % 2 == 0 ? e + 30.5 : e;
+    mission.push_back(line(n, e, n1, e1));
+    n = n1, e = e1;
+  }
+  mission.push_back(line(n, e, n + 5000.0, e));
+  WindowedFlight flight;
+  flight.start(mission);
+  PointVehicle vehicle;
+  int k = 0;
+  for (; k < 200000 && !flight.complete; ++k) {
+    const g::GuidanceOutput out = flight.step(vehicle);
+    vehicle.move(out);
+  }
+  CHECK_TRUE(flight.complete);
+  DOUBLES_EQUAL(n + 5000.0, vehicle.north_m, 5.0);
+  CHECK_TRUE(flight.moves >= 6);
 }

@@ -143,6 +143,10 @@ GuidanceError Guidance::continue_path(std::span<const PathSegment> segments,
   }
   load_path(segments);
   dropped_progress_m = tracker_.rebase();
+  // An output held for an invalid input is in the new path's terms too.
+  last_.segment_index = 0;
+  last_.progress_m -= dropped_progress_m;
+  last_.complete = false;
   return GuidanceError::kOk;
 }
 
