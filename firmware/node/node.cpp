@@ -217,7 +217,10 @@ AckResult Node::switch_in_flight(const p::CmdPath& m) {
         m.path_id == path_id_ && !(m.path_id == path_id::kUploaded && slot_restored_);
     switch_ = flown ? PathSwitchState::kNone : PathSwitchState::kPending;
     switch_path_id_ = m.path_id;
-    switch_from_segment_ = autopilot_out_.telemetry.segment_index;  // the mission's
+    // The mission's segment of the guidance's own index: right after an AT_ONCE switch the
+    // telemetry still shows the old path's.
+    switch_from_segment_ =
+        flown_window().mission_segment(autopilot_.guidance().last_output().segment_index);
     return AckResult::Accepted;
   }
   switch_ = PathSwitchState::kNone;

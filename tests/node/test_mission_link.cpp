@@ -603,3 +603,30 @@ TEST(MissionLink, ARefusedCommandLeavesAPendingSwitchAsItWas) {
   LONGS_EQUAL(1, bench.node.flown_segments());
   CHECK(bench.node.mode() == pr::NodeMode::Run);
 }
+
+TEST(MissionLink, ASegmentEndSwitchRightAfterAnAtOnceOneWaitsForTheNewPathsSegment) {
+  Operator op(bench);
+  run_on(bench, op, lawnmower());
+  bench.send_nav(at(151.0, 1.0));  // on the lawnmower's first half circle: its segment 1
+  (void)bench.tick();
+  LONGS_EQUAL(1, bench.node.telemetry().segment_index);
+  // Another mission at once, then (before any step on it) the spiral at its first segment's
+  // end: the new path's segment 0 is the one to leave, not the lawnmower's 1.
+  const m::WireMission east = mission_of(43, {line(0, 0, 0, 150, 10), line(0, 150, 150, 150, 10)});
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(east)));
+  CHECK(bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce)).result ==
+        pr::AckResult::Accepted);
+  CHECK(bench.command(switch_to(path_id::kPaperSpiral, pr::PathSwitch::SegmentEnd)).result ==
+        pr::AckResult::Accepted);
+  for (int k = 0; k < 3; ++k) {
+    bench.send_nav(at(0.0, 10.0 + k));
+    (void)bench.tick();
+    LONGS_EQUAL(0, bench.node.telemetry().segment_index);
+    LONGS_EQUAL(path_id::kUploaded, bench.node.path());
+  }
+  bench.send_nav(at(1.0, 151.0));  // past the new mission's first leg: now it switches
+  (void)bench.tick();
+  bench.send_nav(at(2.0, 151.0));
+  (void)bench.tick();
+  LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+}
