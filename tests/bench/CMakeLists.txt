@@ -24,6 +24,14 @@ if(TARGET auv_node AND TARGET auv_hal_loopback)
   target_compile_definitions(bench_node_tick PRIVATE AUV_NAV_LOG="${AUV_BENCH_NAV_LOG}")
 endif()
 
+# The survey range's node-side work (docs/protocol.md "Survey range"): callgrind_window.sh
+# counts the instructions of the mission check, a window's move and its rounding.
+if(TARGET auv_node)
+  add_executable(window_instructions window_instructions.cpp)
+  target_link_libraries(window_instructions PRIVATE auv_node)
+  target_include_directories(window_instructions PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
+
 # The receive side with seals (docs/protocol.md, "Cost"): callgrind_rx.sh counts the
 # instructions per frame, per sealed group and per garbage frame.
 if(TARGET auv_bus_garbage)
