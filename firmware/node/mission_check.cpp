@@ -109,6 +109,11 @@ MissionResult to_segment(const WireSegment& in, std::int64_t origin_north_cm,
   return MissionResult::kOk;
 }
 
+MissionResult to_local_segment(const WireSegment& in, g::PathSegment& out) {
+  const Anchor anchor = anchor_of(in);
+  return to_segment(in, anchor.north_cm, anchor.east_cm, out);
+}
+
 namespace {
 
 /// A decoded mission seen as a view is.

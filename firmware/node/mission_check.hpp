@@ -58,6 +58,11 @@ struct MissionLimits {
                                                           std::int64_t origin_east_cm,
                                                           core::guidance::PathSegment& out);
 
+/// to_segment about a point of the segment itself (a line's start, an arc's centre): whether
+/// it converts, and its shape, wherever it lies (float keeps its cm 1,000 km out).
+[[nodiscard]] protocol::mission::MissionResult to_local_segment(
+    const protocol::mission::WireSegment& in, core::guidance::PathSegment& out);
+
 /// kOk when the vehicle can fly mission within limits; else the first fault and its segment.
 /// The same check for a mission decoded and for one read in place (a parsed view).
 [[nodiscard]] protocol::mission::DecodeResult check_mission(

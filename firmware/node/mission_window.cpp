@@ -260,7 +260,7 @@ bool MissionWindow::build(PieceRef from) {
   if (count_ == 0) {
     return false;
   }
-  index_pieces();
+  mark_cuts();
   if (reached_end) {
     at_end_ = true;
   } else {
@@ -281,15 +281,23 @@ bool MissionWindow::build(PieceRef from) {
     }
     count_ = end;
   }
-  index_pieces();  // again, for the pieces kept
+  index_legs();  // of the pieces kept (their cuts stand: a prefix's are the same)
   return true;
 }
 
 void MissionWindow::index_pieces() {
+  mark_cuts();
+  index_legs();
+}
+
+void MissionWindow::mark_cuts() {
   for (std::size_t i = 0; i < count_; ++i) {
     cut_before_[i] =
         i == 0 || !g::corner_between(pieces_[i - 1], pieces_[i], corner_radius_m_).rounded;
   }
+}
+
+void MissionWindow::index_legs() {
   // The core's index of each piece once its corners are rounded (round_corners).
   std::size_t index = 0;
   for (std::size_t i = 0; i < count_; ++i) {

@@ -116,6 +116,8 @@ class MissionWindow {
   [[nodiscard]] bool next(PieceRef& ref) const;
   /// The cuts, the core's index of each piece once rounded, and the legs kept.
   void index_pieces();
+  void mark_cuts();
+  void index_legs();
 
   std::span<const protocol::mission::WireSegment> mission_{};
   std::span<const core::guidance::PathSegment> local_{};

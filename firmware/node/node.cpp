@@ -231,9 +231,7 @@ bool Node::switch_path(std::uint8_t id) {
   if (autopilot_.switch_path(pending_window().pieces()) != core::AutopilotError::kOk) {
     return false;
   }
-  flown_ = 1 - flown_;
-  pending_window().clear();
-  paths_.pin_upload(id == path_id::kUploaded);
+  fly_pending(id);
   path_id_ = id;
   slot_restored_ = false;
   monitor_.path_switched();  // a new approach: the tracking monitors are armed again
@@ -261,15 +259,19 @@ bool Node::load(MissionWindow& window, std::uint8_t id) {
   return result == WindowResult::kOk;
 }
 
+void Node::fly_pending(std::uint8_t id) {
+  flown_ = 1 - flown_;
+  pending_window().clear();
+  paths_.pin_upload(id == path_id::kUploaded);
+}
+
 bool Node::select_path(std::uint8_t id) {
   MissionWindow& next = pending_window();
   if (!load(next, id) || autopilot_.set_path(next.pieces()) != core::AutopilotError::kOk) {
     next.clear();
     return false;
   }
-  flown_ = 1 - flown_;
-  pending_window().clear();
-  paths_.pin_upload(id == path_id::kUploaded);
+  fly_pending(id);
   return true;
 }
 

@@ -183,6 +183,8 @@ class Node {
   /// Selects path id for the next run (boot, IDLE): its window and the autopilot's path.
   /// false: nothing changed (unknown id, or a path the autopilot refuses).
   [[nodiscard]] bool select_path(std::uint8_t id);
+  /// The pending window (path id, taken by the autopilot) becomes the flown one.
+  void fly_pending(std::uint8_t id);
   /// The navigation's origin moved: the windows and the autopilot's path with it.
   void follow_origin(const hal::NavReading& reading);
   /// After a step: the telemetry in the mission's terms (progress, completion, segment),

@@ -66,14 +66,8 @@ bool PathStore::store_upload(const protocol::mission::MissionView& mission) {
   }
   for (std::size_t i = 0; i < mission.count(); ++i) {
     const protocol::mission::WireSegment s = mission.segment(i);
-    // Converted about its own first point: only whether it converts is asked here.
     g::PathSegment converted;
-    const std::int64_t anchor_north_cm =
-        s.kind == protocol::mission::SegmentKind::kLine ? s.north0_cm : s.centre_north_cm;
-    const std::int64_t anchor_east_cm =
-        s.kind == protocol::mission::SegmentKind::kLine ? s.east0_cm : s.centre_east_cm;
-    if (to_segment(s, anchor_north_cm, anchor_east_cm, converted) !=
-        protocol::mission::MissionResult::kOk) {
+    if (to_local_segment(s, converted) != protocol::mission::MissionResult::kOk) {
       slot.count = 0;
       return false;
     }
