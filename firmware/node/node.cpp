@@ -61,12 +61,13 @@ BootResult Node::boot(const NodeConfig& config) {
 
 bool Node::apply_configuration(const NodeParameters& next) {
   // configure() is all or nothing; on refusal the old configuration and path stand.
-  if (autopilot_.configure(make_autopilot_config(next)) != core::AutopilotError::kOk) {
+  if (autopilot_.configure(core::make_autopilot_config(next.autopilot)) !=
+      core::AutopilotError::kOk) {
     return false;
   }
   params_ = next;
   monitor_.configure(next.monitors);
-  mission_link_.set_corner_radius(next.corner_radius_m);
+  mission_link_.set_corner_radius(next.autopilot.corner_radius_m);
   output_stage_.configure(autopilot_.config().limits);
   if (path_id_ != path_id::kNone && !select_path(path_id_)) {  // configure() forgets the path
     path_id_ = path_id::kNone;
@@ -254,8 +255,9 @@ void Node::reselect_uploaded() {
 bool Node::load(MissionWindow& window, std::uint8_t id) {
   const PathSource source = paths_.find(id);
   const WindowResult result =
-      source.mission.empty() ? window.start_local(source.local, params_.corner_radius_m, origin_)
-                             : window.start(source.mission, params_.corner_radius_m, origin_);
+      source.mission.empty()
+          ? window.start_local(source.local, params_.autopilot.corner_radius_m, origin_)
+          : window.start(source.mission, params_.autopilot.corner_radius_m, origin_);
   return result == WindowResult::kOk;
 }
 
@@ -309,11 +311,12 @@ void Node::fly_mission_speed() {
   // while it is selected, sets parameter 2 to that speed. A CMD_PARAM 2 after that still
   // sets the speed, until the mission is selected or replaced again.
   const float speed_mps = paths_.upload_speed_mps();
-  if (path_id_ != path_id::kUploaded || !(speed_mps > 0.0f) || speed_mps == params_.surge_ref_mps) {
+  if (path_id_ != path_id::kUploaded || !(speed_mps > 0.0f) ||
+      speed_mps == params_.autopilot.surge_ref_mps) {
     return;
   }
   NodeParameters next = params_;
-  next.surge_ref_mps = speed_mps;
+  next.autopilot.surge_ref_mps = speed_mps;
   // The mission check held the speed to 0.5-2.5 m/s, inside parameter 2's (0, 3]: this
   // configuration is the current one with another valid speed. In flight only the speed
   // changes (a new configuration would reset the laws).

@@ -82,38 +82,39 @@ AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
       if (!choice(value, pick)) {
         return AckResult::ValueOutOfRange;
       }
-      p.controller = pick == 1 ? core::ControllerKind::kBaseline : core::ControllerKind::kAdaptive;
+      p.autopilot.controller =
+          pick == 1 ? core::ControllerKind::kBaseline : core::ControllerKind::kAdaptive;
       return AckResult::Accepted;
     case param::kGains:
       if (!choice(value, pick)) {
         return AckResult::ValueOutOfRange;
       }
-      p.gains = pick == 1 ? core::GainPreset::kTuned : core::GainPreset::kPaper;
+      p.autopilot.gains = pick == 1 ? core::GainPreset::kTuned : core::GainPreset::kPaper;
       return AckResult::Accepted;
     case param::kSurgeRef:
       if (!(within(value, 0.0f, kSurgeRefMax_mps) && value > 0.0f)) {
         return AckResult::ValueOutOfRange;
       }
-      p.surge_ref_mps = value;
+      p.autopilot.surge_ref_mps = value;
       return AckResult::Accepted;
     case param::kLookaheadFactor:
       if (!within(value, core::guidance::kLookaheadFactorMin,
                   core::guidance::kLookaheadFactorMax)) {
         return AckResult::ValueOutOfRange;
       }
-      p.lookahead_factor = value;
+      p.autopilot.lookahead_factor = value;
       return AckResult::Accepted;
     case param::kGuidanceLaw:
       if (!choice(value, pick, 2)) {
         return AckResult::ValueOutOfRange;
       }
-      p.guidance_law = static_cast<core::guidance::GuidanceLaw>(pick);
+      p.autopilot.guidance_law = static_cast<core::GuidanceLaw>(pick);
       return AckResult::Accepted;
     case param::kPropeller:
       if (!choice(value, pick)) {
         return AckResult::ValueOutOfRange;
       }
-      p.propeller = pick == 1 ? PropellerKind::kStock : PropellerKind::kPaper;
+      p.autopilot.stock_propellers = pick == 1;
       return AckResult::Accepted;
     case param::kFailsafeSternRise:
       if (!within(value, 0.0f, kSternRiseMax_rad)) {
@@ -125,13 +126,13 @@ AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
       if (!(value == 0.0f || within(value, kCornerRadiusMin_m, kCornerRadiusMax_m))) {
         return AckResult::ValueOutOfRange;
       }
-      p.corner_radius_m = value;
+      p.autopilot.corner_radius_m = value;
       return AckResult::Accepted;
     case param::kTurnPreview:
       if (!within(value, 0.0f, kTurnPreviewMax_s)) {
         return AckResult::ValueOutOfRange;
       }
-      p.turn_preview_s = value;
+      p.autopilot.turn_preview_s = value;
       return AckResult::Accepted;
     default:
       return AckResult::UnknownId;
@@ -144,39 +145,26 @@ float parameter_value(const NodeParameters& p, std::uint8_t id) {
   }
   switch (id) {
     case param::kController:
-      return p.controller == core::ControllerKind::kBaseline ? 1.0f : 0.0f;
+      return p.autopilot.controller == core::ControllerKind::kBaseline ? 1.0f : 0.0f;
     case param::kGains:
-      return p.gains == core::GainPreset::kTuned ? 1.0f : 0.0f;
+      return p.autopilot.gains == core::GainPreset::kTuned ? 1.0f : 0.0f;
     case param::kSurgeRef:
-      return p.surge_ref_mps;
+      return p.autopilot.surge_ref_mps;
     case param::kLookaheadFactor:
-      return p.lookahead_factor;
+      return p.autopilot.lookahead_factor;
     case param::kGuidanceLaw:
-      return static_cast<float>(static_cast<std::uint8_t>(p.guidance_law));
+      return static_cast<float>(static_cast<std::uint8_t>(p.autopilot.guidance_law));
     case param::kPropeller:
-      return p.propeller == PropellerKind::kStock ? 1.0f : 0.0f;
+      return p.autopilot.stock_propellers ? 1.0f : 0.0f;
     case param::kFailsafeSternRise:
       return p.failsafe_stern_rise_rad;
     case param::kCornerRadius:
-      return p.corner_radius_m;
+      return p.autopilot.corner_radius_m;
     case param::kTurnPreview:
-      return p.turn_preview_s;
+      return p.autopilot.turn_preview_s;
     default:
       return 0.0f;
   }
-}
-
-core::AutopilotConfig make_autopilot_config(const NodeParameters& p) {
-  core::AutopilotConfig c = core::AutopilotConfig::make(p.controller, p.gains);
-  c.surge_ref_mps = p.surge_ref_mps;
-  c.guidance.los.lookahead_factor = p.lookahead_factor;
-  core::guidance::use_law(c.guidance, p.guidance_law);
-  c.guidance.corner_radius_m = p.corner_radius_m;
-  c.guidance.turn_preview_s = p.turn_preview_s;
-  if (p.propeller == PropellerKind::kStock) {
-    c.use_propellers(core::control::PropellerMapConfig::nps_auv2_stock());
-  }
-  return c;
 }
 
 }  // namespace auv::node

@@ -1,6 +1,7 @@
-// The node's parameters: what CMD_PARAM may set, their ids, bounds, and the autopilot
-// configuration they make. The bench builds its in-process configuration through the same
-// function, so both sides fly the same thing.
+// The node's parameters: what CMD_PARAM may set, their ids and bounds. The autopilot's part
+// is a core::AutopilotSetup, which core::make_autopilot_config turns into the configuration;
+// the bench builds its in-process configuration from the same setup, so both sides fly the
+// same thing.
 //
 // | id | name                       | values                           | default |
 // |----|----------------------------|----------------------------------|---------|
@@ -42,11 +43,6 @@
 
 namespace auv::node {
 
-enum class PropellerKind : std::uint8_t {
-  kPaper = 0,  ///< limit raised to 2450 rpm (the paper's thrust)
-  kStock = 1,  ///< NPS AUV II stock, 1500 rpm
-};
-
 namespace param {
 inline constexpr std::uint8_t kController = 0;
 inline constexpr std::uint8_t kGains = 1;
@@ -75,18 +71,13 @@ inline constexpr std::uint8_t kCount = 23;
 }  // namespace param
 
 struct NodeParameters {
-  core::ControllerKind controller = core::ControllerKind::kAdaptive;
-  core::GainPreset gains = core::GainPreset::kTuned;
-  float surge_ref_mps = 1.8f;
-  float lookahead_factor = 2.0f;
-  core::guidance::GuidanceLaw guidance_law = core::guidance::GuidanceLaw::kLos;
-  PropellerKind propeller = PropellerKind::kPaper;
+  /// The autopilot's choices (parameters 0-5, 7, 8): the same type the simulator's scenario
+  /// and the fixed-point core take (core/autopilot/autopilot_setup.hpp). Parameter 5 is
+  /// stock_propellers (0 the paper's 2450 rpm, 1 the stock 1500 rpm); parameter 7,
+  /// corner_radius_m, rounds the corners between two legs into arcs of this radius, 0 = flown
+  /// as the paper does (core/guidance/corner_rounding.hpp).
+  core::AutopilotSetup autopilot{};
   float failsafe_stern_rise_rad = 0.2618f;  ///< the failsafe puts the stern plane to -this
-  /// Corners between two legs rounded into arcs of this radius [m], 0 = flown as the paper
-  /// does (core/guidance/corner_rounding.hpp).
-  float corner_radius_m = 0.0f;
-  /// The turn-rate feedforward's preview [s] (GuidanceConfig::turn_preview_s).
-  float turn_preview_s = core::guidance_defaults::kTurnPreview_s;
   /// The mission's supervision (parameters 9-22).
   MonitorLimits monitors{};
 };
@@ -96,8 +87,5 @@ struct NodeParameters {
 
 /// The value of a parameter as CMD_ACK echoes it (0 for an unknown id).
 [[nodiscard]] float parameter_value(const NodeParameters& p, std::uint8_t id);
-
-/// The autopilot configuration of a parameter set (preset, then the overrides).
-[[nodiscard]] core::AutopilotConfig make_autopilot_config(const NodeParameters& p);
 
 }  // namespace auv::node

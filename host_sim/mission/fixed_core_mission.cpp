@@ -8,19 +8,6 @@
 
 namespace auv::sim {
 
-core::AutopilotSetup autopilot_setup_for(const Scenario& scenario, const MissionOptions& options) {
-  core::AutopilotSetup s;
-  s.controller = options.controller;
-  s.gains = options.gains;
-  s.surge_ref_mps = static_cast<float>(scenario.surge_ref_mps);
-  s.lookahead_factor = static_cast<float>(scenario.lookahead_factor);
-  s.guidance_law = scenario.guidance_law;
-  s.stock_propellers = scenario.propeller == "stock";
-  s.corner_radius_m = static_cast<float>(scenario.corner_radius_m);
-  s.turn_preview_s = static_cast<float>(scenario.turn_preview_s);
-  return s;
-}
-
 MissionResult run_fixed_core_mission(const Scenario& scenario, const MissionOptions& options,
                                      const std::function<void(const MissionTick&)>& on_tick) {
   MissionResult result;

@@ -19,9 +19,6 @@
 
 namespace auv::sim {
 
-/// The setup the fixed-point core is configured with (the node's parameters as plain values).
-core::AutopilotSetup autopilot_setup_for(const Scenario& scenario, const MissionOptions& options);
-
 /// Flies the scenario with the fixed-point core in the loop (MissionOptions::core == kFixed).
 MissionResult run_fixed_core_mission(const Scenario& scenario, const MissionOptions& options,
                                      const std::function<void(const MissionTick&)>& on_tick);

@@ -54,24 +54,29 @@ std::string expect_accepted(CanBridge& bridge, const M& m, int attempts, hal::Mi
 
 }  // namespace
 
+core::AutopilotSetup autopilot_setup_for(const Scenario& scenario, const MissionOptions& options) {
+  core::AutopilotSetup s;
+  s.controller = options.controller;
+  s.gains = options.gains;
+  s.surge_ref_mps = static_cast<float>(scenario.surge_ref_mps);
+  s.lookahead_factor = static_cast<float>(scenario.lookahead_factor);
+  s.guidance_law = scenario.guidance_law;
+  s.stock_propellers = scenario.propeller == "stock";
+  s.corner_radius_m = static_cast<float>(scenario.corner_radius_m);
+  s.turn_preview_s = static_cast<float>(scenario.turn_preview_s);
+  return s;
+}
+
 node::NodeParameters node_parameters_for(const Scenario& scenario, const MissionOptions& options) {
   node::NodeParameters n;
-  n.controller = options.controller;
-  n.gains = options.gains;
-  n.surge_ref_mps = static_cast<float>(scenario.surge_ref_mps);
-  n.lookahead_factor = static_cast<float>(scenario.lookahead_factor);
-  n.corner_radius_m = static_cast<float>(scenario.corner_radius_m);
-  n.turn_preview_s = static_cast<float>(scenario.turn_preview_s);
-  n.guidance_law = scenario.guidance_law;
-  n.propeller =
-      scenario.propeller == "stock" ? node::PropellerKind::kStock : node::PropellerKind::kPaper;
+  n.autopilot = autopilot_setup_for(scenario, options);
   n.monitors = scenario.supervision;  // sent as parameters 9-22, over any bus
   return n;
 }
 
 core::AutopilotConfig autopilot_config_for(const Scenario& scenario,
                                            const MissionOptions& options) {
-  return node::make_autopilot_config(node_parameters_for(scenario, options));
+  return core::make_autopilot_config(autopilot_setup_for(scenario, options));
 }
 
 namespace {

@@ -109,6 +109,10 @@ inline constexpr double kSurfaceDepthM = 0.5;
 /// The DBC label of an abort reason, lower case ("cross_track", "navigation_lost", ...).
 [[nodiscard]] const char* abort_reason_name(protocol::AbortReason reason);
 
+/// The autopilot's choices a scenario and options give: the node's parameters 0-5, 7, 8 and
+/// the fixed-point core's setup, one type (core/autopilot/autopilot_setup.hpp).
+core::AutopilotSetup autopilot_setup_for(const Scenario& scenario, const MissionOptions& options);
+
 /// The node's parameters a scenario and options give.
 node::NodeParameters node_parameters_for(const Scenario& scenario, const MissionOptions& options);
 

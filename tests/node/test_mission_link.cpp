@@ -556,12 +556,12 @@ TEST(MissionLink, TheMissionIsFlownAtItsOwnSpeed) {
   slow.speed_mmps = 1200;
   check_result(m::MissionResult::kOk, op.upload(bytes_of(slow)));
   // Stored but not selected: parameter 2 still holds the speed it had.
-  DOUBLES_EQUAL(1.8, bench.node.parameters().surge_ref_mps, 1e-6);
+  DOUBLES_EQUAL(1.8, bench.node.parameters().autopilot.surge_ref_mps, 1e-6);
   auv::protocol::CmdPath path;
   path.path_id = path_id::kUploaded;
   CHECK(bench.command(path).result == auv::protocol::AckResult::Accepted);
   // Selected: the mission's speed is parameter 2 and the autopilot's reference.
-  CHECK(bench.node.parameters().surge_ref_mps == 1.2f);
+  CHECK(bench.node.parameters().autopilot.surge_ref_mps == 1.2f);
   CHECK(bench.node.autopilot().config().surge_ref_mps == 1.2f);
   // The operator's CMD_PARAM 2 after that still sets it ...
   const auv::protocol::CmdAck set = bench.command(auv::protocol::CmdParam{2, 1.5f});
@@ -571,7 +571,7 @@ TEST(MissionLink, TheMissionIsFlownAtItsOwnSpeed) {
   // (1800 mm/s is 1.8f, what the operator's parameter 2 would be).
   check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower(8))));
   LONGS_EQUAL(path_id::kUploaded, bench.node.path());
-  CHECK(bench.node.parameters().surge_ref_mps == 1.8f);
+  CHECK(bench.node.parameters().autopilot.surge_ref_mps == 1.8f);
   CHECK(bench.node.autopilot().config().surge_ref_mps == 1.8f);
   // The paper spiral (built in, no speed of its own) keeps whatever parameter 2 says.
   CHECK(bench.command(auv::protocol::CmdParam{2, 1.5f}).result ==

@@ -24,14 +24,14 @@ TEST_GROUP(Parameters) {
 TEST(Parameters, ChoicesAreExactlyOneOfTheirValues) {
   using core::guidance::GuidanceLaw;
   CHECK_TRUE(set_parameter(params, param::kGuidanceLaw, 1.0f) == p::Accepted);
-  CHECK_TRUE(params.guidance_law == GuidanceLaw::kIlos);
+  CHECK_TRUE(params.autopilot.guidance_law == GuidanceLaw::kIlos);
   CHECK_TRUE(set_parameter(params, param::kGuidanceLaw, 0.999f) == p::ValueOutOfRange);
-  CHECK_TRUE(params.guidance_law == GuidanceLaw::kIlos);
+  CHECK_TRUE(params.autopilot.guidance_law == GuidanceLaw::kIlos);
   CHECK_TRUE(set_parameter(params, param::kGuidanceLaw, 2.0f) == p::Accepted);
-  CHECK_TRUE(params.guidance_law == GuidanceLaw::kAlos);
+  CHECK_TRUE(params.autopilot.guidance_law == GuidanceLaw::kAlos);
   CHECK_TRUE(set_parameter(params, param::kGuidanceLaw, 3.0f) == p::ValueOutOfRange);
   CHECK_TRUE(set_parameter(params, param::kGuidanceLaw, 1.5f) == p::ValueOutOfRange);
-  CHECK_TRUE(params.guidance_law == GuidanceLaw::kAlos);
+  CHECK_TRUE(params.autopilot.guidance_law == GuidanceLaw::kAlos);
   CHECK_TRUE(set_parameter(params, param::kPropeller, 2.0f) == p::ValueOutOfRange);
 }
 
@@ -44,7 +44,7 @@ TEST(Parameters, RangesAreEnforcedAndNothingChangesOnRefusal) {
   CHECK_TRUE(set_parameter(params, param::kCornerRadius, 201.0f) == p::ValueOutOfRange);
   CHECK_TRUE(set_parameter(params, param::kTurnPreview, -0.5f) == p::ValueOutOfRange);
   CHECK_TRUE(set_parameter(params, param::kTurnPreview, 10.5f) == p::ValueOutOfRange);
-  DOUBLES_EQUAL(1.8, params.surge_ref_mps, 1e-6);
+  DOUBLES_EQUAL(1.8, params.autopilot.surge_ref_mps, 1e-6);
   CHECK_TRUE(set_parameter(params, param::kLookaheadFactor, 5.0f) == p::Accepted);
   DOUBLES_EQUAL(5.0, parameter_value(params, param::kLookaheadFactor), 0.0);
   CHECK_TRUE(set_parameter(params, param::kCount, 1.0f) == p::UnknownId);
@@ -78,20 +78,20 @@ TEST(Parameters, TheMonitorsLimitsAreParametersCheckedOneByOne) {
 }
 
 TEST(Parameters, TheConfigurationFollowsTheParameters) {
-  params.controller = core::ControllerKind::kBaseline;
-  params.surge_ref_mps = 1.5f;
-  params.lookahead_factor = 3.0f;
-  params.guidance_law = core::guidance::GuidanceLaw::kIlos;
-  params.propeller = PropellerKind::kStock;
-  const core::AutopilotConfig c = make_autopilot_config(params);
+  params.autopilot.controller = core::ControllerKind::kBaseline;
+  params.autopilot.surge_ref_mps = 1.5f;
+  params.autopilot.lookahead_factor = 3.0f;
+  params.autopilot.guidance_law = core::guidance::GuidanceLaw::kIlos;
+  params.autopilot.stock_propellers = true;
+  const core::AutopilotConfig c = core::make_autopilot_config(params.autopilot);
   CHECK_TRUE(c.controller == core::ControllerKind::kBaseline);
   DOUBLES_EQUAL(1.5, c.surge_ref_mps, 0.0);
   DOUBLES_EQUAL(3.0, c.guidance.los.lookahead_factor, 0.0);
   CHECK_TRUE(c.guidance.los.integral_enabled);
   CHECK_FALSE(c.guidance.adaptive_los);
-  params.guidance_law = core::guidance::GuidanceLaw::kAlos;
-  CHECK_TRUE(make_autopilot_config(params).guidance.adaptive_los);
-  CHECK_FALSE(make_autopilot_config(params).guidance.los.integral_enabled);
+  params.autopilot.guidance_law = core::guidance::GuidanceLaw::kAlos;
+  CHECK_TRUE(core::make_autopilot_config(params.autopilot).guidance.adaptive_los);
+  CHECK_FALSE(core::make_autopilot_config(params.autopilot).guidance.los.integral_enabled);
   DOUBLES_EQUAL(1500.0, c.limits.rpm_limit, 0.0);
   DOUBLES_EQUAL(c.propellers.rpm_max, c.limits.rpm_limit, 0.0);
 }

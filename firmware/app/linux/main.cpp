@@ -186,8 +186,9 @@ int main(int argc, char** argv) {
     std::printf(
         "auv-fw: node %s on %s, tick %s, controller %s, gains %s, path %u\n", mode_name(n.mode()),
         options.bus, options.tick == app::TickMode::kSync ? "sync" : "realtime",
-        options.node.parameters.controller == core::ControllerKind::kAdaptive ? "ann" : "pid",
-        options.node.parameters.gains == core::GainPreset::kTuned ? "tuned" : "paper",
+        options.node.parameters.autopilot.controller == core::ControllerKind::kAdaptive ? "ann"
+                                                                                        : "pid",
+        options.node.parameters.autopilot.gains == core::GainPreset::kTuned ? "tuned" : "paper",
         static_cast<unsigned>(n.path()));
     std::fflush(stdout);
   }

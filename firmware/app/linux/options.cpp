@@ -104,17 +104,17 @@ ParseResult parse_options(int argc, char** argv, Options& o) {
       }
     } else if (equal(arg, "--controller")) {
       if (equal(value, "ann")) {
-        o.node.parameters.controller = core::ControllerKind::kAdaptive;
+        o.node.parameters.autopilot.controller = core::ControllerKind::kAdaptive;
       } else if (equal(value, "pid")) {
-        o.node.parameters.controller = core::ControllerKind::kBaseline;
+        o.node.parameters.autopilot.controller = core::ControllerKind::kBaseline;
       } else {
         return fail("--controller must be ann or pid, not '%s'", value);
       }
     } else if (equal(arg, "--gains")) {
       if (equal(value, "tuned")) {
-        o.node.parameters.gains = core::GainPreset::kTuned;
+        o.node.parameters.autopilot.gains = core::GainPreset::kTuned;
       } else if (equal(value, "paper")) {
-        o.node.parameters.gains = core::GainPreset::kPaper;
+        o.node.parameters.autopilot.gains = core::GainPreset::kPaper;
       } else {
         return fail("--gains must be paper or tuned, not '%s'", value);
       }

@@ -1,6 +1,10 @@
 // Autopilot presets.
 #include "firmware/core/autopilot/autopilot_config.hpp"
 
+#if defined(AUV_CORE_FIXED)
+#include "firmware/core/fixed/q_convert.hpp"
+#endif
+
 namespace auv::core::inline AUV_CORE_VARIANT {
 
 AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset preset) {
@@ -47,13 +51,27 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   return c;
 }
 
+namespace {
+
+/// A setup's float as Real: itself in the float build; in the fixed build converted from
+/// its bit pattern with integer operations (no soft-float helper on a target without FPU).
+Real from_setup(float value) {
+#if defined(AUV_CORE_FIXED)
+  return fixed::from_float<Real>(value);
+#else
+  return value;
+#endif
+}
+
+}  // namespace
+
 AutopilotConfig make_autopilot_config(const AutopilotSetup& setup) {
   AutopilotConfig c = AutopilotConfig::make(setup.controller, setup.gains);
-  c.surge_ref_mps = setup.surge_ref_mps;
-  c.guidance.los.lookahead_factor = setup.lookahead_factor;
+  c.surge_ref_mps = from_setup(setup.surge_ref_mps);
+  c.guidance.los.lookahead_factor = from_setup(setup.lookahead_factor);
   guidance::use_law(c.guidance, setup.guidance_law);
-  c.guidance.corner_radius_m = setup.corner_radius_m;
-  c.guidance.turn_preview_s = setup.turn_preview_s;
+  c.guidance.corner_radius_m = from_setup(setup.corner_radius_m);
+  c.guidance.turn_preview_s = from_setup(setup.turn_preview_s);
   if (setup.stock_propellers) {
     c.use_propellers(control::PropellerMapConfig::nps_auv2_stock());
   }

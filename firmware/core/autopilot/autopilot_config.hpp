@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "firmware/core/autopilot/autopilot_setup.hpp"
 #include "firmware/core/autopilot/command_shaper.hpp"
 #include "firmware/core/control/baseline_depth.hpp"
 #include "firmware/core/control/baseline_heading.hpp"
@@ -17,16 +18,6 @@
 #include "firmware/core/real.hpp"
 
 namespace auv::core::inline AUV_CORE_VARIANT {
-
-enum class ControllerKind : std::uint8_t {
-  kAdaptive = 0,  ///< the paper's three adaptive RBF controllers
-  kBaseline = 1,  ///< PID heading, PID depth through a pitch loop, PI speed
-};
-
-enum class GainPreset : std::uint8_t {
-  kPaper = 0,  ///< the paper's gains, mapped as PAPER_NOTES says
-  kTuned = 1,  ///< ours (docs/autopilot.md gives the reasons)
-};
 
 struct AutopilotConfig {
   ControllerKind controller = ControllerKind::kAdaptive;
@@ -56,21 +47,6 @@ struct AutopilotConfig {
   /// made for the node's 10 Hz (T = 0.1 s, tau = 0.2 s); a core stepped at another rate
   /// calls this after make().
   void use_period(Real control_period_s);
-};
-
-/// What a mission chooses, the rest being the preset: the node's parameters and the
-/// simulator's scenario come down to this. Plain values, so that a float program can hand
-/// it to the fixed-point core (fixed/fixed_core_autopilot.hpp).
-struct AutopilotSetup {
-  ControllerKind controller = ControllerKind::kAdaptive;
-  GainPreset gains = GainPreset::kTuned;
-  Real surge_ref_mps = R(1.8);   ///< u_d through the water
-  Real lookahead_factor = R(2);  ///< n, Delta = n L
-  guidance::GuidanceLaw guidance_law = guidance::GuidanceLaw::kLos;
-  bool stock_propellers = false;  ///< the published 1500 rpm limit instead of 2450
-  Real corner_radius_m = R(0);    ///< GuidanceConfig::corner_radius_m, 0 = corners not rounded
-  /// GuidanceConfig::turn_preview_s
-  Real turn_preview_s = R(static_cast<double>(guidance_defaults::kTurnPreview_s));
 };
 
 /// The preset of the setup's controller and gains with its overrides applied.

@@ -1,8 +1,9 @@
 // The boundary between a float program and the fixed-point core: plain records of float32
 // values (the same in both builds) and the field lists both sides walk in the same order.
 //
-// The float side (fixed_core_autopilot.cpp, compiled for float) copies NavSample, PathSegment
-// and AutopilotSetup into records and AutopilotOutput out of one; the fixed side
+// The float side (fixed_core_autopilot.cpp, compiled for float) copies NavSample and
+// PathSegment into records and AutopilotOutput out of one (the AutopilotSetup is the same
+// type in both builds and crosses as it is); the fixed side
 // (fixed_core_bridge.cpp, compiled for fixed point) converts each float to its Q format
 // (q_convert.hpp: rounded to nearest, saturated) and back. The visitors are templates, so
 // one list serves the float and the fixed structs; a field added to a struct and not here
@@ -13,25 +14,12 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "firmware/core/guidance/guidance_defaults.hpp"
-
 namespace auv::core::boundary {
 
 inline constexpr std::size_t kNavValues = 16;
 inline constexpr std::size_t kSegmentValues = 13;
 inline constexpr std::size_t kOutputValues = 24;
 inline constexpr std::size_t kOutputFlags = 4;
-
-struct Setup {
-  std::uint8_t controller = 0;  ///< ControllerKind
-  std::uint8_t gains = 1;       ///< GainPreset
-  float surge_ref_mps = 1.8f;
-  float lookahead_factor = 2.0f;
-  std::uint8_t guidance_law = 0;  ///< GuidanceLaw
-  bool stock_propellers = false;
-  float corner_radius_m = 0.0f;
-  float turn_preview_s = guidance_defaults::kTurnPreview_s;
-};
 
 struct Nav {
   std::array<float, kNavValues> values{};

@@ -20,16 +20,7 @@ FixedCoreAutopilot::FixedCoreAutopilot() {
 }
 
 AutopilotError FixedCoreAutopilot::configure(const AutopilotSetup& setup) {
-  boundary::Setup s;
-  s.controller = static_cast<std::uint8_t>(setup.controller);
-  s.gains = static_cast<std::uint8_t>(setup.gains);
-  s.surge_ref_mps = setup.surge_ref_mps;
-  s.lookahead_factor = setup.lookahead_factor;
-  s.guidance_law = static_cast<std::uint8_t>(setup.guidance_law);
-  s.stock_propellers = setup.stock_propellers;
-  s.corner_radius_m = setup.corner_radius_m;
-  s.turn_preview_s = setup.turn_preview_s;
-  return static_cast<AutopilotError>(boundary::fixed_configure(storage_, s));
+  return static_cast<AutopilotError>(boundary::fixed_configure(storage_, setup));
 }
 
 namespace {

@@ -45,16 +45,7 @@ void fixed_construct(FixedAutopilotStorage& storage) {
   new (storage.bytes) Autopilot();
 }
 
-std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const Setup& s) {
-  AutopilotSetup setup;
-  setup.controller = static_cast<ControllerKind>(s.controller);
-  setup.gains = static_cast<GainPreset>(s.gains);
-  setup.surge_ref_mps = real(s.surge_ref_mps);
-  setup.lookahead_factor = real(s.lookahead_factor);
-  setup.guidance_law = static_cast<guidance::GuidanceLaw>(s.guidance_law);
-  setup.stock_propellers = s.stock_propellers;
-  setup.corner_radius_m = real(s.corner_radius_m);
-  setup.turn_preview_s = real(s.turn_preview_s);
+std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const AutopilotSetup& setup) {
   return static_cast<std::uint8_t>(autopilot(storage).configure(make_autopilot_config(setup)));
 }
 

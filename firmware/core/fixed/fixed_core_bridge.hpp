@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/core/autopilot/autopilot_setup.hpp"
 #include "firmware/core/fixed/boundary.hpp"
 
 namespace auv::core::boundary {
@@ -25,8 +26,9 @@ struct FixedAutopilotStorage {
 
 /// Constructs a fixed-point Autopilot in `storage` (trivially destructible: no destroy).
 void fixed_construct(FixedAutopilotStorage& storage);
-/// AutopilotError of configure(make_autopilot_config(setup)), as its underlying value.
-std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const Setup& setup);
+/// AutopilotError of configure(make_autopilot_config(setup)), as its underlying value (the
+/// setup is the same type in both builds: autopilot_setup.hpp).
+std::uint8_t fixed_configure(FixedAutopilotStorage& storage, const AutopilotSetup& setup);
 /// AutopilotError of set_path.
 std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments);
 /// AutopilotError of continue_path; the progress dropped [m] in dropped_progress_m.

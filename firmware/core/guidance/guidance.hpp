@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/core/autopilot/autopilot_setup.hpp"
 #include "firmware/core/complementary_filter.hpp"
 #include "firmware/core/guidance/adaptive_los.hpp"
 #include "firmware/core/guidance/crab_compensation.hpp"
@@ -37,12 +38,8 @@ namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 inline constexpr std::size_t kMaxPathSegments = 64;
 
-/// The guidance law, as a mission chooses it (node parameter 4, scenario, campaign).
-enum class GuidanceLaw : std::uint8_t {
-  kLos = 0,   ///< LOS, the crab angle measured over ground
-  kIlos = 1,  ///< integral LOS, the crab angle measured over ground
-  kAlos = 2,  ///< adaptive LOS: both crab angles estimated, no velocity over ground
-};
+/// The guidance law, as a mission chooses it: one type for both builds (autopilot_setup.hpp).
+using GuidanceLaw = ::auv::core::GuidanceLaw;
 
 struct GuidanceConfig {
   LosConfig los{};
