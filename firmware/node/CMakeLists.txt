@@ -1,7 +1,16 @@
 # firmware/node: the runtime between the bus and the autopilot (modes, commands, watchdog,
 # tick sources). Talks to hal interfaces only: no Linux headers, so it cross-compiles.
 file(GLOB node_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM node_sources ${CMAKE_CURRENT_SOURCE_DIR}/node_fixed_core.cpp)
 add_library(auv_node STATIC ${node_sources})
 target_include_directories(auv_node PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(auv_node PUBLIC auv_core auv_protocol auv_hal)
 auv_firmware_target(auv_node)
+
+# The same node on the fixed-point core (node_fixed_core.hpp), where the fixed core's
+# float boundary is built (not the bare-metal float images).
+if(TARGET auv_core_fixed_autopilot)
+  add_library(auv_node_fixed_core STATIC node_fixed_core.cpp)
+  target_link_libraries(auv_node_fixed_core PUBLIC auv_node auv_core_fixed_autopilot)
+  auv_firmware_target(auv_node_fixed_core)
+endif()

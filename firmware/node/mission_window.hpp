@@ -138,7 +138,7 @@ class MissionWindow {
 };
 
 /// The origin moved: the window and the autopilot's copy of its pieces with it. Autopilot:
-/// core::Autopilot, or core::FixedCoreAutopilot (the simulator's core in the node's place).
+/// core::Autopilot, or core::FixedCoreAutopilot (node::FixedCoreNode).
 template <class Autopilot>
 void move_origin(MissionWindow& window, Autopilot& autopilot, GridOrigin origin) {
   if (origin == window.origin()) {

@@ -99,16 +99,21 @@ struct Handled {
   std::uint32_t sync_tick = 0;  ///< when kind == kSync
 };
 
-class Node {
+/// The node, for either build of the core: core::Autopilot (the float core, `Node`) or
+/// core::FixedCoreAutopilot (the fixed-point core behind its float boundary,
+/// `FixedCoreNode`, node_fixed_core.hpp). Both offer the calls the node makes; the
+/// definitions are in node_impl.hpp, instantiated in node.cpp and node_fixed_core.cpp.
+template <class Core>
+class BasicNode {
  public:
   static constexpr hal::Micros kPeriod_us = 100'000;
   static constexpr hal::Micros kNavTimeout_us = 300'000;
   static constexpr std::uint32_t kRxErrorsEveryTicks = 10;  ///< NODE_RX_* at 1 Hz
 
   /// The clock only measures cycle times.
-  Node(hal::CanBus& bus, hal::Clock& clock);
-  Node(const Node&) = delete;
-  Node& operator=(const Node&) = delete;
+  BasicNode(hal::CanBus& bus, hal::Clock& clock);
+  BasicNode(const BasicNode&) = delete;
+  BasicNode& operator=(const BasicNode&) = delete;
 
   /// BOOT -> IDLE with this configuration; on failure the node stays in BOOT.
   BootResult boot(const NodeConfig& config);
@@ -138,7 +143,7 @@ class Node {
   [[nodiscard]] const protocol::RxCounters& rx_counters() const { return checker_.counters(); }
   /// Frames waiting for their seal (every frame handled is accepted, rejected or held).
   [[nodiscard]] std::size_t rx_held() const { return checker_.held(); }
-  [[nodiscard]] const core::Autopilot& autopilot() const { return autopilot_; }
+  [[nodiscard]] const Core& autopilot() const { return autopilot_; }
   /// The last step's telemetry in the mission's terms (TLM_*): its progress, completion and
   /// segment, not the core's within its window.
   [[nodiscard]] const core::AutopilotTelemetry& telemetry() const {
@@ -212,8 +217,9 @@ class Node {
   CanNavigationInput navigation_{};
   CanActuatorOutput actuators_;
   NavWatchdog watchdog_{kNavTimeout_us};
-  core::Autopilot autopilot_{};
+  Core autopilot_{};
   core::CommandShaper output_stage_{};  ///< slews RUN outputs from whatever was sent before
+  core::Real period_s_ = core::R(0.1);  ///< the configuration's control period
   PathStore paths_{};
   /// The flown path's window, and a path being selected or switched to (mission_window.hpp).
   std::array<MissionWindow, 2> windows_{};
@@ -250,5 +256,9 @@ class Node {
   std::uint32_t dropped_at_status_ = 0;
   std::uint8_t fault_bits_ = 0;
 };
+
+/// The node on the float core (the vehicle build).
+using Node = BasicNode<core::Autopilot>;
+extern template class BasicNode<core::Autopilot>;
 
 }  // namespace auv::node

@@ -6,6 +6,9 @@
 //           frames handled while waiting, a deadline missed by more than a period counted
 //           as an overrun and skipped (no burst to make up for them), node time = the deadline.
 // Both use only hal interfaces; the Linux executable and the in-process bench share them.
+// Templates on the node (node::Node or node::FixedCoreNode) rather than an interface: the
+// image check's stack bound follows direct calls, where an indirect call could be any
+// function whose address is in a table (a virtual node made it assume flush -> tick).
 #pragma once
 
 #include <cstdint>
@@ -26,17 +29,63 @@ struct SyncTick {
   hal::Micros cycle_us = 0;  ///< the tick's duration [us], SYNC received to outputs sent
 };
 
-class SyncTickSource {
+/// How long receive may wait: to the deadline, or briefly when frames are waiting to go.
+template <class N>
+hal::Micros receive_deadline(const N& node, const hal::Clock& clock, hal::Micros deadline_us) {
+  if (!node.has_backlog()) {
+    return deadline_us;
+  }
+  const hal::Micros soon = clock.now_us() + kBacklogRetry_us;
+  return soon < deadline_us ? soon : deadline_us;
+}
+
+template <class N>
+class BasicSyncTickSource {
  public:
-  SyncTickSource(Node& node, hal::CanBus& bus, hal::Clock& clock)
+  BasicSyncTickSource(N& node, hal::CanBus& bus, hal::Clock& clock)
       : node_(node), bus_(bus), clock_(clock) {}
 
   /// Handles frames until a SYNC has run its tick, or none arrives by deadline_us, or the
   /// bus fails. A tick longer than the period counts as an overrun.
-  SyncTick service(hal::Micros deadline_us);
+  SyncTick service(hal::Micros deadline_us) {
+    SyncTick result;
+    protocol::CanFrame frame;
+    for (std::uint32_t i = 0; i < kMaxReceivesPerService && !result.ticked; ++i) {
+      node_.flush();
+      const hal::IoStatus status =
+          bus_.receive(frame, receive_deadline(node_, clock_, deadline_us));
+      if (status == hal::IoStatus::kLater) {
+        if (node_.has_backlog() && clock_.now_us() < deadline_us) {
+          continue;
+        }
+        break;
+      }
+      if (status == hal::IoStatus::kError) {
+        break;
+      }
+      const hal::Micros received_us = clock_.now_us();
+      const Handled h = node_.handle(frame);
+      if (h.kind != FrameKind::kSync) {
+        continue;
+      }
+      TickTime t;
+      t.node_time_us = static_cast<hal::Micros>(h.sync_tick) * N::kPeriod_us;
+      t.index = h.sync_tick;
+      t.started_us = received_us;
+      node_.tick(t);
+      node_.flush();
+      result.ticked = true;
+      result.cycle_us = clock_.now_us() - received_us;
+      if (result.cycle_us > N::kPeriod_us) {
+        node_.add_overruns(1);
+      }
+    }
+    node_.flush();
+    return result;
+  }
 
  private:
-  Node& node_;
+  N& node_;
   hal::CanBus& bus_;
   hal::Clock& clock_;
 };
@@ -47,29 +96,73 @@ struct RealtimeTick {
   std::uint32_t missed = 0;     ///< deadlines skipped after it (overruns)
 };
 
-class RealtimeTickSource {
+template <class N>
+class BasicRealtimeTickSource {
  public:
-  RealtimeTickSource(Node& node, hal::CanBus& bus, hal::Clock& clock,
-                     hal::Micros period_us = Node::kPeriod_us)
+  BasicRealtimeTickSource(N& node, hal::CanBus& bus, hal::Clock& clock,
+                          hal::Micros period_us = N::kPeriod_us)
       : node_(node), bus_(bus), clock_(clock), period_us_(period_us) {}
 
   /// The first deadline is one period from now.
   void start() { deadline_us_ = clock_.now_us() + period_us_; }
 
   /// Handles frames until the next deadline, sleeps to it, runs one tick.
-  RealtimeTick run_one();
+  RealtimeTick run_one() {
+    receive_until_deadline();
+    clock_.sleep_until(deadline_us_);
+    RealtimeTick r;
+    const hal::Micros woke_us = clock_.now_us();
+    r.lateness_us = woke_us - deadline_us_;
+    TickTime t;
+    t.node_time_us = deadline_us_;
+    t.index = index_++;
+    t.started_us = woke_us;
+    node_.tick(t);
+    node_.flush();
+    const hal::Micros end_us = clock_.now_us();
+    r.cycle_us = end_us - woke_us;
+    deadline_us_ += period_us_;
+    while (deadline_us_ <= end_us) {  // missed: skip them, no burst to make up
+      deadline_us_ += period_us_;
+      ++r.missed;
+    }
+    node_.add_overruns(r.missed);
+    return r;
+  }
 
   [[nodiscard]] hal::Micros next_deadline_us() const { return deadline_us_; }
 
  private:
-  void receive_until_deadline();
+  void receive_until_deadline() {
+    protocol::CanFrame frame;
+    for (std::uint32_t i = 0; i < kMaxReceivesPerService; ++i) {
+      node_.flush();
+      const hal::IoStatus status =
+          bus_.receive(frame, receive_deadline(node_, clock_, deadline_us_));
+      if (status == hal::IoStatus::kOk) {
+        (void)node_.handle(frame);  // SYNC is checked and counted, but does not drive the tick
+        continue;
+      }
+      // kLater before the deadline: a signal, or the backlog retry; a loopback bus never
+      // waits, so only the backlog keeps this loop going.
+      if (status == hal::IoStatus::kLater && node_.has_backlog() &&
+          clock_.now_us() < deadline_us_) {
+        continue;
+      }
+      return;
+    }
+  }
 
-  Node& node_;
+  N& node_;
   hal::CanBus& bus_;
   hal::Clock& clock_;
   hal::Micros period_us_;
   hal::Micros deadline_us_ = 0;
   std::uint32_t index_ = 0;
 };
+
+/// The tick sources of the node on the float core.
+using SyncTickSource = BasicSyncTickSource<Node>;
+using RealtimeTickSource = BasicRealtimeTickSource<Node>;
 
 }  // namespace auv::node

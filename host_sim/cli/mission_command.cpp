@@ -79,11 +79,6 @@ int run(Options& o, CLI::App& cmd) {
     return fail("--nav-cut-for-s must be > 0", 2);
   if (o.tick == "realtime" && o.bus == "loopback")
     return fail("--tick realtime needs --bus with a CAN interface (auv-fw on the other side)", 2);
-  if (o.core == "fixed" && (o.bus != "loopback" || cmd.count("--nav-cut-at-s") > 0))
-    return fail(
-        "--core fixed flies the fixed-point core in this process, in the node's place: "
-        "no --bus, no --nav-cut-at-s (the node and auv-fw are built on the float core)",
-        2);
   if (o.paper_conditions &&
       (o.core == "fixed" || o.bus != "loopback" || cmd.count("--nav-cut-at-s") > 0))
     return fail(
@@ -289,9 +284,10 @@ std::function<int()> add_mission_command(CLI::App& app) {
       ->check(CLI::IsMember({"sync", "realtime"}))
       ->default_val("sync");
   cmd->add_option("--core", o.core,
-                  "float: the vehicle build of the controller core, in the node (default); "
-                  "fixed: its fixed-point build (Q15.16, docs/fixed-point.md) in the node's "
-                  "place, fed and read at the wire's resolution")
+                  "The controller core behind the node. float: the vehicle build (default); "
+                  "fixed: its fixed-point build (Q15.16, docs/fixed-point.md), the same node "
+                  "around it. On the loopback the node in this process has it; with --bus IFACE "
+                  "it is auv-fw's: start auv-fw with the same --core")
       ->check(CLI::IsMember({"float", "fixed"}))
       ->default_val("float");
   cmd->add_option("--nav-cut-at-s", o.nav_cut_at_s,

@@ -5,43 +5,10 @@
 #include <string>
 
 #include "firmware/core/math.hpp"
-#include "firmware/node/telemetry_frames.hpp"
-#include "firmware/protocol/codec.hpp"
-#include "host_sim/mission/can_bridge.hpp"
 #include "host_sim/mission/simulated_world.hpp"
 
 namespace auv::sim {
-namespace {
-
 namespace p = protocol;
-
-/// A message through its frame and back, as it crosses the bus.
-template <class M>
-M over_the_wire(const M& m) {
-  return p::decode<M>(p::encode(m, 0).frame).message;
-}
-
-}  // namespace
-
-core::AutopilotOutput as_decoded(const core::AutopilotOutput& out) {
-  core::AutopilotOutput decoded;
-  p::ActCommand act;
-  act.port_rpm = out.command.rpm_port;
-  act.starboard_rpm = out.command.rpm_stbd;
-  act.rudder_rad = out.command.rudder_rad;
-  act.stern_plane_rad = out.command.stern_rad;
-  const p::ActCommand m = over_the_wire(act);
-  decoded.command = {m.port_rpm, m.starboard_rpm, m.rudder_rad, m.stern_plane_rad};
-  const node::TelemetryFrames f = node::telemetry_frames(out.telemetry);
-  core::AutopilotTelemetry& t = decoded.telemetry;
-  node::apply(over_the_wire(f.tracking), t);
-  node::apply(over_the_wire(f.adaptive), t);
-  node::apply(over_the_wire(f.steering), t);
-  node::apply(over_the_wire(f.guidance), t);
-  node::apply(over_the_wire(f.heading), t);
-  node::apply(over_the_wire(f.control), t);
-  return decoded;
-}
 
 MissionResult run_core_mission(const Scenario& scenario, const MissionOptions& options,
                                const CoreLoop& loop, const CoreStep& step,
@@ -63,11 +30,11 @@ MissionResult run_core_mission(const Scenario& scenario, const MissionOptions& o
     tick.track = w.track;
     // A dropped tick: the core does not step and the last command holds, as in the node.
     tick.nav_sent = w.nav_available || k == 0;
-    tick.nav = loop.through_wire ? CanBridge::as_received(w.nav, w.nav_origin) : w.nav;
+    tick.nav = w.nav;
     tick.nav_origin = w.nav_origin;
     if (tick.nav_sent) {
       const core::AutopilotOutput out = step(tick.nav, tick.nav_origin);
-      last_output = loop.through_wire ? as_decoded(out) : out;
+      last_output = out;
     }
     tick.autopilot = last_output;
     auto& t = tick.autopilot.telemetry;

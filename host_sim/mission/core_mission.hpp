@@ -1,10 +1,9 @@
 // A controller core flown in the node's place: the mission loop without the node and
 // without a bus. Each tick the world's navigation goes straight into the core's step and
-// its output straight to the actuators; the node's modes, watchdog and failsafe are not in
-// this loop (no navigation cut). Two flights use it: the fixed-point core
-// (fixed_core_mission.hpp), fed and read at the wire's resolution so that it differs from a
-// float run in the core only, and the paper's own conditions (paper_conditions.hpp), the
-// float core at the paper's 0.01 s step with ideal actuators and nothing quantised.
+// its output straight to the actuators, nothing quantised; the node's modes, watchdog and
+// failsafe are not in this loop (no navigation cut). The paper's own conditions fly it
+// (paper_conditions.hpp): the float core at the paper's 0.01 s step with ideal actuators.
+// (Both builds of the core fly behind the node otherwise: node_fixed_core.hpp.)
 #pragma once
 
 #include <functional>
@@ -21,9 +20,6 @@ namespace auv::sim {
 /// How the core is flown.
 struct CoreLoop {
   double period_s = 0.1;  ///< the control period: the core steps once per tick
-  /// The navigation in and the output out through the wire's quantisation (as the node
-  /// would receive and send them); false: exactly as the world and the core give them.
-  bool through_wire = true;
   /// The plant's actuators in place of the scenario's (ideal_actuator_limits()).
   std::optional<ActuatorLimits> actuators;
 };
@@ -32,9 +28,6 @@ struct CoreLoop {
 /// command and telemetry out (progress, completion and segment in the mission's terms).
 using CoreStep =
     std::function<core::AutopilotOutput(const core::NavSample&, node::GridOrigin origin)>;
-
-/// An autopilot output as the simulator reads it back from the node's frames.
-core::AutopilotOutput as_decoded(const core::AutopilotOutput& out);
 
 /// Flies the scenario with `step` in the loop until the core says the path is complete or
 /// the scenario's duration; `on_tick` sees every tick. The result is `configured`.

@@ -1,20 +1,54 @@
 // The in-process firmware.
 #include "host_sim/mission/in_process_firmware.hpp"
 
+#include <cstdlib>
+
 namespace auv::sim {
+namespace {
 
-InProcessFirmware::InProcessFirmware() : InProcessFirmware(node::NodeConfig{}) {}
-
-InProcessFirmware::InProcessFirmware(const node::NodeConfig& config)
-    : node_(bus_.b(), clock_), source_(node_, bus_.b(), clock_) {
-  (void)bus_.b().set_filters(node::kNodeFilters);  // as auv-fw does
-  if (node_.boot(config) != node::BootResult::kOk) {
-    (void)node_.boot(node::NodeConfig{});  // the defaults always boot
+/// Boots `n` with `config`, else with the defaults (which always boot).
+template <class N>
+void boot(N& n, const node::NodeConfig& config) {
+  if (n.boot(config) != node::BootResult::kOk) {
+    (void)n.boot(node::NodeConfig{});
   }
 }
 
+}  // namespace
+
+InProcessFirmware::InProcessFirmware(CoreKind core) : InProcessFirmware(node::NodeConfig{}, core) {}
+
+InProcessFirmware::InProcessFirmware(const node::NodeConfig& config, CoreKind core) : core_(core) {
+  (void)bus_.b().set_filters(node::kNodeFilters);  // as auv-fw does
+  if (core == CoreKind::kFixed) {
+    fixed_node_.emplace(bus_.b(), clock_);
+    boot(*fixed_node_, config);
+    fixed_source_.emplace(*fixed_node_, bus_.b(), clock_);
+  } else {
+    float_node_.emplace(bus_.b(), clock_);
+    boot(*float_node_, config);
+    float_source_.emplace(*float_node_, bus_.b(), clock_);
+  }
+}
+
+const node::Node& InProcessFirmware::node() const {
+  if (!float_node_) {
+    std::abort();  // a programming error: the fixed core's node has another type
+  }
+  return *float_node_;
+}
+
+const protocol::RxCounters& InProcessFirmware::rx_counters() const {
+  return float_node_ ? float_node_->rx_counters() : fixed_node_->rx_counters();
+}
+
 void InProcessFirmware::run_node() {
-  while (source_.service(clock_.now_us()).ticked) {
+  if (float_source_) {
+    while (float_source_->service(clock_.now_us()).ticked) {
+    }
+  } else {
+    while (fixed_source_->service(clock_.now_us()).ticked) {
+    }
   }
 }
 

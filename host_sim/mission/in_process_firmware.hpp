@@ -2,24 +2,33 @@
 // bus. To the simulator it is just a CAN bus (hal::CanBus); whenever the simulator waits
 // for frames, the node first handles what was sent to it (lockstep: a SYNC runs its tick),
 // so one thread plays both sides deterministically, through the same codec as over vcan.
+// The node runs on either build of the core (node.hpp, node_fixed_core.hpp).
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include "firmware/node/node.hpp"
+#include "firmware/node/node_fixed_core.hpp"
 #include "firmware/node/tick_source.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 
 namespace auv::sim {
 
+/// Which build of the controller core flies (docs/fixed-point.md).
+enum class CoreKind {
+  kFloat,  ///< the vehicle build
+  kFixed,  ///< the fixed-point build (Q15.16), behind the same node
+};
+
 class InProcessFirmware final : public hal::CanBus {
  public:
   /// Boots the node with its defaults (IDLE, no path): the simulator configures it over
   /// the bus, as it would auv-fw.
-  InProcessFirmware();
-  /// Boots with this configuration (the defaults when it is refused: check node().mode()).
-  explicit InProcessFirmware(const node::NodeConfig& config);
+  explicit InProcessFirmware(CoreKind core = CoreKind::kFloat);
+  /// Boots with this configuration (the defaults when it is refused: check the mode).
+  InProcessFirmware(const node::NodeConfig& config, CoreKind core = CoreKind::kFloat);
   InProcessFirmware(const InProcessFirmware&) = delete;
   InProcessFirmware& operator=(const InProcessFirmware&) = delete;
 
@@ -30,16 +39,22 @@ class InProcessFirmware final : public hal::CanBus {
   hal::IoStatus set_filters(std::span<const hal::CanFilter> filters) override;
   [[nodiscard]] const hal::CanBusCounters& counters() const override { return bus_.a().counters(); }
 
-  /// The node, for what has no message: loading a path that is not built in.
-  [[nodiscard]] node::Node& node() { return node_; }
+  [[nodiscard]] CoreKind core() const { return core_; }
+  /// The node on the float core (CoreKind::kFloat only), for tests that look inside it.
+  [[nodiscard]] const node::Node& node() const;
+  /// The receive checker's counters, of either node.
+  [[nodiscard]] const protocol::RxCounters& rx_counters() const;
 
  private:
   void run_node();
 
   hal::LoopbackBus bus_{};
   hal::LinuxClock clock_{};  ///< real time, for the node's cycle-time statistics only
-  node::Node node_;
-  node::SyncTickSource source_;
+  CoreKind core_;
+  std::optional<node::Node> float_node_;
+  std::optional<node::FixedCoreNode> fixed_node_;
+  std::optional<node::SyncTickSource> float_source_;
+  std::optional<node::BasicSyncTickSource<node::FixedCoreNode>> fixed_source_;
 };
 
 }  // namespace auv::sim

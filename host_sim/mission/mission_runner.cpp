@@ -10,7 +10,6 @@
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
-#include "host_sim/mission/fixed_core_mission.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/paper_conditions.hpp"
@@ -251,14 +250,11 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
   if (options.paper_conditions) {
     return run_paper_conditions_mission(scenario, options, on_tick);
   }
-  if (options.core == CoreKind::kFixed) {
-    return run_fixed_core_mission(scenario, options, on_tick);
-  }
   if (options.bus == "loopback") {
     // Booted with the defaults, as auv-fw is: the scenario's configuration, its supervision
     // included (parameters 9-22), reaches the node over the bus either way.
-    InProcessFirmware firmware;
-    return run_mission_on(firmware, &firmware.node(), scenario, options, on_tick);
+    InProcessFirmware firmware(options.core);
+    return run_mission_on(firmware, true, scenario, options, on_tick);
   }
   hal::SocketCanBus socketcan;
   const hal::SocketCanBus::OpenResult r = socketcan.open(options.bus.c_str());
@@ -269,10 +265,10 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
                    std::strerror(r.errno_value) + ")";
     return result;
   }
-  return run_mission_on(socketcan, nullptr, scenario, options, on_tick);
+  return run_mission_on(socketcan, false, scenario, options, on_tick);
 }
 
-MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Scenario& scenario,
+MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, const Scenario& scenario,
                              const MissionOptions& options,
                              const std::function<void(const MissionTick&)>& on_tick) {
   MissionResult result;
@@ -289,7 +285,7 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
     }
   }
   const bool lockstep = options.tick == TickSource::kSync;
-  if (!lockstep && local_node != nullptr) {
+  if (!lockstep && node_in_process) {
     result.error = "--tick realtime needs a CAN interface with auv-fw on it (--bus vcan0)";
     return result;
   }
@@ -319,10 +315,10 @@ MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Sce
   WorldSample w = world.sample(0);
   // In this process the node answers at once: the upload's waits (STmin) take no time.
   hal::ManualClock instant_clock(clock.now_us());
-  hal::Clock& upload_clock = local_node == nullptr ? static_cast<hal::Clock&>(clock)
-                                                   : static_cast<hal::Clock&>(instant_clock);
+  hal::Clock& upload_clock =
+      !node_in_process ? static_cast<hal::Clock&>(clock) : static_cast<hal::Clock&>(instant_clock);
   result.error = start_session(
-      bridge, clock, local_node == nullptr, scenario, options, path_id, w.nav, w.nav_origin,
+      bridge, clock, !node_in_process, scenario, options, path_id, w.nav, w.nav_origin,
       path_id == node::path_id::kUploaded ? &mission.mission : nullptr, upload_clock);
   if (!result.error.empty()) {
     return result;

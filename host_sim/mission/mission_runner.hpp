@@ -13,6 +13,7 @@
 #include "firmware/node/node.hpp"
 #include "firmware/node/node_parameters.hpp"
 #include "host_sim/mission/can_bridge.hpp"
+#include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/scenario.hpp"
 #include "host_sim/mission/truth_track.hpp"
 #include "host_sim/plant/plant.hpp"
@@ -22,12 +23,6 @@ namespace auv::sim {
 enum class TickSource {
   kSync,      ///< lockstep: SYNC per tick, wait for the node's answer (deterministic)
   kRealtime,  ///< wall clock: NAV every 100 ms, the latest ACT_COMMAND applied (needs auv-fw)
-};
-
-/// Which build of the controller core flies (docs/fixed-point.md).
-enum class CoreKind {
-  kFloat,  ///< the vehicle build, in the node, over CAN
-  kFixed,  ///< the fixed-point build in the node's place (fixed_core_mission.hpp)
 };
 
 struct MissionOptions {
@@ -124,10 +119,11 @@ core::AutopilotConfig autopilot_config_for(const Scenario& scenario, const Missi
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick);
 
-/// The same over a bus the caller holds: local_node is the node behind it when it runs in
-/// this process (it takes a path that is not built in), nullptr for a real bus. A bus and
-/// its node may fly several missions one after the other; each flies as on a fresh node.
-MissionResult run_mission_on(hal::CanBus& bus, node::Node* local_node, const Scenario& scenario,
+/// The same over a bus the caller holds: node_in_process when the node behind it runs in
+/// this process (it answers at once: the upload's waits take no time), false for a real
+/// bus. A bus and its node may fly several missions one after the other; each flies as on
+/// a fresh node.
+MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, const Scenario& scenario,
                              const MissionOptions& options,
                              const std::function<void(const MissionTick&)>& on_tick);
 

@@ -79,7 +79,6 @@ MissionResult run_paper_conditions_mission(const Scenario& scenario, const Missi
   }
   CoreLoop loop;
   loop.period_s = options.paper_period_s;
-  loop.through_wire = false;
   loop.actuators = ideal_actuator_limits(options.paper_fin_limit_rad);
   // Nothing quantised: the scenario's path itself, moved with the navigation's origin.
   node::GridOrigin origin{};

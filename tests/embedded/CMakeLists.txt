@@ -23,7 +23,7 @@ target_include_directories(auv-nav-replay PRIVATE ${PROJECT_SOURCE_DIR})
 # The same for 10,000 node ticks on the loopback bus (firmware/node, hal/loopback).
 if(TARGET auv_node AND TARGET auv_hal_loopback)
   add_executable(node_no_allocation_test node_no_allocation_test.cpp counting_allocator.cpp)
-  target_link_libraries(node_no_allocation_test PRIVATE auv_node auv_hal_loopback)
+  target_link_libraries(node_no_allocation_test PRIVATE auv_node auv_node_fixed_core auv_hal_loopback)
   target_include_directories(node_no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME node_no_allocation_after_startup COMMAND node_no_allocation_test ${AUV_NAV_LOG})
 endif()

@@ -1,5 +1,5 @@
-// The node on a loopback bus in lockstep, for the no-allocation test and the node-tick
-// benchmark: the bench side sends the six NAV frames of a NavSample and SYNC, the node
+// The node (on either core) on a loopback bus in lockstep, for the no-allocation test and the
+// node-tick benchmark: the bench side sends the six NAV frames of a NavSample and SYNC, the node
 // handles them and ticks (SyncTickSource), the bench side reads back what the node sent.
 // Fixed-size objects only: the harness itself never allocates.
 #pragma once
@@ -16,11 +16,13 @@
 
 namespace auv::test {
 
-class NodeHarness {
+/// N: the node on either core (node::Node, node::FixedCoreNode).
+template <class N>
+class BasicNodeHarness {
  public:
-  NodeHarness() : node_(bus_.b(), clock_), ticks_(node_, bus_.b(), clock_) {}
-  NodeHarness(const NodeHarness&) = delete;
-  NodeHarness& operator=(const NodeHarness&) = delete;
+  BasicNodeHarness() : node_(bus_.b(), clock_), ticks_(node_, bus_.b(), clock_) {}
+  BasicNodeHarness(const BasicNodeHarness&) = delete;
+  BasicNodeHarness& operator=(const BasicNodeHarness&) = delete;
 
   /// BOOT -> IDLE on the paper spiral, then RUN (commanded over the bus, as the bench
   /// does); false when the node refused either.
@@ -56,7 +58,7 @@ class NodeHarness {
     return drain();
   }
 
-  [[nodiscard]] const node::Node& node() const { return node_; }
+  [[nodiscard]] const N& node() const { return node_; }
 
  private:
   void send(const protocol::Encoded& e) { (void)bus_.a().send(e.frame); }
@@ -83,10 +85,12 @@ class NodeHarness {
 
   hal::LoopbackBus bus_;
   hal::ManualClock clock_;
-  node::Node node_;
-  node::SyncTickSource ticks_;
+  N node_;
+  node::BasicSyncTickSource<N> ticks_;
   protocol::TxSequencer tx_;
   std::uint32_t tick_ = 0;
 };
+
+using NodeHarness = BasicNodeHarness<node::Node>;
 
 }  // namespace auv::test

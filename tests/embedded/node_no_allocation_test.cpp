@@ -1,13 +1,14 @@
-// No allocation in the node after start-up: with operator new / delete and the malloc
-// family counting (counting_allocator.cpp), 10,000 lockstep node ticks on the loopback
-// bus (six NAV frames and SYNC in, every tick's ACT, telemetry and status out), fed the
-// recorded paper mission over and over, must allocate nothing. Boot and the RUN command
-// are start-up. A plain executable (CppUTest's leak detector replaces operator new).
+// No allocation in the node (on either core) after start-up: with operator new / delete and the
+// malloc family counting (counting_allocator.cpp), 10,000 lockstep node ticks on the loopback bus
+// (six NAV frames and SYNC in, every tick's ACT, telemetry and status out), fed the recorded paper
+// mission over and over, must allocate nothing. Boot and the RUN command are start-up. A plain
+// executable (CppUTest's leak detector replaces operator new).
 //
 //   node_no_allocation_test <nav.bin>
 #include <cstdio>
 #include <vector>
 
+#include "firmware/node/node_fixed_core.hpp"
 #include "tests/bench/autopilot_log.hpp"
 #include "tests/embedded/counting_allocator.hpp"
 #include "tests/embedded/node_harness.hpp"
@@ -16,9 +17,10 @@ namespace {
 
 constexpr int kTicks = 10'000;
 
+template <class Node>
 bool run(const char* name, const auv::node::NodeParameters& parameters,
          const std::vector<auv::core::NavSample>& samples) {
-  static auv::test::NodeHarness harness;  // static: a few KiB, and built once
+  static auv::test::BasicNodeHarness<Node> harness;  // static: 28 KiB, and built once
   if (!harness.start(parameters)) {
     std::printf("FAIL %s: the node did not boot into RUN\n", name);
     return false;
@@ -53,7 +55,10 @@ int main(int argc, char** argv) {
   }
   const auv::node::NodeParameters adaptive;
   bool ok = auv::test::allocation_hooks_are_live();
-  ok = run("node, adaptive/tuned", adaptive, samples) && ok;
+  ok = run<auv::node::Node>("node, adaptive/tuned", adaptive, samples) && ok;
+  ok = run<auv::node::FixedCoreNode>("node on the fixed-point core, adaptive/tuned", adaptive,
+                                     samples) &&
+       ok;
   std::printf("%s\n", ok ? "no allocation in the node after start-up" : "NODE ALLOCATES");
   return ok ? 0 : 1;
 }

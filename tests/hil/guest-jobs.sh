@@ -216,6 +216,10 @@ run_isotp() {
   say "  $(wc -l <"$d/answers.txt") answers; $(wc -l <"$d/candump.log") frames on the bus"
 }
 
+# fixedcore: the paper mission with the fixed-point core behind the node, auv-fw --core fixed
+# over vcan0 (issue 12), against the host's in-process run of the same core.
+run_fixedcore() { bus_mission fixedcore "$HIL_FW_SYNC --core fixed" "$HIL_SIM_OPTS --core fixed $HIL_SIM_BUS"; }
+
 run_navcut() { bus_mission navcut "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS $HIL_NAVCUT_OPTS"; }
 # abort: navigation cut for longer than the node's navigation-lost monitor allows (10 s in
 # failsafe): the node aborts and flies its open-loop ascent to the surface (issue 12).

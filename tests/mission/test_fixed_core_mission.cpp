@@ -1,7 +1,8 @@
-// The fixed-point core in the loop (`--core fixed`, docs/fixed-point.md) against the float
-// core on the paper's mission: it completes the path, and its steady (t >= 120 s) cross-track,
-// depth and speed RMS are within 10 % of the float core's, or within 0.05 m, 0.05 m, 0.01 m/s
-// when that is larger (issue 6); with and without current, adaptive and baseline.
+// The fixed-point core behind the node (`--core fixed`, docs/fixed-point.md: the same node,
+// node_fixed_core.hpp) against the float core on the paper's mission: it completes the path, and
+// its steady (t >= 120 s) cross-track, depth and speed RMS are within 10 % of the float core's, or
+// within 0.05 m, 0.05 m, 0.01 m/s when that is larger (issue 6); with and without current, adaptive
+// and baseline.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -106,18 +107,37 @@ TEST(FixedCoreMission, ARunIsBitReproducible) {
   CHECK(a.log == b.log);
 }
 
-TEST(FixedCoreMission, WhatOnlyTheNodeDoesIsRefused) {
+TEST(FixedCoreMission, TheFixedCoreBehindTheNodeTakesANavigationCutAsTheFloatOneDoes) {
+  // The node's watchdog and failsafe are the same node code on either core: the cut engages
+  // the failsafe 0.3 s after the last navigation and the operator's RUN resumes the mission.
   ScenarioResult loaded = load_scenario("paper-spiral", AUV_SCENARIO_DIR);
   CHECK_TRUE(loaded.ok);
   MissionOptions o;
   o.core = CoreKind::kFixed;
-  o.bus = "vcan0";
-  MissionResult r = run_mission(loaded.scenario, o, [](const MissionTick&) {});
-  CHECK_FALSE(r.configured);
-  CHECK(r.error.find("--core fixed") != std::string::npos);
-  o.bus = "loopback";
-  o.nav_cut_at_s = 150.0;
-  r = run_mission(loaded.scenario, o, [](const MissionTick&) {});
-  CHECK_FALSE(r.configured);
-  CHECK(r.error.find("--nav-cut-at-s") != std::string::npos);
+  o.nav_cut_at_s = 200.0;
+  o.nav_cut_for_s = 1.0;
+  const MissionResult r = run_mission(loaded.scenario, o, [](const MissionTick&) {});
+  STRCMP_EQUAL("", r.error.c_str());
+  CHECK_TRUE(r.completed);
+  LONGS_EQUAL(1, r.failsafe_entries);
+  DOUBLES_EQUAL(0.3, r.failsafe_at_s - r.last_nav_before_failsafe_s, 1e-6);
+  DOUBLES_EQUAL(202.0, r.resumed_at_s, 1e-6);
+}
+
+TEST(FixedCoreMission, TheFixedCoreBehindTheNodeFliesAnUploadedMission) {
+  // waypoints-3d is not built in: it is uploaded over ISO-TP, checked and windowed by the
+  // node, and flown by the fixed-point core (corners rounded, the preview on).
+  ScenarioResult loaded = load_scenario("waypoints-3d", AUV_SCENARIO_DIR);
+  CHECK_TRUE(loaded.ok);
+  MissionOptions o;
+  o.core = CoreKind::kFixed;
+  MetricsAccumulator whole(0.0);
+  const MissionResult r =
+      run_mission(loaded.scenario, o, [&](const MissionTick& t) { whole.add(t); });
+  STRCMP_EQUAL("", r.error.c_str());
+  CHECK_TRUE(r.completed);
+  const ErrorMetrics m = whole.result();
+  std::printf("\n  fixed core behind the node, waypoints-3d: cross-track RMS %.3f m, max %.2f m",
+              m.cross_track_rms_m, m.cross_track_max_m);
+  CHECK(m.cross_track_rms_m < 0.3);
 }

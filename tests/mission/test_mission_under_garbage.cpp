@@ -47,12 +47,12 @@ struct Flight {
   std::string log;
 };
 
-Flight fly(hal::CanBus& bus, node::Node& node, const Scenario& s) {
+Flight fly(hal::CanBus& bus, const Scenario& s) {
   MetricsAccumulator steady(kSteadyFromS);
   MetricsAccumulator whole(0.0);
   std::ostringstream log;
   Flight f;
-  f.result = run_mission_on(bus, &node, s, MissionOptions{}, [&](const MissionTick& t) {
+  f.result = run_mission_on(bus, true, s, MissionOptions{}, [&](const MissionTick& t) {
     steady.add(t);
     whole.add(t);
     write_log_row(log, t);
@@ -88,13 +88,13 @@ void metrics_within_five_percent(const ErrorMetrics& a, const ErrorMetrics& b) {
 void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool completes,
                              GarbageBus::Timing timing = GarbageBus::Timing::kSpread) {
   InProcessFirmware clean_fw;
-  const Flight clean = fly(clean_fw, clean_fw.node(), s);
+  const Flight clean = fly(clean_fw, s);
   STRCMP_EQUAL("", clean.result.error.c_str());
   CHECK_EQUAL(completes, clean.result.completed);
 
   InProcessFirmware fw;
   GarbageBus bus(fw, GarbageSource(seed), kLoad, kBitrate, timing);
-  const Flight dirty = fly(bus, fw.node(), s);
+  const Flight dirty = fly(bus, s);
   STRCMP_EQUAL("", dirty.result.error.c_str());
   CHECK_EQUAL(completes, dirty.result.completed);
   LONGS_EQUAL(clean.result.ticks, dirty.result.ticks);

@@ -76,7 +76,7 @@ TEST(NodeInTheLoop, ASecondMissionOnTheSameNodeFliesLikeTheFirst) {
   s.duration_s = 60.0;
   const auto fly_on = [&](InProcessFirmware& fw) {
     std::ostringstream log;
-    (void)run_mission_on(fw, &fw.node(), s, MissionOptions{},
+    (void)run_mission_on(fw, true, s, MissionOptions{},
                          [&](const MissionTick& t) { write_log_row(log, t); });
     return log.str();
   };

@@ -1,11 +1,11 @@
 // A day at sea on the survey range (issue 11 part 2; docs/protocol.md "Survey range"): the
 // survey-150km scenario, 105 km north, a half circle, 45 km back in a 0.25 m/s cross current,
 // flown in lockstep in this process for 23.6 h, by the node with the float core over the
-// in-memory bus and by the fixed-point core in the node's place. Both fly it through the
-// node's window of 2 km pieces near the vehicle, the navigation moving its grid origin with
-// the vehicle. Checked: the mission completes (the node says so and the truth agrees), the
-// truth track holds to the path all the way, the telemetry's progress is the truth's,
-// and nothing the cores see goes beyond the range they carry.
+// in-memory bus and by the same node on the fixed-point core (node_fixed_core.hpp). Both fly
+// it through the node's window of 2 km pieces near the vehicle, the navigation moving its grid
+// origin with the vehicle. Checked: the mission completes (the node says so and the truth agrees),
+// the truth track holds to the path all the way, the telemetry's progress is the truth's, and
+// nothing the cores see goes beyond the range they carry.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

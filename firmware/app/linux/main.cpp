@@ -10,6 +10,7 @@
 #include "firmware/app/linux/options.hpp"
 #include "firmware/app/linux/realtime_setup.hpp"
 #include "firmware/node/node.hpp"
+#include "firmware/node/node_fixed_core.hpp"
 #include "firmware/node/tick_source.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
@@ -62,7 +63,8 @@ void print_histogram(const char* name, const app::LatencyHistogram& h) {
               static_cast<unsigned long long>(h.count()));
 }
 
-void print_report(const app::Options& o, const node::Node& n, const hal::CanBus& bus) {
+template <class N>
+void print_report(const app::Options& o, const N& n, const hal::CanBus& bus) {
   const node::CycleStats& s = n.cycle_stats();
   std::printf("auv-fw: stopped after %u ticks (bus %s, tick %s); mode %s\n", s.ticks, o.bus,
               o.tick == app::TickMode::kSync ? "sync" : "realtime", mode_name(n.mode()));
@@ -88,13 +90,15 @@ void print_report(const app::Options& o, const node::Node& n, const hal::CanBus&
 struct Limits {
   std::uint32_t max_ticks;
   hal::Micros end_us;  ///< 0: none
-  [[nodiscard]] bool reached(const node::Node& n, hal::Micros now_us) const {
+  template <class N>
+  [[nodiscard]] bool reached(const N& n, hal::Micros now_us) const {
     return (max_ticks != 0 && n.cycle_stats().ticks >= max_ticks) ||
            (end_us != 0 && now_us >= end_us);
   }
 };
 
-void run(const app::Options& o, node::Node& n, hal::CanBus& bus, hal::Clock& clock,
+template <class N>
+void run(const app::Options& o, N& n, hal::CanBus& bus, hal::Clock& clock,
          app::LoopbackStimulus* stimulus) {
   const Limits limits{
       o.max_ticks,
@@ -103,7 +107,7 @@ void run(const app::Options& o, node::Node& n, hal::CanBus& bus, hal::Clock& clo
     stimulus->request_run();
   }
   if (o.tick == app::TickMode::kSync) {
-    node::SyncTickSource source(n, bus, clock);
+    node::BasicSyncTickSource source(n, bus, clock);
     std::uint32_t tick = 0;
     while (g_stop == 0 && !limits.reached(n, clock.now_us())) {
       if (stimulus != nullptr) {
@@ -122,7 +126,7 @@ void run(const app::Options& o, node::Node& n, hal::CanBus& bus, hal::Clock& clo
     }
     return;
   }
-  node::RealtimeTickSource source(n, bus, clock);
+  node::BasicRealtimeTickSource source(n, bus, clock);
   source.start();
   while (g_stop == 0 && !limits.reached(n, clock.now_us())) {
     if (stimulus != nullptr) {
@@ -136,6 +140,38 @@ void run(const app::Options& o, node::Node& n, hal::CanBus& bus, hal::Clock& clo
       stimulus->drain();
     }
   }
+}
+
+/// Boots the node, runs it until a stop, reports. The exit code.
+template <class N>
+int fly(const app::Options& options, N& n, hal::CanBus& bus, hal::Clock& clock,
+        hal::LoopbackBus& loopback) {
+  const node::BootResult booted = n.boot(options.node);
+  if (booted != node::BootResult::kOk) {
+    std::fprintf(
+        stderr, "auv-fw: the node did not boot: %s\n",
+        booted == node::BootResult::kUnknownPath ? "unknown path id" : "configuration refused");
+    return 1;
+  }
+  if (options.tick == app::TickMode::kRealtime) {
+    app::print_realtime_setup(app::setup_realtime(options.priority));
+  }
+  if (!options.quiet) {
+    std::printf(
+        "auv-fw: node %s on %s, tick %s, core %s, controller %s, gains %s, path %u\n",
+        mode_name(n.mode()), options.bus,
+        options.tick == app::TickMode::kSync ? "sync" : "realtime",
+        options.core == app::CoreBuild::kFixed ? "fixed" : "float",
+        options.node.parameters.autopilot.controller == core::ControllerKind::kAdaptive ? "ann"
+                                                                                        : "pid",
+        options.node.parameters.autopilot.gains == core::GainPreset::kTuned ? "tuned" : "paper",
+        static_cast<unsigned>(n.path()));
+    std::fflush(stdout);
+  }
+  app::LoopbackStimulus stimulus(loopback.a());
+  run(options, n, bus, clock, app::is_loopback(options) ? &stimulus : nullptr);
+  print_report(options, n, bus);
+  return 0;
 }
 
 }  // namespace
@@ -171,29 +207,11 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  static node::Node n(*bus, clock);  // static: 8 KB, and lives as long as the process
-  const node::BootResult booted = n.boot(options.node);
-  if (booted != node::BootResult::kOk) {
-    std::fprintf(
-        stderr, "auv-fw: the node did not boot: %s\n",
-        booted == node::BootResult::kUnknownPath ? "unknown path id" : "configuration refused");
-    return 1;
+  // static: the node is 28 KB, and lives as long as the process.
+  if (options.core == app::CoreBuild::kFixed) {
+    static node::FixedCoreNode n(*bus, clock);
+    return fly(options, n, *bus, clock, loopback);
   }
-  if (options.tick == app::TickMode::kRealtime) {
-    app::print_realtime_setup(app::setup_realtime(options.priority));
-  }
-  if (!options.quiet) {
-    std::printf(
-        "auv-fw: node %s on %s, tick %s, controller %s, gains %s, path %u\n", mode_name(n.mode()),
-        options.bus, options.tick == app::TickMode::kSync ? "sync" : "realtime",
-        options.node.parameters.autopilot.controller == core::ControllerKind::kAdaptive ? "ann"
-                                                                                        : "pid",
-        options.node.parameters.autopilot.gains == core::GainPreset::kTuned ? "tuned" : "paper",
-        static_cast<unsigned>(n.path()));
-    std::fflush(stdout);
-  }
-  app::LoopbackStimulus stimulus(loopback.a());
-  run(options, n, *bus, clock, app::is_loopback(options) ? &stimulus : nullptr);
-  print_report(options, n, *bus);
-  return 0;
+  static node::Node n(*bus, clock);
+  return fly(options, n, *bus, clock, loopback);
 }

@@ -42,7 +42,8 @@ void print_usage() {
   std::printf(
       "auv-fw: the AUV autopilot firmware node (CAN in, CAN out)\n"
       "\n"
-      "usage: auv-fw [--bus loopback|vcan0|can0|IFACE] [--tick sync|realtime]\n"
+      "usage: auv-fw [--bus loopback|vcan0|can0|IFACE] [--tick sync|realtime] [--core "
+      "float|fixed]\n"
       "              [--controller ann|pid] [--gains paper|tuned] [--path paper-spiral|none|ID]\n"
       "              [--ticks N] [--duration-s S] [--priority P] [--quiet]\n"
       "\n"
@@ -53,6 +54,8 @@ void print_usage() {
       "  --tick T         sync (default): each SYNC frame from auv-sim runs one tick\n"
       "                   (lockstep); realtime: own 10 Hz clock (CLOCK_MONOTONIC, absolute\n"
       "                   deadlines; SCHED_FIFO and mlockall when permitted)\n"
+      "  --core K         the controller core behind the node: float (the vehicle build,\n"
+      "                   default) or fixed (the Q15.16 build, docs/fixed-point.md)\n"
       "  --controller C   boot parameter: ann (the paper's adaptive NN laws, default) or pid\n"
       "  --gains G        boot parameter: tuned (default) or paper\n"
       "  --path P         path selected at boot: paper-spiral (id 1, default), none, or an id\n"
@@ -78,7 +81,7 @@ ParseResult parse_options(int argc, char** argv, Options& o) {
       o.quiet = true;
       continue;
     }
-    const bool takes_value = equal(arg, "--bus") || equal(arg, "--tick") ||
+    const bool takes_value = equal(arg, "--bus") || equal(arg, "--tick") || equal(arg, "--core") ||
                              equal(arg, "--controller") || equal(arg, "--gains") ||
                              equal(arg, "--path") || equal(arg, "--ticks") ||
                              equal(arg, "--duration-s") || equal(arg, "--priority");
@@ -101,6 +104,14 @@ ParseResult parse_options(int argc, char** argv, Options& o) {
         o.tick = TickMode::kRealtime;
       } else {
         return fail("--tick must be sync or realtime, not '%s'", value);
+      }
+    } else if (equal(arg, "--core")) {
+      if (equal(value, "float")) {
+        o.core = CoreBuild::kFloat;
+      } else if (equal(value, "fixed")) {
+        o.core = CoreBuild::kFixed;
+      } else {
+        return fail("--core must be float or fixed, not '%s'", value);
       }
     } else if (equal(arg, "--controller")) {
       if (equal(value, "ann")) {

@@ -9,9 +9,13 @@ namespace auv::app {
 
 enum class TickMode : std::uint8_t { kSync, kRealtime };
 
+/// Which build of the controller core the node flies (node.hpp, node_fixed_core.hpp).
+enum class CoreBuild : std::uint8_t { kFloat, kFixed };
+
 struct Options {
   const char* bus = "loopback";  ///< "loopback" or a SocketCAN interface (vcan0, can0, ...)
   TickMode tick = TickMode::kSync;
+  CoreBuild core = CoreBuild::kFloat;
   node::NodeConfig node{node::NodeParameters{}, node::path_id::kPaperSpiral};
   std::uint32_t max_ticks = 0;  ///< stop after this many ticks (0: no limit)
   double duration_s = 0.0;      ///< stop after this wall time (0: no limit)

@@ -9,6 +9,7 @@
 // clock; the node calls step() at 10 Hz.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -115,6 +116,11 @@ class Autopilot {
 
   [[nodiscard]] const AutopilotConfig& config() const { return config_; }
   [[nodiscard]] const guidance::Guidance& guidance() const { return guidance_; }
+  /// The guidance's segment index of its last output (0 right after a new path): what the
+  /// node reads of either build (FixedCoreAutopilot has the same).
+  [[nodiscard]] std::size_t guidance_segment_index() const {
+    return guidance_.last_output().segment_index;
+  }
   [[nodiscard]] const control::SpeedController& speed() const { return speed_; }
   [[nodiscard]] const control::DivingController& diving() const { return diving_; }
   [[nodiscard]] const control::SteeringController& steering() const { return steering_; }

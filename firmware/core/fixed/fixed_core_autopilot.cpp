@@ -68,6 +68,33 @@ void FixedCoreAutopilot::shift_origin(std::int32_t north_m, std::int32_t east_m)
   boundary::fixed_shift_origin(storage_, north_m, east_m);
 }
 
+AutopilotError FixedCoreAutopilot::switch_path(std::span<const guidance::PathSegment> segments) {
+  SegmentRecords records{};
+  if (!to_records(segments, records)) {
+    return AutopilotError::kBadPath;
+  }
+  return static_cast<AutopilotError>(boundary::fixed_switch_path(
+      storage_, std::span<const boundary::Segment>(records.data(), segments.size())));
+}
+
+AutopilotError FixedCoreAutopilot::check_path(
+    std::span<const guidance::PathSegment> segments) const {
+  SegmentRecords records{};
+  if (!to_records(segments, records)) {
+    return AutopilotError::kBadPath;
+  }
+  return static_cast<AutopilotError>(boundary::fixed_check_path(
+      storage_, std::span<const boundary::Segment>(records.data(), segments.size())));
+}
+
+AutopilotError FixedCoreAutopilot::set_surge_ref(Real surge_ref_mps) {
+  return static_cast<AutopilotError>(boundary::fixed_set_surge_ref(storage_, surge_ref_mps));
+}
+
+std::size_t FixedCoreAutopilot::guidance_segment_index() const {
+  return boundary::fixed_segment_index(storage_);
+}
+
 AutopilotOutput FixedCoreAutopilot::step(const NavSample& nav) {
   boundary::Nav record;
   NavSample copy = nav;
@@ -92,6 +119,11 @@ AutopilotOutput FixedCoreAutopilot::step(const NavSample& nav) {
 
 void FixedCoreAutopilot::reset() {
   boundary::fixed_reset(storage_);
+}
+
+void FixedCoreAutopilot::reset(const ActuatorCommand& current) {
+  boundary::fixed_reset_from(
+      storage_, {current.rpm_port, current.rpm_stbd, current.rudder_rad, current.stern_rad});
 }
 
 bool FixedCoreAutopilot::ready() const {

@@ -7,6 +7,7 @@
 // builds turn into their configuration with the same make_autopilot_config.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -33,10 +34,18 @@ class FixedCoreAutopilot {
   AutopilotError continue_path(std::span<const guidance::PathSegment> segments,
                                Real& dropped_progress_m);
   void shift_origin(std::int32_t north_m, std::int32_t east_m);
+  /// Autopilot::switch_path, check_path and set_surge_ref, on the fixed-point core.
+  AutopilotError switch_path(std::span<const guidance::PathSegment> segments);
+  [[nodiscard]] AutopilotError check_path(std::span<const guidance::PathSegment> segments) const;
+  AutopilotError set_surge_ref(Real surge_ref_mps);
+  /// The guidance's segment index of its last output (Autopilot::guidance_segment_index).
+  [[nodiscard]] std::size_t guidance_segment_index() const;
   /// One control period. A NavSample with a value that is not finite is passed on as
   /// invalid (the fixed-point core has no NaN): the command is held, as the float core does.
   AutopilotOutput step(const NavSample& nav);
   void reset();
+  /// Autopilot::reset(current): the laws restart from the command the actuators hold.
+  void reset(const ActuatorCommand& current);
   [[nodiscard]] bool ready() const;
 
  private:

@@ -95,6 +95,33 @@ void fixed_shift_origin(FixedAutopilotStorage& storage, std::int32_t north_m, st
   autopilot(storage).shift_origin(north_m, east_m);
 }
 
+std::uint8_t fixed_switch_path(FixedAutopilotStorage& storage, std::span<const Segment> segments) {
+  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
+  if (!to_segments(segments, path)) {
+    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
+  }
+  return static_cast<std::uint8_t>(autopilot(storage).switch_path(
+      std::span<const guidance::PathSegment>(path.data(), segments.size())));
+}
+
+std::uint8_t fixed_check_path(const FixedAutopilotStorage& storage,
+                              std::span<const Segment> segments) {
+  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
+  if (!to_segments(segments, path)) {
+    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
+  }
+  return static_cast<std::uint8_t>(autopilot(storage).check_path(
+      std::span<const guidance::PathSegment>(path.data(), segments.size())));
+}
+
+std::uint8_t fixed_set_surge_ref(FixedAutopilotStorage& storage, float surge_ref_mps) {
+  return static_cast<std::uint8_t>(autopilot(storage).set_surge_ref(real(surge_ref_mps)));
+}
+
+std::uint8_t fixed_segment_index(const FixedAutopilotStorage& storage) {
+  return static_cast<std::uint8_t>(autopilot(storage).guidance().last_output().segment_index);
+}
+
 void fixed_step(FixedAutopilotStorage& storage, const Nav& nav, Output& out) {
   NavSample sample;
   std::size_t k = 0;
@@ -111,6 +138,12 @@ void fixed_step(FixedAutopilotStorage& storage, const Nav& nav, Output& out) {
 
 void fixed_reset(FixedAutopilotStorage& storage) {
   autopilot(storage).reset();
+}
+
+void fixed_reset_from(FixedAutopilotStorage& storage, const std::array<float, 4>& command) {
+  const ActuatorCommand current{real(command[0]), real(command[1]), real(command[2]),
+                                real(command[3])};
+  autopilot(storage).reset(current);
 }
 
 bool fixed_ready(const FixedAutopilotStorage& storage) {

@@ -8,6 +8,7 @@
 // set_path, step, as core::Autopilot.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -35,9 +36,19 @@ std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segm
 std::uint8_t fixed_continue_path(FixedAutopilotStorage& storage, std::span<const Segment> segments,
                                  float& dropped_progress_m);
 void fixed_shift_origin(FixedAutopilotStorage& storage, std::int32_t north_m, std::int32_t east_m);
+/// AutopilotError of switch_path, of check_path, of set_surge_ref.
+std::uint8_t fixed_switch_path(FixedAutopilotStorage& storage, std::span<const Segment> segments);
+std::uint8_t fixed_check_path(const FixedAutopilotStorage& storage,
+                              std::span<const Segment> segments);
+std::uint8_t fixed_set_surge_ref(FixedAutopilotStorage& storage, float surge_ref_mps);
+/// The guidance's segment index of its last output (0 right after a new path).
+[[nodiscard]] std::uint8_t fixed_segment_index(const FixedAutopilotStorage& storage);
 /// One step: the record converted in, the output converted out.
 void fixed_step(FixedAutopilotStorage& storage, const Nav& nav, Output& out);
 void fixed_reset(FixedAutopilotStorage& storage);
+/// reset(current): the laws restart from the command the actuators hold (rpm port, rpm
+/// starboard, rudder, stern plane, as AutopilotOutput's command).
+void fixed_reset_from(FixedAutopilotStorage& storage, const std::array<float, 4>& command);
 [[nodiscard]] bool fixed_ready(const FixedAutopilotStorage& storage);
 
 }  // namespace auv::core::boundary
