@@ -38,7 +38,7 @@ Real wrap_pi(Real angle_rad) {
 
 #else
 
-Real wrap_pi(Real angle_rad) {
+Real wrap_pi_outside(Real angle_rad) {
   // One remainder instead of loops: bounded time for any finite input.
   Real wrapped = std::fmod(angle_rad + kPi, kTwoPi);
   if (wrapped <= R(0)) {

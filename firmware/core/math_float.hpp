@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 
 #include "firmware/core/real.hpp"
 
@@ -33,6 +34,16 @@ inline Real abs(Real x) {
 }
 inline bool is_finite(Real x) {
   return std::isfinite(x);
+}
+/// Whether every value is finite, in one test at the end: x * 0 is 0 for a finite x and NaN
+/// for an infinite or NaN one, and a NaN stays in the sum (IEEE arithmetic: the build has
+/// no -ffast-math, which could fold x * 0 to 0).
+inline bool all_finite(std::initializer_list<Real> values) {
+  Real zero = R(0);
+  for (const Real v : values) {
+    zero += v * R(0);
+  }
+  return zero == R(0);
 }
 
 /// sqrt(a^2 + b^2), computed exactly so (not std::hypot): the float results stay those of
@@ -70,8 +81,17 @@ constexpr Real sign(Real x) {
   return x > R(0) ? R(1) : (x < R(0) ? R(-1) : R(0));
 }
 
-/// Wraps an angle [rad] into (-pi, pi].
-Real wrap_pi(Real angle_rad);
+/// wrap_pi for an angle outside (-pi, pi] (math.cpp: one remainder).
+Real wrap_pi_outside(Real angle_rad);
+
+/// Wraps an angle [rad] into (-pi, pi]. Most angles are in range already: returned as they
+/// are, inline (a remainder would round them; a call was ~80 instructions of a step).
+inline Real wrap_pi(Real angle_rad) {
+  if (angle_rad > -kPi && angle_rad <= kPi) {
+    return angle_rad;
+  }
+  return wrap_pi_outside(angle_rad);
+}
 
 /// a / b, or `fallback` when |b| < `tiny` (the guarded division of the laws).
 constexpr Real safe_div(Real a, Real b, Real tiny, Real fallback) {

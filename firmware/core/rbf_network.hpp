@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "firmware/core/math.hpp"
 #include "firmware/core/real.hpp"
@@ -26,6 +27,7 @@ template <std::size_t kInputs, std::size_t kNodes>
 class RbfNetwork {
  public:
   static_assert(kInputs > 0 && kNodes > 0, "an RBF network needs inputs and nodes");
+  static_assert(kNodes <= 255, "grid counts are bytes");
 
   using Input = std::array<Real, kInputs>;
   using Basis = std::array<Real, kNodes>;
@@ -36,6 +38,9 @@ class RbfNetwork {
     Input widths{};                       ///< b_j > 0, per input, in its units
     Real weight_bound = R(0);             ///< w0 > 0: projection radius of |W|
     Weights initial_weights{};            ///< W0 (the paper starts from zero)
+    /// The centres' grid when they are one (make_grid_centres' layout: input 0 varies
+    /// fastest), counts per input; all 0 or a layout the centres do not match: no grid.
+    std::array<std::uint8_t, kInputs> grid_counts{};
   };
 
   RbfNetwork() = default;
@@ -47,17 +52,23 @@ class RbfNetwork {
     for (std::size_t j = 0; j < kInputs; ++j) {
       inverse_widths_[j] = R(1) / config.widths[j];
     }
+    grid_ = kInputs > 1 && centres_on_grid(config);  // one input: one exp per node either way
     reset();
   }
 
   /// Weights back to W0 (the reset path of the adaptive state).
   void reset() {
     weights_ = config_.initial_weights;
-    project();
+    project(weight_norm2());
   }
 
-  /// Phi(x), eq. 53.
+  /// Phi(x), eq. 53. On a grid the Gaussian is a product over the inputs,
+  /// exp(-sum_j d_j^2) = prod_j exp(-d_j^2): one exp per grid value of each input (3 + 5
+  /// for a 3 x 5 grid) instead of one per node (15); the same value to rounding.
   [[nodiscard]] Basis basis(const Input& x) const {
+    if (grid_) {
+      return grid_basis(x);
+    }
     Basis phi{};
     for (std::size_t i = 0; i < kNodes; ++i) {
       Real distance2 = R(0);
@@ -82,20 +93,91 @@ class RbfNetwork {
   /// One explicit-Euler step of dW/dt = gain (Phi signal - leakage (W - W0)) over dt [s],
   /// then projection onto |W| <= weight_bound.
   void adapt(const Basis& phi, Real signal, Real gain, Real leakage, Real dt_s) {
+    // dW_i = (gain dt signal) Phi_i - (gain dt leakage) (W_i - W0_i): the step's two factors
+    // once, not per node (in the fixed build gain dt first, so that neither product
+    // leaves FineReal's range for a signal below 32 / (gain dt)).
+    const FineReal gain_dt = math::mul<FineReal>(gain, dt_s);
+    const FineReal signal_step = math::mul<FineReal>(gain_dt, signal);
+    const FineReal leakage_step = math::mul<FineReal>(gain_dt, leakage);
+    FineReal norm2 = RF(0);  // |W|^2 of the new weights, summed as weight_norm2() sums it
     for (std::size_t i = 0; i < kNodes; ++i) {
-      const FineReal rate = math::mul<FineReal>(
-          gain, math::mul<FineReal>(phi[i], signal) -
-                    math::mul<FineReal>(leakage, weights_[i] - config_.initial_weights[i]));
-      weights_[i] += math::mul<FineReal>(rate, dt_s);
+      weights_[i] += math::mul<FineReal>(phi[i], signal_step) -
+                     math::mul<FineReal>(leakage_step, weights_[i] - config_.initial_weights[i]);
+      norm2 += math::mul<FineReal>(weights_[i], weights_[i]);
     }
-    project();
+    project(norm2);
   }
 
   [[nodiscard]] const Weights& weights() const { return weights_; }
-  [[nodiscard]] Real weight_norm() const { return math::sqrt(weight_norm2()); }
+  [[nodiscard]] Real weight_norm() const { return math::sqrt(norm2_); }
   [[nodiscard]] const Config& config() const { return config_; }
+  /// Whether basis() takes the grid's product form.
+  [[nodiscard]] bool on_grid() const { return grid_; }
 
  private:
+  /// The centres are config.grid_counts' grid, exactly: node i's coordinate j is the one of
+  /// node k_j(i) stride_j (the node with only input j off its first value).
+  [[nodiscard]] static bool centres_on_grid(const Config& c) {
+    std::size_t product = 1;
+    for (const std::uint8_t n : c.grid_counts) {
+      product *= n;
+    }
+    if (product != kNodes) {
+      return false;  // also when a count is 0
+    }
+    for (std::size_t i = 0; i < kNodes; ++i) {
+      std::size_t index = i;
+      std::size_t stride = 1;
+      for (std::size_t j = 0; j < kInputs; ++j) {
+        const std::size_t k = index % c.grid_counts[j];
+        index /= c.grid_counts[j];
+        if (!(c.centres[i][j] == c.centres[k * stride][j])) {
+          return false;
+        }
+        stride *= c.grid_counts[j];
+      }
+    }
+    return true;
+  }
+
+  [[nodiscard]] Basis grid_basis(const Input& x) const {
+    // g[j][k] = exp(-((x_j - c_jk) / b_j)^2) for each grid value k of input j.
+    std::array<std::array<Real, kNodes>, kInputs> g{};
+    std::size_t stride = 1;
+    for (std::size_t j = 0; j < kInputs; ++j) {
+      for (std::size_t k = 0; k < config_.grid_counts[j]; ++k) {
+        const Real d = (x[j] - config_.centres[k * stride][j]) * inverse_widths_[j];
+        g[j][k] = math::exp(-(d * d));
+      }
+      stride *= config_.grid_counts[j];
+    }
+    Basis phi;  // every node is written below (value-initialised it cost ~27 instructions)
+    if constexpr (kInputs == 2) {
+      std::size_t i = 0;
+      for (std::size_t k1 = 0; k1 < config_.grid_counts[1]; ++k1) {
+        for (std::size_t k0 = 0; k0 < config_.grid_counts[0]; ++k0) {
+          phi[i++] = g[0][k0] * g[1][k1];
+        }
+      }
+    } else {
+      std::array<std::size_t, kInputs> k{};  // node i's grid index per input, input 0 fastest
+      for (std::size_t i = 0; i < kNodes; ++i) {
+        Real p = g[0][k[0]];
+        for (std::size_t j = 1; j < kInputs; ++j) {
+          p = p * g[j][k[j]];
+        }
+        phi[i] = p;
+        for (std::size_t j = 0; j < kInputs; ++j) {
+          if (++k[j] < config_.grid_counts[j]) {
+            break;
+          }
+          k[j] = 0;
+        }
+      }
+    }
+    return phi;
+  }
+
   [[nodiscard]] FineReal weight_norm2() const {
     FineReal sum = RF(0);
     for (const FineReal w : weights_) {
@@ -104,20 +186,24 @@ class RbfNetwork {
     return sum;
   }
 
-  void project() {
-    const FineReal norm2 = weight_norm2();
+  /// Onto |W| <= weight_bound, given |W|^2; keeps |W|^2 for weight_norm().
+  void project(FineReal norm2) {
     const Real bound = config_.weight_bound;
     if (bound > R(0) && norm2 > math::mul<FineReal>(bound, bound)) {
       const Real scale = bound / math::sqrt(norm2);
       for (FineReal& w : weights_) {
         w = math::mul<FineReal>(w, scale);
       }
+      norm2 = weight_norm2();
     }
+    norm2_ = norm2;
   }
 
   Config config_{};
   Input inverse_widths_{};
   Weights weights_{};
+  FineReal norm2_ = RF(0);  ///< |W|^2 of weights_
+  bool grid_ = false;
 };
 
 /// Centres on a regular grid: input j takes `counts[j]` values evenly spaced over

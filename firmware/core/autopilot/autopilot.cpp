@@ -8,16 +8,10 @@ namespace auv::core::inline AUV_CORE_VARIANT {
 namespace {
 
 bool finite(const NavSample& n) {
-  const Real values[] = {n.north_m,          n.east_m,          n.depth_m,        n.roll_rad,
-                         n.pitch_rad,        n.yaw_rad,         n.surge_mps,      n.sway_mps,
-                         n.heave_mps,        n.roll_rate_rps,   n.pitch_rate_rps, n.yaw_rate_rps,
-                         n.ground_north_mps, n.ground_east_mps, n.ground_down_mps};
-  for (const Real v : values) {
-    if (!math::is_finite(v)) {
-      return false;
-    }
-  }
-  return true;
+  return math::all_finite({n.north_m, n.east_m, n.depth_m, n.roll_rad, n.pitch_rad, n.yaw_rad,
+                           n.surge_mps, n.sway_mps, n.heave_mps, n.roll_rate_rps, n.pitch_rate_rps,
+                           n.yaw_rate_rps, n.ground_north_mps, n.ground_east_mps,
+                           n.ground_down_mps});
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "firmware/core/control/control_status.hpp"
 #include "firmware/core/math.hpp"
@@ -24,6 +25,9 @@ typename RbfNetwork<kInputs, kNodes>::Config make_grid_network(
   c.widths = widths;
   c.weight_bound =
       make_grid_centres<kInputs, kNodes>(lo, hi, counts, c.centres) ? weight_bound : R(0);
+  for (std::size_t j = 0; j < kInputs; ++j) {
+    c.grid_counts[j] = counts[j] <= kNodes ? static_cast<std::uint8_t>(counts[j]) : 0;
+  }
   return c;
 }
 

@@ -5,6 +5,8 @@
 // always true: there is no NaN or infinity, only saturation); kPi = round(pi 2^16) / 2^16.
 #pragma once
 
+#include <initializer_list>
+
 #include "firmware/core/fixed/q_format.hpp"
 #include "firmware/core/fixed/q_math.hpp"
 #include "firmware/core/real.hpp"
@@ -33,6 +35,10 @@ constexpr fixed::Q<kFrac> abs(fixed::Q<kFrac> x) {
 }
 template <int kFrac>
 constexpr bool is_finite(fixed::Q<kFrac> /*x*/) {
+  return true;
+}
+template <int kFrac>
+constexpr bool all_finite(std::initializer_list<fixed::Q<kFrac>> /*values*/) {
   return true;
 }
 

@@ -53,10 +53,7 @@ CrabOutput CrabEstimator::update(Real ground_north_mps, Real ground_east_mps, Re
   out.crab_measured_rad = m::wrap_pi(out.course_rad - heading_rad);
   const Real bound = config_.max_crab_rad;
   // Exact discretisation of tau d(beta_hat)/dt + beta_hat = beta for a held input.
-  const auto gain_of = [dt_s](Real tau_s) {
-    return (tau_s > R(0) && dt_s > R(0)) ? R(1) - m::exp(-dt_s / tau_s) : R(1);
-  };
-  const Real gain = gain_of(config_.filter_time_constant_s);
+  const Real gain = gain_(config_.filter_time_constant_s, dt_s);
   Real step_rad = R(0);
   if (config_.sideslip_apart) {
     // The sideslip through the water as measured, the current's part filtered.

@@ -27,6 +27,7 @@
 #include <cstdint>
 
 #include "firmware/core/guidance/sideslip.hpp"
+#include "firmware/core/low_pass_gain.hpp"
 #include "firmware/core/real.hpp"
 
 namespace auv::core::inline AUV_CORE_VARIANT::guidance {
@@ -83,6 +84,7 @@ class CrabEstimator {
   CrabConfig config_{};
   Real crab_rad_ = R(0);  ///< filter state beta_hat (split: of beta_c)
   Sideslip sideslip_{};   ///< apart: beta_s
+  LowPassGain gain_{};    ///< of filter_time_constant_s at this dt
   bool was_valid_ = false;
 };
 

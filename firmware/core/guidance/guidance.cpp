@@ -12,11 +12,9 @@ namespace m = auv::core::math;
 namespace {
 
 bool finite(const GuidanceInputs& in) {
-  return m::is_finite(in.position.north_m) && m::is_finite(in.position.east_m) &&
-         m::is_finite(in.position.down_m) && m::is_finite(in.heading_rad) &&
-         m::is_finite(in.yaw_rate_rps) && m::is_finite(in.ground_north_mps) &&
-         m::is_finite(in.ground_east_mps) && m::is_finite(in.surge_mps) &&
-         m::is_finite(in.sway_mps);
+  return m::all_finite({in.position.north_m, in.position.east_m, in.position.down_m, in.heading_rad,
+                        in.yaw_rate_rps, in.ground_north_mps, in.ground_east_mps, in.surge_mps,
+                        in.sway_mps});
 }
 
 }  // namespace

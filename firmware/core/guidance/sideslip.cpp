@@ -19,7 +19,7 @@ SideslipOutput Sideslip::update(Real surge_mps, Real sway_mps, Real bound_rad, R
     return out;
   }
   // Exact discretisation of tau dx/dt + x = measured for a held input.
-  const Real gain = tau_s > R(0) ? R(1) - m::exp(-dt_s / tau_s) : R(1);
+  const Real gain = gain_(tau_s, dt_s);
   const Real step_rad = gain * (measured_rad - angle_rad_);
   angle_rad_ += step_rad;
   out.angle_rad = angle_rad_;

@@ -10,6 +10,7 @@
 // pid): docs/autopilot.md "Guidance".
 #pragma once
 
+#include "firmware/core/low_pass_gain.hpp"
 #include "firmware/core/real.hpp"
 
 namespace auv::core::inline AUV_CORE_VARIANT::guidance {
@@ -33,6 +34,7 @@ class Sideslip {
 
  private:
   Real angle_rad_ = R(0);
+  LowPassGain gain_{};  ///< of tau at this dt
   bool valid_ = false;
 };
 
