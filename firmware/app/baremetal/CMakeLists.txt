@@ -5,7 +5,7 @@
 # unwinding tables, within the budgets. docs/embedded.md explains the numbers.
 include(AuvImageChecks)
 
-set(AUV_M4F_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+set(AUV_M4F_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
 
 # Budgets of the flight image (docs/embedded.md: an STM32F4-class vehicle MCU).
 set(AUV_FW_FLASH_BUDGET_BYTES 262144 CACHE STRING "Flight image flash budget [bytes]")

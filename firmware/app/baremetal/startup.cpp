@@ -1,11 +1,12 @@
-// Cortex-M4F start-up: vector table, reset handler (FPU on, .data copied, .bss zeroed,
-// constructors run), default fault handlers. Shared by every bare-metal image; each image
-// provides auv_app_main().
+// Cortex-M start-up: vector table, reset handler (the FPU on where there is one, .data
+// copied, .bss zeroed, constructors run), default fault handlers. Shared by every
+// bare-metal image, the Cortex-M4F's (AN386) and the Cortex-M3's (AN385, no FPU: nothing
+// touches a floating-point register); each image provides auv_app_main().
 #include <cstdint>
 
 #include "firmware/app/baremetal/startup.hpp"
 
-// Symbols of the linker script (mps2_an386.ld).
+// Symbols of the linker script (mps2.ld).
 extern "C" {
 extern std::uint32_t auv_stack_top;
 extern std::uint32_t auv_data_start;
@@ -20,9 +21,11 @@ extern const InitFunction auv_init_array_end[];
 
 namespace {
 
+#if defined(__ARM_FP)
 // Coprocessor Access Control Register: CP10 and CP11 (the FPU) full access, bits 20..23.
 constexpr std::uintptr_t kCpacrAddress = 0xE000ED88u;
 constexpr std::uint32_t kCpacrFpuFullAccess = 0xFu << 20;
+#endif
 
 [[noreturn]] void halt() {
   for (;;) {
@@ -50,10 +53,12 @@ void auv_systick_handler() noexcept __attribute__((weak, alias("auv_default_hand
 void auv_can_rx_handler() noexcept __attribute__((weak, alias("auv_default_handler")));
 
 [[noreturn]] void auv_reset_handler() {
+#if defined(__ARM_FP)
   // The FPU first: the code below is compiled for hard float and may touch FP registers.
   auto* const cpacr = reinterpret_cast<volatile std::uint32_t*>(kCpacrAddress);
   *cpacr = *cpacr | kCpacrFpuFullAccess;
   __asm volatile("dsb\n\tisb" ::: "memory");
+#endif
 
   const std::uint32_t* load = &auv_data_load;
   for (std::uint32_t* p = &auv_data_start; p < &auv_data_end; ++p, ++load) {

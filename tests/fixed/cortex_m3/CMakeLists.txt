@@ -12,13 +12,15 @@
 #   m3_build_fails_on_float_core        ... and so does the build step that carries it
 include(AuvImageChecks)
 
-set(AUV_M3_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld)
+# The bare-metal images' linker script and start-up, shared with the Cortex-M4F's.
+set(AUV_M3_LINKER_SCRIPT ${PROJECT_SOURCE_DIR}/firmware/app/baremetal/mps2.ld)
 # An STM32F1/F2-class MCU: 256 KiB flash, 32 KiB static RAM, 8 KiB stack; the Cortex-M3
 # exception entry stacks 8 words (no FPU state).
 set(AUV_M3_CHECK_ARGS FLASH_BUDGET 262144 RAM_BUDGET 32768 STACK_BUDGET 8192
   EXCEPTION_FRAME_BYTES 32 FORBID_SOFT_FLOAT)
 
-add_library(auv_m3_startup OBJECT startup_m3.cpp)
+add_library(auv_m3_startup OBJECT ${PROJECT_SOURCE_DIR}/firmware/app/baremetal/startup.cpp
+  ${PROJECT_SOURCE_DIR}/firmware/app/baremetal/runtime_stubs.cpp)
 target_include_directories(auv_m3_startup PUBLIC ${PROJECT_SOURCE_DIR})
 auv_firmware_target(auv_m3_startup)
 

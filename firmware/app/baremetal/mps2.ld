@@ -1,5 +1,5 @@
-/* Linker script: Cortex-M4F images for the Arm MPS2 AN386 FPGA image (and QEMU's
- * mps2-an386). Code runs from ZBT SSRAM1 at 0 (the vector table must sit at 0: VTOR resets
+/* Linker script: the bare-metal images for the Arm MPS2 FPGA images, the Cortex-M4F's AN386
+ * and the Cortex-M3's AN385 (and QEMU's mps2-an386 / mps2-an385: the same memory map). Code runs from ZBT SSRAM1 at 0 (the vector table must sit at 0: VTOR resets
  * there), data in ZBT SSRAM2 at 0x20000000. The regions are sized like the vehicle MCU we
  * budget for (docs/embedded.md): 1 MiB flash, 128 KiB RAM; the tighter budgets are checked
  * after the link by cmake/check_firmware_image.py.
