@@ -1,0 +1,87 @@
+// What the replay images share (the Cortex-M4F's float core, replay_main.cpp, and the
+// Cortex-M3's fixed-point core, tests/fixed/cortex_m3/fixed_replay_main.cpp): the log file
+// named on the semihosting command line, its header checked, its records read one by one,
+// and a failure reported as one line and a non-zero exit. Bytes only: no core type, no
+// floating point.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "firmware/app/baremetal/semihosting.hpp"
+
+namespace auv::baremetal::replay {
+
+inline constexpr std::size_t kHeaderBytes = 16;          ///< nav_record.hpp's header
+inline constexpr std::size_t kRecordBytes = 16 * 4 + 4;  ///< ... and record
+
+/// "REPLAY FAILED: <why>" and exit 1.
+[[noreturn]] inline void fail(const char* why) {
+  semihosting::write("REPLAY FAILED: ");
+  semihosting::write(why);
+  semihosting::write("\n");
+  semihosting::exit(false);
+}
+
+/// The second word of the semihosting command line ("replay <path>"), in `cmdline`.
+inline const char* path_argument(std::array<char, 256>& cmdline) {
+  if (!semihosting::command_line(cmdline)) {
+    return nullptr;
+  }
+  char* p = cmdline.data();
+  while (*p != '\0' && *p != ' ') {
+    ++p;
+  }
+  while (*p == ' ') {
+    ++p;
+  }
+  return *p == '\0' ? nullptr : p;
+}
+
+inline std::uint32_t load_u32(std::span<const std::uint8_t> b, std::size_t at) {
+  return static_cast<std::uint32_t>(b[at]) | (static_cast<std::uint32_t>(b[at + 1]) << 8) |
+         (static_cast<std::uint32_t>(b[at + 2]) << 16) |
+         (static_cast<std::uint32_t>(b[at + 3]) << 24);
+}
+
+/// Reads the log at `path` through: on_start() before the first record (configure), then
+/// on_record(tick, record) for each. Fails (exit 1) on a missing file, a bad header or a
+/// short log. Returns the record count.
+template <class OnStart, class OnRecord>
+std::uint32_t replay_log(const char* path, OnStart&& on_start, OnRecord&& on_record) {
+  const int file = semihosting::open_for_reading(path);
+  if (file < 0) {
+    fail("cannot open the log file");
+  }
+  const auto read_exactly = [file](std::span<std::uint8_t> buffer) {
+    return semihosting::read(file, buffer) == static_cast<int>(buffer.size());
+  };
+  std::array<std::uint8_t, kHeaderBytes> header{};
+  if (!read_exactly(header)) {
+    fail("log shorter than its header");
+  }
+  constexpr char kMagic[8] = {'A', 'U', 'V', 'N', 'A', 'V', '0', '1'};
+  for (std::size_t i = 0; i < 8; ++i) {
+    if (header[i] != static_cast<std::uint8_t>(kMagic[i])) {
+      fail("not a NavSample log (magic or record size)");
+    }
+  }
+  if (load_u32(header, 12) != kRecordBytes) {
+    fail("not a NavSample log (magic or record size)");
+  }
+  const std::uint32_t count = load_u32(header, 8);
+  on_start();
+  std::array<std::uint8_t, kRecordBytes> record{};
+  for (std::uint32_t tick = 0; tick < count; ++tick) {
+    if (!read_exactly(record)) {
+      fail("log ends before its record count");
+    }
+    on_record(tick, std::span<const std::uint8_t, kRecordBytes>(record));
+  }
+  semihosting::close(file);
+  return count;
+}
+
+}  // namespace auv::baremetal::replay
