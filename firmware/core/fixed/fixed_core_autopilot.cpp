@@ -42,26 +42,29 @@ bool to_records(std::span<const guidance::PathSegment> segments, SegmentRecords&
   return true;
 }
 
-}  // namespace
-
-AutopilotError FixedCoreAutopilot::set_path(std::span<const guidance::PathSegment> segments) {
+/// call(records) on the segments as the bridge's records; kBadPath when too many.
+template <class Call>
+AutopilotError on_records(std::span<const guidance::PathSegment> segments, Call&& call) {
   SegmentRecords records{};
   if (!to_records(segments, records)) {
     return AutopilotError::kBadPath;
   }
-  return static_cast<AutopilotError>(boundary::fixed_set_path(
-      storage_, std::span<const boundary::Segment>(records.data(), segments.size())));
+  return static_cast<AutopilotError>(
+      call(std::span<const boundary::Segment>(records.data(), segments.size())));
+}
+
+}  // namespace
+
+AutopilotError FixedCoreAutopilot::set_path(std::span<const guidance::PathSegment> segments) {
+  return on_records(segments,
+                    [this](auto records) { return boundary::fixed_set_path(storage_, records); });
 }
 
 AutopilotError FixedCoreAutopilot::continue_path(std::span<const guidance::PathSegment> segments,
                                                  Real& dropped_progress_m) {
-  SegmentRecords records{};
-  if (!to_records(segments, records)) {
-    return AutopilotError::kBadPath;
-  }
-  return static_cast<AutopilotError>(boundary::fixed_continue_path(
-      storage_, std::span<const boundary::Segment>(records.data(), segments.size()),
-      dropped_progress_m));
+  return on_records(segments, [&](auto records) {
+    return boundary::fixed_continue_path(storage_, records, dropped_progress_m);
+  });
 }
 
 void FixedCoreAutopilot::shift_origin(std::int32_t north_m, std::int32_t east_m) {
@@ -69,22 +72,14 @@ void FixedCoreAutopilot::shift_origin(std::int32_t north_m, std::int32_t east_m)
 }
 
 AutopilotError FixedCoreAutopilot::switch_path(std::span<const guidance::PathSegment> segments) {
-  SegmentRecords records{};
-  if (!to_records(segments, records)) {
-    return AutopilotError::kBadPath;
-  }
-  return static_cast<AutopilotError>(boundary::fixed_switch_path(
-      storage_, std::span<const boundary::Segment>(records.data(), segments.size())));
+  return on_records(
+      segments, [this](auto records) { return boundary::fixed_switch_path(storage_, records); });
 }
 
 AutopilotError FixedCoreAutopilot::check_path(
     std::span<const guidance::PathSegment> segments) const {
-  SegmentRecords records{};
-  if (!to_records(segments, records)) {
-    return AutopilotError::kBadPath;
-  }
-  return static_cast<AutopilotError>(boundary::fixed_check_path(
-      storage_, std::span<const boundary::Segment>(records.data(), segments.size())));
+  return on_records(segments,
+                    [this](auto records) { return boundary::fixed_check_path(storage_, records); });
 }
 
 AutopilotError FixedCoreAutopilot::set_surge_ref(Real surge_ref_mps) {

@@ -69,26 +69,29 @@ bool to_segments(std::span<const Segment> segments,
 
 }  // namespace
 
-std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments) {
+/// call(path) on the records as the fixed-point core's segments; kBadPath when too many.
+template <class Call>
+std::uint8_t on_path(std::span<const Segment> segments, Call&& call) {
   std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
   if (!to_segments(segments, path)) {
     return static_cast<std::uint8_t>(AutopilotError::kBadPath);
   }
-  return static_cast<std::uint8_t>(autopilot(storage).set_path(
-      std::span<const guidance::PathSegment>(path.data(), segments.size())));
+  return static_cast<std::uint8_t>(
+      call(std::span<const guidance::PathSegment>(path.data(), segments.size())));
+}
+
+std::uint8_t fixed_set_path(FixedAutopilotStorage& storage, std::span<const Segment> segments) {
+  return on_path(segments, [&](auto path) { return autopilot(storage).set_path(path); });
 }
 
 std::uint8_t fixed_continue_path(FixedAutopilotStorage& storage, std::span<const Segment> segments,
                                  float& dropped_progress_m) {
-  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
-  if (!to_segments(segments, path)) {
-    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
-  }
-  Real dropped = R(0);
-  const AutopilotError error = autopilot(storage).continue_path(
-      std::span<const guidance::PathSegment>(path.data(), segments.size()), dropped);
-  dropped_progress_m = fixed::to_float(dropped);
-  return static_cast<std::uint8_t>(error);
+  return on_path(segments, [&](auto path) {
+    Real dropped = R(0);
+    const AutopilotError error = autopilot(storage).continue_path(path, dropped);
+    dropped_progress_m = fixed::to_float(dropped);
+    return error;
+  });
 }
 
 void fixed_shift_origin(FixedAutopilotStorage& storage, std::int32_t north_m, std::int32_t east_m) {
@@ -96,22 +99,12 @@ void fixed_shift_origin(FixedAutopilotStorage& storage, std::int32_t north_m, st
 }
 
 std::uint8_t fixed_switch_path(FixedAutopilotStorage& storage, std::span<const Segment> segments) {
-  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
-  if (!to_segments(segments, path)) {
-    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
-  }
-  return static_cast<std::uint8_t>(autopilot(storage).switch_path(
-      std::span<const guidance::PathSegment>(path.data(), segments.size())));
+  return on_path(segments, [&](auto path) { return autopilot(storage).switch_path(path); });
 }
 
 std::uint8_t fixed_check_path(const FixedAutopilotStorage& storage,
                               std::span<const Segment> segments) {
-  std::array<guidance::PathSegment, guidance::kMaxPathSegments> path{};
-  if (!to_segments(segments, path)) {
-    return static_cast<std::uint8_t>(AutopilotError::kBadPath);
-  }
-  return static_cast<std::uint8_t>(autopilot(storage).check_path(
-      std::span<const guidance::PathSegment>(path.data(), segments.size())));
+  return on_path(segments, [&](auto path) { return autopilot(storage).check_path(path); });
 }
 
 std::uint8_t fixed_set_surge_ref(FixedAutopilotStorage& storage, float surge_ref_mps) {
