@@ -7,10 +7,9 @@ target_include_directories(auv_node PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(auv_node PUBLIC auv_core auv_protocol auv_hal)
 auv_firmware_target(auv_node)
 
-# The same node on the fixed-point core (node_fixed_core.hpp), where the fixed core's
-# float boundary is built (not the bare-metal float images).
-if(TARGET auv_core_fixed_autopilot)
-  add_library(auv_node_fixed_core STATIC node_fixed_core.cpp)
-  target_link_libraries(auv_node_fixed_core PUBLIC auv_node auv_core_fixed_autopilot)
-  auv_firmware_target(auv_node_fixed_core)
-endif()
+# The same node on the fixed-point core (node_fixed_core.hpp), behind the fixed core's
+# float boundary: auv-fw --core fixed and the simulator link it; the flight image does not
+# (it is the float core's node).
+add_library(auv_node_fixed_core STATIC node_fixed_core.cpp)
+target_link_libraries(auv_node_fixed_core PUBLIC auv_node auv_core_fixed_autopilot)
+auv_firmware_target(auv_node_fixed_core)

@@ -166,6 +166,7 @@ int run(Options& o, CLI::App& cmd) {
   s.controller = o.controller;
   s.gains = o.gains;
   s.core = o.core;
+  s.core_source = o.bus == "loopback" ? "in process" : "as given to auv-fw (--core)";
   s.guidance = guidance_law_name(sc.guidance_law);
   s.current_mps = sc.current.speed_mps;
   s.current_dir_deg = sc.current.direction_rad / kDeg;
@@ -216,7 +217,9 @@ int run(Options& o, CLI::App& cmd) {
   if (!o.quiet) {
     std::cout << sc.name << " [" << o.controller << ", " << o.gains << ", "
               << guidance_law_name(sc.guidance_law)
-              << (o.core == "fixed" ? ", fixed-point core" : "")
+              << (o.core == "fixed" ? (o.bus == "loopback" ? ", fixed-point core"
+                                                           : ", fixed-point core (auv-fw's --core)")
+                                    : "")
               << (o.paper_conditions ? ", paper conditions" : "") << ", current "
               << sc.current.speed_mps
               << " m/s]: " << (result.completed ? "completed" : "NOT completed")

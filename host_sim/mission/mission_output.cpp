@@ -163,6 +163,7 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
   j["gains"] = s.gains;
   j["guidance"] = s.guidance;
   j["core"] = s.core;
+  j["core_source"] = s.core_source;
   j["current_mps"] = s.current_mps;
   j["current_dir_deg"] = s.current_dir_deg;
   // Times are whole ticks: print them as such (k * 0.1 accumulates representation error).

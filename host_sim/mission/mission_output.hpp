@@ -42,6 +42,9 @@ struct RunSummary {
   std::string gains;             ///< "paper" | "tuned"
   std::string guidance = "los";  ///< "los" | "ilos" | "alos"
   std::string core = "float";    ///< "float" | "fixed": which build of the core flew
+  /// Where `core` comes from: "in process" (the node this process ran), or "as given to
+  /// auv-fw" over a bus (auv-fw's --core; the bus does not say which core answers).
+  std::string core_source = "in process";
   double current_mps = 0, current_dir_deg = 0, duration_s = 0, steady_from_s = 120;
   double period_s = 0.1;           ///< the control period (the log's tick)
   bool paper_conditions = false;   ///< flown under the paper's conditions (paper_conditions.hpp)

@@ -14,6 +14,7 @@
 
 namespace auv::baremetal::replay {
 
+inline constexpr std::array<char, 8> kMagic = {'A', 'U', 'V', 'N', 'A', 'V', '0', '1'};
 inline constexpr std::size_t kHeaderBytes = 16;          ///< nav_record.hpp's header
 inline constexpr std::size_t kRecordBytes = 16 * 4 + 4;  ///< ... and record
 
@@ -62,8 +63,7 @@ std::uint32_t replay_log(const char* path, OnStart&& on_start, OnRecord&& on_rec
   if (!read_exactly(header)) {
     fail("log shorter than its header");
   }
-  constexpr char kMagic[8] = {'A', 'U', 'V', 'N', 'A', 'V', '0', '1'};
-  for (std::size_t i = 0; i < 8; ++i) {
+  for (std::size_t i = 0; i < kMagic.size(); ++i) {
     if (header[i] != static_cast<std::uint8_t>(kMagic[i])) {
       fail("not a NavSample log (magic or record size)");
     }

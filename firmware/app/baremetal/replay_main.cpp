@@ -18,7 +18,7 @@ namespace sh = auv::baremetal::semihosting;
 namespace rec = auv::baremetal::nav_record;
 namespace replay = auv::baremetal::replay;
 
-static_assert(rec::kHeaderBytes == replay::kHeaderBytes &&
+static_assert(rec::kMagic == replay::kMagic && rec::kHeaderBytes == replay::kHeaderBytes &&
               rec::kRecordBytes == replay::kRecordBytes);
 
 namespace {

@@ -111,6 +111,8 @@ std::uint8_t fixed_set_surge_ref(FixedAutopilotStorage& storage, float surge_ref
   return static_cast<std::uint8_t>(autopilot(storage).set_surge_ref(real(surge_ref_mps)));
 }
 
+static_assert(guidance::kMaxPathSegments <= 255, "a segment index is a byte at the boundary");
+
 std::uint8_t fixed_segment_index(const FixedAutopilotStorage& storage) {
   return static_cast<std::uint8_t>(autopilot(storage).guidance().last_output().segment_index);
 }
