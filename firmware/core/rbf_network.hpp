@@ -52,7 +52,9 @@ class RbfNetwork {
     for (std::size_t j = 0; j < kInputs; ++j) {
       inverse_widths_[j] = R(1) / config.widths[j];
     }
-    grid_ = kInputs > 1 && centres_on_grid(config);  // one input: one exp per node either way
+    // Two inputs (the diving and steering laws' networks): one input has one exp per node
+    // either way, and no law has more.
+    grid_ = kInputs == 2 && centres_on_grid(config);
     reset();
   }
 
@@ -66,8 +68,10 @@ class RbfNetwork {
   /// exp(-sum_j d_j^2) = prod_j exp(-d_j^2): one exp per grid value of each input (3 + 5
   /// for a 3 x 5 grid) instead of one per node (15); the same value to rounding.
   [[nodiscard]] Basis basis(const Input& x) const {
-    if (grid_) {
-      return grid_basis(x);
+    if constexpr (kInputs == 2) {
+      if (grid_) {
+        return grid_basis(x);
+      }
     }
     Basis phi{};
     for (std::size_t i = 0; i < kNodes; ++i) {
@@ -140,6 +144,7 @@ class RbfNetwork {
     return true;
   }
 
+  /// Two inputs only (basis() calls it for those).
   [[nodiscard]] Basis grid_basis(const Input& x) const {
     // g[j][k] = exp(-((x_j - c_jk) / b_j)^2) for each grid value k of input j.
     std::array<std::array<Real, kNodes>, kInputs> g{};
@@ -152,27 +157,10 @@ class RbfNetwork {
       stride *= config_.grid_counts[j];
     }
     Basis phi;  // every node is written below (value-initialised it cost ~27 instructions)
-    if constexpr (kInputs == 2) {
-      std::size_t i = 0;
-      for (std::size_t k1 = 0; k1 < config_.grid_counts[1]; ++k1) {
-        for (std::size_t k0 = 0; k0 < config_.grid_counts[0]; ++k0) {
-          phi[i++] = g[0][k0] * g[1][k1];
-        }
-      }
-    } else {
-      std::array<std::size_t, kInputs> k{};  // node i's grid index per input, input 0 fastest
-      for (std::size_t i = 0; i < kNodes; ++i) {
-        Real p = g[0][k[0]];
-        for (std::size_t j = 1; j < kInputs; ++j) {
-          p = p * g[j][k[j]];
-        }
-        phi[i] = p;
-        for (std::size_t j = 0; j < kInputs; ++j) {
-          if (++k[j] < config_.grid_counts[j]) {
-            break;
-          }
-          k[j] = 0;
-        }
+    std::size_t i = 0;
+    for (std::size_t k1 = 0; k1 < config_.grid_counts[1]; ++k1) {
+      for (std::size_t k0 = 0; k0 < config_.grid_counts[0]; ++k0) {
+        phi[i++] = g[0][k0] * g[1][k1];
       }
     }
     return phi;

@@ -14,14 +14,15 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/app/baremetal/nav_log_bytes.hpp"
 #include "firmware/core/autopilot/nav_sample.hpp"
 
 namespace auv::baremetal::nav_record {
 
-inline constexpr std::array<char, 8> kMagic = {'A', 'U', 'V', 'N', 'A', 'V', '0', '1'};
-inline constexpr std::size_t kHeaderBytes = 16;
-inline constexpr std::size_t kFloats = 16;
-inline constexpr std::size_t kRecordBytes = kFloats * 4 + 4;
+using nav_log::kFloats;
+using nav_log::kHeaderBytes;
+using nav_log::kMagic;
+using nav_log::kRecordBytes;
 
 struct Header {
   std::uint32_t count = 0;
@@ -30,17 +31,8 @@ struct Header {
 
 namespace detail {
 
-inline std::uint32_t load_u32(std::span<const std::uint8_t> b, std::size_t at) {
-  return static_cast<std::uint32_t>(b[at]) | (static_cast<std::uint32_t>(b[at + 1]) << 8) |
-         (static_cast<std::uint32_t>(b[at + 2]) << 16) |
-         (static_cast<std::uint32_t>(b[at + 3]) << 24);
-}
-
-inline void store_u32(std::span<std::uint8_t> b, std::size_t at, std::uint32_t v) {
-  for (std::size_t i = 0; i < 4; ++i) {
-    b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
-  }
-}
+using nav_log::load_u32;
+using nav_log::store_u32;
 
 // The NavSample fields in file order; F gets each float by reference.
 template <class Sample, class F>
@@ -76,13 +68,10 @@ inline void encode_header(std::uint32_t count, std::span<std::uint8_t, kHeaderBy
 }
 
 inline Header decode_header(std::span<const std::uint8_t, kHeaderBytes> in) {
+  const std::int64_t count = nav_log::record_count(in);
   Header h;
-  bool magic = true;
-  for (std::size_t i = 0; i < kMagic.size(); ++i) {
-    magic = magic && in[i] == static_cast<std::uint8_t>(kMagic[i]);
-  }
-  h.count = detail::load_u32(in, 8);
-  h.ok = magic && detail::load_u32(in, 12) == kRecordBytes;
+  h.ok = count >= 0;
+  h.count = h.ok ? static_cast<std::uint32_t>(count) : 0;
   return h;
 }
 

@@ -10,13 +10,13 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/app/baremetal/nav_log_bytes.hpp"
 #include "firmware/app/baremetal/semihosting.hpp"
 
 namespace auv::baremetal::replay {
 
-inline constexpr std::array<char, 8> kMagic = {'A', 'U', 'V', 'N', 'A', 'V', '0', '1'};
-inline constexpr std::size_t kHeaderBytes = 16;          ///< nav_record.hpp's header
-inline constexpr std::size_t kRecordBytes = 16 * 4 + 4;  ///< ... and record
+using nav_log::kHeaderBytes;
+using nav_log::kRecordBytes;
 
 /// "REPLAY FAILED: <why>" and exit 1.
 [[noreturn]] inline void fail(const char* why) {
@@ -41,12 +41,6 @@ inline const char* path_argument(std::array<char, 256>& cmdline) {
   return *p == '\0' ? nullptr : p;
 }
 
-inline std::uint32_t load_u32(std::span<const std::uint8_t> b, std::size_t at) {
-  return static_cast<std::uint32_t>(b[at]) | (static_cast<std::uint32_t>(b[at + 1]) << 8) |
-         (static_cast<std::uint32_t>(b[at + 2]) << 16) |
-         (static_cast<std::uint32_t>(b[at + 3]) << 24);
-}
-
 /// Reads the log at `path` through: on_start() before the first record (configure), then
 /// on_record(tick, record) for each. Fails (exit 1) on a missing file, a bad header or a
 /// short log. Returns the record count.
@@ -63,25 +57,20 @@ std::uint32_t replay_log(const char* path, OnStart&& on_start, OnRecord&& on_rec
   if (!read_exactly(header)) {
     fail("log shorter than its header");
   }
-  for (std::size_t i = 0; i < kMagic.size(); ++i) {
-    if (header[i] != static_cast<std::uint8_t>(kMagic[i])) {
-      fail("not a NavSample log (magic or record size)");
-    }
-  }
-  if (load_u32(header, 12) != kRecordBytes) {
+  const std::int64_t count = nav_log::record_count(header);
+  if (count < 0) {
     fail("not a NavSample log (magic or record size)");
   }
-  const std::uint32_t count = load_u32(header, 8);
   on_start();
   std::array<std::uint8_t, kRecordBytes> record{};
-  for (std::uint32_t tick = 0; tick < count; ++tick) {
+  for (std::uint32_t tick = 0; tick < static_cast<std::uint32_t>(count); ++tick) {
     if (!read_exactly(record)) {
       fail("log ends before its record count");
     }
     on_record(tick, std::span<const std::uint8_t, kRecordBytes>(record));
   }
   semihosting::close(file);
-  return count;
+  return static_cast<std::uint32_t>(count);
 }
 
 }  // namespace auv::baremetal::replay

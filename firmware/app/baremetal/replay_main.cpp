@@ -18,9 +18,6 @@ namespace sh = auv::baremetal::semihosting;
 namespace rec = auv::baremetal::nav_record;
 namespace replay = auv::baremetal::replay;
 
-static_assert(rec::kMagic == replay::kMagic && rec::kHeaderBytes == replay::kHeaderBytes &&
-              rec::kRecordBytes == replay::kRecordBytes);
-
 namespace {
 
 // Static, not on the stack: the autopilot is a few KiB and the stack is budgeted.

@@ -17,8 +17,6 @@ namespace sh = auv::baremetal::semihosting;
 namespace fr = auv::fixed_replay;
 namespace replay = auv::baremetal::replay;
 
-static_assert(fr::kHeaderBytes == replay::kHeaderBytes && fr::kRecordBytes == replay::kRecordBytes);
-
 namespace {
 
 // Static, not on the stack: the autopilot is 8 KiB and the stack is budgeted.

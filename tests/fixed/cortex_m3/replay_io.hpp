@@ -8,27 +8,15 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/app/baremetal/nav_log_bytes.hpp"
+
 namespace auv::fixed_replay {
 
-inline constexpr std::size_t kHeaderBytes = 16;
-inline constexpr std::size_t kRecordBytes = 16 * 4 + 4;
-
-inline std::uint32_t load_u32(std::span<const std::uint8_t> b, std::size_t at) {
-  return static_cast<std::uint32_t>(b[at]) | (static_cast<std::uint32_t>(b[at + 1]) << 8) |
-         (static_cast<std::uint32_t>(b[at + 2]) << 16) |
-         (static_cast<std::uint32_t>(b[at + 3]) << 24);
-}
-
-/// Record count of a log header; -1 when the magic "AUVNAV01" or the record size is wrong.
-inline std::int64_t record_count(std::span<const std::uint8_t, kHeaderBytes> h) {
-  constexpr char kMagic[8] = {'A', 'U', 'V', 'N', 'A', 'V', '0', '1'};
-  for (std::size_t i = 0; i < 8; ++i) {
-    if (h[i] != static_cast<std::uint8_t>(kMagic[i])) {
-      return -1;
-    }
-  }
-  return load_u32(h, 12) == kRecordBytes ? std::int64_t{load_u32(h, 8)} : -1;
-}
+// The log's bytes are the bare-metal replays' (firmware/app/baremetal/nav_log_bytes.hpp).
+using baremetal::nav_log::kHeaderBytes;
+using baremetal::nav_log::kRecordBytes;
+using baremetal::nav_log::load_u32;
+using baremetal::nav_log::record_count;
 
 /// A line of text in a fixed buffer (no heap, no printf).
 class Line {
