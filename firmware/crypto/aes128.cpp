@@ -1,6 +1,8 @@
 // AES-128, constant time (aes128.hpp).
 #include "firmware/crypto/aes128.hpp"
 
+#include <array>
+
 namespace auv::crypto {
 
 namespace {
@@ -28,17 +30,36 @@ u64 mul8(u64 a, u64 b) {
   return product;
 }
 
-/// x^254 = x^-1 for each byte (0 stays 0): an addition chain of 11 multiplications.
+/// x^(2i) modulo the AES polynomial for i = 0..7: squaring is linear over GF(2), so x^2
+/// of a byte is the xor of these constants for the bits it has set.
+constexpr std::array<u64, 8> kSquares = [] {
+  std::array<u64, 8> c{};
+  u64 power = 1;  // x^(2i)
+  for (auto& entry : c) {
+    entry = power;
+    power = xtime8(xtime8(power)) & 0xffu;
+  }
+  return c;
+}();
+
+/// x^2 for each byte: the constants of its set bits, masked (a byte of 0 or 1 times a
+/// public constant below 256 stays in its byte).
+u64 square8(u64 x) {
+  u64 square = 0;
+  for (std::size_t i = 0; i < kSquares.size(); ++i) {
+    square ^= ((x >> i) & kOnes) * kSquares[i];
+  }
+  return square;
+}
+
+/// x^254 = x^-1 for each byte (0 stays 0): an addition chain of 4 multiplications and 7
+/// squarings (a squaring is a third of a multiplication's work).
 u64 inverse8(u64 x) {
-  const u64 x2 = mul8(x, x);
+  const u64 x2 = square8(x);
   const u64 x3 = mul8(x2, x);
-  const u64 x6 = mul8(x3, x3);
-  const u64 x12 = mul8(x6, x6);
+  const u64 x12 = square8(square8(x3));
   const u64 x15 = mul8(x12, x3);
-  const u64 x30 = mul8(x15, x15);
-  const u64 x60 = mul8(x30, x30);
-  const u64 x120 = mul8(x60, x60);
-  const u64 x240 = mul8(x120, x120);
+  const u64 x240 = square8(square8(square8(square8(x15))));
   const u64 x252 = mul8(x240, x12);
   return mul8(x252, x2);
 }

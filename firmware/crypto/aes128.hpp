@@ -3,12 +3,12 @@
 //
 // Constant time with respect to the key and the data: no table is indexed by a secret.
 // The S-box is computed, x^254 in GF(2^8) (the multiplicative inverse, 0 -> 0) followed by
-// the affine map, with a multiplication whose every step is masked rather than branched,
-// on eight bytes at once in a 64-bit word (the state's sixteen S-boxes are two runs of one
-// instruction sequence). MixColumns and its inverse are shifts and masked reductions.
-// Measured (tests/bench/callgrind_crypto.sh, x86-64 -O3): 28,900 instructions per block,
-// 58,100 per AES-CMAC of a 12-byte frame message. No heap, no exceptions: the expanded key
-// is 176 bytes inside the object.
+// the affine map, with a multiplication whose every step is masked rather than branched and
+// a squaring that is the linear map it is, on eight bytes at once in a 64-bit word (the
+// state's sixteen S-boxes are two runs of one instruction sequence). MixColumns and its
+// inverse are shifts and masked reductions. Measured (tests/bench/callgrind_crypto.sh,
+// x86-64 -O3): 19,100 instructions per block, 38,500 per AES-CMAC of a 12-byte message.
+// No heap, no exceptions: the expanded key is 176 bytes inside the object.
 #pragma once
 
 #include <array>
