@@ -20,39 +20,52 @@ AesBlock double_block(const AesBlock& in) {
   return out;
 }
 
+void xor_into(AesBlock& x, const AesBlock& y) {
+  for (std::size_t i = 0; i < kAesBlockBytes; ++i) {
+    x[i] = static_cast<u8>(x[i] ^ y[i]);
+  }
+}
+
 }  // namespace
 
-AesBlock aes_cmac(const Aes128& cipher, std::span<const std::uint8_t> message) {
-  const AesBlock zero{};
-  const AesBlock k1 = double_block(cipher.encrypt(zero));
-  const AesBlock k2 = double_block(k1);
+CmacKey::CmacKey(std::span<const std::uint8_t, kAes128KeyBytes> key) : cipher_(key) {
+  k1_ = double_block(cipher_.encrypt(AesBlock{}));
+  k2_ = double_block(k1_);
+}
 
-  const std::size_t n = message.size();
-  // The blocks before the last one (a message of 16 k bytes, k >= 1, ends on a whole block).
-  const std::size_t full_before_last = n == 0 ? 0 : (n - 1) / kAesBlockBytes;
-  AesBlock x{};
-  for (std::size_t b = 0; b < full_before_last; ++b) {
-    for (std::size_t i = 0; i < kAesBlockBytes; ++i) {
-      x[i] = static_cast<u8>(x[i] ^ message[b * kAesBlockBytes + i]);
+void CmacStream::absorb(std::span<const std::uint8_t> bytes) {
+  for (const std::uint8_t byte : bytes) {
+    // A full pending block is processed only once a byte follows it: the last block of the
+    // message takes a subkey (the lengths are public, so this branch leaks nothing).
+    if (pending_size_ == kAesBlockBytes) {
+      xor_into(chain_, pending_);
+      chain_ = key_->cipher().encrypt(chain_);
+      pending_size_ = 0;
     }
-    x = cipher.encrypt(x);
+    pending_[pending_size_++] = byte;
   }
+}
+
+AesBlock CmacStream::finish() const {
   // The last block: whole, xor K1; partial or empty, padded with 10...0, xor K2.
-  const std::size_t offset = full_before_last * kAesBlockBytes;
-  const std::size_t rest = n - offset;
-  const bool whole = n > 0 && rest == kAesBlockBytes;
   AesBlock last{};
-  for (std::size_t i = 0; i < rest; ++i) {
-    last[i] = message[offset + i];
+  for (std::size_t i = 0; i < pending_size_; ++i) {
+    last[i] = pending_[i];
   }
+  const bool whole = pending_size_ == kAesBlockBytes;
   if (!whole) {
-    last[rest] = 0x80;
+    last[pending_size_] = 0x80;
   }
-  const AesBlock& subkey = whole ? k1 : k2;  // the length is public
-  for (std::size_t i = 0; i < kAesBlockBytes; ++i) {
-    x[i] = static_cast<u8>(x[i] ^ last[i] ^ subkey[i]);
-  }
-  return cipher.encrypt(x);
+  AesBlock x = chain_;
+  xor_into(x, last);
+  xor_into(x, whole ? key_->k1() : key_->k2());
+  return key_->cipher().encrypt(x);
+}
+
+AesBlock aes_cmac(const CmacKey& key, std::span<const std::uint8_t> message) {
+  CmacStream stream(key);
+  stream.absorb(message);
+  return stream.finish();
 }
 
 bool equal_constant_time(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b) {

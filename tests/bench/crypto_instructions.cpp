@@ -5,6 +5,7 @@
 //   block    one AES-128 block
 //   cmac12   AES-CMAC of 12 bytes (a frame's id, 8 payload bytes and a truncated freshness:
 //            one verified frame of issue 13's scheme) with the key already expanded
+//   cmac96   AES-CMAC of 96 bytes (a seal's group of nine frames, issue 13's scheme)
 //   unwrap   unwrapping a 128-bit key (RFC 3394: 12 inverse blocks; once per rotation)
 #include <array>
 #include <cstdint>
@@ -41,12 +42,21 @@ __attribute__((noinline)) void measured_block(const c::Aes128& aes) {
   g_sink = g_sink + block[0];
 }
 
-__attribute__((noinline)) void measured_cmac12(const c::Aes128& aes) {
-  std::array<std::uint8_t, 12> message{};
+template <std::size_t N>
+void cmac_of(const c::CmacKey& key) {
+  std::array<std::uint8_t, N> message{};
   for (int k = 0; k < kRounds; ++k) {
-    message[11] = static_cast<std::uint8_t>(k);
-    g_sink = g_sink + c::aes_cmac(aes, message)[0];
+    message[N - 1] = static_cast<std::uint8_t>(k);
+    g_sink = g_sink + c::aes_cmac(key, message)[0];
   }
+}
+
+__attribute__((noinline)) void measured_cmac12(const c::CmacKey& key) {
+  cmac_of<12>(key);
+}
+
+__attribute__((noinline)) void measured_cmac96(const c::CmacKey& key) {
+  cmac_of<96>(key);
 }
 
 __attribute__((noinline)) void measured_unwrap(const c::Aes128& aes) {
@@ -63,16 +73,19 @@ __attribute__((noinline)) void measured_unwrap(const c::Aes128& aes) {
 int main(int argc, char** argv) {
   const std::string_view job = argc > 1 ? argv[1] : "";
   const c::Aes128 aes(kKey);
+  const c::CmacKey cmac_key(kKey);
   if (job == "expand") {
     measured_expand();
   } else if (job == "block") {
     measured_block(aes);
   } else if (job == "cmac12") {
-    measured_cmac12(aes);
+    measured_cmac12(cmac_key);
+  } else if (job == "cmac96") {
+    measured_cmac96(cmac_key);
   } else if (job == "unwrap") {
     measured_unwrap(aes);
   } else {
-    std::fprintf(stderr, "usage: crypto_instructions expand|block|cmac12|unwrap\n");
+    std::fprintf(stderr, "usage: crypto_instructions expand|block|cmac12|cmac96|unwrap\n");
     return 2;
   }
   return 0;

@@ -88,7 +88,7 @@ TEST(Aes128, Fips197AppendixBAndC1) {
 TEST_GROUP(AesCmac){};
 
 TEST(AesCmac, Rfc4493Examples1To4) {
-  const Aes128 aes(kRfc4493Key);
+  const CmacKey aes(kRfc4493Key);
   const std::vector<std::uint8_t> m = hex(kRfc4493Message);
   const std::span<const std::uint8_t> all(m);
   check_bytes(arr<16>("bb1d6929 e9593728 7fa37d12 9b756746"), aes_cmac(aes, all.first(0)));
@@ -100,7 +100,7 @@ TEST(AesCmac, Rfc4493Examples1To4) {
 TEST(AesCmac, EveryFlippedBitOfTheMessageChangesATruncatedTag) {
   // What a receiver checks: a 24-bit truncation of the tag (issue 13's minimum) over a
   // frame-sized message; any single flipped bit must change it.
-  const Aes128 aes(kRfc4493Key);
+  const CmacKey aes(kRfc4493Key);
   std::vector<std::uint8_t> m = hex(kRfc4493Message);
   m.resize(12);
   const AesBlock tag = aes_cmac(aes, m);
@@ -110,6 +110,53 @@ TEST(AesCmac, EveryFlippedBitOfTheMessageChangesATruncatedTag) {
     CHECK_FALSE(equal_constant_time(std::span(tag).first(3), std::span(other).first(3)));
     m[bit / 8] = static_cast<std::uint8_t>(m[bit / 8] ^ (1u << (bit % 8)));
   }
+}
+
+TEST(AesCmac, Rfc4493SubkeysK1AndK2) {
+  const CmacKey key(kRfc4493Key);
+  check_bytes(arr<16>("fbeed618 35713366 7c85e08f 7236a8de"), key.k1());
+  check_bytes(arr<16>("f7ddac30 6ae266cc f90bc11e e46d513b"), key.k2());
+}
+
+TEST(AesCmac, AStreamInAnyPiecesGivesTheOneShotTag) {
+  // Every split of every prefix of the RFC's 64 bytes into three pieces, and the RFC's own
+  // four tags through the stream one byte at a time.
+  const CmacKey key(kRfc4493Key);
+  const std::vector<std::uint8_t> m = hex(kRfc4493Message);
+  const std::span<const std::uint8_t> all(m);
+  for (std::size_t n = 0; n <= all.size(); ++n) {
+    const AesBlock expected = aes_cmac(key, all.first(n));
+    for (std::size_t a = 0; a <= n; ++a) {
+      for (std::size_t b = a; b <= n; b += 5) {
+        CmacStream stream(key);
+        stream.absorb(all.subspan(0, a));
+        stream.absorb(all.subspan(a, b - a));
+        stream.absorb(all.subspan(b, n - b));
+        check_bytes(expected, stream.finish());
+      }
+    }
+  }
+  CmacStream bytewise(key);
+  for (std::size_t i = 0; i < 40; ++i) {
+    bytewise.absorb(all.subspan(i, 1));
+  }
+  check_bytes(arr<16>("dfa66747 de9ae630 30ca3261 1497c827"), bytewise.finish());
+}
+
+TEST(AesCmac, ACopyOfAStreamGoesOnFromTheSamePrefixAndFinishLeavesItUnchanged) {
+  const CmacKey key(kRfc4493Key);
+  const std::vector<std::uint8_t> m = hex(kRfc4493Message);
+  const std::span<const std::uint8_t> all(m);
+  CmacStream prefix(key);
+  prefix.absorb(all.first(20));
+  const AesBlock at20 = prefix.finish();
+  CmacStream branch = prefix;
+  branch.absorb(all.subspan(20, 20));
+  check_bytes(aes_cmac(key, all.first(40)), branch.finish());
+  check_bytes(at20, prefix.finish());
+  check_bytes(aes_cmac(key, all.first(20)), at20);
+  prefix.absorb(all.subspan(20, 44));
+  check_bytes(arr<16>("51f0bebf 7e3b9d92 fc497417 79363cfe"), prefix.finish());
 }
 
 TEST(AesCmac, ConstantTimeComparisonComparesEveryByteAndTheLength) {

@@ -104,7 +104,7 @@ TEST(OpenSslCrossCheck, CmacForRandomKeysAndEveryLengthUpTo80Bytes) {
     for (int k = 0; k < 4; ++k) {
       const Aes128Key key = random_bytes<16>();
       const std::vector<std::uint8_t> message = random_vector(n);
-      const AesBlock ours = aes_cmac(Aes128(key), message);
+      const AesBlock ours = aes_cmac(CmacKey(key), message);
       const AesBlock theirs = openssl_cmac(key, message);
       MEMCMP_EQUAL(theirs.data(), ours.data(), 16);
     }
