@@ -5,6 +5,7 @@ add_library(auv_protocol STATIC
   crc32.cpp
   crc32_ieee.cpp
   crc8.cpp
+  freshness.cpp
   e2e.cpp
   isotp_receiver.cpp
   isotp_sender.cpp
