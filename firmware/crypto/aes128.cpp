@@ -106,45 +106,19 @@ void add_round_key(State& s, const u8* round_key) {
   }
 }
 
-void sub_bytes(State& s) {
-  store8(sbox8(load8(&s[0])), &s[0]);
-  store8(sbox8(load8(&s[8])), &s[8]);
-}
-
 void inverse_sub_bytes(State& s) {
   store8(inverse_sbox8(load8(&s[0])), &s[0]);
   store8(inverse_sbox8(load8(&s[8])), &s[8]);
 }
 
-// The state is column-major, as FIPS 197 lays the input out: s[row + 4 * column].
-void shift_rows(State& s) {
-  const State t = s;
-  for (std::size_t r = 1; r < 4; ++r) {
-    for (std::size_t c = 0; c < 4; ++c) {
-      s[r + 4 * c] = t[r + 4 * ((c + r) % 4)];
-    }
-  }
-}
-
+// The state is column-major, as FIPS 197 lays the input out: s[row + 4 * column]. (The
+// forward round runs on bit planes: aes128_bitsliced.cpp.)
 void inverse_shift_rows(State& s) {
   const State t = s;
   for (std::size_t r = 1; r < 4; ++r) {
     for (std::size_t c = 0; c < 4; ++c) {
       s[r + 4 * ((c + r) % 4)] = t[r + 4 * c];
     }
-  }
-}
-
-void mix_columns(State& s) {
-  for (std::size_t c = 0; c < 4; ++c) {
-    u8* col = &s[4 * c];
-    const u8 a0 = col[0], a1 = col[1], a2 = col[2], a3 = col[3];
-    const u8 all = static_cast<u8>(a0 ^ a1 ^ a2 ^ a3);
-    // 2 a_i ^ 3 a_{i+1} ^ a_{i+2} ^ a_{i+3} = a_i ^ all ^ 2 (a_i ^ a_{i+1}).
-    col[0] = static_cast<u8>(a0 ^ all ^ xtime(static_cast<u8>(a0 ^ a1)));
-    col[1] = static_cast<u8>(a1 ^ all ^ xtime(static_cast<u8>(a1 ^ a2)));
-    col[2] = static_cast<u8>(a2 ^ all ^ xtime(static_cast<u8>(a2 ^ a3)));
-    col[3] = static_cast<u8>(a3 ^ all ^ xtime(static_cast<u8>(a3 ^ a0)));
   }
 }
 
@@ -208,23 +182,14 @@ Aes128::Aes128(std::span<const std::uint8_t, kAes128KeyBytes> key) {
       round_keys_[4 * i + j] = static_cast<u8>(round_keys_[4 * i + j - 16] ^ temp[j]);
     }
   }
+  for (std::size_t r = 0; r <= static_cast<std::size_t>(kRounds); ++r) {
+    round_key_planes_[r] = bitsliced::to_planes(std::span<const std::uint8_t, kAesBlockBytes>(
+        &round_keys_[kAesBlockBytes * r], kAesBlockBytes));
+  }
 }
 
 AesBlock Aes128::encrypt(std::span<const std::uint8_t, kAesBlockBytes> in) const {
-  State s{};
-  for (std::size_t i = 0; i < kAesBlockBytes; ++i) {
-    s[i] = in[i];
-  }
-  add_round_key(s, &round_keys_[0]);
-  for (int round = 1; round <= kRounds; ++round) {
-    sub_bytes(s);
-    shift_rows(s);
-    if (round < kRounds) {
-      mix_columns(s);
-    }
-    add_round_key(s, &round_keys_[kAesBlockBytes * static_cast<std::size_t>(round)]);
-  }
-  return s;
+  return bitsliced::from_planes(bitsliced::encrypt(round_key_planes_, bitsliced::to_planes(in)));
 }
 
 AesBlock Aes128::decrypt(std::span<const std::uint8_t, kAesBlockBytes> in) const {

@@ -2,19 +2,22 @@
 // AES-128-CMAC tags, AES key wrap for key rotation).
 //
 // Constant time with respect to the key and the data: no table is indexed by a secret.
-// The S-box is computed, x^254 in GF(2^8) (the multiplicative inverse, 0 -> 0) followed by
-// the affine map, with a multiplication whose every step is masked rather than branched and
-// a squaring that is the linear map it is, on eight bytes at once in a 64-bit word (the
-// state's sixteen S-boxes are two runs of one instruction sequence). MixColumns and its
-// inverse are shifts and masked reductions. Measured (tests/bench/callgrind_crypto.sh,
-// x86-64 -O3): 19,100 instructions per block, 38,500 per AES-CMAC of a 12-byte message.
-// No heap, no exceptions: the expanded key is 176 bytes inside the object.
+// encrypt() runs on bit planes (aes128_bitsliced.hpp: the sixteen S-boxes of a round are one
+// tower-field circuit); the key expansion and decrypt() compute the S-box byte-wise, x^254
+// in GF(2^8) (the multiplicative inverse, 0 -> 0) followed by the affine map, with a
+// multiplication whose every step is masked rather than branched and a squaring that is
+// the linear map it is, on eight bytes at once in a 64-bit word. MixColumns and its inverse
+// are shifts and masked reductions. Measured (tests/bench/callgrind_crypto.sh, x86-64 -O3):
+// 7,800 instructions per encrypted block, 8,000 per AES-CMAC of a 12-byte message. No heap,
+// no exceptions: the expanded key is 176 bytes and its 11 x 8 planes 352 inside the object.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
+
+#include "firmware/crypto/aes128_bitsliced.hpp"
 
 namespace auv::crypto {
 
@@ -37,6 +40,7 @@ class Aes128 {
  private:
   static constexpr int kRounds = 10;
   std::array<std::uint8_t, kAesBlockBytes*(kRounds + 1)> round_keys_{};
+  std::array<bitsliced::Planes, kRounds + 1> round_key_planes_{};  ///< for encrypt()
 };
 
 /// The S-box and its inverse as computed above (exposed for the tests).

@@ -33,16 +33,18 @@ class CmacKey {
   AesBlock k2_{};
 };
 
-/// A CMAC over bytes given in pieces. Contract: `key` outlives the stream and its copies.
+/// A CMAC over bytes given in pieces. Contract: `key` outlives the stream and its copies; a
+/// default-made stream (a place in an array) is assigned a keyed one before it is used.
 class CmacStream {
  public:
+  CmacStream() = default;
   explicit CmacStream(const CmacKey& key) : key_(&key) {}
   void absorb(std::span<const std::uint8_t> bytes);
   /// The tag of everything absorbed (the stream itself is unchanged).
   [[nodiscard]] AesBlock finish() const;
 
  private:
-  const CmacKey* key_;
+  const CmacKey* key_ = nullptr;
   AesBlock chain_{};    ///< X of RFC 4493 after the blocks processed
   AesBlock pending_{};  ///< bytes not processed yet: the last block waits for its subkey
   std::size_t pending_size_ = 0;

@@ -74,6 +74,28 @@ TEST(Aes128, SboxIsTheInverseFollowedByTheAffineMap) {
   CHECK_EQUAL(0xc1u, unsigned(gf256_mul(0x57, 0x83)));  // FIPS 197 section 4.2
 }
 
+TEST(Aes128, TheBitslicedTowerFieldSboxEqualsTheComputedOneForAll256Inputs) {
+  for (unsigned x = 0; x < 256; ++x) {
+    CHECK_EQUAL(unsigned(aes_sbox(static_cast<std::uint8_t>(x))),
+                unsigned(bitsliced::sbox(static_cast<std::uint8_t>(x))));
+  }
+}
+
+TEST(Aes128, BitPlanesHoldBitIOfByteKAtBitKAndGoBackUnchanged) {
+  std::array<std::uint8_t, 16> block{};
+  for (std::size_t k = 0; k < 16; ++k) {
+    block[k] = static_cast<std::uint8_t>(0x3Bu * (k + 1));
+  }
+  const bitsliced::Planes p = bitsliced::to_planes(block);
+  for (std::size_t i = 0; i < 8; ++i) {
+    for (std::size_t k = 0; k < 16; ++k) {
+      CHECK_EQUAL((block[k] >> i) & 1u, (p[i] >> k) & 1u);
+    }
+    CHECK_EQUAL(0u, p[i] >> 16);
+  }
+  check_bytes(block, bitsliced::from_planes(p));
+}
+
 TEST(Aes128, Fips197AppendixBAndC1) {
   const Aes128 b(arr<16>("2b7e151628aed2a6abf7158809cf4f3c"));
   check_bytes(arr<16>("3925841d02dc09fbdc118597196a0b32"),
