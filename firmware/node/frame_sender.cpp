@@ -17,9 +17,12 @@ void FrameSender::flush() {
   }
 }
 
-void FrameSender::seal() {
-  if (sequencer_.pending(protocol::ids::kNodeSeal)) {
-    (void)send_frame(sequencer_.seal(protocol::ids::kNodeSeal).frame);  // a drop is counted
+void FrameSender::seal(bool alone) {
+  if (sequencer_.pending(protocol::ids::kNodeSeal) ||
+      (alone && sequencer_.freshness_due(protocol::ids::kNodeSeal))) {
+    for (const protocol::CanFrame& frame : sequencer_.seal(protocol::ids::kNodeSeal)) {
+      (void)send_frame(frame);  // a drop is counted
+    }
   }
 }
 

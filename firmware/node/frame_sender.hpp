@@ -1,4 +1,4 @@
-// The node's transmit side: one rolling E2E counter per id and the open NODE_SEAL group
+// The node's transmit side: the NODE stream's freshness, its open group and tag
 // (TxSequencer), and a small backlog for frames the bus could not take at once (SocketCAN
 // ENOBUFS), so a full transmit queue delays a frame instead of losing it. Frames leave in
 // the order given; seal() closes the group with its NODE_SEAL.
@@ -11,6 +11,7 @@
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/frame_queue.hpp"
+#include "hal/freshness_store.hpp"
 
 namespace auv::node {
 
@@ -26,7 +27,9 @@ class FrameSender {
   /// Frames held back: more than a tick's worth (12), so one bad tick loses nothing.
   static constexpr std::size_t kBacklogCapacity = 16;
 
-  explicit FrameSender(hal::CanBus& bus) : bus_(bus) {}
+  /// Contract: key and store outlive the sender.
+  FrameSender(hal::CanBus& bus, const crypto::CmacKey& key, hal::FreshnessStore& freshness)
+      : bus_(bus), sequencer_(key, freshness, protocol::Node::Autopilot) {}
 
   template <protocol::WireMessage M>
   SendResult send(const M& message) {
@@ -34,9 +37,13 @@ class FrameSender {
     return {send_frame(encoded.frame), encoded.saturated()};
   }
 
-  /// Sends NODE_SEAL for the frames sent since the last one, if there are any. Receivers
-  /// act on none of them before it.
-  void seal();
+  /// Sends NODE_SEAL for the frames sent since the last one, if there are any (after
+  /// NODE_FRESHNESS when a sync or request is due). Receivers act on none of them before it.
+  /// alone: also when only a sync or request is due (a group of NODE_FRESHNESS alone).
+  void seal(bool alone = false);
+
+  /// The stream's freshness: requests to take, and requests to make.
+  [[nodiscard]] protocol::TxSequencer& sequencer() { return sequencer_; }
 
   /// Sends the backlog, oldest first, until the bus says kLater.
   void flush();
@@ -48,7 +55,7 @@ class FrameSender {
   hal::IoStatus send_frame(const protocol::CanFrame& frame);
 
   hal::CanBus& bus_;
-  protocol::TxSequencer sequencer_{};
+  protocol::TxSequencer sequencer_;
   hal::FrameQueue<kBacklogCapacity> backlog_{};
   std::uint32_t dropped_ = 0;
 };

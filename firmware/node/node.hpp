@@ -50,15 +50,19 @@
 #include "firmware/protocol/rx_checker.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
+#include "hal/freshness_store.hpp"
 
 namespace auv::node {
 
-/// What the node listens to: commands and CMD_SEAL 0x040..0x043, SYNC, the NAV block and
-/// NAV_SEAL 0x110..0x117, and the mission transfer's two ids 0x600 and 0x608.
-inline constexpr std::array<hal::CanFilter, 4> kNodeFilters{{
+/// What the node listens to: commands and CMD_SEAL 0x040..0x043, CMD_FRESHNESS 0x044, SYNC,
+/// the NAV block and NAV_SEAL 0x110..0x117, NAV_FRESHNESS 0x118, and the mission transfer's
+/// two ids 0x600 and 0x608: only ids of the table.
+inline constexpr std::array<hal::CanFilter, 6> kNodeFilters{{
     {0x040, 0x7FC},
+    {0x044, 0x7FF},
     {0x080, 0x7FF},
     {0x110, 0x7F8},
+    {0x118, 0x7FF},
     {0x600, 0x7F7},
 }};
 
@@ -110,8 +114,10 @@ class BasicNode {
   static constexpr hal::Micros kNavTimeout_us = 300'000;
   static constexpr std::uint32_t kRxErrorsEveryTicks = 10;  ///< NODE_RX_* at 1 Hz
 
-  /// The clock only measures cycle times.
-  BasicNode(hal::CanBus& bus, hal::Clock& clock);
+  /// The clock only measures cycle times. `key` authenticates the bus (docs/security.md);
+  /// `freshness` keeps the streams' freshness across a reboot. Contract: all outlive the node.
+  BasicNode(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+            hal::FreshnessStore& freshness);
   BasicNode(const BasicNode&) = delete;
   BasicNode& operator=(const BasicNode&) = delete;
 
@@ -209,10 +215,16 @@ class BasicNode {
                                                      const NavStatus& nav);
   [[nodiscard]] std::uint8_t fault_bits(const NavStatus& nav) const;
   void send_outputs(const TickTime& time, const NavStatus& nav);
+  /// Seals the open NODE group, with a request for a peer stream this node is behind on;
+  /// alone: a group of the request alone when nothing else is open.
+  void seal_outputs(bool alone = false);
+  /// A *_FRESHNESS frame a seal released: a request for the NODE stream is taken.
+  template <class M>
+  void take_request(const M& m);
 
   hal::CanBus& bus_;
   hal::Clock& clock_;
-  protocol::RxChecker checker_{};
+  protocol::RxChecker checker_;
   FrameSender sender_;
   CanNavigationInput navigation_{};
   CanActuatorOutput actuators_;
@@ -255,6 +267,10 @@ class BasicNode {
   std::uint32_t overruns_at_status_ = 0;
   std::uint32_t dropped_at_status_ = 0;
   std::uint8_t fault_bits_ = 0;
+  /// Stale seals seen; the first and every kAnswerEveryStaleSeal-th is answered with a
+  /// request (a stranger's replays get one frame pair for eight).
+  static constexpr std::uint32_t kAnswerEveryStaleSeal = 8;
+  std::uint32_t stale_seals_ = 0;
 };
 
 /// The node on the float core (the vehicle build).

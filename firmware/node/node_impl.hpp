@@ -2,6 +2,7 @@
 // instantiate it, node.cpp (the float core) and node_fixed_core.cpp (the fixed-point one).
 #pragma once
 
+#include <optional>
 #include <type_traits>
 
 #include "firmware/node/node.hpp"
@@ -48,8 +49,33 @@ using p::CommandKind;
 using p::NodeMode;
 
 template <class Core>
-BasicNode<Core>::BasicNode(hal::CanBus& bus, hal::Clock& clock)
-    : bus_(bus), clock_(clock), sender_(bus), actuators_(sender_), mission_link_(bus) {}
+BasicNode<Core>::BasicNode(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+                           hal::FreshnessStore& freshness)
+    : bus_(bus),
+      clock_(clock),
+      checker_(key, freshness, p::Node::Autopilot),
+      sender_(bus, key, freshness),
+      actuators_(sender_),
+      mission_link_(bus) {}
+
+template <class Core>
+template <class M>
+void BasicNode<Core>::take_request(const M& m) {
+  // A sync served the checker; a request asks this node's stream to go on above it.
+  if (m.kind == p::FreshnessKind::Request && m.stream == p::Stream::Node) {
+    sender_.sequencer().raise(p::Stream::Node, m.value);
+  }
+}
+
+template <class Core>
+void BasicNode<Core>::seal_outputs(bool alone) {
+  for (const p::Stream stream : {p::Stream::Cmd, p::Stream::Nav}) {
+    if (const std::optional<std::uint32_t> floor = checker_.request(stream)) {
+      sender_.sequencer().ask(stream, *floor);
+    }
+  }
+  sender_.seal(alone);
+}
 
 template <class Core>
 BootResult BasicNode<Core>::boot(const NodeConfig& config) {
@@ -114,6 +140,11 @@ Handled BasicNode<Core>::handle(const p::CanFrame& frame) {
   if (status == p::RxStatus::kPending) {
     return {FrameKind::kHeld, 0};
   }
+  if (status == p::RxStatus::kSkippedCounter && stale_seals_++ % kAnswerEveryStaleSeal == 0) {
+    // A stale seal: its sender may have lost its store, or this node rebooted. In lockstep
+    // nothing else would go out (no SYNC is accepted), so a group of the request alone.
+    seal_outputs(true);
+  }
   if (status != p::RxStatus::kOk) {
     return {FrameKind::kRejected, 0};
   }
@@ -126,7 +157,7 @@ Handled BasicNode<Core>::handle(const p::CanFrame& frame) {
       result = h;
     }
   }
-  sender_.seal();  // the acks of the commands, if any
+  seal_outputs();  // the acks of the commands, if any
   return result;
 }
 
@@ -153,6 +184,12 @@ Handled BasicNode<Core>::dispatch(const p::CommittedFrame& frame) {
     }
     case p::ids::kSync:
       return {FrameKind::kSync, p::decode<p::Sync>(frame).message.tick};
+    case p::ids::kCmdFreshness:
+      take_request(p::decode<p::CmdFreshness>(frame).message);
+      return {FrameKind::kIgnored, 0};
+    case p::ids::kNavFreshness:
+      take_request(p::decode<p::NavFreshness>(frame).message);
+      return {FrameKind::kIgnored, 0};
     default:
       return {FrameKind::kIgnored, 0};
   }
@@ -614,7 +651,7 @@ void BasicNode<Core>::send_outputs(const TickTime& time, const NavStatus& nav) {
   status.max_cycle_time_us = stats_.max_us;
   status.overruns = stats_.overruns;
   (void)sender_.send(status);  // values above 16 / 8 bits saturate, as documented
-  sender_.seal();
+  seal_outputs();
   rejected_at_status_ = checker_.counters().rejected();
   overruns_at_status_ = stats_.overruns;
   dropped_at_status_ = sender_.dropped();

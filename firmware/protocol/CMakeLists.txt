@@ -1,6 +1,7 @@
 # firmware/protocol: the CAN message set (table, fixed-point codec, E2E counter and CRC,
-# receive checks). Shared by the firmware node and the host simulator; depends on nothing
-# but the C++ standard library and the contract hook (no firmware/core).
+# receive checks, the seals' tags and freshness). Shared by the firmware node and the host
+# simulator; depends on the C++ standard library, the contract hook, firmware/crypto and the
+# HAL's freshness store interface (no firmware/core).
 add_library(auv_protocol STATIC
   crc32.cpp
   crc32_ieee.cpp
@@ -18,5 +19,5 @@ add_library(auv_protocol STATIC
   static_checks.cpp)
 target_include_directories(auv_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(auv_protocol PUBLIC cxx_std_20)
-target_link_libraries(auv_protocol PUBLIC auv_contract)
+target_link_libraries(auv_protocol PUBLIC auv_contract auv_crypto auv_hal)
 auv_firmware_target(auv_protocol)

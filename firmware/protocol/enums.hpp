@@ -50,6 +50,15 @@ enum class AscentPhase : std::uint8_t {
   Surface = 2,     ///< within the surface depth (or the timer ran out): everything off
 };
 
+/// What a *_FRESHNESS frame says (docs/security.md, "Freshness").
+enum class FreshnessKind : std::uint8_t {
+  Sync = 0,     ///< value: this group's own full freshness value
+  Request = 1,  ///< value: the receiver asks the peer's stream to continue above it
+};
+
+/// The authenticated streams: one per seal, in the table's order of seals.
+enum class Stream : std::uint8_t { Cmd = 0, Nav = 1, Node = 2 };
+
 /// Bits of NODE_STATUS.fault_bits. The node owns their meaning; these are the assignments.
 namespace fault {
 inline constexpr std::uint8_t kNavStale = 1u << 0;       ///< navigation older than allowed

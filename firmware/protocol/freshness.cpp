@@ -50,7 +50,8 @@ void ReceiverFreshness::resume(std::optional<std::uint32_t> stored) {
   floor_ = history_ ? *stored : 0u;
   // Everything accepted before the boot was below floor + stride.
   last_ = history_ ? floor_ + kReceiverStride - 1u : 0u;
-  accepted_since_boot_ = false;
+  rebooted_ = history_;
+  behind_ = false;
 }
 
 std::optional<std::uint32_t> ReceiverFreshness::value_of(std::uint32_t sent) const {
@@ -75,11 +76,12 @@ void ReceiverFreshness::written(std::uint32_t floor) {
 
 void ReceiverFreshness::accept(std::uint32_t value) {
   last_ = value;
-  accepted_since_boot_ = true;
+  rebooted_ = false;
+  behind_ = false;
 }
 
 std::optional<std::uint32_t> ReceiverFreshness::request() const {
-  if (accepted_since_boot_) {
+  if (!rebooted_ && !behind_) {
     return std::nullopt;
   }
   return last_;

@@ -12,9 +12,10 @@
 //   - a receiver stores a floor F before it accepts a value >= F + kReceiverStride; after a
 //     boot it takes everything below F + kReceiverStride as seen, and asks its sender, by a
 //     request in its own outgoing group, to continue above that (request()).
-// A sender answers a request, and the first group after it, with a sync of its full value
-// (a member of the group, covered by the tag), which is how a receiver that has no history
-// (a first boot, a new store) learns where a stream stands.
+// A sender sends a sync of its full value (a member of the group, covered by the tag) in its
+// first group after a start, after a request and every kSyncEvery groups: that is how a
+// receiver without history (a first boot, a new store), or one whose sender lost its store,
+// learns where a stream stands.
 //
 // This is policy only: the caller reads and writes the store (hal/freshness_store.hpp) when
 // due_write() says so, and the tags are seal.hpp's. No heap, no exceptions.
@@ -36,6 +37,9 @@ inline constexpr std::uint32_t kWindow = std::uint32_t{1} << (kSentBits - 1u);
 inline constexpr std::uint32_t kSenderReserve = std::uint32_t{1} << 12;
 /// How many values a receiver accepts between two writes of its floor.
 inline constexpr std::uint32_t kReceiverStride = std::uint32_t{1} << 12;
+/// A sender syncs its full value every this many groups (25.6 s of a 10 Hz stream), so a
+/// receiver that lost the group after the sender's start still learns where it stands.
+inline constexpr std::uint32_t kSyncEvery = 256;
 /// The last value a stream may use: beyond it the sender stops (the key must be rotated,
 /// docs/security.md). 13.6 years of a 10 Hz stream.
 inline constexpr std::uint32_t kLastValue = 0xFFFFFFFFu - kSenderReserve;
@@ -63,8 +67,9 @@ class SenderFreshness {
   /// A receiver asked to continue above `floor` (its request, in a verified group): the
   /// next value is at least floor + 1 and goes with a sync.
   void raise_above(std::uint32_t floor);
-  /// The next group carries a sync of its full value: asked for since the last one was sent.
-  [[nodiscard]] bool sync_due() const { return sync_due_; }
+  /// The next group carries a sync of its full value: after a start or a request, and every
+  /// kSyncEvery groups.
+  [[nodiscard]] bool sync_due() const { return sync_due_ || next_ % kSyncEvery == 0; }
   void sync_sent() { sync_due_ = false; }
   /// Every value a stream may use is used: the key must be rotated.
   [[nodiscard]] bool exhausted() const { return next_ > kLastValue; }
@@ -92,15 +97,19 @@ class ReceiverFreshness {
   /// A group with `value` was verified and is acted on. Contract: no write due for it.
   void accept(std::uint32_t value);
   [[nodiscard]] std::uint32_t last() const { return last_; }
+  /// A seal of the stream was refused as stale (its value at or below the last accepted,
+  /// beyond the window): the sender may have lost its store, or this side rebooted.
+  void note_behind() { behind_ = true; }
   /// What to ask the sender for in this side's own outgoing group: to continue above this
-  /// (from a boot with a stored floor, or without history, until a group is accepted).
+  /// (from a boot with a stored floor, or after a stale seal, until a group is accepted).
   [[nodiscard]] std::optional<std::uint32_t> request() const;
 
  private:
   std::uint32_t last_ = 0;   ///< every value up to it counts as seen
   std::uint32_t floor_ = 0;  ///< stored: every value accepted is below floor_ + stride
   bool history_ = false;     ///< a floor was stored (else last_ is only a starting point)
-  bool accepted_since_boot_ = false;
+  bool rebooted_ = false;    ///< resumed from a stored floor, nothing accepted since
+  bool behind_ = false;
 };
 
 }  // namespace auv::protocol::freshness

@@ -62,6 +62,25 @@ struct CmdAck {
   }
 };
 
+/// A stream's sync or request (docs/security.md, "Freshness"): CMD_FRESHNESS, NAV_FRESHNESS,
+/// NODE_FRESHNESS, one per group, sent by the sequencer itself (tx_sequencer.hpp).
+template <std::uint16_t Id>
+struct FreshnessMessage {
+  static constexpr std::uint16_t kId = Id;
+  FreshnessKind kind = FreshnessKind::Sync;
+  Stream stream = Stream::Cmd;
+  std::uint32_t value = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.kind);
+    f(m.stream);
+    f(m.value);
+  }
+};
+using CmdFreshness = FreshnessMessage<ids::kCmdFreshness>;
+using NavFreshness = FreshnessMessage<ids::kNavFreshness>;
+using NodeFreshness = FreshnessMessage<ids::kNodeFreshness>;
+
 // ---- simulator (vehicle sensors) -> node ------------------------------------------------
 
 struct Sync {
@@ -369,17 +388,19 @@ struct TlmControl {
 
 // ---- seals (seal.hpp) ------------------------------------------------------------------
 
-/// The seal of a group: which members it holds (bit i: the i-th member in ascending id) and
-/// their digest. Senders build it with TxSequencer::seal().
+/// The seal of a group: bits 4..15 of its freshness value, which members it holds (bit i:
+/// the i-th member in ascending id) and their tag. Senders build it with TxSequencer::seal().
 template <std::uint16_t Id>
 struct Seal {
   static constexpr std::uint16_t kId = Id;
+  std::uint16_t freshness = 0;
   std::uint16_t members = 1;
-  std::uint32_t digest = 0;
+  std::uint32_t tag = 0;
   template <class Self, class F>
   static constexpr void visit(Self& m, F&& f) {
+    f(m.freshness);
     f(m.members);
-    f(m.digest);
+    f(m.tag);
   }
 };
 

@@ -22,6 +22,34 @@ bool same_frame(const CanFrame& a, const CanFrame& b) {
 
 }  // namespace
 
+RxChecker::RxChecker(const crypto::CmacKey& key, hal::FreshnessStore& store, Node self)
+    : key_(key), store_(store) {
+  for (std::size_t k = 0; k < seal::kStreamCount; ++k) {
+    StreamState& s = streams_[k];
+    s.receives = kMessages[message_index(seal::kStreamSeals[k])].receiver == self;
+    std::uint64_t stored = 0;
+    const hal::FreshnessStatus status =
+        s.receives ? store_.load(k, stored) : hal::FreshnessStatus::kBadSender;
+    if (status == hal::FreshnessStatus::kOk && stored <= freshness::kLastValue) {
+      s.fresh.resume(static_cast<std::uint32_t>(stored));
+      s.usable = true;
+    } else if (status == hal::FreshnessStatus::kMissing) {
+      s.fresh.resume(std::nullopt);
+      s.usable = true;
+    }
+  }
+}
+
+const RxChecker::StreamState& RxChecker::stream_of_message(std::size_t message) const {
+  const std::size_t k = seal::stream_of(seal::kPlaces[message].seal_index);
+  return streams_[k < seal::kStreamCount ? k : 0];
+}
+
+std::optional<std::uint32_t> RxChecker::request(Stream stream) const {
+  const StreamState& s = streams_[static_cast<std::size_t>(stream)];
+  return s.receives && s.usable ? s.fresh.request() : std::nullopt;
+}
+
 RxStatus RxChecker::check(const CanFrame& frame) {
   committed_count_ = 0;
   const Integrity integrity = check_integrity(frame);
@@ -38,8 +66,8 @@ RxStatus RxChecker::check(const CanFrame& frame) {
 }
 
 RxStatus RxChecker::hold(std::size_t message, const CanFrame& frame) {
-  const Reference& reference = references_[seal::kPlaces[message].seal_index];
-  if (reference.seen && e2e::counter_of(frame) == reference.last) {
+  const std::uint32_t last = stream_of_message(message).fresh.last();
+  if (last != 0 && e2e::counter_of(frame) == (last & e2e::kCounterMask)) {
     return RxStatus::kRepeatedCounter;
   }
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
@@ -60,9 +88,10 @@ RxStatus RxChecker::hold(std::size_t message, const CanFrame& frame) {
 }
 
 bool RxChecker::in_window(const Held& h) const {
-  const Reference& r = references_[seal::kPlaces[h.message].seal_index];
-  const std::uint8_t gap = e2e::counter_delta(r.last, e2e::counter_of(h.frame));
-  return !r.seen || (gap >= 1 && gap <= kMaxSealGap);
+  const std::uint32_t last = stream_of_message(h.message).fresh.last();
+  const std::uint8_t gap = e2e::counter_delta(static_cast<std::uint8_t>(last & e2e::kCounterMask),
+                                              e2e::counter_of(h.frame));
+  return last == 0 || (gap >= 1 && gap <= kMaxSealGap);
 }
 
 std::size_t RxChecker::free_slot() const {
@@ -87,37 +116,125 @@ std::size_t RxChecker::free_slot() const {
 
 RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
   const std::uint8_t counter = e2e::counter_of(frame);
-  const Reference& reference = references_[seal];
-  if (reference.seen && counter == reference.last) {
+  const std::size_t k = seal::stream_of(seal);
+  if (k >= seal::kStreamCount || !streams_[k].receives || !streams_[k].usable) {
+    return RxStatus::kSkippedCounter;  // not a stream this side may accept
+  }
+  StreamState& stream = streams_[k];
+  const std::uint64_t word = bits::load(frame);
+  const auto sent = static_cast<std::uint32_t>(counter | bits::extract(word, 12, 12) << 4);
+  const auto members = static_cast<std::uint16_t>(bits::extract(word, 24, 16));
+  const auto tag = static_cast<std::uint32_t>(bits::extract(word, 40, 24));
+  const std::uint32_t last = stream.fresh.last();
+  if (last != 0 && sent == (last & freshness::kSentMask)) {
     return RxStatus::kRepeatedCounter;
   }
-  const std::uint64_t word = bits::load(frame);
-  const auto members = static_cast<std::uint16_t>(bits::extract(word, 16, 16));
-  const auto digest = static_cast<std::uint32_t>(bits::extract(word, 32, 32));
-  if (find_group(seal, frame, members, digest, counter) != Match::kUnique) {
-    return RxStatus::kBadSeal;
-  }
-  Candidate& candidate = candidates_[seal];
-  bool accept = !reference.seen;
-  if (!accept) {
-    const std::uint8_t gap = e2e::counter_delta(reference.last, counter);
-    accept = gap >= 1 && gap <= kMaxSealGap;
-  }
-  if (!accept && candidate.valid && e2e::counter_delta(candidate.counter, counter) == 1) {
-    accept = true;  // the second consecutive seal of a new stream: the peer restarted
-  }
-  if (!accept) {
-    candidate.counter = counter;
-    candidate.valid = true;
+  std::array<std::uint32_t, kMaxValues> values{};
+  const std::size_t value_count = candidate_values(seal, sent, counter, values);
+  if (value_count == 0) {
+    if (stale_but_genuine(seal, frame, members, tag, counter, sent)) {
+      stream.fresh.note_behind();  // its sender is behind: ask it to move on (request())
+    }
     return RxStatus::kSkippedCounter;
   }
-  commit(seal, members, counter);
-  return RxStatus::kOk;
+  for (std::size_t v = 0; v < value_count; ++v) {
+    if (find_group(seal, frame, members, tag, counter, values[v]) != Match::kUnique ||
+        !sync_agrees(seal, members, values[v])) {
+      continue;
+    }
+    if (const std::optional<std::uint32_t> floor = stream.fresh.due_write(values[v])) {
+      if (store_.store(k, *floor) != hal::FreshnessStatus::kOk) {
+        ++counters_.store_failed;
+        return RxStatus::kBadSeal;  // counted apart: the store, not the seal, failed
+      }
+      stream.fresh.written(*floor);
+    }
+    stream.fresh.accept(values[v]);
+    commit(seal, members);
+    return RxStatus::kOk;
+  }
+  return RxStatus::kBadSeal;
+}
+
+std::size_t RxChecker::candidate_values(std::size_t seal, std::uint32_t sent, std::uint8_t counter,
+                                        std::array<std::uint32_t, kMaxValues>& values) const {
+  const freshness::ReceiverFreshness& fresh = streams_[seal::stream_of(seal)].fresh;
+  std::size_t n = 0;
+  if (const std::optional<std::uint32_t> rebuilt = fresh.value_of(sent)) {
+    values[n++] = *rebuilt;
+  }
+  // Syncs held for this group: a value the receiver could not rebuild (no history, or a
+  // stream far ahead) that the tag then confirms.
+  const std::size_t member = seal::freshness_member(seal);
+  for (std::uint32_t m = used_; m != 0 && n < values.size(); m &= m - 1u) {
+    const Held& h = held_[lowest_slot(m)];
+    if (h.message != member || e2e::counter_of(h.frame) != counter) {
+      continue;
+    }
+    const std::uint64_t word = bits::load(h.frame);
+    const auto kind = static_cast<FreshnessKind>(bits::extract(word, 12, 2));
+    const auto value = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
+    bool known = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      known = known || values[i] == value;
+    }
+    if (kind == FreshnessKind::Sync && !known && fresh.sync_usable(value, sent)) {
+      values[n++] = value;
+    }
+  }
+  return n;
+}
+
+bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame, std::uint16_t members,
+                                  std::uint32_t tag, std::uint8_t counter, std::uint32_t sent) {
+  // Evidence, not a guess: the tag holds with a value at or below the last accepted one (the
+  // largest with the seal's bits, or a SYNC's), so the sender has the key and is behind (a
+  // lost store; or a recording played back, which a request only moves further on). A
+  // stranger's seal without the key gives none, so it makes no request and no traffic.
+  const freshness::ReceiverFreshness& fresh = streams_[seal::stream_of(seal)].fresh;
+  const std::uint32_t last = fresh.last();
+  std::array<std::uint32_t, kMaxValues> values{};
+  std::size_t n = 0;
+  const std::uint32_t below = last - ((last - sent) & freshness::kSentMask);
+  if (below != 0 && below <= last && last - below <= freshness::kWindow) {
+    values[n++] = below;
+  }
+  const std::size_t member = seal::freshness_member(seal);
+  for (std::uint32_t m = used_; m != 0 && n < values.size(); m &= m - 1u) {
+    const Held& h = held_[lowest_slot(m)];
+    if (h.message != member || e2e::counter_of(h.frame) != counter) {
+      continue;
+    }
+    const std::uint64_t word = bits::load(h.frame);
+    const auto value = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
+    if (static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync &&
+        value != 0 && value <= last && (value & freshness::kSentMask) == sent && value != below) {
+      values[n++] = value;
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    if (find_group(seal, frame, members, tag, counter, values[v]) == Match::kUnique &&
+        sync_agrees(seal, members, values[v])) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool RxChecker::sync_agrees(std::size_t seal, std::uint16_t members, std::uint32_t value) const {
+  const std::size_t member = seal::freshness_member(seal);
+  const std::uint8_t position = seal::kPlaces[member].position;
+  if (((members >> position) & 1u) == 0) {
+    return true;
+  }
+  const std::uint64_t word = bits::load(held_[chosen_[position]].frame);
+  return static_cast<FreshnessKind>(bits::extract(word, 12, 2)) != FreshnessKind::Sync ||
+         static_cast<std::uint32_t>(bits::extract(word, 16, 32)) == value;
 }
 
 RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_frame,
-                                       std::uint16_t members, std::uint32_t digest,
-                                       std::uint8_t counter) {
+                                       std::uint16_t members, std::uint32_t tag,
+                                       std::uint8_t counter, std::uint32_t value) {
   // The held frames of each member the seal names, with its counter, as runs in one list
   // (counted per member position, then placed: two passes over the held frames).
   std::array<std::uint8_t, seal::kMaxMembers> per_position{};
@@ -166,18 +283,19 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
       slots[first[k] + placed[k]++] = static_cast<std::uint8_t>(s);
     }
   }
-  // Every choice in turn (mixed radix, the last member fastest); the CRC register before
+  // Every choice in turn (mixed radix, the last member fastest); the tag's state before
   // each member is kept, so a change recomputes only from the member that changed.
   std::array<std::uint8_t, seal::kMaxMembers> digit{};
-  std::array<std::uint32_t, seal::kMaxMembers + 1> state{};
-  state[0] = seal::digest_start(seal_frame);
+  std::array<seal::Digest, seal::kMaxMembers + 1> state{};
+  state[0] = seal::Digest(key_, value, seal_frame);
   std::size_t valid = 0;  // state[0..valid] belong to the current choice
   std::uint32_t matches = 0;
   for (std::uint32_t choice = 0; choice < choices; ++choice) {
     for (std::size_t k = valid; k < named; ++k) {
-      state[k + 1] = seal::digest_add(state[k], held_[slots[first[k] + digit[k]]].frame);
+      state[k + 1] = state[k];
+      state[k + 1].add(held_[slots[first[k] + digit[k]]].frame);
     }
-    if (seal::digest_finish(state[named]) == digest) {
+    if (state[named].tag() == tag) {
       if (++matches > 1) {
         return Match::kAmbiguous;
       }
@@ -199,7 +317,7 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
   return matches == 1 ? Match::kUnique : Match::kNone;
 }
 
-void RxChecker::commit(std::size_t seal, std::uint16_t members, std::uint8_t counter) {
+void RxChecker::commit(std::size_t seal, std::uint16_t members) {
   for (std::size_t p = 0; p < seal::kMaxMembers; ++p) {
     if (((members >> p) & 1u) == 0) {
       continue;
@@ -216,8 +334,6 @@ void RxChecker::commit(std::size_t seal, std::uint16_t members, std::uint8_t cou
       ++counters_.unsealed;
     }
   }
-  references_[seal] = {counter, true};
-  candidates_[seal] = {};
   ++counters_.accepted;
 }
 
@@ -228,8 +344,6 @@ std::size_t RxChecker::held() const {
 void RxChecker::resynchronise() {
   counters_.unsealed += static_cast<std::uint32_t>(std::popcount(used_));
   used_ = 0;
-  references_ = {};
-  candidates_ = {};
   committed_count_ = 0;
 }
 

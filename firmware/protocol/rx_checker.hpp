@@ -1,38 +1,44 @@
-// Receive side: the stateless frame checks, then the seals (seal.hpp), with one counter per
-// outcome (they become the NODE_RX_* telemetry).
+// Receive side: the stateless frame checks, then the seals (seal.hpp) with their tags and
+// freshness values (freshness.hpp), with one counter per outcome (they become the NODE_RX_*
+// telemetry).
 //
 // Rule: nothing a stranger sends can be acted on or move what the receiver expects.
-//   - Every frame of a group carries the group's counter, the one its seal carries.
+//   - Every frame of a group carries the low 4 bits of the group's freshness value as its
+//     counter, the one its seal carries.
 //   - A member frame (anything but a seal) that passes id, DLC, CRC and ranges, and is
-//     neither a repeat (the counter of its group's last accepted seal) nor a copy of a
+//     neither a repeat (the counter of its stream's last accepted group) nor a copy of a
 //     frame already held, is held (kPending), up to kStageCapacity frames. When a new one
-//     needs a place, the oldest frame whose counter its group's next seals cannot carry
-//     (only a resync could want it) falls out first, else the oldest (unsealed).
+//     needs a place, the oldest frame whose counter its stream's next seals cannot carry
+//     (only a lost stream could want it) falls out first, else the oldest (unsealed).
+//   - A seal's freshness value is the smallest above the stream's last accepted one with
+//     the 16 bits it carries, at most 2^15 ahead, or the value of a sync held for its group
+//     (freshness.hpp); none: kSkippedCounter (a replay, or a stream lost for longer; when
+//     the tag holds with a value at or below the last, the sender is behind, and request()
+//     asks it to move on).
 //   - A seal commits its group when exactly one choice of held frames with its counter,
-//     one per member it names, gives its digest (else kBadSeal). Then those frames are
-//     released (committed(), in member order), every other held frame of the group is
-//     dropped (unsealed), and the seal's counter becomes the group's reference.
-//   - The seal's counter must follow the last accepted one by 1..kMaxSealGap (a gap:
-//     groups were lost). A repeat is rejected. A larger jump is rejected and remembered as
-//     a candidate; the next seal that matches its group and follows the candidate by
-//     exactly 1, with no seal of the established stream accepted in between, resynchronises
-//     the stream (a peer restarted). The first matching seal after start is accepted.
-// A frame that fails a check moves nothing; the only thing a rejected matching seal may
-// change is the resync candidate, and only a sender that can build seals gets that far.
+//     one per member it names, gives its tag under the bus key with that value (else
+//     kBadSeal). Then those frames are released (committed(), in member order), every
+//     other held frame of the group is dropped (unsealed), and the value becomes the
+//     stream's last accepted one, its floor stored first when one is due.
+// A frame that fails a check moves nothing; without the key no frame gets that far.
 #pragma once
 
 #include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 
+#include "firmware/crypto/cmac.hpp"
 #include "firmware/protocol/can_frame.hpp"
 #include "firmware/protocol/committed_frame.hpp"
+#include "firmware/protocol/freshness.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/seal.hpp"
 #include "firmware/protocol/status.hpp"
 #include "firmware/protocol/table.hpp"
+#include "hal/freshness_store.hpp"
 
 namespace auv::protocol {
 
@@ -43,22 +49,29 @@ struct RxCounters {
   std::uint32_t bad_crc = 0;           ///< E2E CRC-8 mismatch
   std::uint32_t out_of_range = 0;      ///< a raw value outside its signal's range
   std::uint32_t repeated_counter = 0;  ///< the counter of the last accepted group, or a copy
-  std::uint32_t skipped_counter = 0;   ///< a matching seal whose counter jumped (resync candidate)
+  std::uint32_t skipped_counter = 0;   ///< seals whose freshness is stale or out of reach
   std::uint32_t unsealed = 0;          ///< held frames no seal vouched for, dropped
-  std::uint32_t bad_seal = 0;          ///< seals that matched no choice of held frames
+  std::uint32_t bad_seal = 0;          ///< seals whose tag matched no choice of held frames
+  std::uint32_t store_failed = 0;      ///< verified groups refused: the floor could not be stored
 
   [[nodiscard]] std::uint32_t rejected() const {
     return unknown_id + wrong_dlc + bad_crc + out_of_range + repeated_counter + skipped_counter +
-           unsealed + bad_seal;
+           unsealed + bad_seal + store_failed;
   }
 };
 
 class RxChecker {
  public:
+  /// Resumes the streams `self` receives from `store` (slot: the stream's number; a store
+  /// that fails its checks stops the stream: nothing of it is accepted). Contract: key and
+  /// store outlive the checker.
+  RxChecker(const crypto::CmacKey& key, hal::FreshnessStore& store, Node self);
+
   /// Held member frames: a group (at most 13) and the next, plus room for strangers' frames
   /// that pass CRC and ranges while a group is on its way.
   static constexpr std::size_t kStageCapacity = 32;
-  /// A matching seal up to this far ahead of the last one is accepted (groups were lost).
+  /// Held frames whose counter is up to this far ahead of the last accepted group's are
+  /// kept before older ones when the stage is full (groups on their way).
   static constexpr std::uint8_t kMaxSealGap = 3;
   /// Most choices of held frames tried for one seal; beyond it the seal is refused
   /// (kBadSeal). Only strangers' frames with a correct CRC, values in range and the
@@ -80,19 +93,26 @@ class RxChecker {
   /// Member frames held now: every frame checked is accepted, rejected or held.
   [[nodiscard]] std::size_t held() const;
 
-  /// Forget every reference, candidate and held frame (the held ones count as unsealed):
-  /// the next matching seal of each stream is accepted as after start.
+  /// Drops every held frame (they count as unsealed). The freshness values stay: what was
+  /// accepted stays seen.
   void resynchronise();
 
+  /// What to ask the sender of `stream` (a stream this side receives) for in this side's
+  /// own outgoing group: to continue above this (after a boot, until a group is accepted).
+  [[nodiscard]] std::optional<std::uint32_t> request(Stream stream) const;
+  /// The last freshness value accepted on `stream` (0: none yet, and no history).
+  [[nodiscard]] std::uint32_t last_value(Stream stream) const {
+    return streams_[static_cast<std::size_t>(stream)].fresh.last();
+  }
+
  private:
-  struct Reference {
-    std::uint8_t last = 0;
-    bool seen = false;
+  struct StreamState {
+    freshness::ReceiverFreshness fresh;
+    bool receives = false;  ///< this side receives the stream
+    bool usable = false;    ///< its store could be read (or held nothing yet)
   };
-  struct Candidate {
-    std::uint8_t counter = 0;
-    bool valid = false;
-  };
+  /// Most freshness values tried for one seal: the rebuilt one and syncs held for it.
+  static constexpr std::size_t kMaxValues = 4;
   struct Held {
     CanFrame frame{};
     std::uint32_t arrival = 0;  ///< order held (wraps; compared by difference)
@@ -118,15 +138,27 @@ class RxChecker {
   [[nodiscard]] std::size_t free_slot() const;
   /// The next seals of the frame's established group may carry its counter.
   [[nodiscard]] bool in_window(const Held& h) const;
+  /// The stream of the seal of a held frame's message.
+  [[nodiscard]] const StreamState& stream_of_message(std::size_t message) const;
   RxStatus check_seal(std::size_t seal, const CanFrame& frame);
-  /// The unique choice of held frames that gives the seal's digest, in chosen_.
+  /// The freshness values a seal may stand for (freshness.hpp); returns how many.
+  std::size_t candidate_values(std::size_t seal, std::uint32_t sent, std::uint8_t counter,
+                               std::array<std::uint32_t, kMaxValues>& values) const;
+  /// The unique choice of held frames that gives the seal's tag with `value`, in chosen_.
   Match find_group(std::size_t seal, const CanFrame& seal_frame, std::uint16_t members,
-                   std::uint32_t digest, std::uint8_t counter);
-  void commit(std::size_t seal, std::uint16_t members, std::uint8_t counter);
+                   std::uint32_t tag, std::uint8_t counter, std::uint32_t value);
+  /// A seal whose value is out of reach verifies with a value at or below the last one.
+  bool stale_but_genuine(std::size_t seal, const CanFrame& frame, std::uint16_t members,
+                         std::uint32_t tag, std::uint8_t counter, std::uint32_t sent);
+  /// The chosen group holds no sync, or one of `value`.
+  [[nodiscard]] bool sync_agrees(std::size_t seal, std::uint16_t members,
+                                 std::uint32_t value) const;
+  void commit(std::size_t seal, std::uint16_t members);
   void count(RxStatus status);
 
-  std::array<Reference, kMessageCount> references_{};  ///< per seal
-  std::array<Candidate, kMessageCount> candidates_{};  ///< per seal
+  const crypto::CmacKey& key_;
+  hal::FreshnessStore& store_;
+  std::array<StreamState, seal::kStreamCount> streams_{};
   std::array<Held, kStageCapacity> held_{};
   std::uint32_t used_ = 0;  ///< bit s: held_[s] holds a frame
   std::uint32_t arrivals_ = 0;
@@ -153,7 +185,7 @@ struct RxReport {
   r.content.unsealed = wrap(c.unsealed);
   r.content.bad_seal = wrap(c.bad_seal);
   r.sequence.repeated_counter = wrap(c.repeated_counter);
-  r.sequence.skipped_counter = wrap(c.skipped_counter);
+  r.sequence.skipped_counter = wrap(c.skipped_counter + c.store_failed);
   r.sequence.accepted = wrap(c.accepted);
   return r;
 }

@@ -1,25 +1,29 @@
-// Seals: the groups of the message table and the digest that binds a group to its seal.
+// Seals: the groups of the message table and the tag that binds a group to its seal.
 //
-// Every message names the seal that commits it (Message::sealed_by). A sender sends the
-// frames of a group, then the group's seal: `members` says which members the group holds
-// (bit i: the i-th member in ascending id), `digest` binds them: the CRC-32P4 of
+// Every message names the seal that commits it (Message::sealed_by); each seal's groups are
+// one stream (Stream) from one sender, numbered by a 32-bit freshness value (freshness.hpp)
+// whose bits 0..3 every frame of the group carries as its E2E counter and whose bits 4..15
+// the seal carries. A sender sends the frames of a group, then the group's seal: `members`
+// says which members the group holds (bit i: the i-th member in ascending id), `tag` binds
+// them: the first 3 bytes of the AES-128-CMAC, under the bus key, of
 //
-//   the seal's data id (low byte first), the seal's bytes 1..3 (counter, members), then
-//   for each member in the group, in ascending id: its data id (low byte first) and its
-//   bytes 0..DLC-1 (E2E CRC and counter included).
+//   the full freshness value (4 bytes, low first), the seal's data id (low byte first), the
+//   seal's bytes 1..4 (counter, freshness bits, members), then for each member in the group,
+//   in ascending id: its data id (low byte first) and its bytes 0..DLC-1 (E2E CRC and
+//   counter included).
 //
-// A receiver holds member frames until a seal whose digest some choice of them matches
-// (rx_checker.hpp). A frame made up by a stranger, even with a correct E2E header, matches
-// only with probability 2^-32, so it is never acted on. (One CRC over the group in a fixed
-// order, not a xor of per-frame CRCs: CRCs are linear, and a xor of them lets two stale
-// frames whose counters moved alike stand in for the new ones.) The reasons and the cost:
-// docs/protocol.md.
+// A receiver holds member frames until a seal whose tag some choice of them matches
+// (rx_checker.hpp). Without the key a stranger's seal or frame matches with probability
+// 2^-24; a recording played back carries a freshness value the receiver has seen, and the
+// tag over the value it rebuilds instead fails. The reasons and the cost: docs/protocol.md
+// and docs/security.md.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/crypto/cmac.hpp"
 #include "firmware/protocol/can_frame.hpp"
 #include "firmware/protocol/table.hpp"
 
@@ -90,13 +94,59 @@ inline constexpr std::array<Place, kMessageCount> kPlaces = detail::make_places(
   return largest;
 }
 
-/// The digest's CRC register after the seal's own bytes. Contract: a seal's frame (DLC 8).
-[[nodiscard]] std::uint32_t digest_start(const CanFrame& seal_frame);
+/// The seal of each stream, in Stream's order (table_checks.cpp holds it to the table).
+inline constexpr std::array<std::uint16_t, 3> kStreamSeals = [] {
+  std::array<std::uint16_t, 3> seals{};
+  std::size_t n = 0;
+  for (const Message& m : kMessages) {
+    if (is_seal(m) && n < seals.size()) {
+      seals[n++] = m.id;
+    }
+  }
+  return seals;
+}();
+inline constexpr std::size_t kStreamCount = kStreamSeals.size();
 
-/// The register after one more member frame. Contract: it passed check_integrity.
-[[nodiscard]] std::uint32_t digest_add(std::uint32_t state, const CanFrame& member);
+/// The stream of the seal at seal_index, as an index into kStreamSeals (kStreamCount: none).
+[[nodiscard]] constexpr std::size_t stream_of(std::size_t seal_index) {
+  for (std::size_t k = 0; k < kStreamCount; ++k) {
+    if (kMessages[seal_index].id == kStreamSeals[k]) {
+      return k;
+    }
+  }
+  return kStreamCount;
+}
 
-/// The digest of a register.
-[[nodiscard]] std::uint32_t digest_finish(std::uint32_t state);
+/// Index in kMessages of the seal's *_FRESHNESS member (the member whose signals are the
+/// freshness layout), or kMessageCount.
+[[nodiscard]] constexpr std::size_t freshness_member(std::size_t seal_index) {
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    const Message& m = kMessages[i];
+    if (!is_seal(m) && kPlaces[i].seal_index == seal_index && m.signals.size() == 3 &&
+        m.signals[0].name == "kind" && m.signals[2].name == "value") {
+      return i;
+    }
+  }
+  return kMessageCount;
+}
+
+/// The tag is 24 bits: the first 3 bytes of the CMAC, in wire order.
+inline constexpr std::uint32_t kTagMask = 0xFFFFFFu;
+
+/// The tag of a group, built as its frames come (a value: a receiver keeps one per member
+/// position and recomputes from the first member a choice changes).
+class Digest {
+ public:
+  Digest() = default;  ///< a place in an array: assigned a started digest before use
+  /// Starts with the freshness value and the seal's own bytes. Contract: a seal's frame.
+  Digest(const crypto::CmacKey& key, std::uint32_t freshness, const CanFrame& seal_frame);
+  /// One more member frame. Contract: it passed check_integrity.
+  void add(const CanFrame& member);
+  /// The 24-bit tag of what was added.
+  [[nodiscard]] std::uint32_t tag() const;
+
+ private:
+  crypto::CmacStream mac_;
+};
 
 }  // namespace auv::protocol::seal

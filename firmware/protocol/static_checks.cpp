@@ -11,15 +11,16 @@ constexpr bool all_match() {
   return (fields_match_table<Ms>() && ...);
 }
 
-static_assert(all_match<CmdMode, CmdPath, CmdParam, CmdSeal, CmdAck, Sync, ActCommand, NavPosition,
-                        NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity,
-                        NavSeal, NavOrigin, NodeStatus, NodeRxErrors, NodeRxContent, NodeRxSequence,
-                        NodeAbort, NodeHealth, TlmTracking, TlmAdaptive, TlmSteering, TlmGuidance,
-                        TlmHeading, TlmControl, NodeSeal>(),
-              "a message struct does not match its table entry");
+static_assert(
+    all_match<CmdMode, CmdPath, CmdParam, CmdSeal, CmdFreshness, CmdAck, Sync, ActCommand,
+              NavPosition, NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity,
+              NavSeal, NavOrigin, NavFreshness, NodeStatus, NodeRxErrors, NodeRxContent,
+              NodeRxSequence, NodeAbort, NodeHealth, NodeFreshness, TlmTracking, TlmAdaptive,
+              TlmSteering, TlmGuidance, TlmHeading, TlmControl, NodeSeal>(),
+    "a message struct does not match its table entry");
 
-// Every table entry has a struct: 28 structs above, 28 entries.
-static_assert(kMessageCount == 28, "a table message has no typed struct above");
+// Every table entry has a struct: 31 structs above, 31 entries.
+static_assert(kMessageCount == 31, "a table message has no typed struct above");
 
 }  // namespace
 }  // namespace auv::protocol

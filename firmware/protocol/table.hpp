@@ -24,13 +24,14 @@ namespace auv::protocol {
 
 /// Goes into every frame's data id (so into every CRC): peers of different versions reject
 /// each other's frames as bad CRC instead of misreading them.
-inline constexpr std::uint8_t kProtocolVersion = 6;
+inline constexpr std::uint8_t kProtocolVersion = 7;
 
 namespace ids {
 inline constexpr std::uint16_t kCmdMode = 0x040;
 inline constexpr std::uint16_t kCmdPath = 0x041;
 inline constexpr std::uint16_t kCmdParam = 0x042;
 inline constexpr std::uint16_t kCmdSeal = 0x043;
+inline constexpr std::uint16_t kCmdFreshness = 0x044;
 inline constexpr std::uint16_t kCmdAck = 0x048;
 inline constexpr std::uint16_t kSync = 0x080;
 inline constexpr std::uint16_t kActCommand = 0x100;
@@ -42,12 +43,14 @@ inline constexpr std::uint16_t kNavBodyRates = 0x114;
 inline constexpr std::uint16_t kNavGroundVelocity = 0x115;
 inline constexpr std::uint16_t kNavSeal = 0x116;
 inline constexpr std::uint16_t kNavOrigin = 0x117;
+inline constexpr std::uint16_t kNavFreshness = 0x118;
 inline constexpr std::uint16_t kNodeStatus = 0x200;
 inline constexpr std::uint16_t kNodeRxErrors = 0x201;
 inline constexpr std::uint16_t kNodeRxContent = 0x202;
 inline constexpr std::uint16_t kNodeRxSequence = 0x203;
 inline constexpr std::uint16_t kNodeAbort = 0x204;
 inline constexpr std::uint16_t kNodeHealth = 0x205;
+inline constexpr std::uint16_t kNodeFreshness = 0x206;
 inline constexpr std::uint16_t kTlmTracking = 0x300;
 inline constexpr std::uint16_t kTlmAdaptive = 0x301;
 inline constexpr std::uint16_t kTlmSteering = 0x302;
@@ -83,13 +86,29 @@ constexpr Signal float32(std::string_view name, std::uint8_t start, std::string_
   return Signal{name, start, 32, SignalKind::Float32, 1, 0, -kFloatMax, kFloatMax, "", comment, {}};
 }
 
-/// The two signals of a seal: which members are in its group, and the group's digest.
-constexpr std::array<Signal, 2> seal_signals(std::uint8_t member_count) {
-  return {integer("members", 16, 16, 1, static_cast<double>((1u << member_count) - 1u), "",
+/// The three signals of a seal: the freshness value's bits 4..15 (bits 0..3 are the E2E
+/// counter), which members are in its group, and the group's tag (docs/security.md).
+constexpr std::array<Signal, 3> seal_signals(std::uint8_t member_count) {
+  return {integer("freshness", 12, 12, 0, 4095, "",
+                  "Bits 4..15 of the stream's 32-bit freshness value (bits 0..3: the counter)"),
+          integer("members", 24, 16, 1, static_cast<double>((1u << member_count) - 1u), "",
                   "Bit i: the group holds a frame of the seal's i-th member (ascending id)"),
-          integer("digest", 32, 32, 0, 4294967295.0, "",
-                  "CRC-32P4 of the seal's data id and bytes 1..3, then each member frame of "
+          integer("tag", 40, 24, 0, 16777215, "",
+                  "AES-128-CMAC, first 3 bytes, of the stream's full freshness value (4 bytes, "
+                  "low first), the seal's data id and bytes 1..4, then each member frame of "
                   "the group in ascending id: its data id and bytes 0..DLC-1")};
+}
+
+/// The signals of a *_FRESHNESS frame: a sync of the group's value, or a request.
+constexpr std::array<Signal, 3> freshness_signals(std::span<const ValueName> kinds,
+                                                  std::span<const ValueName> streams) {
+  return {
+      integer("kind", 12, 2, 0, 1, "",
+              "SYNC: value is this group's own; REQUEST: continue "
+              "the named stream above value",
+              kinds),
+      integer("stream", 14, 2, 0, 2, "", "The stream a REQUEST asks (a SYNC: its own)", streams),
+      integer("value", 16, 32, 0, 4294967295.0, "", "A freshness value")};
 }
 
 constexpr SignalKind kS = SignalKind::Signed;
@@ -130,6 +149,9 @@ inline constexpr auto kAbortReasonNames = std::to_array<ValueName>({{0, "NONE"},
                                                                     {9, "MISSION_WINDOW"}});
 inline constexpr auto kAscentPhaseNames =
     std::to_array<ValueName>({{0, "CONTROLLED"}, {1, "OPEN_LOOP"}, {2, "SURFACE"}});
+inline constexpr auto kFreshnessKindNames = std::to_array<ValueName>({{0, "SYNC"}, {1, "REQUEST"}});
+inline constexpr auto kStreamNames =
+    std::to_array<ValueName>({{0, "CMD"}, {1, "NAV"}, {2, "NODE"}});
 inline constexpr auto kAckResultNames = std::to_array<ValueName>(
     {{0, "ACCEPTED"}, {1, "REJECTED_IN_MODE"}, {2, "UNKNOWN_ID"}, {3, "VALUE_OUT_OF_RANGE"}});
 
@@ -148,7 +170,8 @@ inline constexpr auto kCmdParam = std::to_array<Signal>({
     integer("param_id", 16, 8, 0, 255, "", "Parameter number (node's parameter list)"),
     float32("value", 24, "New value, in the parameter's own unit"),
 });
-inline constexpr auto kCmdSeal = seal_signals(3);
+inline constexpr auto kCmdSeal = seal_signals(4);
+inline constexpr auto kFreshness = freshness_signals(kFreshnessKindNames, kStreamNames);
 inline constexpr auto kCmdAck = std::to_array<Signal>({
     integer("result", 12, 4, 0, 3, "", "Outcome of the command", kAckResultNames),
     integer("command", 16, 4, 0, 2, "", "Which command is answered", kCommandKindNames),
@@ -159,7 +182,7 @@ inline constexpr auto kCmdAck = std::to_array<Signal>({
 inline constexpr auto kSync = std::to_array<Signal>({
     integer("tick", 16, 32, 0, 4294967295.0, "", "Lockstep tick number; the node steps once per SYNC"),
 });
-inline constexpr auto kNavSeal = seal_signals(8);
+inline constexpr auto kNavSeal = seal_signals(9);
 inline constexpr auto kActCommand = std::to_array<Signal>({
     scaled("port_rpm",        12, 13, kS, 1,    0, -4000, 4000, "rpm", "Port propeller speed"),
     scaled("starboard_rpm",   25, 13, kS, 1,    0, -4000, 4000, "rpm", "Starboard propeller speed"),
@@ -271,7 +294,7 @@ inline constexpr auto kTlmControl = std::to_array<Signal>({
     scaled("surge_ref_mps",     48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge reference u_d"),
 });
 
-inline constexpr auto kNodeSeal = seal_signals(14);
+inline constexpr auto kNodeSeal = seal_signals(15);
 
 }  // namespace table_detail
 // clang-format on
@@ -287,6 +310,9 @@ inline constexpr auto kMessages = std::to_array<Message>({
     {ids::kCmdSeal, "CMD_SEAL", 8, Node::Sim, Node::Autopilot, 0, table_detail::kCmdSeal,
      "Operator: seal of the commands sent since the last CMD_SEAL; they act when it matches",
      kIsSeal},
+    {ids::kCmdFreshness, "CMD_FRESHNESS", 6, Node::Sim, Node::Autopilot, 0,
+     table_detail::kFreshness, "Operator: a sync of the command stream, or a request",
+     ids::kCmdSeal},
     {ids::kCmdAck, "CMD_ACK", 8, Node::Autopilot, Node::Sim, 0, table_detail::kCmdAck,
      "Answer to one CMD_* frame", ids::kNodeSeal},
     {ids::kSync, "SYNC", 6, Node::Sim, Node::Autopilot, 100, table_detail::kSync,
@@ -311,6 +337,8 @@ inline constexpr auto kMessages = std::to_array<Message>({
      kIsSeal},
     {ids::kNavOrigin, "NAV_ORIGIN", 6, Node::Sim, Node::Autopilot, 100, table_detail::kNavOrigin,
      "The 1 km grid point of mission coordinates NAV_POSITION is relative to", ids::kNavSeal},
+    {ids::kNavFreshness, "NAV_FRESHNESS", 6, Node::Sim, Node::Autopilot, 0,
+     table_detail::kFreshness, "A sync of the navigation stream, or a request", ids::kNavSeal},
     {ids::kNodeStatus, "NODE_STATUS", 8, Node::Autopilot, Node::Sim, 100, table_detail::kNodeStatus,
      "Heartbeat: mode, faults, cycle time", ids::kNodeSeal},
     {ids::kNodeRxErrors, "NODE_RX_ERRORS", 8, Node::Autopilot, Node::Sim, 1000,
@@ -327,6 +355,8 @@ inline constexpr auto kMessages = std::to_array<Message>({
     {ids::kNodeHealth, "NODE_HEALTH", 8, Node::Autopilot, Node::Sim, 1000,
      table_detail::kNodeHealth, "The mission link's counters and the broken contracts, since start",
      ids::kNodeSeal},
+    {ids::kNodeFreshness, "NODE_FRESHNESS", 6, Node::Autopilot, Node::Sim, 0,
+     table_detail::kFreshness, "A sync of the node's stream, or a request", ids::kNodeSeal},
     {ids::kTlmTracking, "TLM_TRACKING", 8, Node::Autopilot, Node::Sim, 100,
      table_detail::kTlmTracking, "Path-following errors", ids::kNodeSeal},
     {ids::kTlmAdaptive, "TLM_ADAPTIVE", 8, Node::Autopilot, Node::Sim, 100,

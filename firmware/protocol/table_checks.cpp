@@ -108,20 +108,23 @@ constexpr bool all_layouts_valid() {
 }
 
 /// Every message belongs to one seal of the same sender; every seal has 1..16 members, is
-/// 8 bytes of `members` (16 bits at 16, valid 1..2^n - 1) and `digest` (32 bits at 32).
+/// 8 bytes of `freshness` (12 bits at 12), `members` (16 bits at 24, valid 1..2^n - 1) and
+/// `tag` (24 bits at 40); the seals are the three streams, in Stream's order.
 constexpr bool groups_valid() {
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     const Message& m = kMessages[i];
     if (seal::is_seal(m)) {
       const std::size_t n = seal::member_count(i);
-      if (n < 1 || n > seal::kMaxMembers || m.dlc != 8 || m.signals.size() != 2) {
+      if (n < 1 || n > seal::kMaxMembers || m.dlc != 8 || m.signals.size() != 3) {
         return false;
       }
-      const Signal& members = m.signals[0];
-      const Signal& digest = m.signals[1];
-      if (members.name != "members" || members.start_bit != 16 || members.length != 16 ||
+      const Signal& freshness = m.signals[0];
+      const Signal& members = m.signals[1];
+      const Signal& tag = m.signals[2];
+      if (freshness.name != "freshness" || freshness.start_bit != 12 || freshness.length != 12 ||
+          members.name != "members" || members.start_bit != 24 || members.length != 16 ||
           members.min != 1.0 || members.max != static_cast<double>((1u << n) - 1u) ||
-          digest.name != "digest" || digest.start_bit != 32 || digest.length != 32) {
+          tag.name != "tag" || tag.start_bit != 40 || tag.length != 24) {
         return false;
       }
       continue;
@@ -134,7 +137,15 @@ constexpr bool groups_valid() {
       return false;
     }
   }
-  return true;
+  return seal::kStreamSeals[static_cast<std::size_t>(Stream::Cmd)] == ids::kCmdSeal &&
+         seal::kStreamSeals[static_cast<std::size_t>(Stream::Nav)] == ids::kNavSeal &&
+         seal::kStreamSeals[static_cast<std::size_t>(Stream::Node)] == ids::kNodeSeal &&
+         seal::freshness_member(message_index(ids::kCmdSeal)) ==
+             message_index(ids::kCmdFreshness) &&
+         seal::freshness_member(message_index(ids::kNavSeal)) ==
+             message_index(ids::kNavFreshness) &&
+         seal::freshness_member(message_index(ids::kNodeSeal)) ==
+             message_index(ids::kNodeFreshness);
 }
 
 // NAV_POSITION's north and east ranges are what kNavPositionLimit_m says (messages.hpp).
@@ -160,7 +171,7 @@ static_assert(nav_position_limit_matches(),
               "kNavPositionLimit_m must be NAV_POSITION's north_m and east_m range (+-)");
 static_assert(groups_valid(),
               "every message must name a seal of its own sender; a seal has 1..16 members and "
-              "the members/digest layout");
+              "the freshness/members/tag layout; one *_FRESHNESS member per stream");
 
 }  // namespace
 }  // namespace auv::protocol

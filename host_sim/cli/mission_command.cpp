@@ -30,6 +30,8 @@ struct Options {
   bool plots = true;
   bool quiet = false;
   std::string bus = "loopback";
+  std::string key_path;
+  std::string freshness_path;
   std::string tick = "sync";
   std::string core = "float";
   double nav_cut_at_s = -1.0;
@@ -79,6 +81,13 @@ int run(Options& o, CLI::App& cmd) {
     return fail("--nav-cut-for-s must be > 0", 2);
   if (o.tick == "realtime" && o.bus == "loopback")
     return fail("--tick realtime needs --bus with a CAN interface (auv-fw on the other side)", 2);
+  if (o.bus != "loopback" && (o.key_path.empty() || o.freshness_path.empty()))
+    return fail("--bus " + o.bus + " needs --key FILE and --freshness FILE (docs/security.md)", 2);
+  if (o.bus == "loopback" && (!o.key_path.empty() || !o.freshness_path.empty()))
+    return fail(
+        "--key and --freshness go with --bus IFACE (in this process a key is made for "
+        "the run)",
+        2);
   if (o.paper_conditions &&
       (o.core == "fixed" || o.bus != "loopback" || cmd.count("--nav-cut-at-s") > 0))
     return fail(
@@ -105,6 +114,8 @@ int run(Options& o, CLI::App& cmd) {
       o.controller == "pid" ? core::ControllerKind::kBaseline : core::ControllerKind::kAdaptive;
   mo.gains = o.gains == "paper" ? core::GainPreset::kPaper : core::GainPreset::kTuned;
   mo.bus = o.bus;
+  mo.key_path = o.key_path;
+  mo.freshness_path = o.freshness_path;
   mo.tick = o.tick == "realtime" ? TickSource::kRealtime : TickSource::kSync;
   mo.core = o.core == "fixed" ? CoreKind::kFixed : CoreKind::kFloat;
   mo.nav_cut_at_s = cmd.count("--nav-cut-at-s") > 0 ? o.nav_cut_at_s : -1.0;
@@ -281,6 +292,12 @@ std::function<int()> add_mission_command(CLI::App& app) {
                   "loopback: the firmware node in this process (default); or a SocketCAN "
                   "interface (vcan0, can0) with auv-fw running on it")
       ->default_val("loopback");
+  cmd->add_option("--key", o.key_path,
+                  "With --bus IFACE: the bus key file (32 hexadecimal digits, mode 0600), the one "
+                  "auv-fw has (docs/security.md)");
+  cmd->add_option("--freshness", o.freshness_path,
+                  "With --bus IFACE: where this side's freshness values survive a restart "
+                  "(created when missing; keep it between runs against the same auv-fw)");
   cmd->add_option("--tick", o.tick,
                   "sync: lockstep, a SYNC frame per tick, bit-reproducible (default); realtime: "
                   "the wall clock, auv-fw on its own 10 Hz clock (needs --bus IFACE)")

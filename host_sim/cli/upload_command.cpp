@@ -109,7 +109,8 @@ int run(const Options& o) {
     return 2;
   }
   if (o.bus == "loopback") {
-    InProcessFirmware firmware;  // a node in this process: the node's check, without hardware
+    // A node in this process: the node's check, without hardware.
+    InProcessFirmware firmware(CoreKind::kFloat, random_bus_key());
     hal::ManualClock clock(1'000'000);
     return upload_over(firmware, clock, o, w.mission, bytes);
   }

@@ -2,6 +2,7 @@
 #include "host_sim/mission/can_bridge.hpp"
 
 #include <array>
+#include <optional>
 
 #include "firmware/core/math.hpp"
 #include "firmware/node/can_navigation_input.hpp"
@@ -24,7 +25,12 @@ constexpr std::array<hal::CanFilter, 4> kSimFilters{{
 
 }  // namespace
 
-CanBridge::CanBridge(hal::CanBus& bus, hal::Clock& clock) : bus_(bus), clock_(clock) {}
+CanBridge::CanBridge(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+                     hal::FreshnessStore& freshness)
+    : bus_(bus),
+      clock_(clock),
+      sequencer_(key, freshness, p::Node::Sim),
+      checker_(key, freshness, p::Node::Sim) {}
 
 bool CanBridge::listen() {
   return bus_.set_filters(kSimFilters) == hal::IoStatus::kOk;
@@ -43,8 +49,14 @@ void CanBridge::send_frame(const hal::CanFrame& frame) {
 }
 
 void CanBridge::seal(std::uint16_t seal_id) {
-  if (sequencer_.pending(seal_id)) {
-    send_frame(sequencer_.seal(seal_id).frame);
+  if (!sequencer_.pending(seal_id)) {
+    return;  // the simulator's groups go every tick (NAV) or with a command: no group alone
+  }
+  if (const std::optional<std::uint32_t> floor = checker_.request(p::Stream::Node)) {
+    sequencer_.ask(p::Stream::Node, *floor);
+  }
+  for (const p::CanFrame& frame : sequencer_.seal(seal_id)) {
+    send_frame(frame);
   }
 }
 
@@ -125,6 +137,14 @@ void CanBridge::apply(const p::CommittedFrame& frame, NodeReply& reply) {
     case p::ids::kNodeRxSequence:
       reply.node.rx.sequence = p::decode<p::NodeRxSequence>(frame).message;
       break;
+    case p::ids::kNodeFreshness: {
+      // A sync served the checker; a request asks this side's stream to go on above it.
+      const p::NodeFreshness m = p::decode<p::NodeFreshness>(frame).message;
+      if (m.kind == p::FreshnessKind::Request && m.stream != p::Stream::Node) {
+        sequencer_.raise(m.stream, m.value);
+      }
+      break;
+    }
     case p::ids::kNodeStatus: {
       const p::NodeStatus m = p::decode<p::NodeStatus>(frame).message;
       reply.node.mode = m.mode;

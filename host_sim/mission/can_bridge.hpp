@@ -47,8 +47,11 @@ struct CommandOutcome {
 
 class CanBridge {
  public:
-  /// clock: the time base of the bus's receive deadlines (wall time over SocketCAN).
-  CanBridge(hal::CanBus& bus, hal::Clock& clock);
+  /// clock: the time base of the bus's receive deadlines (wall time over SocketCAN); key and
+  /// freshness: the bus key and where this side's freshness survives (docs/security.md).
+  /// Contract: all outlive the bridge.
+  CanBridge(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+            hal::FreshnessStore& freshness);
 
   /// Filters the bus to the node's frames. false: the bus refused.
   [[nodiscard]] bool listen();
@@ -86,7 +89,8 @@ class CanBridge {
   template <class M>
   void send(const M& m);
   void send_frame(const hal::CanFrame& frame);
-  /// Sends the seal of seal_id's open group, if it has frames.
+  /// Sends the seal of seal_id's open group, if it has frames (with the stream's
+  /// *_FRESHNESS frame, and a request for the node's stream when this side is behind on it).
   void seal(std::uint16_t seal_id);
   /// Checks one frame; the frames a NODE_SEAL releases are decoded into reply, an
   /// acknowledgement into last_ack_.
@@ -95,8 +99,8 @@ class CanBridge {
 
   hal::CanBus& bus_;
   hal::Clock& clock_;
-  protocol::TxSequencer sequencer_{};
-  protocol::RxChecker checker_{};
+  protocol::TxSequencer sequencer_;
+  protocol::RxChecker checker_;
   bool ack_seen_ = false;
   protocol::CmdAck last_ack_{};
 };

@@ -2,6 +2,7 @@
 #include "host_sim/mission/in_process_firmware.hpp"
 
 #include <cstdlib>
+#include <random>
 
 namespace auv::sim {
 namespace {
@@ -16,16 +17,28 @@ void boot(N& n, const node::NodeConfig& config) {
 
 }  // namespace
 
-InProcessFirmware::InProcessFirmware(CoreKind core) : InProcessFirmware(node::NodeConfig{}, core) {}
+crypto::Aes128Key random_bus_key() {
+  std::random_device random;
+  crypto::Aes128Key key{};
+  for (std::uint8_t& b : key) {
+    b = static_cast<std::uint8_t>(random());
+  }
+  return key;
+}
 
-InProcessFirmware::InProcessFirmware(const node::NodeConfig& config, CoreKind core) : core_(core) {
+InProcessFirmware::InProcessFirmware(CoreKind core, const crypto::Aes128Key& key)
+    : InProcessFirmware(node::NodeConfig{}, core, key) {}
+
+InProcessFirmware::InProcessFirmware(const node::NodeConfig& config, CoreKind core,
+                                     const crypto::Aes128Key& key)
+    : key_(key), core_(core) {
   (void)bus_.b().set_filters(node::kNodeFilters);  // as auv-fw does
   if (core == CoreKind::kFixed) {
-    fixed_node_.emplace(bus_.b(), clock_);
+    fixed_node_.emplace(bus_.b(), clock_, key_, freshness_);
     boot(*fixed_node_, config);
     fixed_source_.emplace(*fixed_node_, bus_.b(), clock_);
   } else {
-    float_node_.emplace(bus_.b(), clock_);
+    float_node_.emplace(bus_.b(), clock_, key_, freshness_);
     boot(*float_node_, config);
     float_source_.emplace(*float_node_, bus_.b(), clock_);
   }

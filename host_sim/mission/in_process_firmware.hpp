@@ -13,6 +13,7 @@
 #include "firmware/node/tick_source.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/loopback/loopback_bus.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 
 namespace auv::sim {
 
@@ -22,13 +23,17 @@ enum class CoreKind {
   kFixed,  ///< the fixed-point build (Q15.16), behind the same node
 };
 
+/// A bus key for a run whose both ends are in this process (from std::random_device).
+[[nodiscard]] crypto::Aes128Key random_bus_key();
+
 class InProcessFirmware final : public hal::CanBus {
  public:
   /// Boots the node with its defaults (IDLE, no path): the simulator configures it over
-  /// the bus, as it would auv-fw.
-  explicit InProcessFirmware(CoreKind core = CoreKind::kFloat);
+  /// the bus, as it would auv-fw. `key` is the bus key the simulator shares (a key made for
+  /// the run: random_bus_key()); the node's freshness lives in RAM, as under QEMU.
+  InProcessFirmware(CoreKind core, const crypto::Aes128Key& key);
   /// Boots with this configuration (the defaults when it is refused: check the mode).
-  InProcessFirmware(const node::NodeConfig& config, CoreKind core = CoreKind::kFloat);
+  InProcessFirmware(const node::NodeConfig& config, CoreKind core, const crypto::Aes128Key& key);
   InProcessFirmware(const InProcessFirmware&) = delete;
   InProcessFirmware& operator=(const InProcessFirmware&) = delete;
 
@@ -50,6 +55,8 @@ class InProcessFirmware final : public hal::CanBus {
 
   hal::LoopbackBus bus_{};
   hal::LinuxClock clock_{};  ///< real time, for the node's cycle-time statistics only
+  crypto::CmacKey key_;
+  hal::RamFreshnessStore freshness_{};
   CoreKind core_;
   std::optional<node::Node> float_node_;
   std::optional<node::FixedCoreNode> fixed_node_;

@@ -7,9 +7,12 @@
 
 #include "firmware/core/math.hpp"
 #include "firmware/node/path_store.hpp"
+#include "hal/linux/file_freshness_store.hpp"
+#include "hal/linux/key_file.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/paper_conditions.hpp"
@@ -253,8 +256,33 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
   if (options.bus == "loopback") {
     // Booted with the defaults, as auv-fw is: the scenario's configuration, its supervision
     // included (parameters 9-22), reaches the node over the bus either way.
-    InProcessFirmware firmware(options.core);
-    return run_mission_on(firmware, true, scenario, options, on_tick);
+    const crypto::Aes128Key key_bytes = random_bus_key();
+    InProcessFirmware firmware(options.core, key_bytes);
+    const crypto::CmacKey key(key_bytes);
+    hal::RamFreshnessStore freshness;
+    return run_mission_on(firmware, true, {key, freshness}, scenario, options, on_tick);
+  }
+  MissionResult refused;
+  if (options.key_path.empty() || options.freshness_path.empty()) {
+    refused.error = "over a CAN interface the simulator needs --key FILE and --freshness FILE";
+    return refused;
+  }
+  const hal::KeyFileResult loaded = hal::load_key_file(options.key_path.c_str());
+  if (loaded.status != hal::KeyFileStatus::kOk) {
+    refused.error = "--key " + options.key_path + ": " + hal::describe(loaded.status);
+    return refused;
+  }
+  const crypto::CmacKey key(loaded.key);
+  hal::FileFreshnessStore freshness(options.freshness_path.c_str());
+  std::uint64_t probe = 0;
+  const hal::FreshnessStatus stored = freshness.load(0, probe);
+  if (!freshness.usable() ||
+      (stored != hal::FreshnessStatus::kOk && stored != hal::FreshnessStatus::kMissing)) {
+    refused.error =
+        "--freshness " + options.freshness_path + ": the freshness file cannot be used (" +
+        (stored == hal::FreshnessStatus::kCorrupt ? "it fails its checks" : "I/O error") +
+        "); the simulator would not know which values it has sent";
+    return refused;
   }
   hal::SocketCanBus socketcan;
   const hal::SocketCanBus::OpenResult r = socketcan.open(options.bus.c_str());
@@ -265,11 +293,11 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
                    std::strerror(r.errno_value) + ")";
     return result;
   }
-  return run_mission_on(socketcan, false, scenario, options, on_tick);
+  return run_mission_on(socketcan, false, {key, freshness}, scenario, options, on_tick);
 }
 
-MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, const Scenario& scenario,
-                             const MissionOptions& options,
+MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, BusCredentials credentials,
+                             const Scenario& scenario, const MissionOptions& options,
                              const std::function<void(const MissionTick&)>& on_tick) {
   MissionResult result;
   {
@@ -303,7 +331,7 @@ MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, const Scena
   }
 
   hal::LinuxClock clock;
-  CanBridge bridge(bus, clock);
+  CanBridge bridge(bus, clock, credentials.key, credentials.freshness);
   if (!bridge.listen()) {
     result.error = "the bus refused the simulator's receive filters";
     return result;

@@ -10,8 +10,10 @@
 #include <string>
 
 #include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/crypto/cmac.hpp"
 #include "firmware/node/node.hpp"
 #include "firmware/node/node_parameters.hpp"
+#include "hal/freshness_store.hpp"
 #include "host_sim/mission/can_bridge.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/scenario.hpp"
@@ -38,7 +40,11 @@ struct MissionOptions {
   /// FAILSAFE with fresh navigation (so the latch is visible on the bus first).
   double resume_after_s = 1.0;
   double startup_timeout_s = 10.0;  ///< over SocketCAN: how long auv-fw may take to answer
-  double reply_timeout_s = 5.0;     ///< lockstep over SocketCAN: longest wait for one tick
+  /// Over SocketCAN: the bus key file and this side's freshness file (docs/security.md); in
+  /// this process a key is made for the run and the freshness kept in RAM.
+  std::string key_path;
+  std::string freshness_path;
+  double reply_timeout_s = 5.0;  ///< lockstep over SocketCAN: longest wait for one tick
   /// Stop the run as diverged when the truth is farther than this off the path (<= 0: never).
   double divergence_m = 0.0;
   /// The paper's own conditions (paper_conditions.hpp): the float core alone, no node, no
@@ -119,12 +125,18 @@ core::AutopilotConfig autopilot_config_for(const Scenario& scenario, const Missi
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick);
 
+/// The simulator's side of the bus authentication: the key and its freshness store.
+struct BusCredentials {
+  const crypto::CmacKey& key;
+  hal::FreshnessStore& freshness;
+};
+
 /// The same over a bus the caller holds: node_in_process when the node behind it runs in
 /// this process (it answers at once: the upload's waits take no time), false for a real
-/// bus. A bus and its node may fly several missions one after the other; each flies as on
-/// a fresh node.
-MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, const Scenario& scenario,
-                             const MissionOptions& options,
+/// bus. A bus and its node may fly several missions one after the other, with the same
+/// credentials (the freshness goes on); each flies as on a fresh node.
+MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, BusCredentials credentials,
+                             const Scenario& scenario, const MissionOptions& options,
                              const std::function<void(const MissionTick&)>& on_tick);
 
 }  // namespace auv::sim

@@ -127,10 +127,11 @@ void write_dbc(std::ostream& out) {
              "(byte 0) is CRC-8 SAE J1850 as AUTOSAR E2E profile 1 computes "
              "it (poly 0x1D, init 0x00, no final xor) over the data id "
              "0x1000 * protocol version + CAN id (low byte, then high byte) "
-             "and bytes 1..DLC-1; counter (byte 1 bits 0-3) rises by one per "
-             "frame of an id and wraps 15 to 0. A receiver acts on a frame only "
-             "once the seal of its group (CMD_SEAL, NAV_SEAL, NODE_SEAL) has "
-             "matched it. See docs/protocol.md.")
+             "and bytes 1..DLC-1; counter (byte 1 bits 0-3) is bits 0-3 of "
+             "its group's freshness value, one more per group. A receiver acts "
+             "on a frame only once the seal of its group (CMD_SEAL, NAV_SEAL, "
+             "NODE_SEAL) has matched it: the seal's tag is an AES-128-CMAC under "
+             "the bus key. See docs/protocol.md and docs/security.md.")
       << ";\n";
   out << "CM_ BU_ AUTOPILOT " << quoted("The firmware node (auv-fw)") << ";\n";
   out << "CM_ BU_ SIM "

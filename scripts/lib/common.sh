@@ -22,11 +22,12 @@ ensure_apt_packages() {
 }
 
 # Packages every host build needs.
-# python3-canmatrix: an independent DBC decoder that checks docs/auv.dbc against the codec.
+# python3-canmatrix: an independent DBC decoder that checks docs/auv.dbc against the codec;
+# python3-cryptography: an independent AES-CMAC for its check of the seals' tags.
 # gnuplot-nox: the plots of mission and campaign reports (the campaign tests check them).
 AUV_HOST_PACKAGES=(cmake ninja-build g++ pkg-config libeigen3-dev libcli11-dev
   libtomlplusplus-dev nlohmann-json3-dev libcpputest-dev libbenchmark-dev python3-canmatrix
-  gnuplot-nox libssl-dev)
+  python3-cryptography gnuplot-nox libssl-dev)
 
 # Packages the demo needs on top (plots).
 AUV_DEMO_PACKAGES=(gnuplot-nox)

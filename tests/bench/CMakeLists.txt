@@ -36,7 +36,7 @@ endif()
 # instructions per frame, per sealed group and per garbage frame.
 if(TARGET auv_bus_garbage)
   add_executable(rx_instructions rx_instructions.cpp)
-  target_link_libraries(rx_instructions PRIVATE auv_protocol auv_bus_garbage)
+  target_link_libraries(rx_instructions PRIVATE auv_protocol auv_bus_garbage auv_hal_loopback)
   target_include_directories(rx_instructions PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# auv-fw from the outside: help, bad arguments (exit 2), a missing CAN interface (exit 1,
-# named), and the loopback stand-in vehicle in both tick modes with the exit report.
+# auv-fw from the outside: help, bad arguments (exit 2), the bus key's file refused (exit 1,
+# named), a missing CAN interface (exit 1, named), and the loopback stand-in vehicle in both
+# tick modes with the exit report.
 set -u
 fw=$1
 dir=$(mktemp -d)
@@ -22,7 +23,19 @@ check "unknown argument: exit 2" "[ $? -eq 2 ]"
 "$fw" --bus >"$dir/out" 2>&1
 check "missing value: exit 2" "[ $? -eq 2 ] && grep -q 'needs a value' '$dir/out'"
 
+echo 000102030405060708090a0b0c0d0e0f > "$dir/key"
+chmod 600 "$dir/key"
 "$fw" --bus nocan9 >"$dir/out" 2>&1
+check "a CAN interface without --key: exit 2, named" "[ $? -eq 2 ] && grep -q -- 'needs --key FILE and --freshness FILE' '$dir/out'"
+"$fw" --bus nocan9 --key "$dir/nokey" --freshness "$dir/fresh" >"$dir/out" 2>&1
+check "a missing key file: exit 1, named" "[ $? -eq 1 ] && grep -q -- \"--key $dir/nokey\" '$dir/out'"
+cp "$dir/key" "$dir/open.key" && chmod 644 "$dir/open.key"
+"$fw" --bus nocan9 --key "$dir/open.key" --freshness "$dir/fresh" >"$dir/out" 2>&1
+check "a key file others may read: exit 1, with the remedy" "[ $? -eq 1 ] && grep -q 'chmod 600' '$dir/out'"
+printf 'garbage that is not a freshness table' > "$dir/bad.fresh"
+"$fw" --bus nocan9 --key "$dir/key" --freshness "$dir/bad.fresh" >"$dir/out" 2>&1
+check "a freshness file that fails its checks: exit 1, named" "[ $? -eq 1 ] && grep -q 'fails its checks' '$dir/out'"
+"$fw" --bus nocan9 --key "$dir/key" --freshness "$dir/fresh" >"$dir/out" 2>&1
 check "missing CAN interface: exit 1" "[ $? -eq 1 ]"
 check "missing CAN interface: named, with the remedy" "grep -q \"cannot open CAN interface 'nocan9'\" '$dir/out' && grep -q 'ip link add dev vcan0 type vcan' '$dir/out'"
 

@@ -47,6 +47,15 @@ check "navigation cut: reports the failsafe 0.3 s after the last navigation" "gr
 check "navigation cut: node.csv shows FAILSAFE (mode 4)" "grep -q '^200.2,0,4,' '$dir/cut/node.csv'"
 
 "$sim" mission --scenario paper-spiral --bus nocan5 --out "$dir/bad4" >"$dir/out" 2>&1
+check "a CAN interface without --key: exit 2, named" "[ $? -eq 2 ] && grep -q -- 'needs --key FILE and --freshness FILE' '$dir/out'"
+"$sim" mission --scenario paper-spiral --key "$dir/k" --out "$dir/bad4" >"$dir/out" 2>&1
+check "--key in this process: exit 2, named" "[ $? -eq 2 ] && grep -q -- '--key and --freshness go with --bus IFACE' '$dir/out'"
+echo 000102030405060708090a0b0c0d0e0f > "$dir/key"
+chmod 644 "$dir/key"
+"$sim" mission --scenario paper-spiral --bus nocan5 --key "$dir/key" --freshness "$dir/fresh" --out "$dir/bad4" >"$dir/out" 2>&1
+check "a key file others may read: exit 1, with the remedy" "[ $? -eq 1 ] && grep -q 'chmod 600' '$dir/out' && [ ! -e '$dir/bad4/log.csv' ]"
+chmod 600 "$dir/key"
+"$sim" mission --scenario paper-spiral --bus nocan5 --key "$dir/key" --freshness "$dir/fresh" --out "$dir/bad4" >"$dir/out" 2>&1
 check "missing CAN interface: exit 1" "[ $? -eq 1 ]"
 check "missing CAN interface: named, with the remedy" "grep -q \"cannot open CAN interface 'nocan5'\" '$dir/out' && grep -q 'ip link add dev vcan0 type vcan' '$dir/out'"
 

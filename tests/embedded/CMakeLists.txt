@@ -8,7 +8,7 @@
 set(AUV_NAV_LOG ${CMAKE_CURRENT_SOURCE_DIR}/data/paper_spiral_nav.bin)
 
 add_executable(no_allocation_test no_allocation_test.cpp counting_allocator.cpp)
-target_link_libraries(no_allocation_test PRIVATE auv_core auv_protocol)
+target_link_libraries(no_allocation_test PRIVATE auv_core auv_protocol auv_hal_loopback)
 target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME no_allocation_after_startup COMMAND no_allocation_test ${AUV_NAV_LOG})
 

@@ -16,7 +16,9 @@
 #include "firmware/core/autopilot/autopilot.hpp"
 #include "firmware/core/guidance/paper_mission.hpp"
 #include "firmware/protocol/protocol.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 #include "tests/embedded/counting_allocator.hpp"
+#include "tests/support/bus_key.hpp"
 
 namespace core = auv::core;
 namespace proto = auv::protocol;
@@ -45,25 +47,34 @@ std::vector<core::NavSample> read_log(const char* path) {
   return samples;
 }
 
-// The protocol work of one tick: what the node will do around the step.
+// The protocol work of one tick: what the node will do around the step (a NAV group in,
+// tagged and verified; ACT_COMMAND out, tagged).
 float protocol_tick(const core::NavSample& nav, const core::ActuatorCommand& command,
-                    proto::TxSequencer& tx, proto::RxChecker& rx) {
+                    proto::TxSequencer& sim_tx, proto::RxChecker& node_rx,
+                    proto::TxSequencer& node_tx) {
   proto::NavPosition position;
   position.north_m = nav.north_m;
   position.east_m = nav.east_m;
   position.valid = nav.valid;
-  const proto::Encoded frame = tx.encode(position);
+  const proto::Encoded frame = sim_tx.encode(position);
   float checksum = 0.0f;
-  if (rx.check(frame.frame) == proto::RxStatus::kOk) {
-    const auto decoded = proto::decode<proto::NavPosition>(frame.frame);
-    checksum += decoded.message.north_m;
+  (void)node_rx.check(frame.frame);
+  for (const proto::CanFrame& f : sim_tx.seal(proto::ids::kNavSeal)) {
+    if (node_rx.check(f) == proto::RxStatus::kOk) {
+      for (const proto::CommittedFrame& c : node_rx.committed()) {
+        checksum += proto::decode<proto::NavPosition>(c).message.north_m;
+      }
+    }
   }
   proto::ActCommand act;
   act.port_rpm = command.rpm_port;
   act.starboard_rpm = command.rpm_stbd;
   act.rudder_rad = command.rudder_rad;
   act.stern_plane_rad = command.stern_rad;
-  checksum += static_cast<float>(tx.encode(act).frame.data[0]);
+  checksum += static_cast<float>(node_tx.encode(act).frame.data[0]);
+  for (const proto::CanFrame& f : node_tx.seal(proto::ids::kNodeSeal)) {
+    checksum += static_cast<float>(f.data[7]);
+  }
   return checksum;
 }
 
@@ -71,8 +82,12 @@ bool run(const char* name, core::ControllerKind kind, core::GainPreset gains,
          const std::vector<core::NavSample>& samples) {
   // Start-up: configuration and path (allowed to allocate; they do not either).
   static core::Autopilot autopilot;
-  proto::TxSequencer tx;
-  proto::RxChecker rx;
+  static const auv::crypto::CmacKey key(auv::test::kTestBusKeyBytes);
+  static auv::hal::RamFreshnessStore sim_store;
+  static auv::hal::RamFreshnessStore node_store;
+  proto::TxSequencer sim_tx(key, sim_store, proto::Node::Sim);
+  proto::RxChecker node_rx(key, node_store, proto::Node::Autopilot);
+  proto::TxSequencer node_tx(key, node_store, proto::Node::Autopilot);
   const core::guidance::SegmentResult spiral = core::guidance::make_paper_spiral();
   if (autopilot.configure(core::AutopilotConfig::make(kind, gains)) != core::AutopilotError::kOk ||
       autopilot.set_path({&spiral.segment, 1}) != core::AutopilotError::kOk) {
@@ -89,7 +104,7 @@ bool run(const char* name, core::ControllerKind kind, core::GainPreset gains,
       autopilot.reset();  // the log starts over: so does the mission (a run-time reset)
     }
     const core::AutopilotOutput out = autopilot.step(samples[i]);
-    checksum += protocol_tick(samples[i], out.command, tx, rx);
+    checksum += protocol_tick(samples[i], out.command, sim_tx, node_rx, node_tx);
     complete_ticks += out.status == core::AutopilotStatus::kComplete ? 1 : 0;
   }
   const auv::test::AllocationCounts n = auv::test::allocation_counts();

@@ -13,6 +13,8 @@
 #include "firmware/protocol/protocol.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
+#include "tests/support/bus_key.hpp"
 
 namespace auv::test {
 
@@ -20,7 +22,10 @@ namespace auv::test {
 template <class N>
 class BasicNodeHarness {
  public:
-  BasicNodeHarness() : node_(bus_.b(), clock_), ticks_(node_, bus_.b(), clock_) {}
+  BasicNodeHarness()
+      : node_(bus_.b(), clock_, test_bus_key(), node_freshness_),
+        ticks_(node_, bus_.b(), clock_),
+        tx_(test_bus_key(), bench_freshness_, protocol::Node::Sim) {}
   BasicNodeHarness(const BasicNodeHarness&) = delete;
   BasicNodeHarness& operator=(const BasicNodeHarness&) = delete;
 
@@ -62,6 +67,11 @@ class BasicNodeHarness {
 
  private:
   void send(const protocol::Encoded& e) { (void)bus_.a().send(e.frame); }
+  void send(const protocol::SealFrames& frames) {
+    for (const protocol::CanFrame& f : frames) {
+      (void)bus_.a().send(f);
+    }
+  }
 
   void send_nav(const core::NavSample& n) {
     node::encode_navigation(tx_, n, 0, 0,
@@ -85,6 +95,8 @@ class BasicNodeHarness {
 
   hal::LoopbackBus bus_;
   hal::ManualClock clock_;
+  hal::RamFreshnessStore node_freshness_;
+  hal::RamFreshnessStore bench_freshness_;
   N node_;
   node::BasicSyncTickSource<N> ticks_;
   protocol::TxSequencer tx_;

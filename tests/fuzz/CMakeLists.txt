@@ -17,7 +17,7 @@ endif()
 
 # protocol_fuzz: random frames into the decoders and the receive checker.
 add_executable(protocol_fuzz fuzz_protocol.cpp)
-target_link_libraries(protocol_fuzz PRIVATE auv_protocol)
+target_link_libraries(protocol_fuzz PRIVATE auv_protocol auv_hal_loopback)
 target_include_directories(protocol_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(protocol_fuzz PRIVATE -g -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=all)

@@ -43,6 +43,8 @@
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
+#include "tests/support/bus_key.hpp"
 
 namespace {
 
@@ -58,29 +60,24 @@ void require_at(bool condition, const char* what, int line) {
 #define require(condition) require_at((condition), #condition, __LINE__)
 
 constexpr std::uint16_t kNodeIds[] = {
-    p::ids::kCmdMode,
-    p::ids::kCmdPath,
-    p::ids::kCmdParam,
-    p::ids::kCmdSeal,
-    p::ids::kSync,
-    p::ids::kNavPosition,
-    p::ids::kNavDepth,
-    p::ids::kNavAttitude,
-    p::ids::kNavBodyVelocity,
-    p::ids::kNavBodyRates,
-    p::ids::kNavGroundVelocity,
-    p::ids::kNavSeal,
-    0x117,
-    node::kMissionRxId,
-    node::kMissionTxId,
+    p::ids::kCmdMode,         p::ids::kCmdPath,      p::ids::kCmdParam,
+    p::ids::kCmdSeal,         p::ids::kCmdFreshness, p::ids::kSync,
+    p::ids::kNavPosition,     p::ids::kNavDepth,     p::ids::kNavAttitude,
+    p::ids::kNavBodyVelocity, p::ids::kNavBodyRates, p::ids::kNavGroundVelocity,
+    p::ids::kNavSeal,         p::ids::kNavOrigin,    p::ids::kNavFreshness,
+    node::kMissionRxId,       node::kMissionTxId,
 };
 
 struct Harness {
   hal::LoopbackBus bus;
   hal::ManualClock clock{0};
-  node::Node node{bus.b(), clock};
-  p::TxSequencer sim_tx;               // the well-formed frames of the harness itself
-  p::RxChecker node_output;            // checks everything the node sends
+  hal::RamFreshnessStore node_store;
+  hal::RamFreshnessStore sim_store;
+  node::Node node{bus.b(), clock, auv::test::test_bus_key(), node_store};
+  // The well-formed frames of the harness itself, sealed with the test key.
+  p::TxSequencer sim_tx{auv::test::test_bus_key(), sim_store, p::Node::Sim};
+  // Checks everything the node sends (the simulator's receive side).
+  p::RxChecker node_output{auv::test::test_bus_key(), sim_store, p::Node::Sim};
   std::uint32_t given = 0;             // frames handed to the node
   std::uint32_t given_mission = 0;     // of them, on the mission transfer's ids
   std::uint32_t given_mission_rx = 0;  // of them, on 0x600 (the node's receive id)
@@ -93,7 +90,7 @@ struct Harness {
     c.path_id = node::path_id::kPaperSpiral;
     require(node.boot(c) == node::BootResult::kOk);
     give(sim_tx.encode(p::CmdMode{p::ModeRequest::Run}).frame);
-    give(sim_tx.seal(p::ids::kCmdSeal).frame);
+    give_all(sim_tx.seal(p::ids::kCmdSeal));
     p::isotp::SenderConfig sc;
     sc.tx_id = node::kMissionRxId;
     sc.rx_id = node::kMissionTxId;
@@ -141,9 +138,15 @@ struct Harness {
   void command(std::uint8_t byte) {
     const auto mode = static_cast<p::ModeRequest>(1 + byte % 3);
     give(sim_tx.encode(p::CmdMode{mode}).frame);
-    give(sim_tx.seal(p::ids::kCmdSeal).frame);
+    give_all(sim_tx.seal(p::ids::kCmdSeal));
   }
 
+  /// What a seal() sent: the stream's *_FRESHNESS frame, if any, and the seal.
+  void give_all(const p::SealFrames& frames) {
+    for (const p::CanFrame& f : frames) {
+      give(f);
+    }
+  }
   void give(const p::CanFrame& f) {
     if (bus.a().send(f) == hal::IoStatus::kOk) {
       // Delivered only if it passed the node's filters.
@@ -168,7 +171,7 @@ struct Harness {
     give(sim_tx.encode(p::NavBodyVelocity{0.5f, 0.0f, 0.0f, true}).frame);
     give(sim_tx.encode(p::NavBodyRates{0.0f, 0.0f, 0.01f, true}).frame);
     give(sim_tx.encode(p::NavGroundVelocity{0.0f, 0.5f, 0.0f, true}).frame);
-    give(sim_tx.seal(p::ids::kNavSeal).frame);
+    give_all(sim_tx.seal(p::ids::kNavSeal));
   }
 
   void run_tick() {

@@ -7,11 +7,13 @@
 //          the counter, range, holding and scaling paths; bit 1 = instead, a well-formed
 //          sender's frame: the table message at id low byte % count, its DLC, the data
 //          bytes with a correct E2E header from the sender's counter, joining the sender's
-//          open group; a seal then seals the sender's open group (so groups commit)
+//          open group; a seal then seals the sender's open group with the test bus key's
+//          tag and the stream's freshness value (so groups commit, through the tag path)
 //   [4..11] data bytes
 // Properties checked on every frame (abort() on violation, which libFuzzer reports):
-//   - the checker agrees with the stateless checks (plus holding, seals and the counter
-//     sequence), and its counters add up with the frames it holds;
+//   - both receivers (the node's, the simulator's) agree with the stateless checks (plus
+//     holding, seals and freshness), and their counters add up with the frames they hold;
+//   - a seal not made with the key never releases anything;
 //   - whatever a seal releases is well formed, of that seal's group, in member order; a
 //     seal the sender made releases exactly the frames it sealed;
 //   - a frame the checker accepts, decode<M> of its type accepts too, and vice versa for
@@ -33,6 +35,8 @@
 #include "firmware/protocol/seal.hpp"
 #include "firmware/protocol/signal_codec.hpp"
 #include "firmware/protocol/table.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
+#include "tests/support/bus_key.hpp"
 
 namespace {
 
@@ -83,9 +87,10 @@ bool same_frame(const CanFrame& a, const CanFrame& b) {
   return a.id == b.id && a.dlc == b.dlc && std::memcmp(a.data.data(), b.data.data(), a.dlc) == 0;
 }
 
-/// A well-formed sender whose payloads are the fuzzer's: a counter and an open group per seal.
+/// A well-formed sender whose payloads are the fuzzer's: the streams' freshness values and
+/// open groups, sealed with the test bus key (so the tag path runs, not only the refusals).
 struct Sender {
-  std::array<std::uint8_t, kMessageCount> next{};  // per seal
+  std::array<std::uint32_t, seal::kStreamCount> next{1, 1, 1};  // per stream, from 1
   std::array<CanFrame, kMessageCount> last{};
   std::array<bool, kMessageCount> open{};
 
@@ -95,7 +100,9 @@ struct Sender {
     CanFrame f{m.id, m.dlc, {}};
     std::memcpy(f.data.data(), bytes, f.data.size());
     const std::size_t group = seal::kPlaces[index].seal_index;
-    const std::uint8_t counter = next[group];
+    const std::size_t stream = seal::stream_of(group);
+    const std::uint32_t value = next[stream];
+    const auto counter = static_cast<std::uint8_t>(value & e2e::kCounterMask);
     if (!seal::is_seal(m)) {
       e2e::protect(f, counter);
       last[index] = f;
@@ -108,19 +115,20 @@ struct Sender {
         members |= std::uint64_t{1} << seal::kPlaces[i].position;
       }
     }
-    std::uint64_t word = bits::insert(bits::load(f), 16, 16, members);
+    std::uint64_t word = bits::insert(bits::load(f), 12, 12, (value >> 4) & 0xFFFu);
+    word = bits::insert(word, 24, 16, members);
     bits::store(word, f);
     e2e::protect(f, counter);
-    std::uint32_t state = seal::digest_start(f);
+    seal::Digest digest(auv::test::test_bus_key(), value, f);
     for (std::size_t i = 0; i < kMessageCount; ++i) {
       if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
-        state = seal::digest_add(state, last[i]);
+        digest.add(last[i]);
       }
     }
-    word = bits::insert(word, 32, 32, seal::digest_finish(state));
+    word = bits::insert(word, 40, 24, digest.tag());
     bits::store(word, f);
     e2e::protect(f, counter);
-    next[group] = static_cast<std::uint8_t>((counter + 1u) & e2e::kCounterMask);
+    ++next[stream];
     return f;
   }
   /// The frames the last seal of index covered, in member order (then closes the group).
@@ -140,7 +148,12 @@ struct Sender {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   constexpr std::size_t kRecord = 12;
-  RxChecker checker;
+  // The node's receiver (CMD and NAV streams) and the simulator's (NODE): every frame goes
+  // to both, and the properties hold for each.
+  auv::hal::RamFreshnessStore node_store;
+  auv::hal::RamFreshnessStore sim_store;
+  RxChecker node_checker(auv::test::test_bus_key(), node_store, Node::Autopilot);
+  RxChecker sim_checker(auv::test::test_bus_key(), sim_store, Node::Sim);
   Sender sender;
   std::uint32_t frames = 0;
   for (std::size_t at = 0; at + kRecord <= size; at += kRecord) {
@@ -159,48 +172,54 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
 
     const RxStatus stateless = verify(frame);
-    const RxStatus checked = checker.check(frame);
     ++frames;
-    // The checker adds holding, seals and the counter sequence to the stateless checks.
     const Message* spec = find_message(frame.id);
-    if (stateless != RxStatus::kOk) {
-      require(checked == stateless);
-    } else if (seal::is_seal(*spec)) {
-      require(checked == RxStatus::kOk || checked == RxStatus::kBadSeal ||
-              checked == RxStatus::kRepeatedCounter || checked == RxStatus::kSkippedCounter);
-    } else {
-      require(checked == RxStatus::kPending || checked == RxStatus::kRepeatedCounter);
-    }
-    const RxCounters& c = checker.counters();
-    require(c.accepted + c.rejected() + checker.held() == frames);
-    // Only a seal releases frames: its group's, in member order, each well formed.
-    require(checker.committed().empty() || checked == RxStatus::kOk);
-    std::size_t previous = 0;
-    for (const CommittedFrame& committed : checker.committed()) {
-      const CanFrame& f = committed.frame();
-      const std::size_t index = message_index(f.id);
-      require(index < kMessageCount && !seal::is_seal(kMessages[index]));
-      require(seal::kPlaces[index].seal_index == message_index(frame.id));
-      require(verify(f) == RxStatus::kOk);
-      require(&committed == checker.committed().data() || seal::kPlaces[index].position > previous);
-      previous = seal::kPlaces[index].position;
-    }
-    if (from_sender && seal::is_seal(kMessages[sender_index])) {
-      std::array<CanFrame, seal::largest_group()> sealed{};
-      const std::size_t n = sender.sealed(sender_index, sealed);
-      if (checked == RxStatus::kOk) {
-        require(checker.committed().size() == n);
+    std::array<CanFrame, seal::largest_group()> sealed{};
+    const bool sender_sealed = from_sender && seal::is_seal(kMessages[sender_index]);
+    const std::size_t n = sender_sealed ? sender.sealed(sender_index, sealed) : 0;
+    for (RxChecker* checker : {&node_checker, &sim_checker}) {
+      const RxStatus checked = checker->check(frame);
+      // The checker adds holding, seals and freshness to the stateless checks.
+      if (stateless != RxStatus::kOk) {
+        require(checked == stateless);
+      } else if (seal::is_seal(*spec)) {
+        require(checked == RxStatus::kOk || checked == RxStatus::kBadSeal ||
+                checked == RxStatus::kRepeatedCounter || checked == RxStatus::kSkippedCounter);
+      } else {
+        require(checked == RxStatus::kPending || checked == RxStatus::kRepeatedCounter);
+      }
+      const RxCounters& c = checker->counters();
+      require(c.accepted + c.rejected() + checker->held() == frames);
+      // Only a seal releases frames: its group's, in member order, each well formed.
+      require(checker->committed().empty() || checked == RxStatus::kOk);
+      std::size_t previous = 0;
+      for (const CommittedFrame& committed : checker->committed()) {
+        const CanFrame& f = committed.frame();
+        const std::size_t index = message_index(f.id);
+        require(index < kMessageCount && !seal::is_seal(kMessages[index]));
+        require(seal::kPlaces[index].seal_index == message_index(frame.id));
+        require(verify(f) == RxStatus::kOk);
+        require(&committed == checker->committed().data() ||
+                seal::kPlaces[index].position > previous);
+        previous = seal::kPlaces[index].position;
+      }
+      // A seal the fuzzer did not make through the sender (without the key's tag) never
+      // releases anything; one the sender made releases exactly what it sealed.
+      require(checked != RxStatus::kOk || sender_sealed);
+      if (sender_sealed && checked == RxStatus::kOk) {
+        require(checker->committed().size() == n);
         for (std::size_t i = 0; i < n; ++i) {
-          require(same_frame(checker.committed()[i], sealed[i]));
+          require(same_frame(checker->committed()[i], sealed[i]));
         }
       }
     }
 
-    exercise_all<CmdMode, CmdPath, CmdParam, CmdSeal, CmdAck, Sync, ActCommand, NavPosition,
-                 NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity, NavSeal,
-                 NodeStatus, NodeRxErrors, NodeRxContent, NodeRxSequence, NodeAbort, NodeHealth,
-                 TlmTracking, TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading, TlmControl,
-                 NodeSeal>(frame, stateless);
+    exercise_all<CmdMode, CmdPath, CmdParam, CmdSeal, CmdFreshness, CmdAck, Sync, ActCommand,
+                 NavPosition, NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates,
+                 NavGroundVelocity, NavSeal, NavOrigin, NavFreshness, NodeStatus, NodeRxErrors,
+                 NodeRxContent, NodeRxSequence, NodeAbort, NodeHealth, NodeFreshness, TlmTracking,
+                 TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading, TlmControl, NodeSeal>(
+        frame, stateless);
   }
   return 0;
 }

@@ -61,9 +61,10 @@ bus_log_stop() {
   wait "$dump_pid" 2>/dev/null
 }
 
-# fw_start DIR ARGS: auv-fw in the background, its output in DIR.
+# The bus key of the run (tests/hil/run), and each program's freshness file in the run's
+# directory: every run starts both sides without history, as the in-process reference does.
 fw_start() {
-  $FW_CPU /hil/auv-fw $2 >"$1/fw.out" 2>"$1/fw.err" &
+  $FW_CPU /hil/auv-fw $2 --key /hil/bus.key --freshness "$1/fw.fresh" >"$1/fw.out" 2>"$1/fw.err" &
   fw_pid=$!
   # auv-fw must be listening before the simulator's first SYNC.
   sleep 0.5
@@ -85,7 +86,12 @@ fw_stop() {
 # sim_run DIR ARGS: auv-sim mission in the foreground, bounded by HIL_LIMIT_S.
 sim_run() {
   t0=$(uptime_s)
-  timeout "$HIL_LIMIT_S" $SIM_CPU /hil/auv-sim mission $2 --out "$1" >"$1/sim.out" 2>"$1/sim.err"
+  case " $2 " in
+    *" --bus "*) credentials="--key /hil/bus.key --freshness $1/sim.fresh" ;;
+    *) credentials="" ;;  # in the guest's process: a key made for the run
+  esac
+  timeout "$HIL_LIMIT_S" $SIM_CPU /hil/auv-sim mission $2 $credentials --out "$1" \
+    >"$1/sim.out" 2>"$1/sim.err"
   rc=$?
   t1=$(uptime_s)
   run_env "$1" "sim_rc=$rc" "sim_start_s=$t0" "sim_end_s=$t1"

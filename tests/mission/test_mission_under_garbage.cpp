@@ -13,12 +13,14 @@
 #include <string>
 
 #include "firmware/protocol/signal_codec.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/metrics.hpp"
 #include "host_sim/mission/mission_output.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario.hpp"
 #include "host_sim/tools/bus_garbage.hpp"
+#include "tests/support/bus_key.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -52,11 +54,13 @@ Flight fly(hal::CanBus& bus, const Scenario& s) {
   MetricsAccumulator whole(0.0);
   std::ostringstream log;
   Flight f;
-  f.result = run_mission_on(bus, true, s, MissionOptions{}, [&](const MissionTick& t) {
-    steady.add(t);
-    whole.add(t);
-    write_log_row(log, t);
-  });
+  hal::RamFreshnessStore freshness;
+  f.result = run_mission_on(bus, true, {auv::test::test_bus_key(), freshness}, s, MissionOptions{},
+                            [&](const MissionTick& t) {
+                              steady.add(t);
+                              whole.add(t);
+                              write_log_row(log, t);
+                            });
   f.steady = steady.result();
   f.whole = whole.result();
   f.log = log.str();
@@ -87,12 +91,12 @@ void metrics_within_five_percent(const ErrorMetrics& a, const ErrorMetrics& b) {
 /// Flies the scenario clean and under garbage (seed), compares, and reports.
 void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool completes,
                              GarbageBus::Timing timing = GarbageBus::Timing::kSpread) {
-  InProcessFirmware clean_fw;
+  InProcessFirmware clean_fw(CoreKind::kFloat, auv::test::kTestBusKeyBytes);
   const Flight clean = fly(clean_fw, s);
   STRCMP_EQUAL("", clean.result.error.c_str());
   CHECK_EQUAL(completes, clean.result.completed);
 
-  InProcessFirmware fw;
+  InProcessFirmware fw(CoreKind::kFloat, auv::test::kTestBusKeyBytes);
   GarbageBus bus(fw, GarbageSource(seed), kLoad, kBitrate, timing);
   const Flight dirty = fly(bus, s);
   STRCMP_EQUAL("", dirty.result.error.c_str());

@@ -10,12 +10,17 @@
 #include <string>
 #include <vector>
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/protocol/enums.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_output.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario.hpp"
+#include "tests/support/bus_key.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -74,20 +79,24 @@ TEST(NodeInTheLoop, ASecondMissionOnTheSameNodeFliesLikeTheFirst) {
   // mission flies exactly as on a fresh node.
   Scenario s = paper_spiral(0.25);
   s.duration_s = 60.0;
-  const auto fly_on = [&](InProcessFirmware& fw) {
+  // The simulator's freshness goes on with the node it talks to (as a file would).
+  const auto fly_on = [&](InProcessFirmware& fw, hal::RamFreshnessStore& freshness) {
     std::ostringstream log;
-    (void)run_mission_on(fw, true, s, MissionOptions{},
+    (void)run_mission_on(fw, true, {auv::test::test_bus_key(), freshness}, s, MissionOptions{},
                          [&](const MissionTick& t) { write_log_row(log, t); });
     return log.str();
   };
-  InProcessFirmware reused;
-  const std::string first = fly_on(reused);
-  const std::string second = fly_on(reused);
-  InProcessFirmware fresh;
+  InProcessFirmware reused(CoreKind::kFloat, auv::test::kTestBusKeyBytes);
+  hal::RamFreshnessStore reused_sim;
+  const std::string first = fly_on(reused, reused_sim);
+  const std::string second = fly_on(reused, reused_sim);
+  InProcessFirmware fresh(CoreKind::kFloat, auv::test::kTestBusKeyBytes);
+  hal::RamFreshnessStore fresh_sim;
   CHECK(first.size() > 50000);
   CHECK_TRUE(first == second);
-  CHECK_TRUE(first == fly_on(fresh));
-  CHECK(reused.node().rx_counters().skipped_counter > 0);
+  CHECK_TRUE(first == fly_on(fresh, fresh_sim));
+  // The simulator's freshness went on from its store: no seal of the second run was stale.
+  LONGS_EQUAL(0, reused.node().rx_counters().skipped_counter);
 }
 
 TEST(NodeInTheLoop, ANavigationCutEngagesTheFailsafeWithinThreeTicksAndTheMissionResumes) {
@@ -149,7 +158,19 @@ TEST(NodeInTheLoop, APathTheNodeCannotFlyIsRefusedWithTheNodesReason) {
 TEST(NodeInTheLoop, AMissingCanInterfaceIsNamed) {
   MissionOptions o;
   o.bus = "nocan3";
-  const MissionResult r = run_mission(paper_spiral(0.0), o, [](const MissionTick&) {});
+  MissionResult r = run_mission(paper_spiral(0.0), o, [](const MissionTick&) {});
+  CHECK_FALSE(r.configured);
+  CHECK(r.error.find("needs --key FILE and --freshness FILE") != std::string::npos);
+  char key_path[] = "/tmp/auv-key-XXXXXX";
+  const int fd = mkstemp(key_path);  // mode 0600
+  CHECK(fd >= 0);
+  const char digits[] = "000102030405060708090a0b0c0d0e0f\n";
+  CHECK(write(fd, digits, sizeof digits - 1) == static_cast<ssize_t>(sizeof digits - 1));
+  close(fd);
+  o.key_path = key_path;
+  o.freshness_path = std::string(key_path) + ".fresh";
+  r = run_mission(paper_spiral(0.0), o, [](const MissionTick&) {});
+  unlink(key_path);
   CHECK_FALSE(r.configured);
   CHECK(r.error.find("cannot open CAN interface 'nocan3'") != std::string::npos);
 }

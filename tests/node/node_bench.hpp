@@ -14,6 +14,8 @@
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
+#include "tests/support/bus_key.hpp"
 
 namespace auv::node::test {
 
@@ -52,9 +54,12 @@ class NodeBench {
  public:
   hal::LoopbackBus bus;
   hal::ManualClock clock{1'000'000};
-  Node node{bus.b(), clock};
-  p::TxSequencer tx;
-  p::RxChecker sim_rx;  ///< the simulator's receive side
+  hal::RamFreshnessStore node_freshness;  ///< the node's store (survives a "reboot")
+  hal::RamFreshnessStore sim_freshness;   ///< the simulator's
+  Node node{bus.b(), clock, auv::test::test_bus_key(), node_freshness};
+  p::TxSequencer tx{auv::test::test_bus_key(), sim_freshness, p::Node::Sim};
+  p::RxChecker sim_rx{auv::test::test_bus_key(), sim_freshness,
+                      p::Node::Sim};  ///< the simulator's receive side
   std::uint32_t tick_index = 0;
 
   NodeBench() { (void)bus.b().set_filters(kNodeFilters); }
@@ -76,7 +81,9 @@ class NodeBench {
   void seal() {
     for (const std::uint16_t id : {p::ids::kCmdSeal, p::ids::kNavSeal}) {
       if (tx.pending(id)) {
-        send_frame(tx.seal(id).frame);
+        for (const p::CanFrame& f : tx.seal(id)) {
+          send_frame(f);
+        }
       }
     }
   }

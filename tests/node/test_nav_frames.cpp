@@ -9,6 +9,8 @@
 
 #include "firmware/node/can_navigation_input.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
+#include "tests/support/bus_key.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -20,7 +22,8 @@ namespace {
 /// The sample through the frames into a fresh input.
 hal::NavReading round_trip(const core::NavSample& n, std::int32_t north_km, std::int32_t east_km,
                            std::size_t& frames) {
-  protocol::TxSequencer tx;
+  hal::RamFreshnessStore freshness;
+  protocol::TxSequencer tx(auv::test::test_bus_key(), freshness, protocol::Node::Sim);
   std::vector<protocol::CanFrame> sent;
   node::encode_navigation(tx, n, north_km, east_km,
                           [&](const protocol::CanFrame& f) { sent.push_back(f); });

@@ -54,12 +54,12 @@ TEST(NodeModes, RunNeedsAPath) {
 
 TEST(NodeModes, AcksEchoTheCommandItsCounterAndArgument) {
   b.boot();
-  b.send(p::CmdMode{p::ModeRequest::Idle});  // counter 0
+  b.send(p::CmdMode{p::ModeRequest::Idle});  // counter 1 (the stream's values start at 1)
   b.deliver();
   (void)b.collect();
-  const p::CmdAck ack = b.command(p::CmdMode{p::ModeRequest::Abort});  // counter 1
+  const p::CmdAck ack = b.command(p::CmdMode{p::ModeRequest::Abort});  // counter 2
   CHECK_TRUE(ack.command == CommandKind::Mode);
-  LONGS_EQUAL(1, ack.command_counter);
+  LONGS_EQUAL(2, ack.command_counter);
   LONGS_EQUAL(static_cast<int>(p::ModeRequest::Abort), ack.argument);
   const p::CmdAck param = b.command(p::CmdParam{param::kSurgeRef, 1.25f});
   CHECK_TRUE(param.command == CommandKind::Param);
@@ -92,17 +92,19 @@ TEST(NodeModes, RunAbortIdleAndWhatEachRefuses) {
 
 TEST(NodeModes, IdleSendsNeutralCommandsAndTheWholeTickInOrder) {
   b.boot();
-  const TickOutput out = b.tick_with_nav();  // tick 0: with the NODE_RX_* and NODE_HEALTH counts
+  // Tick 0: with the NODE_RX_* and NODE_HEALTH counts, and (the stream's first group) the
+  // sync of its freshness.
+  const TickOutput out = b.tick_with_nav();
   const std::uint32_t expected[] = {
       p::ids::kActCommand,    p::ids::kTlmTracking,    p::ids::kTlmAdaptive, p::ids::kTlmSteering,
       p::ids::kTlmGuidance,   p::ids::kTlmHeading,     p::ids::kTlmControl,  p::ids::kNodeRxErrors,
       p::ids::kNodeRxContent, p::ids::kNodeRxSequence, p::ids::kNodeHealth,  p::ids::kNodeStatus,
-      p::ids::kNodeSeal};
-  LONGS_EQUAL(13, out.ids.size());
+      p::ids::kNodeFreshness, p::ids::kNodeSeal};
+  LONGS_EQUAL(14, out.ids.size());
   for (std::size_t i = 0; i < out.ids.size(); ++i) {
     LONGS_EQUAL(expected[i], out.ids[i]);
   }
-  LONGS_EQUAL(12, out.released);  // everything but the seal, released by it
+  LONGS_EQUAL(13, out.released);  // everything but the seal, released by it
   CHECK_TRUE(out.status.mode == NodeMode::Idle);
   DOUBLES_EQUAL(0.0, out.act.port_rpm, 0.0);
   DOUBLES_EQUAL(0.0, out.act.starboard_rpm, 0.0);
@@ -189,17 +191,22 @@ TEST(NodeModes, AReplayedCommandFrameIsNotExecutedTwice) {
 TEST(NodeModes, AReplayedSealedCommandIsNotExecutedTwice) {
   b.boot();
   const p::CanFrame abort = b.tx.encode(p::CmdMode{p::ModeRequest::Abort}).frame;
-  const p::CanFrame seal = b.tx.seal(p::ids::kCmdSeal).frame;
+  const p::SealFrames seal = b.tx.seal(p::ids::kCmdSeal);  // the stream's first: with a sync
+  LONGS_EQUAL(2, seal.count);
   for (int i = 0; i < 2; ++i) {  // recorded and played again at once: a repeat
     b.send_frame(abort);
-    b.send_frame(seal);
+    for (const p::CanFrame& f : seal) {
+      b.send_frame(f);
+    }
   }
   b.deliver();
   (void)b.collect();
-  LONGS_EQUAL(2, b.node.rx_counters().repeated_counter);
+  LONGS_EQUAL(3, b.node.rx_counters().repeated_counter);  // ABORT, CMD_FRESHNESS, CMD_SEAL
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Idle}).result == AckResult::Accepted);
-  b.send_frame(abort);  // played again after a later command: a jump back, not executed
-  b.send_frame(seal);
+  b.send_frame(abort);  // played again after a later command: stale, not executed
+  for (const p::CanFrame& f : seal) {
+    b.send_frame(f);
+  }
   b.deliver();
   CHECK_TRUE(b.node.mode() == NodeMode::Idle);
   LONGS_EQUAL(1, b.node.rx_counters().skipped_counter);
@@ -216,10 +223,10 @@ TEST(NodeModes, AStrangersCommandWithACorrectCrcIsNeverExecuted) {
   LONGS_EQUAL(static_cast<int>(p::ModeRequest::Run), ack.argument);
   CHECK_TRUE(b.node.mode() == NodeMode::Run);
   LONGS_EQUAL(1, b.node.rx_counters().unsealed);
-  // Alone, even with a seal of its own making (the digest is not of what the node holds).
+  // Alone, even with a seal of its own making (without the key its tag is a guess).
   b.send_frame(
       p::encode(p::CmdMode{p::ModeRequest::Abort}, b.tx.next_counter(p::ids::kCmdMode)).frame);
-  b.send_frame(p::encode(p::CmdSeal{1, 0xCAFEF00Du}, b.tx.next_counter(p::ids::kCmdSeal)).frame);
+  b.send_frame(p::encode(p::CmdSeal{0, 1, 0xCAFE0Du}, b.tx.next_counter(p::ids::kCmdSeal)).frame);
   b.deliver();
   CHECK_TRUE(b.node.mode() == NodeMode::Run);
   LONGS_EQUAL(1, b.node.rx_counters().bad_seal);

@@ -30,9 +30,9 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   wrong_dlc.dlc = 7;
   p::CanFrame bad_crc = f;
   bad_crc.data[3] ^= 0x40;
-  // Not in the table. Every id the node's filters pass is in it (NAV_ORIGIN took 0x117), so
-  // this one is handed to the node directly, as a bus without filters would.
-  p::CanFrame unknown{0x118, 3, {}};
+  // Not in the table. Every id the node's filters pass is in it (NAV_FRESHNESS took 0x118),
+  // so this one is handed to the node directly, as a bus without filters would.
+  p::CanFrame unknown{0x119, 3, {}};
   unknown.data[1] = 0;
   unknown.data[0] = p::e2e::compute_crc(unknown);
   p::CanFrame out_of_range = p::encode(p::NavAttitude{0.0f, 0.0f, 0.0f, true}, 4).frame;
@@ -42,9 +42,12 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   // The NAV_DEPTH frame the node accepted last tick, again (a replay).
   const auto last = static_cast<std::uint8_t>(b.tx.next_counter(p::ids::kNavDepth) - 1u);
   const p::CanFrame repeat = p::encode(p::NavDepth{start_pose_nav().depth_m, true}, last).frame;
-  // A stranger's seal: correct CRC, the next counter, a digest of nothing the node holds.
+  // A stranger's seal: correct CRC, the next counter and freshness bits, a made-up tag.
+  const std::uint32_t next = b.tx.next_value(p::Stream::Nav);
   p::CanFrame seal =
-      p::encode(p::NavSeal{0x7F, 0x12345678u}, b.tx.next_counter(p::ids::kNavSeal)).frame;
+      p::encode(p::NavSeal{static_cast<std::uint16_t>((next >> 4) & 0xFFFu), 0x7F, 0x345678u},
+                b.tx.next_counter(p::ids::kNavSeal))
+          .frame;
   for (const p::CanFrame& bad : {wrong_dlc, bad_crc, out_of_range, repeat, seal}) {
     b.send_frame(bad);
   }

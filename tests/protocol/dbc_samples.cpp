@@ -1,15 +1,17 @@
 // protocol_dbc_samples: one frame of every message, encoded by the firmware codec with
 // known values, printed as a `candump -L` log; each seal seals the members printed since
-// the seal before it. decode_with_dbc_test decodes them with an independent DBC reader and
-// an independent CRC-8 and CRC-32P4 (which must call every seal ok) and compares with
-// dbc_samples.expected, written by hand (the digests as the independent decoder computes
-// them).
+// the seal before it, with a given freshness value, its tag under the test bus key
+// (tests/support/bus_key.hpp). decode_with_dbc_test decodes them with an independent DBC
+// reader, an independent CRC-8 and an independent AES-CMAC (which must call every seal ok)
+// and compares with dbc_samples.expected, written by hand (the tags as the independent
+// decoder computes them).
 #include <array>
 #include <cstdio>
 
 #include "firmware/protocol/codec.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/seal.hpp"
+#include "tests/support/bus_key.hpp"
 
 namespace {
 
@@ -40,25 +42,25 @@ void print(const M& message, unsigned counter) {
   emit(encoded.frame, counter);
 }
 
-/// The seal of the members printed since its last one.
-void print_seal(std::uint16_t seal_id, unsigned counter) {
+/// The seal of the members printed since its last one, for freshness value `value`.
+void print_seal(std::uint16_t seal_id, std::uint32_t value) {
   const std::size_t index = message_index(seal_id);
-  std::array<double, 2> values{0.0, 0.0};
+  std::array<double, 3> values{static_cast<double>((value >> 4) & 0xFFFu), 0.0, 0.0};
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
-      values[0] += static_cast<double>(1u << seal::kPlaces[i].position);
+      values[1] += static_cast<double>(1u << seal::kPlaces[i].position);
     }
   }
-  const auto c = static_cast<std::uint8_t>(counter);
-  std::uint32_t state = seal::digest_start(pack(kMessages[index], values, c).frame);
+  const auto c = static_cast<std::uint8_t>(value & 15u);
+  seal::Digest digest(auv::test::test_bus_key(), value, pack(kMessages[index], values, c).frame);
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
-      state = seal::digest_add(state, last[i]);
+      digest.add(last[i]);
       open[i] = false;
     }
   }
-  values[1] = static_cast<double>(seal::digest_finish(state));
-  emit(pack(kMessages[index], values, c).frame, counter);
+  values[2] = static_cast<double>(digest.tag());
+  emit(pack(kMessages[index], values, c).frame, value & 15u);
 }
 
 }  // namespace
@@ -67,7 +69,8 @@ int main() {
   print(CmdMode{ModeRequest::Abort}, 0);
   print(CmdPath{255, PathSwitch::SegmentEnd}, 1);
   print(CmdParam{7, 2.5f}, 2);
-  print_seal(ids::kCmdSeal, 6);
+  print(CmdFreshness{FreshnessKind::Sync, Stream::Cmd, 70}, 6);
+  print_seal(ids::kCmdSeal, 70);  // the sync's value: the decoder takes it from there
   print(CmdAck{AckResult::ValueOutOfRange, CommandKind::Param, 9, 7, -1.25f}, 3);
   print(Sync{4000000000u}, 4);
   print(ActCommand{1500.0f, -1234.0f, 0.35f, -0.6f}, 5);
@@ -78,7 +81,8 @@ int main() {
   print(NavBodyRates{0.0123f, -0.0001f, 0.5f, false}, 10);
   print(NavGroundVelocity{0.25f, -1.5f, 0.001f, true}, 11);
   print(NavOrigin{105.0f, -3.0f, true}, 12);
-  print_seal(ids::kNavSeal, 12);
+  print(NavFreshness{FreshnessKind::Request, Stream::Node, 4294967295u}, 12);
+  print_seal(ids::kNavSeal, 1228);  // no sync: rebuilt from the 16 bits the seal carries
   print(NodeStatus{NodeMode::Run, 0x05, 1234, 56789, 3}, 12);
   print(NodeRxErrors{1, 2, 65535}, 13);
   print(NodeRxContent{4, 5, 6}, 14);
@@ -91,6 +95,7 @@ int main() {
   print(TlmGuidance{1234567.8f, 20.5f, true}, 1);
   print(TlmHeading{-1.5708f, 0.25f, 3.1416f}, 2);
   print(TlmControl{525.4f, -0.0587f, 1.8f, true, true, false, true}, 3);
-  print_seal(ids::kNodeSeal, 4);
+  print(NodeFreshness{FreshnessKind::Sync, Stream::Node, 0x12345}, 5);
+  print_seal(ids::kNodeSeal, 0x12345);
   return failures == 0 ? 0 : 1;
 }

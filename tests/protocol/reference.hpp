@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 
+#include "firmware/crypto/cmac.hpp"
 #include "firmware/protocol/can_frame.hpp"
 
 namespace reference {
@@ -47,7 +49,7 @@ inline std::uint8_t crc8(std::initializer_list<std::uint8_t> bytes, std::uint8_t
 /// E2E CRC of a frame as the protocol defines it, from first principles: data id 0x5000 +
 /// id (protocol version 6), low byte then high byte, then bytes 1..dlc-1; init 0, no xor.
 inline std::uint8_t e2e_crc(const auv::protocol::CanFrame& frame) {
-  const unsigned data_id = 0x6000u + frame.id;
+  const unsigned data_id = 0x7000u + frame.id;
   unsigned crc = 0;
   auto feed = [&crc](unsigned byte) {
     for (int bit = 7; bit >= 0; --bit) {
@@ -88,26 +90,32 @@ inline std::uint32_t crc32p4(const std::uint8_t* bytes, unsigned count) {
   return reverse(crc, 32) ^ 0xFFFFFFFFu;
 }
 
-/// A seal's digest as docs/protocol.md defines it: CRC-32P4 of the seal's data id (version
-/// 6, low byte first) and bytes 1..3, then of each member (in the order given: ascending
-/// id) its data id and bytes 0..DLC-1.
-inline std::uint32_t seal_digest(const auv::protocol::CanFrame& seal,
-                                 std::initializer_list<auv::protocol::CanFrame> members) {
+/// A seal's tag from first principles (docs/security.md): the first 3 bytes of the
+/// AES-CMAC of the freshness value (4 bytes, low first), the seal's data id and bytes 1..4,
+/// then each member's data id and bytes 0..DLC-1, in the order given.
+inline std::uint32_t seal_tag(const auv::crypto::CmacKey& key, std::uint32_t freshness,
+                              const auv::protocol::CanFrame& seal,
+                              std::initializer_list<auv::protocol::CanFrame> members) {
   std::uint8_t bytes[256];
   unsigned n = 0;
+  for (unsigned i = 0; i < 4; ++i) {
+    bytes[n++] = static_cast<std::uint8_t>(freshness >> (8 * i));
+  }
   const auto put = [&](const auv::protocol::CanFrame& f, unsigned from, unsigned to) {
-    const unsigned data_id = 0x6000u + f.id;
+    const unsigned data_id = 0x7000u + f.id;
     bytes[n++] = static_cast<std::uint8_t>(data_id & 0xFFu);
     bytes[n++] = static_cast<std::uint8_t>(data_id >> 8);
     for (unsigned i = from; i < to; ++i) {
       bytes[n++] = f.data[i];
     }
   };
-  put(seal, 1, 4);
+  put(seal, 1, 5);
   for (const auv::protocol::CanFrame& m : members) {
     put(m, 0, m.dlc);
   }
-  return crc32p4(bytes, n);
+  const auv::crypto::AesBlock mac = auv::crypto::aes_cmac(key, std::span(bytes, n));
+  return mac[0] | static_cast<std::uint32_t>(mac[1]) << 8 |
+         static_cast<std::uint32_t>(mac[2]) << 16;
 }
 
 }  // namespace reference

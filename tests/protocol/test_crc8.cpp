@@ -57,15 +57,15 @@ TEST(Crc8, TableAgreesWithBitwiseReferenceForEveryByteAndState) {
 TEST_GROUP(E2eCrc){};
 
 TEST(E2eCrc, DataIdIsVersionNibbleAndCanId) {
-  LONGS_EQUAL(0x6080, e2e::data_id(0x080));  // protocol version 6
-  LONGS_EQUAL(0x67FF, e2e::data_id(0x7FF));
+  LONGS_EQUAL(0x7080, e2e::data_id(0x080));  // protocol version 7
+  LONGS_EQUAL(0x77FF, e2e::data_id(0x7FF));
 }
 
 TEST(E2eCrc, CoversDataIdAndBytesAfterTheCrcByte) {
   CanFrame frame{0x080, 6, {0xAA, 0x05, 0x78, 0x56, 0x34, 0x12, 0xEE, 0xEE}};
-  // data id 0x6080: 0x80 then 0x60; bytes 1..5. Byte 0 and bytes beyond the DLC excluded.
+  // data id 0x7080: 0x80 then 0x70; bytes 1..5. Byte 0 and bytes beyond the DLC excluded.
   const std::uint8_t expected =
-      reference::crc8({0x80, 0x60, 0x05, 0x78, 0x56, 0x34, 0x12}, 0x00, 0x00);
+      reference::crc8({0x80, 0x70, 0x05, 0x78, 0x56, 0x34, 0x12}, 0x00, 0x00);
   LONGS_EQUAL(expected, e2e::compute_crc(frame));
   frame.data[0] = 0x00;
   frame.data[7] = 0x11;

@@ -173,10 +173,13 @@ TEST(Freshness, AReceiverWithoutHistoryLearnsTheStreamFromASync) {
   Store store;
   ReceiverFreshness r;
   r.resume(std::nullopt);
-  CHECK_EQUAL(0u, r.request().value());
-  const std::uint32_t value = 1000000;  // a sender long running
+  CHECK_FALSE(r.request().has_value());  // nothing to ask for without evidence
+  const std::uint32_t value = 1000000;   // a sender long running
   CHECK_FALSE(deliver(r, store, value, false));
+  r.note_behind();  // the checker's verdict on that seal: its value out of reach
+  CHECK_EQUAL(0u, r.request().value());
   CHECK_TRUE(deliver(r, store, value, true));
+  CHECK_FALSE(r.request().has_value());
   CHECK_EQUAL(value, store.value.value());  // stored before it was accepted
   CHECK_TRUE(deliver(r, store, value + 7, false));
   CHECK_FALSE(deliver(r, store, value + 7, true));  // a replay, sync or not

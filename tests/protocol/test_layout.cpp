@@ -26,8 +26,8 @@ TEST(Layout, SyncFrameBytes) {
   LONGS_EQUAL(0x12, encoded.frame.data[5]);
   LONGS_EQUAL(0x00, encoded.frame.data[6]);  // beyond the DLC: zero
   LONGS_EQUAL(0x00, encoded.frame.data[7]);
-  // data id 0x6080 (version 6, id 0x080), low byte first, then bytes 1..5.
-  LONGS_EQUAL(reference::crc8({0x80, 0x60, 0x05, 0x78, 0x56, 0x34, 0x12}, 0, 0),
+  // data id 0x7080 (version 7, id 0x080), low byte first, then bytes 1..5.
+  LONGS_EQUAL(reference::crc8({0x80, 0x70, 0x05, 0x78, 0x56, 0x34, 0x12}, 0, 0),
               encoded.frame.data[0]);
 }
 

@@ -1,10 +1,9 @@
 // Receive-side checker: the stateless checks and their counters; frames held until their
-// seal; what a stranger's frames (with a correct CRC, which anyone can compute) can and
-// cannot do; gaps, repeats and a peer's restart. None of it is fatal: every call returns a
-// status.
-#include <CppUTest/TestHarness.h>
-
+// seal; the tag under the bus key and the freshness value (what a stranger's frames, a
+// recording played back, the wrong key or a flipped bit can and cannot do); lost groups, a
+// sender's restart and a lost store. None of it is fatal: every call returns a status.
 #include <cstdint>
+#include <vector>
 
 #include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/codec.hpp"
@@ -12,10 +11,17 @@
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 #include "tests/protocol/reference.hpp"
 #include "tests/protocol/test_support.hpp"
+#include "tests/support/bus_key.hpp"
+
+// After the standard headers: CppUTest's leak checks redefine new.
+#include <CppUTest/TestHarness.h>
 
 using namespace auv::protocol;
+using auv::hal::RamFreshnessStore;
+using auv::test::test_bus_key;
 
 namespace {
 
@@ -35,12 +41,16 @@ std::uint32_t tick_of(const CanFrame& f) {
   return static_cast<std::uint32_t>(bits::extract(bits::load(f), 16, 32));
 }
 
-/// The sim's side: SYNC and NAV_DEPTH per tick, then NAV_SEAL.
+/// The sim's side: SYNC and NAV_DEPTH per tick, then NAV_SEAL (after NAV_FRESHNESS when a
+/// sync is due: the stream's first group, and after a raise), with its own store.
 struct Sender {
+  explicit Sender(const auv::crypto::CmacKey& key = test_bus_key()) : tx(key, store, Node::Sim) {}
+  Sender(const auv::crypto::CmacKey& key, RamFreshnessStore& shared) : tx(key, shared, Node::Sim) {}
+  RamFreshnessStore store;
   TxSequencer tx;
   CanFrame sync(std::uint32_t tick) { return tx.encode(Sync{tick}).frame; }
   CanFrame depth(float depth_m) { return tx.encode(NavDepth{depth_m, true}).frame; }
-  CanFrame seal() { return tx.seal(ids::kNavSeal).frame; }
+  SealFrames seal() { return tx.seal(ids::kNavSeal); }
 };
 
 /// CHECK_EQUAL evaluates its second argument again to print it: check a call once.
@@ -53,13 +63,22 @@ struct Sender {
 }  // namespace
 
 TEST_GROUP(RxChecker) {
-  RxChecker checker;
+  RamFreshnessStore store;
+  RxChecker checker{test_bus_key(), store, Node::Autopilot};
   Sender sim;
   std::uint32_t frames = 0;
 
   RxStatus give(const CanFrame& f) {
     ++frames;
     return checker.check(f);
+  }
+  /// What seal() sent: the *_FRESHNESS frame (held) and the seal; the seal's status.
+  RxStatus give(const SealFrames& sent) {
+    RxStatus status = RxStatus::kUnknownId;
+    for (const CanFrame& f : sent) {
+      status = give(f);
+    }
+    return status;
   }
   /// One genuine tick: SYNC, NAV_DEPTH, NAV_SEAL; the seal's status.
   RxStatus genuine_tick(std::uint32_t tick) {
@@ -89,34 +108,57 @@ TEST(RxChecker, NothingIsReleasedBeforeItsSealThenTheGroupInIdOrder) {
   LONGS_EQUAL(0, checker.committed().size());
   LONGS_EQUAL(0, checker.counters().accepted);
   LONGS_EQUAL(2, checker.held());
-  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
-  LONGS_EQUAL(2, checker.committed().size());
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));  // the stream's first: NAV_FRESHNESS too
+  LONGS_EQUAL(3, checker.committed().size());
   LONGS_EQUAL(ids::kSync, checker.committed()[0].frame().id);  // member 0, though sent second
   LONGS_EQUAL(ids::kNavDepth, checker.committed()[1].frame().id);
+  LONGS_EQUAL(ids::kNavFreshness, checker.committed()[2].frame().id);
   LONGS_EQUAL(7, released_tick());
-  LONGS_EQUAL(3, checker.counters().accepted);
+  LONGS_EQUAL(4, checker.counters().accepted);
   LONGS_EQUAL(0, checker.held());
+  LONGS_EQUAL(1u, checker.last_value(Stream::Nav));
   // The next check releases nothing more.
   EXPECT_STATUS(RxStatus::kPending, give(sim.sync(8)));
   LONGS_EQUAL(0, checker.committed().size());
 }
 
-TEST(RxChecker, TheFirstMatchingSealAfterStartIsAcceptedWhateverItsCounter) {
+TEST(RxChecker, AReceiverWithoutHistoryTakesAStreamWithinTheWindowOfItsStart) {
   for (int i = 0; i < 11; ++i) {
     (void)sim.sync(0);
     (void)sim.seal();  // never heard: this receiver starts late
   }
+  CHECK_FALSE(checker.request(Stream::Nav).has_value());  // no history, no evidence: no request
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(100));
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(101));
   LONGS_EQUAL(0, checker.counters().rejected());
+  LONGS_EQUAL(13u, checker.last_value(Stream::Nav));
+  CHECK_FALSE(checker.request(Stream::Nav).has_value());
 }
 
-TEST(RxChecker, CountersWrapFrom15To0) {
+TEST(RxChecker, AStreamFarAheadIsTakenFromItsSyncAndOnlyWithIt) {
+  sim.tx.raise(Stream::Nav, 1000000);             // a sender long running (or raised by a request)
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));  // its group carries the sync
+  LONGS_EQUAL(1000001u, checker.last_value(Stream::Nav));
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(2));
+  // Without the sync the same jump is refused: beyond the window, nothing to build it from.
+  Sender far;
+  far.tx.raise(Stream::Nav, 900000);
+  (void)far.sync(0);
+  (void)far.seal();              // the group with the sync: lost
+  RamFreshnessStore late_store;  // no history
+  RxChecker late{test_bus_key(), late_store, Node::Autopilot};
+  (void)late.check(far.sync(3));
+  (void)late.check(far.depth(1.0f));
+  CHECK_EQUAL(RxStatus::kSkippedCounter, late.check(far.seal().seal()));
+}
+
+TEST(RxChecker, CountersWrapFrom15To0AndTheFreshnessBitsCarryOn) {
   for (std::uint32_t tick = 0; tick < 40; ++tick) {
     EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
   }
-  LONGS_EQUAL(120, checker.counters().accepted);
+  LONGS_EQUAL(121, checker.counters().accepted);  // and the first group's NAV_FRESHNESS
   LONGS_EQUAL(0, checker.counters().rejected());
+  LONGS_EQUAL(40u, checker.last_value(Stream::Nav));
 }
 
 TEST(RxChecker, AStrangersSyncWithAMatchingCrcAndAJumpedCounterMovesNothing) {
@@ -186,19 +228,48 @@ TEST(RxChecker, AStrangersFrameAloneIsNeverReleased) {
   EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
   EXPECT_STATUS(RxStatus::kBadSeal, give(sim.seal()));
   LONGS_EQUAL(0, checker.committed().size());
-  // The next tick (seal counter two ahead: a lost group) goes through.
+  // The next tick goes through.
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(12));
   LONGS_EQUAL(12, released_tick());
 }
 
+TEST(RxChecker, AGenuineFrameWithOneBitFlippedIsNeverReleased) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  // Every bit of NAV_DEPTH's payload (the CRC made right again, as a stranger can): the tag
+  // tells.
+  for (unsigned bit = 12; bit < 40; ++bit) {
+    CanFrame depth = sim.depth(1.0f);
+    depth.data[bit / 8] = static_cast<std::uint8_t>(depth.data[bit / 8] ^ (1u << (bit % 8)));
+    depth.data[0] = reference::e2e_crc(depth);
+    // Held, or refused for its range or (every 16th group) its counter's repeat.
+    CHECK(give(depth) != RxStatus::kOk);
+    CHECK(give(sim.sync(2)) != RxStatus::kOk);
+    EXPECT_STATUS(RxStatus::kBadSeal, give(sim.seal()));
+  }
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(3));
+}
+
+TEST(RxChecker, TheWrongKeyNeverPassesAndMovesNothing) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  const auv::crypto::CmacKey other(auv::test::kOtherBusKeyBytes);
+  Sender impostor(other, sim.store);  // even the genuine stream's freshness, another key
+  for (std::uint32_t tick = 0; tick < 20; ++tick) {
+    CHECK(give(impostor.sync(500 + tick)) != RxStatus::kOk);
+    CHECK(give(impostor.depth(9.0f)) != RxStatus::kOk);
+    const RxStatus status = give(impostor.seal());
+    CHECK(status == RxStatus::kBadSeal || status == RxStatus::kRepeatedCounter);
+    CHECK_EQUAL(0, checker.committed().size());
+  }
+  LONGS_EQUAL(0, checker.counters().accepted - 4);  // only the genuine first group
+  LONGS_EQUAL(1u, checker.last_value(Stream::Nav));
+}
+
 TEST(RxChecker, TheFramesOfAGroupWhoseSealWasLostDoNotStandInForTheNext) {
-  // Two 8-byte members whose counters move alike: their stale frames differ from the new
-  // ones by the same bits (a xor of per-frame CRCs would not tell the choices apart).
   const auto group = [&](bool seal_arrives) {
     EXPECT_STATUS(RxStatus::kPending, give(sim.tx.encode(NavPosition{1.0f, 2.0f, true}).frame));
     EXPECT_STATUS(RxStatus::kPending,
                   give(sim.tx.encode(NavAttitude{0.0f, 0.0f, 1.0f, true}).frame));
-    const CanFrame seal = sim.seal();
+    const SealFrames seal = sim.seal();
     return seal_arrives ? give(seal) : RxStatus::kPending;
   };
   EXPECT_STATUS(RxStatus::kOk, group(true));
@@ -212,19 +283,22 @@ TEST(RxChecker, AForgedSealMovesNothing) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
   EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
   EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
-  // Correct CRC, the next seal counter, members SYNC + NAV_DEPTH, a made-up digest.
-  const std::uint8_t counter = sim.tx.next_counter(ids::kNavSeal);
-  const std::uint64_t word = (std::uint64_t{0xDEADBEEF} << 32) | (std::uint64_t{0x05} << 16);
-  EXPECT_STATUS(RxStatus::kBadSeal, give(well_formed(ids::kNavSeal, 8, word, counter)));
+  // Correct CRC, the next value's counter and bits, members SYNC + NAV_DEPTH, a made-up tag.
+  const std::uint32_t next = sim.tx.next_value(Stream::Nav);
+  const std::uint64_t word = (std::uint64_t{0xC0FFEE} << 40) | (std::uint64_t{0x05} << 24) |
+                             (std::uint64_t{(next >> 4) & 0xFFFu} << 12);
+  EXPECT_STATUS(RxStatus::kBadSeal,
+                give(well_formed(ids::kNavSeal, 8, word, static_cast<std::uint8_t>(next & 15))));
   LONGS_EQUAL(2, checker.held());
-  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));  // same counter: not taken by the forgery
+  EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));  // same value: not taken by the forgery
   LONGS_EQUAL(2, released_tick());
 }
 
 TEST(RxChecker, ARepeatedGroupIsRejectedAndReleasesNothingTwice) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));
   const CanFrame sync = sim.sync(5);
   const CanFrame depth = sim.depth(1.0f);
-  const CanFrame seal = sim.seal();
+  const SealFrames seal = sim.seal();
   EXPECT_STATUS(RxStatus::kPending, give(sync));
   EXPECT_STATUS(RxStatus::kPending, give(depth));
   EXPECT_STATUS(RxStatus::kOk, give(seal));
@@ -236,6 +310,37 @@ TEST(RxChecker, ARepeatedGroupIsRejectedAndReleasesNothingTwice) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(6));
 }
 
+TEST(RxChecker, ARecordingPlayedBackLaterIsNeverAccepted) {
+  // Record 40 genuine groups while they are accepted, then play every one back, in order
+  // and out of it, later in the stream: stale freshness, or (counter and bits looking new)
+  // a tag over another value.
+  std::vector<std::vector<CanFrame>> recorded;
+  for (std::uint32_t tick = 0; tick < 40; ++tick) {
+    // (Depths that differ from the genuine ticks' below: a byte-identical copy of a held
+    // frame is refused as one, though the seal then finds the group all the same.)
+    std::vector<CanFrame> g{sim.sync(tick), sim.depth(2.0f + static_cast<float>(tick))};
+    const SealFrames seal = sim.seal();
+    g.insert(g.end(), seal.begin(), seal.end());
+    RxStatus status = RxStatus::kUnknownId;
+    for (const CanFrame& f : g) {
+      status = give(f);
+    }
+    CHECK_EQUAL(RxStatus::kOk, status);
+    recorded.push_back(g);
+  }
+  const std::uint32_t accepted = checker.counters().accepted;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < recorded.size(); ++i) {
+      const auto& g = recorded[pass == 0 ? i : recorded.size() - 1 - i];
+      for (const CanFrame& f : g) {
+        CHECK(give(f) != RxStatus::kOk);
+      }
+    }
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(100 + static_cast<std::uint32_t>(pass)));
+  }
+  LONGS_EQUAL(accepted + 6, checker.counters().accepted);  // the two genuine ticks only
+}
+
 TEST(RxChecker, ACopyOfAHeldFrameIsRejected) {
   const CanFrame sync = sim.sync(5);
   EXPECT_STATUS(RxStatus::kPending, give(sync));
@@ -245,63 +350,111 @@ TEST(RxChecker, ACopyOfAHeldFrameIsRejected) {
   LONGS_EQUAL(0, checker.counters().unsealed);
 }
 
-TEST(RxChecker, LostGroupsUpToTheWindowAreBridged) {
+TEST(RxChecker, LostGroupsWithinTheWindowAreBridged) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
-  for (unsigned lost = 0; lost + 1 < RxChecker::kMaxSealGap; ++lost) {
+  for (unsigned lost = 0; lost < 20000; ++lost) {  // 33 minutes of a 10 Hz stream
     (void)sim.sync(0);
     (void)sim.seal();
   }
-  EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));  // seal counter 3 ahead
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));
+  LONGS_EQUAL(20002u, checker.last_value(Stream::Nav));
   LONGS_EQUAL(0, checker.counters().skipped_counter);
 }
 
-TEST(RxChecker, AJumpBeyondTheWindowNeedsASecondConsecutiveSeal) {
-  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
-  for (unsigned lost = 0; lost < RxChecker::kMaxSealGap; ++lost) {
-    (void)sim.sync(0);
-    (void)sim.seal();
-  }
-  EXPECT_STATUS(RxStatus::kSkippedCounter, genuine_tick(5));  // 4 ahead: evidence, no more
-  LONGS_EQUAL(0, checker.committed().size());
-  LONGS_EQUAL(1, checker.counters().skipped_counter);
-  EXPECT_STATUS(RxStatus::kOk, genuine_tick(6));  // follows it: resynchronised
-  LONGS_EQUAL(6, released_tick());
-  LONGS_EQUAL(2, checker.counters().unsealed);  // the held frames of tick 5
-  EXPECT_STATUS(RxStatus::kOk, genuine_tick(7));
-}
-
-TEST(RxChecker, APeerRestartIsFollowedAfterTheEvidence) {
+TEST(RxChecker, ASenderThatRestartsOnItsStoreGoesOnAtItsReserve) {
   for (std::uint32_t tick = 0; tick < 9; ++tick) {
-    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));  // seal counters 0..8
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
   }
-  Sender restarted;  // counters from 0 again: 8 behind, far outside the window
+  Sender restarted(test_bus_key(), sim.store);  // the same store: values from the reserve
   EXPECT_STATUS(RxStatus::kPending, give(restarted.sync(0)));
   EXPECT_STATUS(RxStatus::kPending, give(restarted.depth(1.0f)));
-  EXPECT_STATUS(RxStatus::kSkippedCounter, give(restarted.seal()));
-  LONGS_EQUAL(0, checker.committed().size());
-  EXPECT_STATUS(RxStatus::kPending, give(restarted.sync(1)));
-  EXPECT_STATUS(RxStatus::kPending, give(restarted.depth(1.0f)));
   EXPECT_STATUS(RxStatus::kOk, give(restarted.seal()));
-  LONGS_EQUAL(1, released_tick());
+  LONGS_EQUAL(0, released_tick());
+  LONGS_EQUAL(1u + freshness::kSenderReserve, checker.last_value(Stream::Nav));
 }
 
-TEST(RxChecker, AnotherSealingSenderNeverTakesOverAnEstablishedStream) {
-  // A second well-formed sender (a replayed recording, say) whose counters run 8 apart:
-  // each of its seals is a jump, and the established stream's next seal clears it.
-  Sender other;
-  for (int i = 0; i < 8; ++i) {
-    (void)other.sync(0);
-    (void)other.depth(0.0f);
-    (void)other.seal();
+TEST(RxChecker, ASenderThatLostItsStoreIsAskedToMoveOnAndIsFollowedAfterItsSync) {
+  for (std::uint32_t tick = 0; tick < 9; ++tick) {
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
   }
+  CHECK_FALSE(checker.request(Stream::Nav).has_value());
+  Sender wiped;  // values from 1 again: stale
+  EXPECT_STATUS(RxStatus::kPending, give(wiped.sync(0)));
+  EXPECT_STATUS(RxStatus::kPending, give(wiped.depth(1.0f)));
+  const RxStatus first = give(wiped.seal());
+  CHECK(first == RxStatus::kSkippedCounter || first == RxStatus::kRepeatedCounter ||
+        first == RxStatus::kBadSeal);
+  EXPECT_STATUS(RxStatus::kPending, give(wiped.sync(1)));
+  EXPECT_STATUS(RxStatus::kSkippedCounter, give(wiped.seal()));
+  // The receiver asks (in its own group) to move on above its last value; the sender does.
+  const std::uint32_t floor = checker.request(Stream::Nav).value();
+  LONGS_EQUAL(9u, floor);
+  wiped.tx.raise(Stream::Nav, floor);
+  EXPECT_STATUS(RxStatus::kPending, give(wiped.sync(2)));
+  EXPECT_STATUS(RxStatus::kOk, give(wiped.seal()));
+  LONGS_EQUAL(2, released_tick());
+  LONGS_EQUAL(10u, checker.last_value(Stream::Nav));
+  CHECK_FALSE(checker.request(Stream::Nav).has_value());
+}
+
+TEST(RxChecker, AStrangersStaleSealMakesNoRequestAGenuineStaleOneDoes) {
+  for (std::uint32_t tick = 0; tick < 5; ++tick) {
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
+  }
+  // Without the key: counter and bits of an old value, a made-up tag. Stale, and no evidence
+  // that the sender is behind: no request (so no traffic a stranger could call up).
+  EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kSync, 6, std::uint64_t{7} << 16, 2)));
+  const std::uint64_t word = (std::uint64_t{0xABCDEF} << 40) | (std::uint64_t{0x01} << 24);
+  EXPECT_STATUS(RxStatus::kSkippedCounter, give(well_formed(ids::kNavSeal, 8, word, 2)));
+  CHECK_FALSE(checker.request(Stream::Nav).has_value());
+  // A genuine sender behind (its store lost): its tag holds with its own, older value.
+  Sender wiped;
+  (void)give(wiped.sync(0));
+  EXPECT_STATUS(RxStatus::kSkippedCounter, give(wiped.seal()));
+  LONGS_EQUAL(5u, checker.request(Stream::Nav).value());
+}
+
+TEST(RxChecker, AReceiverThatRebootsTakesWhatItMayHaveSeenAsSeen) {
+  std::vector<CanFrame> recorded;
+  for (std::uint32_t tick = 0; tick < 30; ++tick) {
+    recorded = {sim.sync(tick)};
+    const SealFrames seal = sim.seal();
+    recorded.insert(recorded.end(), seal.begin(), seal.end());
+    for (const CanFrame& f : recorded) {
+      (void)give(f);
+    }
+  }
+  RxChecker rebooted{test_bus_key(), store, Node::Autopilot};  // the same store
+  for (const CanFrame& f : recorded) {  // the last group again, just after the reboot
+    CHECK(rebooted.check(f) != RxStatus::kOk);
+  }
+  // The genuine stream goes on below the rebooted floor until the sender is asked on.
+  const std::uint32_t floor = rebooted.request(Stream::Nav).value();
+  CHECK(floor >= 30u);
+  sim.tx.raise(Stream::Nav, floor);
+  (void)rebooted.check(sim.sync(31));
+  RxStatus status = RxStatus::kUnknownId;
+  for (const CanFrame& f : sim.seal()) {
+    status = rebooted.check(f);
+  }
+  CHECK_EQUAL(RxStatus::kOk, status);
+  LONGS_EQUAL(floor + 1, rebooted.last_value(Stream::Nav));
+}
+
+TEST(RxChecker, AnotherSenderWithTheKeysFreshnessFromItsOwnStoreNeverTakesOver) {
+  // A second sender with the key (a test bench left on the bus) but its own store: its
+  // values are stale once the genuine stream is ahead, and no seal of it moves anything.
   for (std::uint32_t tick = 0; tick < 40; ++tick) {
     EXPECT_STATUS(RxStatus::kOk, genuine_tick(tick));
-    LONGS_EQUAL(tick, released_tick());
+  }
+  Sender other;
+  for (std::uint32_t tick = 0; tick < 30; ++tick) {
     EXPECT_STATUS(RxStatus::kPending, give(other.sync(5000 + tick)));
     EXPECT_STATUS(RxStatus::kPending, give(other.depth(9.0f)));
-    EXPECT_STATUS(RxStatus::kSkippedCounter, give(other.seal()));
+    CHECK(give(other.seal()) != RxStatus::kOk);
+    EXPECT_STATUS(RxStatus::kOk, genuine_tick(40 + tick));
+    LONGS_EQUAL(40 + tick, released_tick());
   }
-  LONGS_EQUAL(40, checker.counters().skipped_counter);
 }
 
 TEST(RxChecker, FramesThatFailAStatelessCheckMoveNothing) {
@@ -351,7 +504,7 @@ TEST(RxChecker, StrangersFramesNoNextSealCanCarryFallOutFirst) {
   EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
   EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
   // Twice the capacity of well-formed NAV_POSITION frames whose counter is 8 past the
-  // group's: only a resync could want them, so they push out each other, not the group.
+  // group's: no seal soon can carry them, so they push out each other, not the group.
   const auto far = static_cast<std::uint8_t>((sim.tx.next_counter(ids::kNavPosition) + 8) & 0x0F);
   for (std::uint64_t i = 0; i < 2 * RxChecker::kStageCapacity; ++i) {
     EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kNavPosition, 8, i << 16, far)));
@@ -431,10 +584,10 @@ TEST(RxChecker, RejectsOutOfRangeRawValuesAndCountsThem) {
                 give(well_formed(ids::kCmdParam, 7, std::uint64_t{0x7FC00000} << 24, 0)));
   EXPECT_STATUS(RxStatus::kOutOfRange,
                 give(well_formed(ids::kCmdParam, 7, std::uint64_t{0x7F800000} << 24, 1)));
-  // A seal naming no member, or a member its group does not have (NAV_SEAL has 8).
+  // A seal naming no member, or a member its group does not have (NAV_SEAL has 9).
   EXPECT_STATUS(RxStatus::kOutOfRange, give(well_formed(ids::kNavSeal, 8, 0, 0)));
   EXPECT_STATUS(RxStatus::kOutOfRange,
-                give(well_formed(ids::kNavSeal, 8, std::uint64_t{0x100} << 16, 0)));
+                give(well_formed(ids::kNavSeal, 8, std::uint64_t{0x200} << 24, 0)));
   LONGS_EQUAL(9, checker.counters().out_of_range);
   LONGS_EQUAL(0, checker.counters().accepted);
 }
@@ -458,25 +611,47 @@ TEST(RxChecker, GroupsArePerSeal) {
   // A command and its CMD_SEAL between a tick's frames and its NAV_SEAL.
   EXPECT_STATUS(RxStatus::kPending, give(sim.sync(1)));
   EXPECT_STATUS(RxStatus::kPending, give(sim.tx.encode(CmdMode{ModeRequest::Run}).frame));
-  EXPECT_STATUS(RxStatus::kOk, give(sim.tx.seal(ids::kCmdSeal).frame));
-  LONGS_EQUAL(1, checker.committed().size());
+  EXPECT_STATUS(RxStatus::kOk, give(sim.tx.seal(ids::kCmdSeal)));
+  LONGS_EQUAL(2, checker.committed().size());  // and the command stream's first sync
   LONGS_EQUAL(ids::kCmdMode, checker.committed()[0].frame().id);
   EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
   EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
-  LONGS_EQUAL(2, checker.committed().size());
+  LONGS_EQUAL(3, checker.committed().size());
 }
 
-TEST(RxChecker, ResynchroniseForgetsReferencesAndHeldFrames) {
+TEST(RxChecker, ResynchroniseDropsHeldFramesAndKeepsTheFreshness) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
-  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
+  const CanFrame sync = sim.sync(2);
+  const SealFrames seal = sim.seal();
+  EXPECT_STATUS(RxStatus::kPending, give(sync));
+  EXPECT_STATUS(RxStatus::kOk, give(seal));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(3)));
   checker.resynchronise();
   LONGS_EQUAL(0, checker.held());
   LONGS_EQUAL(1, checker.counters().unsealed);
-  Sender restarted;  // any counter is the first after start again
-  (void)restarted.sync(0);
-  (void)restarted.seal();
-  EXPECT_STATUS(RxStatus::kPending, give(restarted.sync(9)));
-  EXPECT_STATUS(RxStatus::kOk, give(restarted.seal()));
+  CHECK(give(sync) != RxStatus::kOk);  // a replay is still refused
+  CHECK(give(seal) != RxStatus::kOk);
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));
+}
+
+TEST(RxChecker, AStoreThatCannotBeWrittenRefusesTheGroupAndCountsIt) {
+  struct ReadOnly final : auv::hal::FreshnessStore {
+    auv::hal::FreshnessStatus load(std::size_t, std::uint64_t&) override {
+      return auv::hal::FreshnessStatus::kMissing;
+    }
+    auv::hal::FreshnessStatus store(std::size_t, std::uint64_t) override {
+      return auv::hal::FreshnessStatus::kIoError;
+    }
+  } read_only;
+  RxChecker stuck{test_bus_key(), read_only, Node::Autopilot};
+  (void)stuck.check(sim.sync(1));
+  RxStatus status = RxStatus::kUnknownId;
+  for (const CanFrame& f : sim.seal()) {
+    status = stuck.check(f);
+  }
+  CHECK_EQUAL(RxStatus::kBadSeal, status);
+  LONGS_EQUAL(1, stuck.counters().store_failed);
+  LONGS_EQUAL(0, stuck.counters().accepted);
 }
 
 TEST(RxChecker, TheReportCountsModulo65536) {

@@ -216,16 +216,29 @@ TEST(Signals, NodeRxCountsAre16Bits) {
                &NodeRxSequence::accepted);
 }
 
-TEST(Signals, SealMembersAndDigest) {
-  constexpr Field members{16, 16, false};
-  constexpr Field digest{32, 32, false};
+TEST(Signals, SealFreshnessMembersAndTag) {
+  constexpr Field freshness{12, 12, false};
+  constexpr Field members{24, 16, false};
+  constexpr Field tag{40, 24, false};
+  check(&NavSeal::freshness, std::uint16_t{0}, freshness, 0);
+  check(&NavSeal::freshness, std::uint16_t{4095}, freshness, 4095);
   check(&NavSeal::members, std::uint16_t{1}, members, 1);
-  check(&NavSeal::members, std::uint16_t{127}, members, 127);     // 7 members
-  check(&CmdSeal::members, std::uint16_t{7}, members, 7);         // 3
-  check(&NodeSeal::members, std::uint16_t{4095}, members, 4095);  // 12
-  check(&NodeSeal::digest, std::uint32_t{0}, digest, 0);
-  check(&NodeSeal::digest, std::uint32_t{4294967295u}, digest, 4294967295);
-  check(&CmdSeal::digest, std::uint32_t{0x1697D06Au}, digest, 0x1697D06A);
+  check(&NavSeal::members, std::uint16_t{511}, members, 511);       // 9 members
+  check(&CmdSeal::members, std::uint16_t{15}, members, 15);         // 4
+  check(&NodeSeal::members, std::uint16_t{32767}, members, 32767);  // 15
+  check(&NodeSeal::tag, std::uint32_t{0}, tag, 0);
+  check(&NodeSeal::tag, std::uint32_t{16777215u}, tag, 16777215);
+  check(&CmdSeal::tag, std::uint32_t{0x97D06Au}, tag, 0x97D06A);
+}
+
+TEST(Signals, FreshnessKindStreamAndValue) {
+  constexpr Field kind{12, 2, false};
+  constexpr Field stream{14, 2, false};
+  constexpr Field value{16, 32, false};
+  check(&NavFreshness::kind, FreshnessKind::Request, kind, 1);
+  check(&NodeFreshness::stream, Stream::Node, stream, 2);
+  check(&CmdFreshness::value, std::uint32_t{4294967295u}, value, 4294967295);
+  check(&NavFreshness::value, std::uint32_t{1}, value, 1);
 }
 
 TEST(Signals, TlmTrackingErrorsAtOneMillimetre) {

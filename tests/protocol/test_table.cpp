@@ -8,7 +8,9 @@
 #include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/table.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 #include "tests/protocol/test_support.hpp"
+#include "tests/support/bus_key.hpp"
 
 using namespace auv::protocol;
 
@@ -40,31 +42,37 @@ TEST(Table, SyncOutranksNavigationWhichOutranksTelemetry) {
 }
 
 TEST_GROUP(TxSequencer) {
-  TxSequencer sequencer;
+  auv::hal::RamFreshnessStore store;
+  TxSequencer sequencer{auv::test::test_bus_key(), store, Node::Sim};
 };
 
-TEST(TxSequencer, CountsGroupsPerSealFromZeroAndWraps) {
-  for (unsigned i = 0; i < 17; ++i) {
+TEST(TxSequencer, CountsGroupsPerStreamFromOneAndWraps) {
+  for (unsigned i = 1; i <= 17; ++i) {
     const Encoded sync = sequencer.encode(Sync{});
     const Encoded depth = sequencer.encode(NavDepth{});
     LONGS_EQUAL(i % 16, e2e::counter_of(sync.frame));  // every frame of the group ...
     LONGS_EQUAL(i % 16, e2e::counter_of(depth.frame));
-    LONGS_EQUAL(i % 16, e2e::counter_of(sequencer.seal(ids::kNavSeal).frame));  // ... and its seal
+    LONGS_EQUAL(i % 16, e2e::counter_of(sequencer.seal(ids::kNavSeal).seal()));  // ... its seal
   }
-  LONGS_EQUAL(1, sequencer.next_counter(ids::kNavDepth));
-  LONGS_EQUAL(1, sequencer.next_counter(ids::kNavSeal));
-  LONGS_EQUAL(0, sequencer.next_counter(ids::kCmdMode));  // another seal's groups
-  LONGS_EQUAL(0, e2e::counter_of(sequencer.encode(CmdParam{}).frame));
+  LONGS_EQUAL(2, sequencer.next_counter(ids::kNavDepth));
+  LONGS_EQUAL(2, sequencer.next_counter(ids::kNavSeal));
+  LONGS_EQUAL(1, sequencer.next_counter(ids::kCmdMode));  // another stream's groups
+  LONGS_EQUAL(1, e2e::counter_of(sequencer.encode(CmdParam{}).frame));
 }
 
 TEST(TxSequencer, ItsFramesPassTheCheckerOnceSealed) {
-  RxChecker checker;
+  auv::hal::RamFreshnessStore node_store;
+  RxChecker checker{auv::test::test_bus_key(), node_store, Node::Autopilot};
   for (unsigned i = 0; i < 50; ++i) {
     CHECK_EQUAL(RxStatus::kPending, checker.check(sequencer.encode(NavPosition{}).frame));
-    CHECK_EQUAL(RxStatus::kOk, checker.check(sequencer.seal(ids::kNavSeal).frame));
-    LONGS_EQUAL(1, checker.committed().size());
+    RxStatus status = RxStatus::kUnknownId;
+    for (const CanFrame& f : sequencer.seal(ids::kNavSeal)) {
+      status = checker.check(f);
+    }
+    CHECK_EQUAL(RxStatus::kOk, status);
+    LONGS_EQUAL(i == 0 ? 2 : 1, checker.committed().size());  // the first with its sync
   }
-  LONGS_EQUAL(100, checker.counters().accepted);
+  LONGS_EQUAL(101, checker.counters().accepted);
   LONGS_EQUAL(0, checker.counters().rejected());
 }
 

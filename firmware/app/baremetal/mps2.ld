@@ -4,6 +4,9 @@
  * budget for (docs/embedded.md): 1 MiB flash, 128 KiB RAM; the tighter budgets are checked
  * after the link by cmake/check_firmware_image.py.
  *
+ * The last 4 KiB of flash hold the bus key alone (.auv_bus_key, docs/security.md): a page of
+ * its own, erased (0xFF) in the image as built, written by scripts/provision-key.
+ *
  * RAM layout: a fixed stack at the bottom, then .data and .bss. The stack grows down
  * towards the start of RAM, so an overflow faults (below RAM) instead of silently
  * overwriting static data. There is no heap section and no _sbrk: anything that pulls
@@ -12,7 +15,8 @@ ENTRY(auv_reset_handler)
 
 MEMORY
 {
-  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 1024K
+  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 1020K
+  KEY   (r)   : ORIGIN = 0x000FF000, LENGTH = 4K
   RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
 }
 
@@ -57,6 +61,12 @@ SECTIONS
   {
     KEEP(*(.eh_frame))
   } > FLASH
+
+  /* The bus key's page: only the key, nothing the image's code or checks put there. */
+  .auv_bus_key : ALIGN(4)
+  {
+    KEEP(*(.auv_bus_key))
+  } > KEY
 
   .stack (NOLOAD) : ALIGN(8)
   {

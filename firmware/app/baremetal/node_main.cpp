@@ -1,16 +1,21 @@
 // The flight image with the node runtime: the node (modes, commands, navigation
 // watchdog, failsafe, telemetry) on its own 10 Hz clock (RealtimeTickSource), behind the
 // bare-metal hal back ends: SysTick as the clock, the CAN controller's receive interrupt
-// feeding the bus. It boots on the paper spiral and waits in IDLE for CMD_MODE RUN.
+// feeding the bus. It boots on the paper spiral and waits in IDLE for CMD_MODE RUN. The bus
+// key comes from the image's key page (bus_key.hpp): without one the node never starts.
+// The freshness values live in RAM here (a reboot asks the peers to move on, freshness.hpp);
+// a vehicle keeps them in a reserved flash page (docs/security.md).
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/app/baremetal/bus_key.hpp"
 #include "firmware/app/baremetal/startup.hpp"
 #include "firmware/node/node.hpp"
 #include "firmware/node/path_store.hpp"
 #include "firmware/node/tick_source.hpp"
 #include "hal/baremetal/irq_can_bus.hpp"
 #include "hal/baremetal/systick_clock.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 
 namespace {
 
@@ -19,7 +24,9 @@ constexpr std::uint32_t kCoreClock_hz = 25'000'000u;
 
 auv::hal::SysTickClock clock;
 auv::hal::IrqCanBus bus(clock);
-auv::node::Node node(bus, clock);
+const auv::crypto::CmacKey key(auv::app::provisioned_bus_key());
+auv::hal::RamFreshnessStore freshness;
+auv::node::Node node(bus, clock, key, freshness);
 auv::node::RealtimeTickSource ticks(node, bus, clock);
 
 // The controller's receive FIFO output registers, as a bxCAN's (STM32F4 CAN1 FIFO 0).
@@ -55,6 +62,9 @@ extern "C" void auv_can_rx_handler() noexcept {
 }
 
 extern "C" int auv_app_main() {
+  if (!auv::app::is_provisioned(auv::app::provisioned_bus_key())) {
+    auv_default_handler();  // no key: no node (scripts/provision-key writes one)
+  }
   clock.start(kCoreClock_hz);
   if (bus.set_filters(auv::node::kNodeFilters) != auv::hal::IoStatus::kOk) {
     auv_default_handler();

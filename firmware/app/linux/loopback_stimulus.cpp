@@ -13,7 +13,9 @@ void LoopbackStimulus::request_run() {
   p::CmdMode m;
   m.mode = p::ModeRequest::Run;
   send(sequencer_.encode(m).frame);
-  send(sequencer_.seal(p::ids::kCmdSeal).frame);
+  for (const p::CanFrame& f : sequencer_.seal(p::ids::kCmdSeal)) {
+    send(f);
+  }
 }
 
 void LoopbackStimulus::send_navigation() {
@@ -34,7 +36,9 @@ void LoopbackStimulus::send_sync(std::uint32_t tick) {
 }
 
 void LoopbackStimulus::seal_navigation() {
-  send(sequencer_.seal(p::ids::kNavSeal).frame);
+  for (const p::CanFrame& f : sequencer_.seal(p::ids::kNavSeal)) {
+    send(f);
+  }
 }
 
 void LoopbackStimulus::drain() {

@@ -9,12 +9,15 @@
 
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/can_bus.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 
 namespace auv::app {
 
 class LoopbackStimulus {
  public:
-  explicit LoopbackStimulus(hal::CanBus& bus) : bus_(bus) {}
+  /// Contract: key outlives the stimulus.
+  LoopbackStimulus(hal::CanBus& bus, const crypto::CmacKey& key)
+      : bus_(bus), sequencer_(key, freshness_, protocol::Node::Sim) {}
 
   void request_run();
   /// The six NAV frames and SYNC join one group; seal_navigation() closes it.
@@ -30,7 +33,8 @@ class LoopbackStimulus {
   }
 
   hal::CanBus& bus_;
-  protocol::TxSequencer sequencer_{};
+  hal::RamFreshnessStore freshness_{};
+  protocol::TxSequencer sequencer_;
 };
 
 }  // namespace auv::app

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <random>
 
 #include "firmware/app/linux/latency_histogram.hpp"
 #include "firmware/app/linux/loopback_stimulus.hpp"
@@ -12,9 +13,12 @@
 #include "firmware/node/node.hpp"
 #include "firmware/node/node_fixed_core.hpp"
 #include "firmware/node/tick_source.hpp"
+#include "hal/linux/file_freshness_store.hpp"
+#include "hal/linux/key_file.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/loopback/loopback_bus.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
 
 namespace {
 
@@ -145,7 +149,7 @@ void run(const app::Options& o, N& n, hal::CanBus& bus, hal::Clock& clock,
 /// Boots the node, runs it until a stop, reports. The exit code.
 template <class N>
 int fly(const app::Options& options, N& n, hal::CanBus& bus, hal::Clock& clock,
-        hal::LoopbackBus& loopback) {
+        hal::LoopbackBus& loopback, const crypto::CmacKey& key) {
   const node::BootResult booted = n.boot(options.node);
   if (booted != node::BootResult::kOk) {
     std::fprintf(
@@ -168,7 +172,7 @@ int fly(const app::Options& options, N& n, hal::CanBus& bus, hal::Clock& clock,
         static_cast<unsigned>(n.path()));
     std::fflush(stdout);
   }
-  app::LoopbackStimulus stimulus(loopback.a());
+  app::LoopbackStimulus stimulus(loopback.a(), key);
   run(options, n, bus, clock, app::is_loopback(options) ? &stimulus : nullptr);
   print_report(options, n, bus);
   return 0;
@@ -188,6 +192,45 @@ int main(int argc, char** argv) {
     return 0;
   }
   install_signal_handlers();
+
+  // The bus key and the freshness store first (before any hardware): from files on a CAN
+  // interface; on the loopback,
+  // where the stand-in vehicle is in this process, a key made for the run and RAM.
+  crypto::Aes128Key key_bytes{};
+  if (app::is_loopback(options)) {
+    std::random_device random;
+    for (std::uint8_t& b : key_bytes) {
+      b = static_cast<std::uint8_t>(random());
+    }
+  } else {
+    const hal::KeyFileResult loaded = hal::load_key_file(options.key_path);
+    if (loaded.status != hal::KeyFileStatus::kOk) {
+      std::fprintf(stderr, "auv-fw: --key %s: %s\n", options.key_path,
+                   hal::describe(loaded.status));
+      return 1;
+    }
+    key_bytes = loaded.key;
+  }
+  static const crypto::CmacKey key(key_bytes);
+  key_bytes.fill(0);
+  static hal::RamFreshnessStore ram_freshness;
+  static hal::FileFreshnessStore file_freshness(app::is_loopback(options) ? ""
+                                                                          : options.freshness_path);
+  if (!app::is_loopback(options)) {
+    std::uint64_t probe = 0;
+    const hal::FreshnessStatus status = file_freshness.load(0, probe);
+    if (!file_freshness.usable() ||
+        (status != hal::FreshnessStatus::kOk && status != hal::FreshnessStatus::kMissing)) {
+      std::fprintf(stderr,
+                   "auv-fw: --freshness %s: the freshness file cannot be used (%s); the node "
+                   "would not know which values it has sent\n",
+                   options.freshness_path,
+                   status == hal::FreshnessStatus::kCorrupt ? "it fails its checks" : "I/O error");
+      return 1;
+    }
+  }
+  hal::FreshnessStore& freshness =
+      app::is_loopback(options) ? static_cast<hal::FreshnessStore&>(ram_freshness) : file_freshness;
 
   hal::LinuxClock clock;
   hal::LoopbackBus loopback;
@@ -209,9 +252,9 @@ int main(int argc, char** argv) {
 
   // static: the node is 28 KB, and lives as long as the process.
   if (options.core == app::CoreBuild::kFixed) {
-    static node::FixedCoreNode n(*bus, clock);
-    return fly(options, n, *bus, clock, loopback);
+    static node::FixedCoreNode n(*bus, clock, key, freshness);
+    return fly(options, n, *bus, clock, loopback, key);
   }
-  static node::Node n(*bus, clock);
-  return fly(options, n, *bus, clock, loopback);
+  static node::Node n(*bus, clock, key, freshness);
+  return fly(options, n, *bus, clock, loopback, key);
 }

@@ -46,6 +46,7 @@ void print_usage() {
       "float|fixed]\n"
       "              [--controller ann|pid] [--gains paper|tuned] [--path paper-spiral|none|ID]\n"
       "              [--ticks N] [--duration-s S] [--priority P] [--quiet]\n"
+      "              [--key FILE --freshness FILE]\n"
       "\n"
       "  --bus B          loopback (default): an in-memory bus with a stand-in vehicle at rest\n"
       "                   that commands RUN, for trying the loop without CAN; otherwise a\n"
@@ -64,6 +65,10 @@ void print_usage() {
       "  --duration-s S   stop after S seconds of wall time\n"
       "  --priority P     SCHED_FIFO priority in real time, 1..99 (default 80)\n"
       "  --quiet          no start line (the statistics at the end are still printed)\n"
+      "  --key FILE       the bus key (docs/security.md): 32 hexadecimal digits, mode 0600;\n"
+      "                   needed on a CAN interface (on loopback a key is made for the run)\n"
+      "  --freshness FILE where the streams' freshness values survive a restart (created\n"
+      "                   when missing); needed on a CAN interface\n"
       "\n"
       "Stops on SIGINT/SIGTERM or a limit and prints tick, cycle-time, jitter and bus\n"
       "statistics. Exit 0; 1 when the bus cannot be opened or the node does not boot; 2 for\n"
@@ -84,7 +89,8 @@ ParseResult parse_options(int argc, char** argv, Options& o) {
     const bool takes_value = equal(arg, "--bus") || equal(arg, "--tick") || equal(arg, "--core") ||
                              equal(arg, "--controller") || equal(arg, "--gains") ||
                              equal(arg, "--path") || equal(arg, "--ticks") ||
-                             equal(arg, "--duration-s") || equal(arg, "--priority");
+                             equal(arg, "--duration-s") || equal(arg, "--priority") ||
+                             equal(arg, "--key") || equal(arg, "--freshness");
     if (!takes_value) {
       return fail("unknown argument '%s' (try --help)", arg);
     }
@@ -159,7 +165,15 @@ ParseResult parse_options(int argc, char** argv, Options& o) {
         return fail("--priority must be 1..99, not '%s'", value);
       }
       o.priority = static_cast<int>(p);
+    } else if (equal(arg, "--key")) {
+      o.key_path = value;
+    } else if (equal(arg, "--freshness")) {
+      o.freshness_path = value;
     }
+  }
+  if (!is_loopback(o) && (o.key_path == nullptr || o.freshness_path == nullptr)) {
+    return fail("%s",
+                "on a CAN interface the node needs --key FILE and --freshness FILE (try --help)");
   }
   ParseResult ok;
   ok.ok = true;

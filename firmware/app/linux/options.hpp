@@ -22,6 +22,8 @@ struct Options {
   int priority = 80;            ///< SCHED_FIFO priority in real time
   bool quiet = false;
   bool help = false;
+  const char* key_path = nullptr;        ///< --key: the bus key file
+  const char* freshness_path = nullptr;  ///< --freshness: the freshness store's file
 };
 
 struct ParseResult {

@@ -3,6 +3,7 @@
 #                                 mps2-an386, compared with the host build of the same core
 #   m4_image_check_rejects_*      the image check fails on known-bad images, for the reason
 #   m4_build_fails_on_heap_image  ... and so does the build that carries the check
+#   m4_provision_key              scripts/provision-key writes the key page, refuses bad keys
 include(ExternalProject)
 
 set(AUV_NAV_LOG ${PROJECT_SOURCE_DIR}/tests/embedded/data/paper_spiral_nav.bin)
@@ -70,3 +71,8 @@ add_test(NAME m4_build_fails_on_heap_image
     "-DCOMMAND=${CMAKE_COMMAND}|--build|${CMAKE_BINARY_DIR}|--target|bad_malloc_m4_check"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check_failure.cmake)
 set_tests_properties(m4_build_fails_on_heap_image PROPERTIES RESOURCE_LOCK build_tree)
+
+# ---- the bus key's page ---------------------------------------------------------------
+add_test(NAME m4_provision_key
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/provision_key_test.sh
+    ${PROJECT_SOURCE_DIR}/scripts/provision-key $<TARGET_FILE:auv_fw_m4>)
