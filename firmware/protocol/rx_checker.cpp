@@ -156,6 +156,30 @@ RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
   return RxStatus::kBadSeal;
 }
 
+template <class Usable>
+std::size_t RxChecker::add_held_syncs(std::size_t seal, std::uint8_t counter, std::size_t n,
+                                      std::array<std::uint32_t, kMaxValues>& values,
+                                      Usable usable) const {
+  const std::size_t member = seal::freshness_member(seal);
+  for (std::uint32_t m = used_; m != 0 && n < values.size(); m &= m - 1u) {
+    const Held& h = held_[lowest_slot(m)];
+    if (h.message != member || e2e::counter_of(h.frame) != counter) {
+      continue;
+    }
+    const std::uint64_t word = bits::load(h.frame);
+    const auto value = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
+    bool known = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      known = known || values[i] == value;
+    }
+    if (static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync && !known &&
+        usable(value)) {
+      values[n++] = value;
+    }
+  }
+  return n;
+}
+
 std::size_t RxChecker::candidate_values(std::size_t seal, std::uint32_t sent, std::uint8_t counter,
                                         std::array<std::uint32_t, kMaxValues>& values) const {
   const freshness::ReceiverFreshness& fresh = streams_[seal::stream_of(seal)].fresh;
@@ -165,23 +189,8 @@ std::size_t RxChecker::candidate_values(std::size_t seal, std::uint32_t sent, st
   }
   // Syncs held for this group: a value the receiver could not rebuild (no history, or a
   // stream far ahead) that the tag then confirms.
-  const std::size_t member = seal::freshness_member(seal);
-  for (std::uint32_t m = used_; m != 0 && n < values.size(); m &= m - 1u) {
-    const Held& h = held_[lowest_slot(m)];
-    if (h.message != member || e2e::counter_of(h.frame) != counter) {
-      continue;
-    }
-    const std::uint64_t word = bits::load(h.frame);
-    const auto kind = static_cast<FreshnessKind>(bits::extract(word, 12, 2));
-    const auto value = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
-    bool known = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      known = known || values[i] == value;
-    }
-    if (kind == FreshnessKind::Sync && !known && fresh.sync_usable(value, sent)) {
-      values[n++] = value;
-    }
-  }
+  n = add_held_syncs(seal, counter, n, values,
+                     [&](std::uint32_t value) { return fresh.sync_usable(value, sent); });
   return n;
 }
 
@@ -199,19 +208,9 @@ bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame, std::
   if (below != 0 && below <= last && last - below <= freshness::kWindow) {
     values[n++] = below;
   }
-  const std::size_t member = seal::freshness_member(seal);
-  for (std::uint32_t m = used_; m != 0 && n < values.size(); m &= m - 1u) {
-    const Held& h = held_[lowest_slot(m)];
-    if (h.message != member || e2e::counter_of(h.frame) != counter) {
-      continue;
-    }
-    const std::uint64_t word = bits::load(h.frame);
-    const auto value = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
-    if (static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync &&
-        value != 0 && value <= last && (value & freshness::kSentMask) == sent && value != below) {
-      values[n++] = value;
-    }
-  }
+  n = add_held_syncs(seal, counter, n, values, [&](std::uint32_t value) {
+    return value != 0 && value <= last && (value & freshness::kSentMask) == sent;
+  });
   for (std::size_t v = 0; v < n; ++v) {
     if (find_group(seal, frame, members, tag, counter, values[v]) == Match::kUnique &&
         sync_agrees(seal, members, values[v])) {

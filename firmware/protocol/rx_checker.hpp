@@ -147,6 +147,11 @@ class RxChecker {
   /// The unique choice of held frames that gives the seal's tag with `value`, in chosen_.
   Match find_group(std::size_t seal, const CanFrame& seal_frame, std::uint16_t members,
                    std::uint32_t tag, std::uint8_t counter, std::uint32_t value);
+  /// Appends to values[n..] the values of the SYNCs held for the seal's group (its counter)
+  /// that usable(value) takes, none twice; returns the new count.
+  template <class Usable>
+  std::size_t add_held_syncs(std::size_t seal, std::uint8_t counter, std::size_t n,
+                             std::array<std::uint32_t, kMaxValues>& values, Usable usable) const;
   /// A seal whose value is out of reach verifies with a value at or below the last one.
   bool stale_but_genuine(std::size_t seal, const CanFrame& frame, std::uint16_t members,
                          std::uint32_t tag, std::uint8_t counter, std::uint32_t sent);
