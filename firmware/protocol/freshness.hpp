@@ -2,13 +2,13 @@
 // "Freshness"): per stream (a seal's group, from one sender) a 32-bit count of the groups
 // sent, from 1, never repeated, even across a reboot of either side.
 //
-// A seal carries the low kSentBits bits (its E2E counter and 12 more); the receiver takes the
+// A seal carries the low kSentBits bits (its E2E counter and 4 more); the receiver takes the
 // smallest value above the last it accepted with those bits, at most kWindow ahead, and the
 // tag over the group with that full value decides. What survives a reboot is persisted
 // ahead of use, so that a power cut at any moment leaves a store from which no value is
 // reused or accepted twice:
 //   - a sender stores a reserve R before it sends a value >= R; after a boot it continues at
-//     the stored R (at most kSenderReserve ahead of what it sent: inside the window);
+//     the stored R (at most kSenderReserve ahead of what it sent) with a sync;
 //   - a receiver stores a floor F before it accepts a value >= F + kReceiverStride; after a
 //     boot it takes everything below F + kReceiverStride as seen, and asks its sender, by a
 //     request in its own outgoing group, to continue above that (request()).
@@ -26,20 +26,22 @@
 
 namespace auv::protocol::freshness {
 
-/// Bits of the value a seal carries: its 4-bit E2E counter and 12 more.
-inline constexpr unsigned kSentBits = 16;
+/// Bits of the value a seal carries: its 4-bit E2E counter and 4 more (the seal's other 48
+/// bits are its members and a 32-bit tag).
+inline constexpr unsigned kSentBits = 8;
 inline constexpr std::uint32_t kSentMask = (std::uint32_t{1} << kSentBits) - 1u;
 /// How far ahead of the last accepted value a seal's value may be (half the sent range):
-/// 32,768 lost groups, 55 minutes of a 10 Hz stream.
+/// 128 lost groups, 12.8 s of a 10 Hz stream; beyond it a sync says where the stream is.
 inline constexpr std::uint32_t kWindow = std::uint32_t{1} << (kSentBits - 1u);
 /// How far ahead a sender's stored reserve runs: one write per 4,096 groups (6.8 minutes
 /// of a 10 Hz stream, 211 a day), and the jump after a reboot.
 inline constexpr std::uint32_t kSenderReserve = std::uint32_t{1} << 12;
 /// How many values a receiver accepts between two writes of its floor.
 inline constexpr std::uint32_t kReceiverStride = std::uint32_t{1} << 12;
-/// A sender syncs its full value every this many groups (25.6 s of a 10 Hz stream), so a
-/// receiver that lost the group after the sender's start still learns where it stands.
-inline constexpr std::uint32_t kSyncEvery = 256;
+/// A sender syncs its full value every this many groups (6.4 s of a 10 Hz stream), so a
+/// receiver that lost the group after the sender's start, or more than the window, still
+/// learns where it stands.
+inline constexpr std::uint32_t kSyncEvery = 64;
 /// The last value a stream may use: beyond it the sender stops (the key must be rotated,
 /// docs/security.md). 13.6 years of a 10 Hz stream.
 inline constexpr std::uint32_t kLastValue = 0xFFFFFFFFu - kSenderReserve;

@@ -122,15 +122,15 @@ RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
   }
   StreamState& stream = streams_[k];
   const std::uint64_t word = bits::load(frame);
-  const auto sent = static_cast<std::uint32_t>(counter | bits::extract(word, 12, 12) << 4);
-  const auto members = static_cast<std::uint16_t>(bits::extract(word, 24, 16));
-  const auto tag = static_cast<std::uint32_t>(bits::extract(word, 40, 24));
+  const auto sent = static_cast<std::uint32_t>(counter | bits::extract(word, 12, 4) << 4);
+  const auto members = static_cast<std::uint16_t>(bits::extract(word, 16, 16));
+  const auto tag = static_cast<std::uint32_t>(bits::extract(word, 32, 32));
   const std::uint32_t last = stream.fresh.last();
   if (last != 0 && sent == (last & freshness::kSentMask)) {
     return RxStatus::kRepeatedCounter;
   }
   std::array<std::uint32_t, kMaxValues> values{};
-  const std::size_t value_count = candidate_values(seal, sent, counter, values);
+  const std::size_t value_count = candidate_values(seal, sent, counter, members, values);
   if (value_count == 0) {
     if (stale_but_genuine(seal, frame, members, tag, counter, sent)) {
       stream.fresh.note_behind();  // its sender is behind: ask it to move on (request())
@@ -181,17 +181,30 @@ std::size_t RxChecker::add_held_syncs(std::size_t seal, std::uint8_t counter, st
 }
 
 std::size_t RxChecker::candidate_values(std::size_t seal, std::uint32_t sent, std::uint8_t counter,
+                                        std::uint16_t members,
                                         std::array<std::uint32_t, kMaxValues>& values) const {
+  // One value at most: every value tried multiplies a forger's chances (with the choices of
+  // held frames). A group that names its *_FRESHNESS member says where the stream is: the
+  // smallest sync held for it (a value the receiver could not rebuild: no history, or a
+  // stream beyond the window), which the tag then confirms; else the rebuilt value.
   const freshness::ReceiverFreshness& fresh = streams_[seal::stream_of(seal)].fresh;
-  std::size_t n = 0;
-  if (const std::optional<std::uint32_t> rebuilt = fresh.value_of(sent)) {
-    values[n++] = *rebuilt;
+  const std::uint8_t position = seal::kPlaces[seal::freshness_member(seal)].position;
+  if (((members >> position) & 1u) != 0) {
+    const std::size_t n = add_held_syncs(seal, counter, 0, values, [&](std::uint32_t value) {
+      return fresh.sync_usable(value, sent);
+    });
+    for (std::size_t i = 1; i < n; ++i) {
+      values[0] = values[i] < values[0] ? values[i] : values[0];
+    }
+    if (n > 0) {
+      return 1;
+    }
   }
-  // Syncs held for this group: a value the receiver could not rebuild (no history, or a
-  // stream far ahead) that the tag then confirms.
-  n = add_held_syncs(seal, counter, n, values,
-                     [&](std::uint32_t value) { return fresh.sync_usable(value, sent); });
-  return n;
+  if (const std::optional<std::uint32_t> rebuilt = fresh.value_of(sent)) {
+    values[0] = *rebuilt;
+    return 1;
+  }
+  return 0;
 }
 
 bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame, std::uint16_t members,

@@ -11,7 +11,7 @@
 //     needs a place, the oldest frame whose counter its stream's next seals cannot carry
 //     (only a lost stream could want it) falls out first, else the oldest (unsealed).
 //   - A seal's freshness value is the smallest above the stream's last accepted one with
-//     the 16 bits it carries, at most 2^15 ahead, or the value of a sync held for its group
+//     the 8 bits it carries, at most 128 ahead, else the smallest sync held for its group
 //     (freshness.hpp); none: kSkippedCounter (a replay, or a stream lost for longer; when
 //     the tag holds with a value at or below the last, the sender is behind, and request()
 //     asks it to move on).
@@ -52,11 +52,12 @@ struct RxCounters {
   std::uint32_t skipped_counter = 0;   ///< seals whose freshness is stale or out of reach
   std::uint32_t unsealed = 0;          ///< held frames no seal vouched for, dropped
   std::uint32_t bad_seal = 0;          ///< seals whose tag matched no choice of held frames
-  std::uint32_t store_failed = 0;      ///< verified groups refused: the floor could not be stored
+  /// Of the bad seals, those whose tag held but whose floor could not be stored (so refused).
+  std::uint32_t store_failed = 0;
 
   [[nodiscard]] std::uint32_t rejected() const {
     return unknown_id + wrong_dlc + bad_crc + out_of_range + repeated_counter + skipped_counter +
-           unsealed + bad_seal + store_failed;
+           unsealed + bad_seal;
   }
 };
 
@@ -111,7 +112,7 @@ class RxChecker {
     bool receives = false;  ///< this side receives the stream
     bool usable = false;    ///< its store could be read (or held nothing yet)
   };
-  /// Most freshness values tried for one seal: the rebuilt one and syncs held for it.
+  /// Most freshness values looked at for one seal (one is tried: candidate_values).
   static constexpr std::size_t kMaxValues = 4;
   struct Held {
     CanFrame frame{};
@@ -143,6 +144,7 @@ class RxChecker {
   RxStatus check_seal(std::size_t seal, const CanFrame& frame);
   /// The freshness values a seal may stand for (freshness.hpp); returns how many.
   std::size_t candidate_values(std::size_t seal, std::uint32_t sent, std::uint8_t counter,
+                               std::uint16_t members,
                                std::array<std::uint32_t, kMaxValues>& values) const;
   /// The unique choice of held frames that gives the seal's tag with `value`, in chosen_.
   Match find_group(std::size_t seal, const CanFrame& seal_frame, std::uint16_t members,
@@ -190,7 +192,7 @@ struct RxReport {
   r.content.unsealed = wrap(c.unsealed);
   r.content.bad_seal = wrap(c.bad_seal);
   r.sequence.repeated_counter = wrap(c.repeated_counter);
-  r.sequence.skipped_counter = wrap(c.skipped_counter + c.store_failed);
+  r.sequence.skipped_counter = wrap(c.skipped_counter);
   r.sequence.accepted = wrap(c.accepted);
   return r;
 }

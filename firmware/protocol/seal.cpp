@@ -24,7 +24,7 @@ Digest::Digest(const crypto::CmacKey& key, std::uint32_t freshness, const CanFra
       static_cast<std::uint8_t>(freshness >> 16), static_cast<std::uint8_t>(freshness >> 24)};
   mac_.absorb(value);
   absorb_id(mac_, seal_frame.id);
-  mac_.absorb(std::span<const std::uint8_t>(seal_frame.data).subspan(1, 4));
+  mac_.absorb(std::span<const std::uint8_t>(seal_frame.data).subspan(1, 3));
 }
 
 void Digest::add(const CanFrame& member) {
@@ -36,7 +36,7 @@ void Digest::add(const CanFrame& member) {
 std::uint32_t Digest::tag() const {
   const crypto::AesBlock full = mac_.finish();
   return static_cast<std::uint32_t>(full[0]) | static_cast<std::uint32_t>(full[1]) << 8 |
-         static_cast<std::uint32_t>(full[2]) << 16;
+         static_cast<std::uint32_t>(full[2]) << 16 | static_cast<std::uint32_t>(full[3]) << 24;
 }
 
 }  // namespace auv::protocol::seal

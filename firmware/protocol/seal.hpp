@@ -2,21 +2,21 @@
 //
 // Every message names the seal that commits it (Message::sealed_by); each seal's groups are
 // one stream (Stream) from one sender, numbered by a 32-bit freshness value (freshness.hpp)
-// whose bits 0..3 every frame of the group carries as its E2E counter and whose bits 4..15
+// whose bits 0..3 every frame of the group carries as its E2E counter and whose bits 4..7
 // the seal carries. A sender sends the frames of a group, then the group's seal: `members`
 // says which members the group holds (bit i: the i-th member in ascending id), `tag` binds
-// them: the first 3 bytes of the AES-128-CMAC, under the bus key, of
+// them: the first 4 bytes of the AES-128-CMAC, under the bus key, of
 //
 //   the full freshness value (4 bytes, low first), the seal's data id (low byte first), the
-//   seal's bytes 1..4 (counter, freshness bits, members), then for each member in the group,
+//   seal's bytes 1..3 (counter, freshness bits, members), then for each member in the group,
 //   in ascending id: its data id (low byte first) and its bytes 0..DLC-1 (E2E CRC and
 //   counter included).
 //
 // A receiver holds member frames until a seal whose tag some choice of them matches
-// (rx_checker.hpp). Without the key a stranger's seal or frame matches with probability
-// 2^-24; a recording played back carries a freshness value the receiver has seen, and the
-// tag over the value it rebuilds instead fails. The reasons and the cost: docs/protocol.md
-// and docs/security.md.
+// (rx_checker.hpp). Without the key a stranger's seal matches a choice of held frames with
+// probability 2^-32, 2^-24 with the 256 choices a receiver tries at most; a recording played back
+// carries a freshness value the receiver has seen, and the tag over the value it rebuilds instead
+// fails. The reasons and the cost: docs/protocol.md and docs/security.md.
 #pragma once
 
 #include <array>
@@ -130,9 +130,6 @@ inline constexpr std::size_t kStreamCount = kStreamSeals.size();
   return kMessageCount;
 }
 
-/// The tag is 24 bits: the first 3 bytes of the CMAC, in wire order.
-inline constexpr std::uint32_t kTagMask = 0xFFFFFFu;
-
 /// The tag of a group, built as its frames come (a value: a receiver keeps one per member
 /// position and recomputes from the first member a choice changes).
 class Digest {
@@ -142,7 +139,7 @@ class Digest {
   Digest(const crypto::CmacKey& key, std::uint32_t freshness, const CanFrame& seal_frame);
   /// One more member frame. Contract: it passed check_integrity.
   void add(const CanFrame& member);
-  /// The 24-bit tag of what was added.
+  /// The 32-bit tag of what was added: the CMAC's first 4 bytes, in wire order.
   [[nodiscard]] std::uint32_t tag() const;
 
  private:

@@ -86,16 +86,16 @@ constexpr Signal float32(std::string_view name, std::uint8_t start, std::string_
   return Signal{name, start, 32, SignalKind::Float32, 1, 0, -kFloatMax, kFloatMax, "", comment, {}};
 }
 
-/// The three signals of a seal: the freshness value's bits 4..15 (bits 0..3 are the E2E
+/// The three signals of a seal: the freshness value's bits 4..7 (bits 0..3 are the E2E
 /// counter), which members are in its group, and the group's tag (docs/security.md).
 constexpr std::array<Signal, 3> seal_signals(std::uint8_t member_count) {
-  return {integer("freshness", 12, 12, 0, 4095, "",
-                  "Bits 4..15 of the stream's 32-bit freshness value (bits 0..3: the counter)"),
-          integer("members", 24, 16, 1, static_cast<double>((1u << member_count) - 1u), "",
+  return {integer("freshness", 12, 4, 0, 15, "",
+                  "Bits 4..7 of the stream's 32-bit freshness value (bits 0..3: the counter)"),
+          integer("members", 16, 16, 1, static_cast<double>((1u << member_count) - 1u), "",
                   "Bit i: the group holds a frame of the seal's i-th member (ascending id)"),
-          integer("tag", 40, 24, 0, 16777215, "",
-                  "AES-128-CMAC, first 3 bytes, of the stream's full freshness value (4 bytes, "
-                  "low first), the seal's data id and bytes 1..4, then each member frame of "
+          integer("tag", 32, 32, 0, 4294967295.0, "",
+                  "AES-128-CMAC, first 4 bytes, of the stream's full freshness value (4 bytes, "
+                  "low first), the seal's data id and bytes 1..3, then each member frame of "
                   "the group in ascending id: its data id and bytes 0..DLC-1")};
 }
 

@@ -108,8 +108,8 @@ constexpr bool all_layouts_valid() {
 }
 
 /// Every message belongs to one seal of the same sender; every seal has 1..16 members, is
-/// 8 bytes of `freshness` (12 bits at 12), `members` (16 bits at 24, valid 1..2^n - 1) and
-/// `tag` (24 bits at 40); the seals are the three streams, in Stream's order.
+/// 8 bytes of `freshness` (4 bits at 12), `members` (16 bits at 16, valid 1..2^n - 1) and
+/// `tag` (32 bits at 32); the seals are the three streams, in Stream's order.
 constexpr bool groups_valid() {
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     const Message& m = kMessages[i];
@@ -121,10 +121,10 @@ constexpr bool groups_valid() {
       const Signal& freshness = m.signals[0];
       const Signal& members = m.signals[1];
       const Signal& tag = m.signals[2];
-      if (freshness.name != "freshness" || freshness.start_bit != 12 || freshness.length != 12 ||
-          members.name != "members" || members.start_bit != 24 || members.length != 16 ||
+      if (freshness.name != "freshness" || freshness.start_bit != 12 || freshness.length != 4 ||
+          members.name != "members" || members.start_bit != 16 || members.length != 16 ||
           members.min != 1.0 || members.max != static_cast<double>((1u << n) - 1u) ||
-          tag.name != "tag" || tag.start_bit != 40 || tag.length != 24) {
+          tag.name != "tag" || tag.start_bit != 32 || tag.length != 32) {
         return false;
       }
       continue;

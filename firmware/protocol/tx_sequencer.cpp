@@ -125,7 +125,7 @@ SealFrames TxSequencer::seal(std::uint16_t seal_id) {
   const std::uint32_t value = s.fresh.take();
   const auto counter = static_cast<std::uint8_t>(value & e2e::kCounterMask);
   const std::uint16_t members = members_[index];
-  std::array<double, 3> values{static_cast<double>((value >> 4) & 0xFFFu),
+  std::array<double, 3> values{static_cast<double>((value >> 4) & 0xFu),
                                static_cast<double>(members), 0.0};
   // The tag covers the seal's counter, freshness bits and members, not itself: pack once
   // without it, then with it. Table order is member order.

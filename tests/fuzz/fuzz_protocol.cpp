@@ -115,8 +115,8 @@ struct Sender {
         members |= std::uint64_t{1} << seal::kPlaces[i].position;
       }
     }
-    std::uint64_t word = bits::insert(bits::load(f), 12, 12, (value >> 4) & 0xFFFu);
-    word = bits::insert(word, 24, 16, members);
+    std::uint64_t word = bits::insert(bits::load(f), 12, 4, (value >> 4) & 0xFu);
+    word = bits::insert(word, 16, 16, members);
     bits::store(word, f);
     e2e::protect(f, counter);
     seal::Digest digest(auv::test::test_bus_key(), value, f);
@@ -125,7 +125,7 @@ struct Sender {
         digest.add(last[i]);
       }
     }
-    word = bits::insert(word, 40, 24, digest.tag());
+    word = bits::insert(word, 32, 32, digest.tag());
     bits::store(word, f);
     e2e::protect(f, counter);
     ++next[stream];

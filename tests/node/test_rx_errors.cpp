@@ -45,7 +45,7 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   // A stranger's seal: correct CRC, the next counter and freshness bits, a made-up tag.
   const std::uint32_t next = b.tx.next_value(p::Stream::Nav);
   p::CanFrame seal =
-      p::encode(p::NavSeal{static_cast<std::uint16_t>((next >> 4) & 0xFFFu), 0x7F, 0x345678u},
+      p::encode(p::NavSeal{static_cast<std::uint16_t>((next >> 4) & 0xFu), 0x7F, 0x12345678u},
                 b.tx.next_counter(p::ids::kNavSeal))
           .frame;
   for (const p::CanFrame& bad : {wrong_dlc, bad_crc, out_of_range, repeat, seal}) {

@@ -45,7 +45,7 @@ void print(const M& message, unsigned counter) {
 /// The seal of the members printed since its last one, for freshness value `value`.
 void print_seal(std::uint16_t seal_id, std::uint32_t value) {
   const std::size_t index = message_index(seal_id);
-  std::array<double, 3> values{static_cast<double>((value >> 4) & 0xFFFu), 0.0, 0.0};
+  std::array<double, 3> values{static_cast<double>((value >> 4) & 0xFu), 0.0, 0.0};
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
       values[1] += static_cast<double>(1u << seal::kPlaces[i].position);
@@ -82,7 +82,7 @@ int main() {
   print(NavGroundVelocity{0.25f, -1.5f, 0.001f, true}, 11);
   print(NavOrigin{105.0f, -3.0f, true}, 12);
   print(NavFreshness{FreshnessKind::Request, Stream::Node, 4294967295u}, 12);
-  print_seal(ids::kNavSeal, 1228);  // no sync: rebuilt from the 16 bits the seal carries
+  print_seal(ids::kNavSeal, 100);  // no sync: rebuilt from the 8 bits the seal carries
   print(NodeStatus{NodeMode::Run, 0x05, 1234, 56789, 3}, 12);
   print(NodeRxErrors{1, 2, 65535}, 13);
   print(NodeRxContent{4, 5, 6}, 14);

@@ -90,8 +90,8 @@ inline std::uint32_t crc32p4(const std::uint8_t* bytes, unsigned count) {
   return reverse(crc, 32) ^ 0xFFFFFFFFu;
 }
 
-/// A seal's tag from first principles (docs/security.md): the first 3 bytes of the
-/// AES-CMAC of the freshness value (4 bytes, low first), the seal's data id and bytes 1..4,
+/// A seal's tag from first principles (docs/security.md): the first 4 bytes of the
+/// AES-CMAC of the freshness value (4 bytes, low first), the seal's data id and bytes 1..3,
 /// then each member's data id and bytes 0..DLC-1, in the order given.
 inline std::uint32_t seal_tag(const auv::crypto::CmacKey& key, std::uint32_t freshness,
                               const auv::protocol::CanFrame& seal,
@@ -109,13 +109,13 @@ inline std::uint32_t seal_tag(const auv::crypto::CmacKey& key, std::uint32_t fre
       bytes[n++] = f.data[i];
     }
   };
-  put(seal, 1, 5);
+  put(seal, 1, 4);
   for (const auv::protocol::CanFrame& m : members) {
     put(m, 0, m.dlc);
   }
   const auv::crypto::AesBlock mac = auv::crypto::aes_cmac(key, std::span(bytes, n));
   return mac[0] | static_cast<std::uint32_t>(mac[1]) << 8 |
-         static_cast<std::uint32_t>(mac[2]) << 16;
+         static_cast<std::uint32_t>(mac[2]) << 16 | static_cast<std::uint32_t>(mac[3]) << 24;
 }
 
 }  // namespace reference

@@ -229,7 +229,9 @@ TEST(Freshness, BothSidesRebootingAtAnyMomentNeverReuseOrReacceptAValue) {
       stalled = 0;
     } else {
       ++stalled;
-      CHECK_TRUE(stalled < 5);  // a lost sync costs a group or two, never the stream
+      // A sender's reboot jumps beyond the window: its sync brings the receiver along, and a
+      // lost one costs the groups until the next (every kSyncEvery), never the stream.
+      CHECK_TRUE(stalled <= 2 * kSyncEvery);
     }
     // A replay of any earlier group is never accepted.
     const std::uint32_t old = sent[rng() % sent.size()];

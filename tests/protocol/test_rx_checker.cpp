@@ -285,8 +285,8 @@ TEST(RxChecker, AForgedSealMovesNothing) {
   EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
   // Correct CRC, the next value's counter and bits, members SYNC + NAV_DEPTH, a made-up tag.
   const std::uint32_t next = sim.tx.next_value(Stream::Nav);
-  const std::uint64_t word = (std::uint64_t{0xC0FFEE} << 40) | (std::uint64_t{0x05} << 24) |
-                             (std::uint64_t{(next >> 4) & 0xFFFu} << 12);
+  const std::uint64_t word = (std::uint64_t{0xC0FFEE11} << 32) | (std::uint64_t{0x05} << 16) |
+                             (std::uint64_t{(next >> 4) & 0xFu} << 12);
   EXPECT_STATUS(RxStatus::kBadSeal,
                 give(well_formed(ids::kNavSeal, 8, word, static_cast<std::uint8_t>(next & 15))));
   LONGS_EQUAL(2, checker.held());
@@ -352,12 +352,12 @@ TEST(RxChecker, ACopyOfAHeldFrameIsRejected) {
 
 TEST(RxChecker, LostGroupsWithinTheWindowAreBridged) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
-  for (unsigned lost = 0; lost < 20000; ++lost) {  // 33 minutes of a 10 Hz stream
+  for (unsigned lost = 0; lost < 120; ++lost) {  // 12 s of a 10 Hz stream
     (void)sim.sync(0);
     (void)sim.seal();
   }
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));
-  LONGS_EQUAL(20002u, checker.last_value(Stream::Nav));
+  LONGS_EQUAL(122u, checker.last_value(Stream::Nav));
   LONGS_EQUAL(0, checker.counters().skipped_counter);
 }
 
@@ -404,7 +404,7 @@ TEST(RxChecker, AStrangersStaleSealMakesNoRequestAGenuineStaleOneDoes) {
   // Without the key: counter and bits of an old value, a made-up tag. Stale, and no evidence
   // that the sender is behind: no request (so no traffic a stranger could call up).
   EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kSync, 6, std::uint64_t{7} << 16, 2)));
-  const std::uint64_t word = (std::uint64_t{0xABCDEF} << 40) | (std::uint64_t{0x01} << 24);
+  const std::uint64_t word = (std::uint64_t{0xABCDEF01} << 32) | (std::uint64_t{0x01} << 16);
   EXPECT_STATUS(RxStatus::kSkippedCounter, give(well_formed(ids::kNavSeal, 8, word, 2)));
   CHECK_FALSE(checker.request(Stream::Nav).has_value());
   // A genuine sender behind (its store lost): its tag holds with its own, older value.
@@ -646,12 +646,17 @@ TEST(RxChecker, AStoreThatCannotBeWrittenRefusesTheGroupAndCountsIt) {
   RxChecker stuck{test_bus_key(), read_only, Node::Autopilot};
   (void)stuck.check(sim.sync(1));
   RxStatus status = RxStatus::kUnknownId;
+  std::uint32_t given = 1;
   for (const CanFrame& f : sim.seal()) {
     status = stuck.check(f);
+    ++given;
   }
   CHECK_EQUAL(RxStatus::kBadSeal, status);
   LONGS_EQUAL(1, stuck.counters().store_failed);
+  LONGS_EQUAL(1, stuck.counters().bad_seal);  // counted once, as a bad seal
   LONGS_EQUAL(0, stuck.counters().accepted);
+  const RxCounters& c = stuck.counters();
+  LONGS_EQUAL(given, c.accepted + c.rejected() + stuck.held());
 }
 
 TEST(RxChecker, TheReportCountsModulo65536) {

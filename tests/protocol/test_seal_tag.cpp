@@ -61,10 +61,10 @@ TEST(SealTag, AStreamsFirstGroupCarriesASyncAndTheSealsTagIsTheCmacOfItsGroup) {
   LONGS_EQUAL(1, e2e::counter_of(s));  // value 1: counter 1, freshness bits 0
   LONGS_EQUAL(1, e2e::counter_of(depth));
   const std::uint64_t word = bits::load(s);
-  LONGS_EQUAL(0, bits::extract(word, 12, 12));
-  LONGS_EQUAL(0x105, bits::extract(word, 24, 16));  // SYNC 0, NAV_DEPTH 2, NAV_FRESHNESS 8
+  LONGS_EQUAL(0, bits::extract(word, 12, 4));
+  LONGS_EQUAL(0x105, bits::extract(word, 16, 16));  // SYNC 0, NAV_DEPTH 2, NAV_FRESHNESS 8
   LONGS_EQUAL(reference::seal_tag(test_bus_key(), 1, s, {sync, depth, fresh}),
-              static_cast<std::uint32_t>(bits::extract(word, 40, 24)));
+              static_cast<std::uint32_t>(bits::extract(word, 32, 32)));
   CHECK_FALSE(tx.pending(ids::kNavSeal));
   // The next group: no sync; the library's digest agrees with the reference.
   const CanFrame depth2 = tx.encode(NavDepth{4.0f, true}).frame;
@@ -74,7 +74,7 @@ TEST(SealTag, AStreamsFirstGroupCarriesASyncAndTheSealsTagIsTheCmacOfItsGroup) {
   digest.add(depth2);
   LONGS_EQUAL(reference::seal_tag(test_bus_key(), 2, next.seal(), {depth2}), digest.tag());
   LONGS_EQUAL(digest.tag(),
-              static_cast<std::uint32_t>(bits::extract(bits::load(next.seal()), 40, 24)));
+              static_cast<std::uint32_t>(bits::extract(bits::load(next.seal()), 32, 32)));
 }
 
 TEST(SealTag, TheTagDependsOnTheKeyAndTheFullFreshnessValueNotOnBytesBeyondTheDlc) {
@@ -90,7 +90,7 @@ TEST(SealTag, TheTagDependsOnTheKeyAndTheFullFreshnessValueNotOnBytesBeyondTheDl
   LONGS_EQUAL(a, tag_of(test_bus_key(), 1));
   const auv::crypto::CmacKey other(auv::test::kOtherBusKeyBytes);
   CHECK(a != tag_of(other, 1));
-  CHECK(a != tag_of(test_bus_key(), 1 + 65536));  // the same 16 bits sent, another value
+  CHECK(a != tag_of(test_bus_key(), 1 + 256));  // the same 8 bits sent, another value
 }
 
 TEST(SealTag, AMemberEncodedTwiceIsInTheGroupOnceTheLaterFrame) {
@@ -98,9 +98,9 @@ TEST(SealTag, AMemberEncodedTwiceIsInTheGroupOnceTheLaterFrame) {
   const CanFrame later = tx.encode(NavDepth{2.0f, true}).frame;
   const SealFrames out = tx.seal(ids::kNavSeal);
   const std::uint64_t word = bits::load(out.seal());
-  LONGS_EQUAL(0x104, bits::extract(word, 24, 16));  // NAV_DEPTH third, NAV_FRESHNESS ninth
+  LONGS_EQUAL(0x104, bits::extract(word, 16, 16));  // NAV_DEPTH third, NAV_FRESHNESS ninth
   LONGS_EQUAL(reference::seal_tag(test_bus_key(), 1, out.seal(), {later, out.frames[0]}),
-              static_cast<std::uint32_t>(bits::extract(word, 40, 24)));
+              static_cast<std::uint32_t>(bits::extract(word, 32, 32)));
 }
 
 TEST(SealTag, CountersAndFreshnessBitsFollowTheValueAndAStreamOnlyItsSenderSeals) {
@@ -108,7 +108,7 @@ TEST(SealTag, CountersAndFreshnessBitsFollowTheValueAndAStreamOnlyItsSenderSeals
     (void)tx.encode(CmdMode{});
     const CanFrame s = tx.seal(ids::kCmdSeal).seal();
     LONGS_EQUAL(i % 16, e2e::counter_of(s));
-    LONGS_EQUAL(i >> 4, bits::extract(bits::load(s), 12, 12));
+    LONGS_EQUAL((i >> 4) & 0xFu, bits::extract(bits::load(s), 12, 4));
   }
   CHECK_FALSE(tx.pending(ids::kCmdSeal));
   // The simulator does not send the node's stream: its seal gives nothing, and the group is

@@ -217,18 +217,18 @@ TEST(Signals, NodeRxCountsAre16Bits) {
 }
 
 TEST(Signals, SealFreshnessMembersAndTag) {
-  constexpr Field freshness{12, 12, false};
-  constexpr Field members{24, 16, false};
-  constexpr Field tag{40, 24, false};
+  constexpr Field freshness{12, 4, false};
+  constexpr Field members{16, 16, false};
+  constexpr Field tag{32, 32, false};
   check(&NavSeal::freshness, std::uint16_t{0}, freshness, 0);
-  check(&NavSeal::freshness, std::uint16_t{4095}, freshness, 4095);
+  check(&NavSeal::freshness, std::uint16_t{15}, freshness, 15);
   check(&NavSeal::members, std::uint16_t{1}, members, 1);
   check(&NavSeal::members, std::uint16_t{511}, members, 511);       // 9 members
   check(&CmdSeal::members, std::uint16_t{15}, members, 15);         // 4
   check(&NodeSeal::members, std::uint16_t{32767}, members, 32767);  // 15
   check(&NodeSeal::tag, std::uint32_t{0}, tag, 0);
-  check(&NodeSeal::tag, std::uint32_t{16777215u}, tag, 16777215);
-  check(&CmdSeal::tag, std::uint32_t{0x97D06Au}, tag, 0x97D06A);
+  check(&NodeSeal::tag, std::uint32_t{4294967295u}, tag, 4294967295);
+  check(&CmdSeal::tag, std::uint32_t{0x1697D06Au}, tag, 0x1697D06A);
 }
 
 TEST(Signals, FreshnessKindStreamAndValue) {
