@@ -122,140 +122,135 @@ RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
   }
   StreamState& stream = streams_[k];
   const std::uint64_t word = bits::load(frame);
-  const auto sent = static_cast<std::uint32_t>(counter | bits::extract(word, 12, 4) << 4);
-  const auto members = static_cast<std::uint16_t>(bits::extract(word, 16, 16));
-  const auto tag = static_cast<std::uint32_t>(bits::extract(word, 32, 32));
+  const SealFields fields{static_cast<std::uint32_t>(counter | bits::extract(word, 12, 4) << 4),
+                          static_cast<std::uint16_t>(bits::extract(word, 16, 16)),
+                          static_cast<std::uint32_t>(bits::extract(word, 32, 32)), counter};
   const std::uint32_t last = stream.fresh.last();
-  if (last != 0 && sent == (last & freshness::kSentMask)) {
+  if (last != 0 && fields.sent == (last & freshness::kSentMask)) {
     return RxStatus::kRepeatedCounter;
   }
-  std::array<std::uint32_t, kMaxValues> values{};
-  const std::size_t value_count = candidate_values(seal, sent, counter, members, values);
-  if (value_count == 0) {
-    if (stale_but_genuine(seal, frame, members, tag, counter, sent)) {
+  const freshness::ReceiverFreshness& fresh = stream.fresh;
+  const ValueTrial ahead =
+      match_seal(seal, frame, fields, fresh.value_of(fields.sent),
+                 [&](std::uint32_t value) { return fresh.sync_usable(value, fields.sent); });
+  if (!ahead.tried) {
+    if (stale_but_genuine(seal, frame, fields)) {
       stream.fresh.note_behind();  // its sender is behind: ask it to move on (request())
     }
     return RxStatus::kSkippedCounter;
   }
-  for (std::size_t v = 0; v < value_count; ++v) {
-    if (find_group(seal, frame, members, tag, counter, values[v]) != Match::kUnique ||
-        !sync_agrees(seal, members, values[v])) {
-      continue;
-    }
-    if (const std::optional<std::uint32_t> floor = stream.fresh.due_write(values[v])) {
-      if (store_.store(k, *floor) != hal::FreshnessStatus::kOk) {
-        ++counters_.store_failed;
-        return RxStatus::kBadSeal;  // counted apart: the store, not the seal, failed
-      }
-      stream.fresh.written(*floor);
-    }
-    stream.fresh.accept(values[v]);
-    commit(seal, members);
-    return RxStatus::kOk;
+  if (ahead.match != Match::kUnique) {
+    return RxStatus::kBadSeal;
   }
-  return RxStatus::kBadSeal;
+  if (const std::optional<std::uint32_t> floor = stream.fresh.due_write(ahead.value)) {
+    if (store_.store(k, *floor) != hal::FreshnessStatus::kOk) {
+      ++counters_.store_failed;
+      return RxStatus::kBadSeal;  // counted apart: the store, not the seal, failed
+    }
+    stream.fresh.written(*floor);
+  }
+  stream.fresh.accept(ahead.value);
+  commit(seal, fields.members);
+  return RxStatus::kOk;
 }
 
-template <class Usable>
-std::size_t RxChecker::add_held_syncs(std::size_t seal, std::uint8_t counter, std::size_t n,
-                                      std::array<std::uint32_t, kMaxValues>& values,
-                                      Usable usable) const {
+template <class SyncUsable>
+RxChecker::ValueTrial RxChecker::match_seal(std::size_t seal, const CanFrame& seal_frame,
+                                            const SealFields& fields,
+                                            std::optional<std::uint32_t> plain,
+                                            SyncUsable sync_usable) {
+  // The freshness value is a function of the choice of held frames, not a dimension of its
+  // own: a group that names its *_FRESHNESS member stands for the value of the chosen
+  // frame's sync (or the plain value, for a request); any other group for the plain value
+  // (the one rebuilt from the seal's bits). So a seal costs at most kMaxChoices tags,
+  // whatever a stranger holds, and its chance of a forgery stays kMaxChoices x 2^-32; and a
+  // stranger's sync cannot stand in for the genuine one (each is tried with its own frame).
+  ValueTrial trial;
+  std::uint32_t budget = kMaxChoices;
   const std::size_t member = seal::freshness_member(seal);
-  for (std::uint32_t m = used_; m != 0 && n < values.size(); m &= m - 1u) {
-    const Held& h = held_[lowest_slot(m)];
-    if (h.message != member || e2e::counter_of(h.frame) != counter) {
+  const std::uint8_t position = seal::kPlaces[member].position;
+  if (((fields.members >> position) & 1u) == 0) {
+    if (plain) {
+      trial.tried = true;
+      trial.value = *plain;
+      trial.match = find_group(seal, seal_frame, fields, *plain, kNoPin, budget);
+    }
+    return trial;
+  }
+  std::array<std::uint8_t, seal::kMaxMembers> found{};
+  bool held_any = false;
+  for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
+    const std::size_t s = lowest_slot(m);
+    const Held& h = held_[s];
+    if (h.message != member || e2e::counter_of(h.frame) != fields.counter) {
       continue;
     }
+    held_any = true;
     const std::uint64_t word = bits::load(h.frame);
-    const auto value = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
-    bool known = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      known = known || values[i] == value;
+    const bool sync = static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync;
+    const auto synced = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
+    const std::optional<std::uint32_t> value =
+        sync ? (sync_usable(synced) ? std::optional<std::uint32_t>(synced) : std::nullopt) : plain;
+    if (!value) {
+      continue;
     }
-    if (static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync && !known &&
-        usable(value)) {
-      values[n++] = value;
+    trial.tried = true;
+    const Match match = find_group(seal, seal_frame, fields, *value, s, budget);
+    if (match == Match::kAmbiguous || (match == Match::kUnique && trial.match == Match::kUnique)) {
+      trial.match = Match::kAmbiguous;
+      return trial;
+    }
+    if (match == Match::kUnique) {
+      trial.match = Match::kUnique;
+      trial.value = *value;
+      found = chosen_;
     }
   }
-  return n;
+  chosen_ = found;
+  // The member never arrived (or fell out): a seal in reach that matches nothing.
+  trial.tried = trial.tried || (!held_any && plain.has_value());
+  return trial;
 }
 
-std::size_t RxChecker::candidate_values(std::size_t seal, std::uint32_t sent, std::uint8_t counter,
-                                        std::uint16_t members,
-                                        std::array<std::uint32_t, kMaxValues>& values) const {
-  // One value at most: every value tried multiplies a forger's chances (with the choices of
-  // held frames). A group that names its *_FRESHNESS member says where the stream is: the
-  // smallest sync held for it (a value the receiver could not rebuild: no history, or a
-  // stream beyond the window), which the tag then confirms; else the rebuilt value.
-  const freshness::ReceiverFreshness& fresh = streams_[seal::stream_of(seal)].fresh;
-  const std::uint8_t position = seal::kPlaces[seal::freshness_member(seal)].position;
-  if (((members >> position) & 1u) != 0) {
-    const std::size_t n = add_held_syncs(seal, counter, 0, values, [&](std::uint32_t value) {
-      return fresh.sync_usable(value, sent);
-    });
-    for (std::size_t i = 1; i < n; ++i) {
-      values[0] = values[i] < values[0] ? values[i] : values[0];
-    }
-    if (n > 0) {
-      return 1;
-    }
-  }
-  if (const std::optional<std::uint32_t> rebuilt = fresh.value_of(sent)) {
-    values[0] = *rebuilt;
-    return 1;
-  }
-  return 0;
-}
-
-bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame, std::uint16_t members,
-                                  std::uint32_t tag, std::uint8_t counter, std::uint32_t sent) {
+bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame,
+                                  const SealFields& fields) {
   // Evidence, not a guess: the tag holds with a value at or below the last accepted one (the
   // largest with the seal's bits, or a SYNC's), so the sender has the key and is behind (a
   // lost store; or a recording played back, which a request only moves further on). A
   // stranger's seal without the key gives none, so it makes no request and no traffic.
-  const freshness::ReceiverFreshness& fresh = streams_[seal::stream_of(seal)].fresh;
-  const std::uint32_t last = fresh.last();
-  std::array<std::uint32_t, kMaxValues> values{};
-  std::size_t n = 0;
-  const std::uint32_t below = last - ((last - sent) & freshness::kSentMask);
-  if (below != 0 && below <= last && last - below <= freshness::kWindow) {
-    values[n++] = below;
-  }
-  n = add_held_syncs(seal, counter, n, values, [&](std::uint32_t value) {
-    return value != 0 && value <= last && (value & freshness::kSentMask) == sent;
-  });
-  for (std::size_t v = 0; v < n; ++v) {
-    if (find_group(seal, frame, members, tag, counter, values[v]) == Match::kUnique &&
-        sync_agrees(seal, members, values[v])) {
-      return true;
-    }
-  }
-  return false;
-}
-
-bool RxChecker::sync_agrees(std::size_t seal, std::uint16_t members, std::uint32_t value) const {
-  const std::size_t member = seal::freshness_member(seal);
-  const std::uint8_t position = seal::kPlaces[member].position;
-  if (((members >> position) & 1u) == 0) {
-    return true;
-  }
-  const std::uint64_t word = bits::load(held_[chosen_[position]].frame);
-  return static_cast<FreshnessKind>(bits::extract(word, 12, 2)) != FreshnessKind::Sync ||
-         static_cast<std::uint32_t>(bits::extract(word, 16, 32)) == value;
+  const std::uint32_t last = streams_[seal::stream_of(seal)].fresh.last();
+  const std::uint32_t below = last - ((last - fields.sent) & freshness::kSentMask);
+  const bool below_usable = below != 0 && below <= last && last - below <= freshness::kWindow;
+  const ValueTrial behind = match_seal(
+      seal, frame, fields, below_usable ? std::optional<std::uint32_t>(below) : std::nullopt,
+      [&](std::uint32_t value) {
+        return value != 0 && value <= last && (value & freshness::kSentMask) == fields.sent;
+      });
+  return behind.match == Match::kUnique;
 }
 
 RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_frame,
-                                       std::uint16_t members, std::uint32_t tag,
-                                       std::uint8_t counter, std::uint32_t value) {
+                                       const SealFields& fields, std::uint32_t value,
+                                       std::size_t pinned, std::uint32_t& budget) {
+  const std::uint16_t members = fields.members;
+  const std::uint8_t counter = fields.counter;
+  // The pinned slot (a freshness frame: match_seal) stands alone for its member position.
+  const std::uint8_t pinned_position =
+      pinned < kStageCapacity ? seal::kPlaces[held_[pinned].message].position : 0xFF;
+  const auto candidate = [&](std::size_t s) {
+    const Held& h = held_[s];
+    const seal::Place place = seal::kPlaces[h.message];
+    return place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
+           e2e::counter_of(h.frame) == counter &&
+           (place.position != pinned_position || s == pinned);
+  };
   // The held frames of each member the seal names, with its counter, as runs in one list
   // (counted per member position, then placed: two passes over the held frames).
   std::array<std::uint8_t, seal::kMaxMembers> per_position{};
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
-    const Held& h = held_[lowest_slot(m)];
-    const seal::Place place = seal::kPlaces[h.message];
-    if (place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
-        e2e::counter_of(h.frame) == counter) {
-      ++per_position[place.position];
+    const std::size_t s = lowest_slot(m);
+    if (candidate(s)) {
+      ++per_position[seal::kPlaces[held_[s].message].position];
     }
   }
   std::array<std::uint8_t, seal::kMaxMembers> position{};
@@ -273,7 +268,8 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
       return Match::kNone;  // a member of the group never arrived (or fell out)
     }
     choices *= per_position[p];
-    if (choices > kMaxChoices) {
+    if (choices > budget) {
+      budget = 0;
       return Match::kAmbiguous;
     }
     position[named] = static_cast<std::uint8_t>(p);
@@ -285,13 +281,11 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
   }
   std::array<std::uint8_t, kStageCapacity> slots{};
   std::array<std::uint8_t, seal::kMaxMembers> placed{};
+  budget -= choices;
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
     const std::size_t s = lowest_slot(m);
-    const Held& h = held_[s];
-    const seal::Place place = seal::kPlaces[h.message];
-    if (place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
-        e2e::counter_of(h.frame) == counter) {
-      const std::size_t k = run_of[place.position];
+    if (candidate(s)) {
+      const std::size_t k = run_of[seal::kPlaces[held_[s].message].position];
       slots[first[k] + placed[k]++] = static_cast<std::uint8_t>(s);
     }
   }
@@ -307,7 +301,8 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
       state[k + 1] = state[k];
       state[k + 1].add(held_[slots[first[k] + digit[k]]].frame);
     }
-    if (state[named].tag() == tag) {
+    ++counters_.tags_tried;
+    if (state[named].tag() == fields.tag) {
       if (++matches > 1) {
         return Match::kAmbiguous;
       }

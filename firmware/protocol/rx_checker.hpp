@@ -10,16 +10,17 @@
 //     frame already held, is held (kPending), up to kStageCapacity frames. When a new one
 //     needs a place, the oldest frame whose counter its stream's next seals cannot carry
 //     (only a lost stream could want it) falls out first, else the oldest (unsealed).
-//   - A seal's freshness value is the smallest above the stream's last accepted one with
-//     the 8 bits it carries, at most 128 ahead, else the smallest sync held for its group
-//     (freshness.hpp); none: kSkippedCounter (a replay, or a stream lost for longer; when
-//     the tag holds with a value at or below the last, the sender is behind, and request()
-//     asks it to move on).
+//   - A seal's freshness value follows from the choice of held frames: for a group that
+//     names its *_FRESHNESS member and a chosen sync, the sync's value (if above the last
+//     accepted one, with the seal's 8 bits); else the smallest value above the last with
+//     the 8 bits it carries, at most 128 ahead (freshness.hpp). No choice with a value:
+//     kSkippedCounter (a replay, or a stream lost for longer; when the tag holds with a
+//     value at or below the last, the sender is behind, and request() asks it to move on).
 //   - A seal commits its group when exactly one choice of held frames with its counter,
-//     one per member it names, gives its tag under the bus key with that value (else
-//     kBadSeal). Then those frames are released (committed(), in member order), every
-//     other held frame of the group is dropped (unsealed), and the value becomes the
-//     stream's last accepted one, its floor stored first when one is due.
+//     one per member it names, gives its tag under the bus key with the value it stands
+//     for (else kBadSeal; at most kMaxChoices choices are tried). Then those frames are released
+//     (committed(), in member order), every other held frame of the group is dropped (unsealed),
+//     and the value becomes the stream's last accepted one, its floor stored first when one is due.
 // A frame that fails a check moves nothing; without the key no frame gets that far.
 #pragma once
 
@@ -54,6 +55,9 @@ struct RxCounters {
   std::uint32_t bad_seal = 0;          ///< seals whose tag matched no choice of held frames
   /// Of the bad seals, those whose tag held but whose floor could not be stored (so refused).
   std::uint32_t store_failed = 0;
+  /// Tags computed for seals (one per choice of held frames tried): the work strangers'
+  /// frames cause; at most kMaxChoices per seal, twice for a stale one. Wraps at 2^32.
+  std::uint32_t tags_tried = 0;
 
   [[nodiscard]] std::uint32_t rejected() const {
     return unknown_id + wrong_dlc + bad_crc + out_of_range + repeated_counter + skipped_counter +
@@ -112,8 +116,6 @@ class RxChecker {
     bool receives = false;  ///< this side receives the stream
     bool usable = false;    ///< its store could be read (or held nothing yet)
   };
-  /// Most freshness values looked at for one seal (one is tried: candidate_values).
-  static constexpr std::size_t kMaxValues = 4;
   struct Held {
     CanFrame frame{};
     std::uint32_t arrival = 0;  ///< order held (wraps; compared by difference)
@@ -141,25 +143,35 @@ class RxChecker {
   [[nodiscard]] bool in_window(const Held& h) const;
   /// The stream of the seal of a held frame's message.
   [[nodiscard]] const StreamState& stream_of_message(std::size_t message) const;
+  /// What a seal frame says.
+  struct SealFields {
+    std::uint32_t sent = 0;  ///< the freshness value's low 8 bits
+    std::uint16_t members = 0;
+    std::uint32_t tag = 0;
+    std::uint8_t counter = 0;
+  };
+  /// The outcome of trying a seal against the held frames.
+  struct ValueTrial {
+    bool tried = false;  ///< some choice had a value to try
+    Match match = Match::kNone;
+    std::uint32_t value = 0;  ///< of the unique match
+  };
+  static constexpr std::size_t kNoPin = kStageCapacity;
+
   RxStatus check_seal(std::size_t seal, const CanFrame& frame);
-  /// The freshness values a seal may stand for (freshness.hpp); returns how many.
-  std::size_t candidate_values(std::size_t seal, std::uint32_t sent, std::uint8_t counter,
-                               std::uint16_t members,
-                               std::array<std::uint32_t, kMaxValues>& values) const;
-  /// The unique choice of held frames that gives the seal's tag with `value`, in chosen_.
-  Match find_group(std::size_t seal, const CanFrame& seal_frame, std::uint16_t members,
-                   std::uint32_t tag, std::uint8_t counter, std::uint32_t value);
-  /// Appends to values[n..] the values of the SYNCs held for the seal's group (its counter)
-  /// that usable(value) takes, none twice; returns the new count.
-  template <class Usable>
-  std::size_t add_held_syncs(std::size_t seal, std::uint8_t counter, std::size_t n,
-                             std::array<std::uint32_t, kMaxValues>& values, Usable usable) const;
+  /// Every choice of held frames for the seal, each with the value it stands for: plain
+  /// (none: the seal is out of reach) unless the chosen *_FRESHNESS frame is a sync that
+  /// sync_usable(value) takes. On a unique match chosen_ holds it.
+  template <class SyncUsable>
+  ValueTrial match_seal(std::size_t seal, const CanFrame& seal_frame, const SealFields& fields,
+                        std::optional<std::uint32_t> plain, SyncUsable sync_usable);
+  /// The unique choice of held frames that gives the seal's tag with `value`, in chosen_;
+  /// `pinned` (a slot, or kNoPin) alone for its member position. Takes the choices it tries
+  /// from `budget` (kAmbiguous when they exceed it).
+  Match find_group(std::size_t seal, const CanFrame& seal_frame, const SealFields& fields,
+                   std::uint32_t value, std::size_t pinned, std::uint32_t& budget);
   /// A seal whose value is out of reach verifies with a value at or below the last one.
-  bool stale_but_genuine(std::size_t seal, const CanFrame& frame, std::uint16_t members,
-                         std::uint32_t tag, std::uint8_t counter, std::uint32_t sent);
-  /// The chosen group holds no sync, or one of `value`.
-  [[nodiscard]] bool sync_agrees(std::size_t seal, std::uint16_t members,
-                                 std::uint32_t value) const;
+  bool stale_but_genuine(std::size_t seal, const CanFrame& frame, const SealFields& fields);
   void commit(std::size_t seal, std::uint16_t members);
   void count(RxStatus status);
 

@@ -15,52 +15,17 @@
 #include "tests/protocol/reference.hpp"
 #include "tests/protocol/test_support.hpp"
 #include "tests/support/bus_key.hpp"
+#include "tests/support/failing_freshness_store.hpp"
 
 // After the standard headers: CppUTest's leak checks redefine new.
 #include <CppUTest/TestHarness.h>
 
 using namespace auv::protocol;
 using auv::hal::RamFreshnessStore;
+using auv::test::Sender;
 using auv::test::test_bus_key;
-
-namespace {
-
-/// A frame of id/dlc with the given payload word and a correct E2E header: what a stranger
-/// who knows the (public) CRC can put on the bus.
-CanFrame well_formed(std::uint16_t id, std::uint8_t dlc, std::uint64_t word, std::uint8_t counter) {
-  CanFrame frame{id, dlc, {}};
-  for (unsigned i = 0; i < 8; ++i) {
-    frame.data[i] = static_cast<std::uint8_t>(word >> (8 * i));
-  }
-  frame.data[1] = static_cast<std::uint8_t>((frame.data[1] & 0xF0) | counter);
-  frame.data[0] = reference::e2e_crc(frame);
-  return frame;
-}
-
-std::uint32_t tick_of(const CanFrame& f) {
-  return static_cast<std::uint32_t>(bits::extract(bits::load(f), 16, 32));
-}
-
-/// The sim's side: SYNC and NAV_DEPTH per tick, then NAV_SEAL (after NAV_FRESHNESS when a
-/// sync is due: the stream's first group, and after a raise), with its own store.
-struct Sender {
-  explicit Sender(const auv::crypto::CmacKey& key = test_bus_key()) : tx(key, store, Node::Sim) {}
-  Sender(const auv::crypto::CmacKey& key, RamFreshnessStore& shared) : tx(key, shared, Node::Sim) {}
-  RamFreshnessStore store;
-  TxSequencer tx;
-  CanFrame sync(std::uint32_t tick) { return tx.encode(Sync{tick}).frame; }
-  CanFrame depth(float depth_m) { return tx.encode(NavDepth{depth_m, true}).frame; }
-  SealFrames seal() { return tx.seal(ids::kNavSeal); }
-};
-
-/// CHECK_EQUAL evaluates its second argument again to print it: check a call once.
-#define EXPECT_STATUS(expected, call) \
-  do {                                \
-    const RxStatus status_ = (call);  \
-    CHECK_EQUAL((expected), status_); \
-  } while (false)
-
-}  // namespace
+using auv::test::tick_of;
+using auv::test::well_formed;
 
 TEST_GROUP(RxChecker) {
   RamFreshnessStore store;
@@ -635,14 +600,8 @@ TEST(RxChecker, ResynchroniseDropsHeldFramesAndKeepsTheFreshness) {
 }
 
 TEST(RxChecker, AStoreThatCannotBeWrittenRefusesTheGroupAndCountsIt) {
-  struct ReadOnly final : auv::hal::FreshnessStore {
-    auv::hal::FreshnessStatus load(std::size_t, std::uint64_t&) override {
-      return auv::hal::FreshnessStatus::kMissing;
-    }
-    auv::hal::FreshnessStatus store(std::size_t, std::uint64_t) override {
-      return auv::hal::FreshnessStatus::kIoError;
-    }
-  } read_only;
+  auv::test::FailingFreshnessStore read_only(auv::hal::FreshnessStatus::kMissing,
+                                             auv::hal::FreshnessStatus::kIoError);
   RxChecker stuck{test_bus_key(), read_only, Node::Autopilot};
   (void)stuck.check(sim.sync(1));
   RxStatus status = RxStatus::kUnknownId;

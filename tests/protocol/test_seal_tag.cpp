@@ -11,6 +11,7 @@
 #include "hal/loopback/ram_freshness_store.hpp"
 #include "tests/protocol/reference.hpp"
 #include "tests/support/bus_key.hpp"
+#include "tests/support/failing_freshness_store.hpp"
 
 // After the standard headers: CppUTest's leak checks redefine new.
 #include <CppUTest/TestHarness.h>
@@ -119,14 +120,8 @@ TEST(SealTag, CountersAndFreshnessBitsFollowTheValueAndAStreamOnlyItsSenderSeals
 }
 
 TEST(SealTag, AStoreThatFailsItsChecksStopsTheStream) {
-  struct Broken final : auv::hal::FreshnessStore {
-    auv::hal::FreshnessStatus load(std::size_t, std::uint64_t&) override {
-      return auv::hal::FreshnessStatus::kCorrupt;
-    }
-    auv::hal::FreshnessStatus store(std::size_t, std::uint64_t) override {
-      return auv::hal::FreshnessStatus::kIoError;
-    }
-  } broken;
+  auv::test::FailingFreshnessStore broken(auv::hal::FreshnessStatus::kCorrupt,
+                                          auv::hal::FreshnessStatus::kIoError);
   TxSequencer stopped(test_bus_key(), broken, Node::Sim);
   (void)stopped.encode(CmdMode{});
   CHECK_TRUE(stopped.seal(ids::kCmdSeal).empty());
