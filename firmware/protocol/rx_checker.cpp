@@ -139,7 +139,7 @@ RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
     }
     return RxStatus::kSkippedCounter;
   }
-  if (ahead.match != Match::kUnique) {
+  if (ahead.match != Match::kFound) {
     return RxStatus::kBadSeal;
   }
   if (const std::optional<std::uint32_t> floor = stream.fresh.due_write(ahead.value)) {
@@ -177,16 +177,18 @@ RxChecker::ValueTrial RxChecker::match_seal(std::size_t seal, const CanFrame& se
     }
     return trial;
   }
-  std::array<std::uint8_t, seal::kMaxMembers> found{};
-  bool held_any = false;
+  // The held *_FRESHNESS frames of the group, newest first (as in find_group).
+  std::array<std::uint8_t, kStageCapacity> frames{};
+  std::size_t n = 0;
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
     const std::size_t s = lowest_slot(m);
-    const Held& h = held_[s];
-    if (h.message != member || e2e::counter_of(h.frame) != fields.counter) {
-      continue;
+    if (held_[s].message == member && e2e::counter_of(held_[s].frame) == fields.counter) {
+      frames[n++] = static_cast<std::uint8_t>(s);
     }
-    held_any = true;
-    const std::uint64_t word = bits::load(h.frame);
+  }
+  newest_first(std::span<std::uint8_t>(frames).first(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t word = bits::load(held_[frames[i]].frame);
     const bool sync = static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync;
     const auto synced = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
     const std::optional<std::uint32_t> value =
@@ -195,21 +197,27 @@ RxChecker::ValueTrial RxChecker::match_seal(std::size_t seal, const CanFrame& se
       continue;
     }
     trial.tried = true;
-    const Match match = find_group(seal, seal_frame, fields, *value, s, budget);
-    if (match == Match::kAmbiguous || (match == Match::kUnique && trial.match == Match::kUnique)) {
-      trial.match = Match::kAmbiguous;
+    trial.match = find_group(seal, seal_frame, fields, *value, frames[i], budget);
+    if (trial.match != Match::kNone) {
+      trial.value = *value;
       return trial;
     }
-    if (match == Match::kUnique) {
-      trial.match = Match::kUnique;
-      trial.value = *value;
-      found = chosen_;
-    }
   }
-  chosen_ = found;
   // The member never arrived (or fell out): a seal in reach that matches nothing.
-  trial.tried = trial.tried || (!held_any && plain.has_value());
+  trial.tried = trial.tried || (n == 0 && plain.has_value());
   return trial;
+}
+
+void RxChecker::newest_first(std::span<std::uint8_t> slots) const {
+  const auto age = [this](std::uint8_t s) { return arrivals_ - held_[s].arrival; };
+  for (std::size_t i = 1; i < slots.size(); ++i) {  // insertion sort: a handful of slots
+    const std::uint8_t s = slots[i];
+    std::size_t j = i;
+    for (; j > 0 && age(slots[j - 1]) > age(s); --j) {
+      slots[j] = slots[j - 1];
+    }
+    slots[j] = s;
+  }
 }
 
 bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame,
@@ -226,7 +234,7 @@ bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame,
       [&](std::uint32_t value) {
         return value != 0 && value <= last && (value & freshness::kSentMask) == fields.sent;
       });
-  return behind.match == Match::kUnique;
+  return behind.match == Match::kFound;
 }
 
 RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_frame,
@@ -267,11 +275,9 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
     if (per_position[p] == 0) {
       return Match::kNone;  // a member of the group never arrived (or fell out)
     }
-    choices *= per_position[p];
-    if (choices > budget) {
-      budget = 0;
-      return Match::kAmbiguous;
-    }
+    choices = choices * per_position[p] > kStageCapacity * kMaxChoices
+                  ? kStageCapacity * kMaxChoices  // more than any budget: no overflow
+                  : choices * per_position[p];
     position[named] = static_cast<std::uint8_t>(p);
     first[named] = static_cast<std::uint8_t>(listed);
     count[named] = per_position[p];
@@ -281,7 +287,6 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
   }
   std::array<std::uint8_t, kStageCapacity> slots{};
   std::array<std::uint8_t, seal::kMaxMembers> placed{};
-  budget -= choices;
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
     const std::size_t s = lowest_slot(m);
     if (candidate(s)) {
@@ -289,26 +294,34 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
       slots[first[k] + placed[k]++] = static_cast<std::uint8_t>(s);
     }
   }
-  // Every choice in turn (mixed radix, the last member fastest); the tag's state before
-  // each member is kept, so a change recomputes only from the member that changed.
+  // Each member's frames newest first: a genuine group's frames go just before its seal, so
+  // what a stranger held earlier (look-alikes, a recording played back) comes later in the
+  // search, and the genuine choice is usually the first one tried.
+  for (std::size_t k = 0; k < named; ++k) {
+    newest_first(std::span<std::uint8_t>(slots).subspan(first[k], count[k]));
+  }
+  // The choices in turn (mixed radix, the last member fastest) until one gives the tag or
+  // the budget is spent; the tag's state before each member is kept, so a change
+  // recomputes only from the member that changed.
   std::array<std::uint8_t, seal::kMaxMembers> digit{};
   std::array<seal::Digest, seal::kMaxMembers + 1> state{};
   state[0] = seal::Digest(key_, value, seal_frame);
   std::size_t valid = 0;  // state[0..valid] belong to the current choice
-  std::uint32_t matches = 0;
   for (std::uint32_t choice = 0; choice < choices; ++choice) {
+    if (budget == 0) {
+      return Match::kExhausted;
+    }
+    --budget;
     for (std::size_t k = valid; k < named; ++k) {
       state[k + 1] = state[k];
       state[k + 1].add(held_[slots[first[k] + digit[k]]].frame);
     }
     ++counters_.tags_tried;
     if (state[named].tag() == fields.tag) {
-      if (++matches > 1) {
-        return Match::kAmbiguous;
-      }
       for (std::size_t k = 0; k < named; ++k) {
         chosen_[position[k]] = slots[first[k] + digit[k]];
       }
+      return Match::kFound;
     }
     std::size_t k = named;
     while (k > 0) {
@@ -321,7 +334,7 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
     }
     valid = k;
   }
-  return matches == 1 ? Match::kUnique : Match::kNone;
+  return Match::kNone;
 }
 
 void RxChecker::commit(std::size_t seal, std::uint16_t members) {

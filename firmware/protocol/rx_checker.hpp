@@ -16,9 +16,11 @@
 //     the 8 bits it carries, at most 128 ahead (freshness.hpp). No choice with a value:
 //     kSkippedCounter (a replay, or a stream lost for longer; when the tag holds with a
 //     value at or below the last, the sender is behind, and request() asks it to move on).
-//   - A seal commits its group when exactly one choice of held frames with its counter,
-//     one per member it names, gives its tag under the bus key with the value it stands
-//     for (else kBadSeal; at most kMaxChoices choices are tried). Then those frames are released
+//   - A seal commits its group when a choice of held frames with its counter, one per
+//     member it names, gives its tag under the bus key with the value it stands for. The
+//     choices are tried newest frames first (a genuine group's frames go just before its
+//     seal), at most kMaxChoices of them (so a forged seal succeeds with a chance of at most
+//     kMaxChoices x 2^-32); none within them: kBadSeal. Then those frames are released
 //     (committed(), in member order), every other held frame of the group is dropped (unsealed),
 //     and the value becomes the stream's last accepted one, its floor stored first when one is due.
 // A frame that fails a check moves nothing; without the key no frame gets that far.
@@ -78,9 +80,10 @@ class RxChecker {
   /// Held frames whose counter is up to this far ahead of the last accepted group's are
   /// kept before older ones when the stage is full (groups on their way).
   static constexpr std::uint8_t kMaxSealGap = 3;
-  /// Most choices of held frames tried for one seal; beyond it the seal is refused
+  /// Most choices of held frames tried for one seal; beyond them the seal is refused
   /// (kBadSeal). Only strangers' frames with a correct CRC, values in range and the
-  /// group's very counter add choices (1 in 16 of them).
+  /// group's very counter add choices (1 in 16 of them), and those held after the genuine
+  /// frames are tried first.
   static constexpr std::uint32_t kMaxChoices = 256;
 
   /// Checks one frame and counts the outcome. kOk: a seal committed its group, whose frames
@@ -121,7 +124,8 @@ class RxChecker {
     std::uint32_t arrival = 0;  ///< order held (wraps; compared by difference)
     std::uint8_t message = 0;
   };
-  enum class Match : std::uint8_t { kNone, kUnique, kAmbiguous };
+  /// kFound: a choice gives the tag; kNone: none does; kExhausted: the budget ran out first.
+  enum class Match : std::uint8_t { kNone, kFound, kExhausted };
 
   // Which slots of held_ hold a frame: one bit each, so the loops visit only those.
   static_assert(kStageCapacity <= 32, "used_ has one bit per slot");
@@ -154,22 +158,24 @@ class RxChecker {
   struct ValueTrial {
     bool tried = false;  ///< some choice had a value to try
     Match match = Match::kNone;
-    std::uint32_t value = 0;  ///< of the unique match
+    std::uint32_t value = 0;  ///< of the match
   };
   static constexpr std::size_t kNoPin = kStageCapacity;
 
   RxStatus check_seal(std::size_t seal, const CanFrame& frame);
-  /// Every choice of held frames for the seal, each with the value it stands for: plain
+  /// The choices of held frames for the seal, each with the value it stands for: plain
   /// (none: the seal is out of reach) unless the chosen *_FRESHNESS frame is a sync that
-  /// sync_usable(value) takes. On a unique match chosen_ holds it.
+  /// sync_usable(value) takes; at most kMaxChoices of them. On a match chosen_ holds it.
   template <class SyncUsable>
   ValueTrial match_seal(std::size_t seal, const CanFrame& seal_frame, const SealFields& fields,
                         std::optional<std::uint32_t> plain, SyncUsable sync_usable);
-  /// The unique choice of held frames that gives the seal's tag with `value`, in chosen_;
-  /// `pinned` (a slot, or kNoPin) alone for its member position. Takes the choices it tries
-  /// from `budget` (kAmbiguous when they exceed it).
+  /// The first choice of held frames (newest first) that gives the seal's tag with `value`,
+  /// in chosen_; `pinned` (a slot, or kNoPin) alone for its member position. Each choice
+  /// tried takes one from `budget`.
   Match find_group(std::size_t seal, const CanFrame& seal_frame, const SealFields& fields,
                    std::uint32_t value, std::size_t pinned, std::uint32_t& budget);
+  /// Orders held slots by arrival, the newest first.
+  void newest_first(std::span<std::uint8_t> slots) const;
   /// A seal whose value is out of reach verifies with a value at or below the last one.
   bool stale_but_genuine(std::size_t seal, const CanFrame& frame, const SealFields& fields);
   void commit(std::size_t seal, std::uint16_t members);

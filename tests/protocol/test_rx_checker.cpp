@@ -478,10 +478,11 @@ TEST(RxChecker, StrangersFramesNoNextSealCanCarryFallOutFirst) {
   LONGS_EQUAL(2, released_tick());
 }
 
-TEST(RxChecker, TooManyWellFormedCandidatesMakeABadSeal) {
+TEST(RxChecker, LookAlikesHeldBeforeTheGenuineFramesCostOneTag) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
   // 7 look-alikes each of SYNC, NAV_POSITION and NAV_DEPTH with the right counters, then
-  // the genuine three: 8 x 8 x 8 = 512 choices, more than kMaxChoices.
+  // the genuine three: 8 x 8 x 8 = 512 choices, more than kMaxChoices; the genuine frames
+  // are the newest of each member, so the first choice tried.
   const std::uint8_t sync_counter = sim.tx.next_counter(ids::kSync);
   const std::uint8_t position_counter = sim.tx.next_counter(ids::kNavPosition);
   const std::uint8_t depth_counter = sim.tx.next_counter(ids::kNavDepth);
@@ -493,7 +494,34 @@ TEST(RxChecker, TooManyWellFormedCandidatesMakeABadSeal) {
     EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kNavDepth, 5, word, depth_counter)));
   }
   EXPECT_STATUS(RxStatus::kPending, give(sim.tx.encode(NavPosition{1.0f, 2.0f, true}).frame));
-  EXPECT_STATUS(RxStatus::kBadSeal, genuine_tick(2));
+  const std::uint32_t before = checker.counters().tags_tried;
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(2));
+  LONGS_EQUAL(2, released_tick());
+  LONGS_EQUAL(1, checker.counters().tags_tried - before);
+  LONGS_EQUAL(21, checker.counters().unsealed);  // the look-alikes, dropped with the commit
+}
+
+TEST(RxChecker, TooManyWellFormedCandidatesAfterTheGenuineFramesMakeABadSeal) {
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
+  // The genuine SYNC, NAV_POSITION and NAV_DEPTH, then 7 look-alikes of each with the right
+  // counters (a stranger who answers every genuine frame at once): 512 choices, the genuine
+  // one the last, beyond the kMaxChoices tried. Refused: a denial of service, not a forgery.
+  const std::uint8_t sync_counter = sim.tx.next_counter(ids::kSync);
+  const std::uint8_t position_counter = sim.tx.next_counter(ids::kNavPosition);
+  const std::uint8_t depth_counter = sim.tx.next_counter(ids::kNavDepth);
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.tx.encode(NavPosition{1.0f, 2.0f, true}).frame));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  for (std::uint64_t i = 0; i < 7; ++i) {
+    const std::uint64_t word = (1000 + i) << 16;
+    EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kSync, 6, word, sync_counter)));
+    EXPECT_STATUS(RxStatus::kPending,
+                  give(well_formed(ids::kNavPosition, 8, word, position_counter)));
+    EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kNavDepth, 5, word, depth_counter)));
+  }
+  const std::uint32_t before = checker.counters().tags_tried;
+  EXPECT_STATUS(RxStatus::kBadSeal, give(sim.seal()));
+  LONGS_EQUAL(RxChecker::kMaxChoices, checker.counters().tags_tried - before);
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(3));  // the next tick, with no look-alikes
 }
 

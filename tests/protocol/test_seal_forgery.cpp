@@ -106,18 +106,22 @@ TEST(SealForgery, TheReviewsAttackCostsAtMostMaxChoicesTagsPerSealAndCommitsNoth
   const std::uint16_t two = member_bit(ids::kSync) | member_bit(ids::kNavDepth);
   const std::uint16_t with_sync = two | member_bit(ids::kNavFreshness);
   std::uniform_int_distribution<std::uint32_t> any_tag;
-  std::uint32_t worst = 0;
+  std::uint32_t most_without_sync = 0;
+  std::uint32_t most_with_sync = 0;
   for (int i = 0; i < 400; ++i) {
     const std::uint32_t before = checker.counters().tags_tried;
-    const CanFrame seal = forged_seal(next, i % 2 == 0 ? two : with_sync, any_tag(rng));
+    const bool names_sync = i % 2 == 1;
+    const CanFrame seal = forged_seal(next, names_sync ? with_sync : two, any_tag(rng));
     EXPECT_STATUS(RxStatus::kBadSeal, checker.check(seal));
     const std::uint32_t tried = checker.counters().tags_tried - before;
-    worst = tried > worst ? tried : worst;
-    CHECK_TRUE(tried <= RxChecker::kMaxChoices);
+    std::uint32_t& most = names_sync ? most_with_sync : most_without_sync;
+    most = tried > most ? tried : most;
   }
-  // 16 x 13 choices, one value each: version 7 as first landed tried up to four values per
-  // choice (832 tags), four times the chance.
-  LONGS_EQUAL(16 * 13, worst);
+  // 16 x 13 choices, one value each (version 7 as first landed tried up to four values per
+  // choice: 832 tags, four times the chance); with the three syncs 624 choices, of which
+  // the budget takes kMaxChoices.
+  LONGS_EQUAL(16 * 13, most_without_sync);
+  LONGS_EQUAL(RxChecker::kMaxChoices, most_with_sync);
   LONGS_EQUAL(400, checker.counters().bad_seal);
   LONGS_EQUAL(last, checker.last_value(Stream::Nav));  // nothing moved
   LONGS_EQUAL(0, checker.counters().accepted - 5 * 3 - 1);
