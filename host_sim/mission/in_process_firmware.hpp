@@ -34,6 +34,9 @@ class InProcessFirmware final : public hal::CanBus {
   InProcessFirmware(CoreKind core, const crypto::Aes128Key& key);
   /// Boots with this configuration (the defaults when it is refused: check the mode).
   InProcessFirmware(const node::NodeConfig& config, CoreKind core, const crypto::Aes128Key& key);
+  /// Boots with the node's freshness in `node_store`, which outlives this: a node that
+  /// reboots onto what it stored (a vehicle's flash page, auv-fw's --freshness file).
+  InProcessFirmware(CoreKind core, const crypto::Aes128Key& key, hal::FreshnessStore& node_store);
   InProcessFirmware(const InProcessFirmware&) = delete;
   InProcessFirmware& operator=(const InProcessFirmware&) = delete;
 
@@ -51,12 +54,14 @@ class InProcessFirmware final : public hal::CanBus {
   [[nodiscard]] const protocol::RxCounters& rx_counters() const;
 
  private:
+  void start(const node::NodeConfig& config);
   void run_node();
 
   hal::LoopbackBus bus_{};
   hal::LinuxClock clock_{};  ///< real time, for the node's cycle-time statistics only
   crypto::CmacKey key_;
   hal::RamFreshnessStore freshness_{};
+  hal::FreshnessStore& node_store_;  ///< freshness_ unless the caller gave one
   CoreKind core_;
   std::optional<node::Node> float_node_;
   std::optional<node::FixedCoreNode> fixed_node_;

@@ -6,19 +6,20 @@
 //   GarbageSource garbage(7);
 //   const protocol::CanFrame f = garbage.next();   // ~90 bits on the wire on average
 //
-// GarbageBus puts such a sender on the in-process bus of tests/mission; can-garbage
-// (can_garbage.cpp) puts one on a SocketCAN interface for the HIL test.
+// GarbageStranger puts such a sender on the in-process bus of tests/mission (a StrangerBus);
+// can-garbage (can_garbage.cpp) puts one on a SocketCAN interface for the HIL test.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <random>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "firmware/protocol/can_frame.hpp"
 #include "hal/can_bus.hpp"
+#include "host_sim/tools/stranger_bus.hpp"
 
 namespace auv::sim {
 
@@ -29,10 +30,6 @@ struct GarbageMix {
   double forged = 0.3;       ///< an id of the table, its DLC, random values inside every
                              ///< signal's range, a correct E2E header with a random counter
 };
-
-/// Bits a classic base data frame takes on the wire: 47 + 8 * DLC and the stuff bits this
-/// very frame needs (SOF to the end of the CRC-15), interframe space included.
-[[nodiscard]] std::uint32_t frame_bits_on_wire(const protocol::CanFrame& frame);
 
 class GarbageSource {
  public:
@@ -57,52 +54,19 @@ class GarbageSource {
                                                                    double load,
                                                                    std::uint32_t bitrate_bps);
 
-/// A stranger on the simulator's side of a bus (the in-process firmware's, say): for every
-/// SYNC the simulator sends, one tick's worth of garbage reaches both the node (through
-/// inner, whose receiver filters it as the node's kernel would) and the simulator (through
-/// receive(), filtered with the simulator's filters). kSpread: over the frames the tick
-/// exchanges, so between a group's frames and their seal; kBurst: all of it right after
-/// the SYNC, before its NAV_SEAL (as can-garbage --per-sync does). Before the first SYNC
-/// the start of the session gets one tick's worth as well.
-class GarbageBus final : public hal::CanBus {
+/// The garbage stranger of a StrangerBus: one tick's worth of garbage per tick.
+class GarbageStranger final : public Stranger {
  public:
-  enum class Timing : std::uint8_t { kSpread, kBurst };
-
-  struct Stats {
-    std::uint64_t frames = 0;        ///< garbage frames put on the bus
-    std::uint64_t bits = 0;          ///< their bits on the wire
-    std::uint64_t ticks = 0;         ///< SYNC frames seen
-    std::uint64_t to_simulator = 0;  ///< garbage frames that passed the simulator's filters
-  };
-
-  GarbageBus(hal::CanBus& inner, GarbageSource source, double load, std::uint32_t bitrate_bps,
-             Timing timing = Timing::kSpread);
-
-  hal::IoStatus send(const hal::CanFrame& frame) override;
-  hal::IoStatus receive(hal::CanFrame& frame, hal::Micros deadline_us) override;
-  hal::IoStatus set_filters(std::span<const hal::CanFilter> filters) override;
-  [[nodiscard]] const hal::CanBusCounters& counters() const override { return inner_.counters(); }
-
-  [[nodiscard]] const Stats& stats() const { return stats_; }
+  GarbageStranger(GarbageSource source, double load, std::uint32_t bitrate_bps)
+      : source_(std::move(source)), load_(load), bitrate_bps_(bitrate_bps) {}
+  std::vector<protocol::CanFrame> next_tick() override {
+    return garbage_for_one_tick(source_, load_, bitrate_bps_);
+  }
 
  private:
-  void new_tick();
-  /// Puts this tick's share of garbage for one exchanged frame on the bus.
-  void release();
-  void put(const protocol::CanFrame& frame);
-
-  hal::CanBus& inner_;
   GarbageSource source_;
   double load_;
   std::uint32_t bitrate_bps_;
-  Timing timing_;
-  std::vector<protocol::CanFrame> tick_;  ///< this tick's garbage not yet on the bus
-  std::size_t released_ = 0;
-  std::uint32_t exchanged_ = 0;        ///< genuine frames this tick
-  std::uint32_t last_exchanged_ = 20;  ///< ... last tick (what this one will likely have)
-  std::deque<protocol::CanFrame> to_simulator_;
-  std::vector<hal::CanFilter> filters_;
-  Stats stats_{};
 };
 
 }  // namespace auv::sim

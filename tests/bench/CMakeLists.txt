@@ -34,9 +34,9 @@ endif()
 
 # The receive side with seals (docs/protocol.md, "Cost"): callgrind_rx.sh counts the
 # instructions per frame, per sealed group and per garbage frame.
-if(TARGET auv_bus_garbage)
+if(TARGET auv_strangers)
   add_executable(rx_instructions rx_instructions.cpp)
-  target_link_libraries(rx_instructions PRIVATE auv_protocol auv_bus_garbage auv_hal_loopback)
+  target_link_libraries(rx_instructions PRIVATE auv_protocol auv_strangers auv_hal_loopback)
   target_include_directories(rx_instructions PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
 

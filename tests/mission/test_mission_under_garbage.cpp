@@ -90,14 +90,15 @@ void metrics_within_five_percent(const ErrorMetrics& a, const ErrorMetrics& b) {
 
 /// Flies the scenario clean and under garbage (seed), compares, and reports.
 void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool completes,
-                             GarbageBus::Timing timing = GarbageBus::Timing::kSpread) {
+                             StrangerBus::Timing timing = StrangerBus::Timing::kSpread) {
   InProcessFirmware clean_fw(CoreKind::kFloat, auv::test::kTestBusKeyBytes);
   const Flight clean = fly(clean_fw, s);
   STRCMP_EQUAL("", clean.result.error.c_str());
   CHECK_EQUAL(completes, clean.result.completed);
 
   InProcessFirmware fw(CoreKind::kFloat, auv::test::kTestBusKeyBytes);
-  GarbageBus bus(fw, GarbageSource(seed), kLoad, kBitrate, timing);
+  GarbageStranger garbage(GarbageSource(seed), kLoad, kBitrate);
+  StrangerBus bus(fw, garbage, timing);
   const Flight dirty = fly(bus, s);
   STRCMP_EQUAL("", dirty.result.error.c_str());
   CHECK_EQUAL(completes, dirty.result.completed);
@@ -109,7 +110,7 @@ void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool complet
   CHECK_TRUE(dirty.log == clean.log);  // nothing of the garbage was acted on
 
   // The garbage was there, at the load asked for, and reached both receivers.
-  const GarbageBus::Stats& g = bus.stats();
+  const StrangerBus::Stats& g = bus.stats();
   const double bits_per_tick = static_cast<double>(g.bits) / static_cast<double>(g.ticks);
   CHECK(bits_per_tick >= kLoad * kBitrate * 0.1);
   CHECK(bits_per_tick <= kLoad * kBitrate * 0.1 + 135.0);  // at most one frame more
@@ -173,7 +174,7 @@ TEST(MissionUnderGarbage, ThePaperMissionFliesAsCleanAtTwentyPercentOfTheBus) {
 TEST(MissionUnderGarbage, AllOfATicksGarbageAtOnceBetweenSyncAndItsSeal) {
   Scenario s = paper_spiral(0.0);
   s.duration_s = 150.0;
-  clean_and_under_garbage(s, 7, false, GarbageBus::Timing::kBurst);
+  clean_and_under_garbage(s, 7, false, StrangerBus::Timing::kBurst);
 }
 
 TEST(MissionUnderGarbage, WithCurrentAndAnotherSeed) {
