@@ -13,6 +13,7 @@
 #   HIL_RT_SIM_OPTS   auv-sim options of the real-time run (with --tick realtime)
 #   HIL_LAWNMOWER_OPTS auv-sim mission options of the uploaded-mission run
 #   HIL_GARBAGE_OPTS  can-garbage options of the run under garbage
+#   HIL_ATTACK_OPTS   can-attack options of the run under replay and forgery
 #   HIL_LIMIT_S       the longest any one run may take (busybox timeout)
 
 # Each sender is pinned to one CPU. vcan hands every frame to netif_rx(), which queues it on
@@ -184,6 +185,33 @@ run_garbage() {
   bus_log_stop
   say "  $(wc -l <"$d/candump.log") frames on the bus; $(cat "$d/garbage.out")"
 }
+# attack: the lockstep mission again, both programs going on from the lockstep run's
+# freshness files (as a vehicle would after a reboot), with can-attack on vcan0: for every
+# SYNC it plays back the next recorded group of each stream of the lockstep run
+# (/out/lockstep/candump.log: commands, navigation, the node's outputs), sends a forged
+# command group and a forged node-output group (random tags) and two error frames
+# (CAN_ERR_FLAG). SCHED_FIFO, as can-garbage, so a tick's frames go out at its SYNC.
+run_attack() {
+  d=/out/attack
+  mkdir -p "$d"
+  say "run attack: can-attack $HIL_ATTACK_OPTS / auv-fw $HIL_FW_SYNC / auv-sim mission"
+  cp /out/lockstep/fw.fresh "$d/fw.fresh" 2>/dev/null || say "warning: no freshness file of auv-fw in /out/lockstep"
+  cp /out/lockstep/sim.fresh "$d/sim.fresh" 2>/dev/null || say "warning: no freshness file of auv-sim in /out/lockstep"
+  bus_log_start "$d"
+  fw_start "$d" "$HIL_FW_SYNC"
+  /hil/can-attack $HIL_ATTACK_OPTS --replay /out/lockstep/candump.log --priority 50 \
+    >"$d/attack.out" 2>"$d/attack.err" &
+  attack_pid=$!
+  sleep 0.3
+  sim_run "$d" "$HIL_SIM_OPTS $HIL_SIM_BUS"
+  kill -INT "$attack_pid" 2>/dev/null
+  wait "$attack_pid"
+  run_env "$d" "attack_rc=$?"
+  fw_stop "$d"
+  bus_log_stop
+  say "  $(wc -l <"$d/candump.log") frames on the bus; $(cat "$d/attack.out")"
+}
+
 # lawnmower: a path auv-fw does not have built in, uploaded by auv-sim over vcan0 before RUN
 # (its own ISO-TP over CAN_RAW, docs/protocol.md "Missions"), then flown in lockstep.
 run_lawnmower() { bus_mission lawnmower "$HIL_FW_SYNC" "$HIL_LAWNMOWER_OPTS $HIL_SIM_BUS"; }

@@ -80,9 +80,9 @@ void print_report(const app::Options& o, const N& n, const hal::CanBus& bus) {
   const protocol::RxCounters& rx = n.rx_counters();
   std::printf(
       "auv-fw: rx accepted %u, rejected %u (wrong dlc %u, bad crc %u, repeated %u, skipped %u, "
-      "out of range %u, unknown id %u, unsealed %u, bad seal %u)\n",
+      "out of range %u, unknown id %u, unsealed %u, bad seal %u, tags tried %u)\n",
       rx.accepted, rx.rejected(), rx.wrong_dlc, rx.bad_crc, rx.repeated_counter, rx.skipped_counter,
-      rx.out_of_range, rx.unknown_id, rx.unsealed, rx.bad_seal);
+      rx.out_of_range, rx.unknown_id, rx.unsealed, rx.bad_seal, rx.tags_tried);
   const hal::CanBusCounters& c = bus.counters();
   std::printf(
       "auv-fw: bus tx %u (later %u, errors %u, dropped %u), rx %u (errors %u, overflows %u), "
