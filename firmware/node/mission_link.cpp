@@ -2,6 +2,7 @@
 #include "firmware/node/mission_link.hpp"
 
 #include <array>
+#include <optional>
 
 namespace auv::node {
 
@@ -16,7 +17,8 @@ std::uint64_t micros(hal::Micros now_us) {
 
 }  // namespace
 
-MissionLink::MissionLink(hal::CanBus& bus) : bus_(bus) {
+MissionLink::MissionLink(hal::CanBus& bus, const crypto::CmacKey& key, hal::FreshnessStore& store)
+    : bus_(bus), key_(key), freshness_(store) {
   isotp::ReceiverConfig rc;
   rc.rx_id = kMissionRxId;
   rc.tx_id = kMissionTxId;
@@ -149,17 +151,26 @@ m::DecodeResult MissionLink::store_checked(const m::MissionView& view) {
   return check;
 }
 
-void MissionLink::on_message(std::span<const std::uint8_t> bytes, hal::Micros now_us,
+void MissionLink::on_message(std::span<const std::uint8_t> sealed, hal::Micros now_us,
                              MissionGate gate) {
+  const std::optional<m::OpenedRequest> request = m::open_request(key_, sealed);
+  if (!request) {
+    ++counters_.requests_forged;  // a stranger's, or the wrong key: no answer
+    return;
+  }
+  if (!freshness_.take(request->value)) {
+    ++counters_.requests_stale;  // a recording played back (or a store that failed)
+    return;
+  }
+  request_value_ = request->value;
+  const std::span<const std::uint8_t> bytes = request->message;
   if (bytes.size() == 1 && bytes[0] == m::kServiceReadBack) {
     if (!has_mission()) {
       answer_ack(m::MissionResult::kNoMission, m::kNoIndex, 0, now_us);
       return;
     }
     const std::array<std::uint8_t, 1> head{m::kServiceData};
-    if (tx_.busy() || tx_.start(head, stored_.bytes(), micros(now_us)) != isotp::TxError::kNone) {
-      ++counters_.answers_failed;
-    }
+    answer(head, stored_.bytes(), now_us);
     return;
   }
   m::MissionView view;
@@ -188,15 +199,29 @@ void MissionLink::answer_ack(m::MissionResult result, std::uint8_t index, std::u
     ack.crc = stored_.crc();  // computed over the stored bytes, not copied from them
   }
   const auto bytes = m::encode_ack(ack);
-  answer(bytes, now_us);
+  answer(bytes, {}, now_us);
 }
 
-void MissionLink::answer(std::span<const std::uint8_t> bytes, hal::Micros now_us) {
+void MissionLink::answer(std::span<const std::uint8_t> head, std::span<const std::uint8_t> body,
+                         hal::Micros now_us) {
   if (tx_.busy()) {
     ++counters_.answers_failed;  // the last answer is still going out; the new one is lost
     return;
   }
-  if (tx_.start(bytes, micros(now_us)) != isotp::TxError::kNone) {
+  const auto compose = [&](std::span<std::uint8_t> buffer) -> std::size_t {
+    const std::size_t length = head.size() + body.size();
+    if (length > buffer.size()) {
+      return 0;
+    }
+    for (std::size_t i = 0; i < head.size(); ++i) {
+      buffer[i] = head[i];
+    }
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      buffer[head.size() + i] = body[i];
+    }
+    return m::seal_answer(key_, request_value_, buffer, length);
+  };
+  if (tx_.start_composed(compose, micros(now_us)) != isotp::TxError::kNone) {
     ++counters_.answers_failed;
   }
 }

@@ -6,8 +6,12 @@
 // request is answered with the stored mission (or an ack saying there is none).
 //
 // The frames of the transfer bypass the E2E header (the PCI is byte 0); the message's own
-// CRC-32 protects it. Frames are sent as the bus takes them: what it refuses for a full
-// queue waits in a small queue of the link's own for the next service().
+// CRC-32 protects it, and the transfer's tag under the bus key authenticates it
+// (protocol/transfer_auth.hpp): a request is taken only when its tag holds and its
+// freshness value is above the last one taken (stored first); anything else gets no
+// answer, only a count. Every answer carries a tag bound to its request. Frames are sent
+// as the bus takes them: what it refuses for a full queue waits in a small queue of the
+// link's own for the next service().
 #pragma once
 
 #include <array>
@@ -20,6 +24,7 @@
 #include "firmware/protocol/isotp_sender.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/mission_wire.hpp"
+#include "firmware/protocol/transfer_auth.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/frame_queue.hpp"
 
@@ -37,6 +42,8 @@ struct MissionLinkCounters {
   std::uint32_t frames_ignored = 0;     ///< of the link's id but unusable (isotp_receiver.hpp)
   std::uint32_t answers_failed = 0;     ///< answers whose transfer did not complete
   std::uint32_t frames_dropped = 0;     ///< frames the bus refused with the queue full
+  std::uint32_t requests_forged = 0;    ///< whole messages whose tag did not hold (no answer)
+  std::uint32_t requests_stale = 0;     ///< genuine tags with a value taken before (no answer)
   protocol::mission::MissionResult last_result = protocol::mission::MissionResult::kOk;
   std::uint8_t last_index = protocol::mission::kNoIndex;
 };
@@ -52,7 +59,8 @@ enum class MissionGate : std::uint8_t { kOpen, kClosed };
 
 class MissionLink {
  public:
-  explicit MissionLink(hal::CanBus& bus);
+  /// Contract: key and store outlive the link (the store's transfer slot is its own).
+  MissionLink(hal::CanBus& bus, const crypto::CmacKey& key, hal::FreshnessStore& store);
 
   /// true when frame is the link's (on either of its ids), whatever became of it.
   bool on_frame(const protocol::CanFrame& frame, hal::Micros now_us, MissionGate gate);
@@ -78,14 +86,23 @@ class MissionLink {
   [[nodiscard]] protocol::mission::DecodeResult store_checked(
       const protocol::mission::MissionView& view);
   void count_result(const protocol::mission::DecodeResult& result);
-  void answer(std::span<const std::uint8_t> bytes, hal::Micros now_us);
+  /// Sends head, then body, with the tag for the request of value `request_value_`.
+  void answer(std::span<const std::uint8_t> head, std::span<const std::uint8_t> body,
+              hal::Micros now_us);
   void answer_ack(protocol::mission::MissionResult result, std::uint8_t index, std::uint16_t id,
                   hal::Micros now_us);
   void send(const protocol::CanFrame& frame);
 
   hal::CanBus& bus_;
-  protocol::isotp::Receiver<protocol::mission::kMaxMissionBytes> rx_{};
-  protocol::isotp::Sender<protocol::mission::kMaxReadBackBytes> tx_{};
+  const crypto::CmacKey& key_;
+  protocol::mission::TransferFreshness freshness_;
+  std::uint32_t request_value_ = 0;  ///< of the request being answered
+  protocol::isotp::Receiver<protocol::mission::kMaxMissionBytes +
+                            protocol::mission::kRequestTrailerBytes>
+      rx_{};
+  protocol::isotp::Sender<protocol::mission::kMaxReadBackBytes +
+                          protocol::mission::kAnswerTrailerBytes>
+      tx_{};
   hal::FrameQueue<4> queue_{};
   /// The stored mission is its upload's bytes (canonical: parse() refuses any other
   /// encoding), so the answer's CRC is of exactly what the node holds.

@@ -56,7 +56,7 @@ BasicNode<Core>::BasicNode(hal::CanBus& bus, hal::Clock& clock, const crypto::Cm
       checker_(key, freshness, p::Node::Autopilot),
       sender_(bus, key, freshness),
       actuators_(sender_),
-      mission_link_(bus) {}
+      mission_link_(bus, key, freshness) {}
 
 template <class Core>
 template <class M>

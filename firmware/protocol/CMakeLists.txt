@@ -11,6 +11,7 @@ add_library(auv_protocol STATIC
   isotp_receiver.cpp
   isotp_sender.cpp
   mission_wire.cpp
+  transfer_auth.cpp
   rx_checker.cpp
   seal.cpp
   tx_sequencer.cpp

@@ -40,14 +40,21 @@ TxError SenderCore::start(std::span<const std::uint8_t> head, std::span<const st
   if (length == 0 || length > buffer_.size()) {
     return TxError::kTooLong;
   }
-  reset();
-  error_ = TxError::kNone;
   for (std::size_t i = 0; i < head.size(); ++i) {
     buffer_[i] = head[i];
   }
   for (std::size_t i = 0; i < tail.size(); ++i) {
     buffer_[head.size() + i] = tail[i];
   }
+  return begin(length, now_us);
+}
+
+TxError SenderCore::begin(std::size_t length, std::uint64_t now_us) {
+  if (length == 0 || length > buffer_.size()) {
+    return TxError::kTooLong;
+  }
+  reset();
+  error_ = TxError::kNone;
   length_ = length;
   state_ = length_ <= kSingleFrameMaxBytes ? State::kSingle : State::kFirst;
   next_frame_us_ = now_us;

@@ -65,6 +65,20 @@ class SenderCore {
   [[nodiscard]] TxError start(std::span<const std::uint8_t> head,
                               std::span<const std::uint8_t> tail, std::uint64_t now_us);
 
+  /// The same for a message the caller writes in place: compose(buffer) fills the sender's
+  /// buffer and returns the message's length (0, or more than the buffer: kTooLong).
+  template <class Compose>
+  [[nodiscard]] TxError start_composed(Compose&& compose, std::uint64_t now_us) {
+    if (!configured_) {
+      return TxError::kNotConfigured;
+    }
+    if (busy()) {
+      return TxError::kBusy;
+    }
+    const std::size_t length = compose(buffer_);
+    return begin(length, now_us);
+  }
+
   /// The next thing to do (see TxStep); out is written only for kFrame.
   [[nodiscard]] TxStep next(std::uint64_t now_us, CanFrame& out);
 
@@ -81,6 +95,8 @@ class SenderCore {
  private:
   enum class State : std::uint8_t { kIdle, kSingle, kFirst, kAwaitFlow, kSending, kDone, kFailed };
 
+  /// Begins sending buffer_[0, length), already in place.
+  [[nodiscard]] TxError begin(std::size_t length, std::uint64_t now_us);
   [[nodiscard]] CanFrame consecutive_frame();
   void fail(TxError error);
 

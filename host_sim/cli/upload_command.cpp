@@ -8,10 +8,14 @@
 #include <nlohmann/json.hpp>
 
 #include "firmware/protocol/crc32_ieee.hpp"
+#include "firmware/protocol/transfer_auth.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
+#include "hal/loopback/ram_freshness_store.hpp"
+#include "host_sim/mission/credential_files.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
+#include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/scenario.hpp"
 
@@ -28,6 +32,9 @@ struct Options {
   double timeout_s = 2.0;
   double max_depth_m = 100.0;
   bool print_hex = false;
+  bool print_read_back_hex = false;
+  std::string key_path;
+  std::string freshness_path;
 };
 
 std::string hex(const std::vector<std::uint8_t>& bytes) {
@@ -40,10 +47,11 @@ std::string hex(const std::vector<std::uint8_t>& bytes) {
   return s;
 }
 
-int upload_over(hal::CanBus& bus, hal::Clock& clock, const Options& o, const m::WireMission& w,
-                const std::vector<std::uint8_t>& bytes) {
+int upload_over(hal::CanBus& bus, hal::Clock& clock, BusCredentials credentials, const Options& o,
+                const m::WireMission& w, const std::vector<std::uint8_t>& bytes) {
   const auto timeout_us = static_cast<hal::Micros>(o.timeout_s * 1e6);
-  const UploadResult up = upload_mission(bus, clock, w, o.attempts, timeout_us);
+  const UploadResult up =
+      upload_mission(bus, clock, credentials.key, credentials.freshness, w, o.attempts, timeout_us);
   if (!up.error.empty()) {
     std::cerr << "auv-sim upload: " << up.error << "\n";
     return 1;
@@ -71,7 +79,8 @@ int upload_over(hal::CanBus& bus, hal::Clock& clock, const Options& o, const m::
               << "; its stored mission is unchanged\n";
     return 3;
   }
-  const ReadBackResult back = read_back_mission(bus, clock, o.attempts, timeout_us);
+  const ReadBackResult back =
+      read_back_mission(bus, clock, credentials.key, credentials.freshness, o.attempts, timeout_us);
   if (!back.error.empty()) {
     std::cerr << "auv-sim upload: " << back.error << "\n";
     return 1;
@@ -100,19 +109,50 @@ int run(const Options& o) {
     return 2;
   }
   const std::vector<std::uint8_t> bytes = upload_bytes(w.mission);
-  if (o.print_hex) {
-    std::cout << hex(bytes) << "\n";
-    return 0;
-  }
-  if (o.bus.empty()) {
+  const bool printing = o.print_hex || o.print_read_back_hex;
+  if (o.bus.empty() && !printing) {
     std::cerr << "auv-sim upload: --bus IFACE (or loopback) is required unless --print-hex\n";
     return 2;
   }
   if (o.bus == "loopback") {
+    if (!o.key_path.empty() || !o.freshness_path.empty()) {
+      std::cerr << "auv-sim upload: --key and --freshness go with --bus IFACE or --print-hex (in "
+                   "this process a key is made for the run)\n";
+      return 2;
+    }
     // A node in this process: the node's check, without hardware.
-    InProcessFirmware firmware(CoreKind::kFloat, random_bus_key());
+    const crypto::Aes128Key key_bytes = random_bus_key();
+    InProcessFirmware firmware(CoreKind::kFloat, key_bytes);
+    const crypto::CmacKey key(key_bytes);
+    hal::RamFreshnessStore freshness;
     hal::ManualClock clock(1'000'000);
-    return upload_over(firmware, clock, o, w.mission, bytes);
+    return upload_over(firmware, clock, {key, freshness}, o, w.mission, bytes);
+  }
+  // The requests are sealed under the bus key with the next values of this side's transfer
+  // stream, so the files come first, on a bus as for the printed requests.
+  const CredentialFiles credentials = open_credential_files(o.key_path, o.freshness_path);
+  if (!credentials.error.empty()) {
+    std::cerr << "auv-sim upload: " << credentials.error
+              << (printing ? " (the printed requests are sealed)" : "") << "\n";
+    return o.key_path.empty() || o.freshness_path.empty() ? 2 : 1;
+  }
+  if (printing) {
+    // One line per request: the upload, then the read-back (each with a value of its own).
+    for (const bool upload : {true, false}) {
+      if ((upload && !o.print_hex) || (!upload && !o.print_read_back_hex)) {
+        continue;
+      }
+      const std::optional<std::uint32_t> value = m::next_transfer_value(*credentials.freshness);
+      if (!value) {
+        std::cerr << "auv-sim upload: --freshness " << o.freshness_path
+                  << ": the next transfer value could not be stored\n";
+        return 1;
+      }
+      const std::vector<std::uint8_t> read_back{m::kServiceReadBack};
+      std::cout << hex(sealed_request(*credentials.key, *value, upload ? bytes : read_back))
+                << "\n";
+    }
+    return 0;
   }
   hal::SocketCanBus socketcan;
   const hal::SocketCanBus::OpenResult r = socketcan.open(o.bus.c_str());
@@ -123,7 +163,8 @@ int run(const Options& o) {
     return 1;
   }
   hal::LinuxClock clock;
-  return upload_over(socketcan, clock, o, w.mission, bytes);
+  return upload_over(socketcan, clock, {*credentials.key, *credentials.freshness}, o, w.mission,
+                     bytes);
 }
 
 }  // namespace
@@ -159,8 +200,18 @@ std::function<int()> add_upload_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 655.35))
       ->default_val(100.0);
   cmd->add_flag("--print-hex", options->print_hex,
-                "Print the upload's bytes as hex on stdout and exit (no bus): for "
-                "isotpsend and other ISO-TP tools");
+                "Print the upload request as hex on stdout and exit (no bus): the upload's "
+                "bytes sealed for the transfer (needs --key and --freshness: it takes the "
+                "next transfer value), for isotpsend and other ISO-TP tools");
+  cmd->add_flag("--print-read-back-hex", options->print_read_back_hex,
+                "Print a sealed read-back request as hex (after the upload's, with "
+                "--print-hex), the same way");
+  cmd->add_option("--key", options->key_path,
+                  "With --bus IFACE or --print-hex: the bus key file (32 hexadecimal digits, "
+                  "mode 0600), the one auv-fw has (docs/security.md)");
+  cmd->add_option("--freshness", options->freshness_path,
+                  "With --bus IFACE or --print-hex: this side's freshness file (created when "
+                  "missing); each request takes the next value of its transfer stream");
   return [options]() { return run(*options); };
 }
 

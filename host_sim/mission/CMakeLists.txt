@@ -5,7 +5,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_library(auv_mission STATIC scenario.cpp mission_runner.cpp metrics.cpp mission_output.cpp
   track_compare.cpp can_bridge.cpp in_process_firmware.cpp core_mission.cpp
-  paper_conditions.cpp mission_upload.cpp
+  paper_conditions.cpp mission_upload.cpp credential_files.cpp
   truth_track.cpp simulated_world.cpp scenario_writer.cpp world_json.cpp)
 target_include_directories(auv_mission PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(auv_mission PUBLIC auv_plant auv_uncertainty auv_sim_io auv_core auv_core_fixed_autopilot auv_node auv_node_fixed_core

@@ -7,12 +7,11 @@
 
 #include "firmware/core/math.hpp"
 #include "firmware/node/path_store.hpp"
-#include "hal/linux/file_freshness_store.hpp"
-#include "hal/linux/key_file.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
+#include "host_sim/mission/credential_files.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/paper_conditions.hpp"
@@ -100,7 +99,8 @@ std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
                           const Scenario& scenario, const MissionOptions& options,
                           std::uint8_t path_id, const core::NavSample& start_nav,
                           node::GridOrigin start_origin,
-                          const protocol::mission::WireMission* mission, hal::Clock& upload_clock) {
+                          const protocol::mission::WireMission* mission, hal::Clock& upload_clock,
+                          BusCredentials credentials) {
   const bool lockstep = options.tick == TickSource::kSync;
   const int first_attempts =
       std::max(1, static_cast<int>(std::lround(options.startup_timeout_s / 0.2)));
@@ -130,7 +130,8 @@ std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
   }
   if (mission != nullptr) {
     const UploadResult up =
-        upload_mission(bridge.bus(), upload_clock, *mission, 3, real_bus ? 2'000'000 : 1'000'000);
+        upload_mission(bridge.bus(), upload_clock, credentials.key, credentials.freshness, *mission,
+                       3, real_bus ? 2'000'000 : 1'000'000);
     if (!bridge.listen()) {
       return "the bus refused the simulator's receive filters";
     }
@@ -262,26 +263,11 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     hal::RamFreshnessStore freshness;
     return run_mission_on(firmware, true, {key, freshness}, scenario, options, on_tick);
   }
-  MissionResult refused;
-  if (options.key_path.empty() || options.freshness_path.empty()) {
-    refused.error = "over a CAN interface the simulator needs --key FILE and --freshness FILE";
-    return refused;
-  }
-  const hal::KeyFileResult loaded = hal::load_key_file(options.key_path.c_str());
-  if (loaded.status != hal::KeyFileStatus::kOk) {
-    refused.error = "--key " + options.key_path + ": " + hal::describe(loaded.status);
-    return refused;
-  }
-  const crypto::CmacKey key(loaded.key);
-  hal::FileFreshnessStore freshness(options.freshness_path.c_str());
-  std::uint64_t probe = 0;
-  const hal::FreshnessStatus stored = freshness.load(0, probe);
-  if (!freshness.usable() ||
-      (stored != hal::FreshnessStatus::kOk && stored != hal::FreshnessStatus::kMissing)) {
-    refused.error =
-        "--freshness " + options.freshness_path + ": the freshness file cannot be used (" +
-        (stored == hal::FreshnessStatus::kCorrupt ? "it fails its checks" : "I/O error") +
-        "); the simulator would not know which values it has sent";
+  const CredentialFiles credentials =
+      open_credential_files(options.key_path, options.freshness_path);
+  if (!credentials.error.empty()) {
+    MissionResult refused;
+    refused.error = credentials.error;
     return refused;
   }
   hal::SocketCanBus socketcan;
@@ -293,7 +279,8 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
                    std::strerror(r.errno_value) + ")";
     return result;
   }
-  return run_mission_on(socketcan, false, {key, freshness}, scenario, options, on_tick);
+  return run_mission_on(socketcan, false, {*credentials.key, *credentials.freshness}, scenario,
+                        options, on_tick);
 }
 
 MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, BusCredentials credentials,
@@ -347,7 +334,7 @@ MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, BusCredenti
       !node_in_process ? static_cast<hal::Clock&>(clock) : static_cast<hal::Clock&>(instant_clock);
   result.error = start_session(
       bridge, clock, !node_in_process, scenario, options, path_id, w.nav, w.nav_origin,
-      path_id == node::path_id::kUploaded ? &mission.mission : nullptr, upload_clock);
+      path_id == node::path_id::kUploaded ? &mission.mission : nullptr, upload_clock, credentials);
   if (!result.error.empty()) {
     return result;
   }

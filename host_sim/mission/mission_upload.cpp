@@ -5,10 +5,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "firmware/node/mission_link.hpp"
 #include "firmware/protocol/isotp_receiver.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/transfer_auth.hpp"
 
 namespace auv::sim {
 namespace {
@@ -80,16 +82,23 @@ void send_frame(hal::CanBus& bus, hal::Clock& clock, const hal::CanFrame& frame)
   }
 }
 
-/// One message out and the node's answer back; empty when none came within timeout_us.
-std::vector<std::uint8_t> exchange(hal::CanBus& bus, hal::Clock& clock,
+/// One request out, sealed with the transfer stream's next value, and the node's answer
+/// back (without its tag); empty when no genuine answer came within timeout_us.
+std::vector<std::uint8_t> exchange(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+                                   hal::FreshnessStore& store,
                                    std::span<const std::uint8_t> message, hal::Micros timeout_us) {
+  const std::optional<std::uint32_t> value = m::next_transfer_value(store);
+  if (!value) {
+    return {};  // the store failed: a value must never be used twice
+  }
+  const std::vector<std::uint8_t> sealed = sealed_request(key, *value, message);
   // On the stack (4 KB): campaigns upload from several threads at once.
-  isotp::Sender<m::kMaxMissionBytes> tx;
-  isotp::Receiver<m::kMaxReadBackBytes> rx;
+  isotp::Sender<m::kMaxMissionBytes + m::kRequestTrailerBytes> tx;
+  isotp::Receiver<m::kMaxReadBackBytes + m::kAnswerTrailerBytes> rx;
   (void)tx.configure(operator_sender());
   (void)rx.configure(operator_receiver());
   const auto now = [&clock] { return static_cast<std::uint64_t>(clock.now_us()); };
-  if (tx.start(message, now()) != isotp::TxError::kNone) {
+  if (tx.start(sealed, now()) != isotp::TxError::kNone) {
     return {};
   }
   const hal::Micros deadline_us = clock.now_us() + timeout_us;
@@ -122,7 +131,11 @@ std::vector<std::uint8_t> exchange(hal::CanBus& bus, hal::Clock& clock,
       send_frame(bus, clock, r.flow_control);
     }
     if (r.outcome == isotp::RxOutcome::kComplete) {
-      return {rx.message().begin(), rx.message().end()};
+      if (const auto answer = m::open_answer(key, *value, rx.message())) {
+        return {answer->begin(), answer->end()};
+      }
+      // Not the node's answer to this request (a stranger's, or one to an earlier one):
+      // wait on for the genuine one.
     }
   }
   return {};
@@ -135,6 +148,14 @@ constexpr std::array<hal::CanFilter, 1> kAnswerFilter{{{node::kMissionTxId, 0x7F
 std::vector<std::uint8_t> upload_bytes(const m::WireMission& mission) {
   std::vector<std::uint8_t> bytes(m::kMaxMissionBytes);
   bytes.resize(m::encode(mission, bytes));
+  return bytes;
+}
+
+std::vector<std::uint8_t> sealed_request(const crypto::CmacKey& key, std::uint32_t value,
+                                         std::span<const std::uint8_t> message) {
+  std::vector<std::uint8_t> bytes(message.begin(), message.end());
+  bytes.resize(message.size() + m::kRequestTrailerBytes);
+  bytes.resize(m::seal_request(key, value, bytes, message.size()));
   return bytes;
 }
 
@@ -166,8 +187,9 @@ WireMissionResult wire_mission(std::span<const g::PathSegment> path, double spee
   return r;
 }
 
-UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock, const m::WireMission& mission,
-                            int attempts, hal::Micros timeout_us) {
+UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+                            hal::FreshnessStore& store, const m::WireMission& mission, int attempts,
+                            hal::Micros timeout_us) {
   UploadResult result;
   const std::vector<std::uint8_t> bytes = upload_bytes(mission);
   if (bytes.empty()) {
@@ -179,19 +201,21 @@ UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock, const m::WireMi
     return result;
   }
   for (result.attempts = 1; result.attempts <= attempts; ++result.attempts) {
-    const std::vector<std::uint8_t> answer = exchange(bus, clock, bytes, timeout_us);
+    const std::vector<std::uint8_t> answer = exchange(bus, clock, key, store, bytes, timeout_us);
     if (!answer.empty() && m::decode_ack(answer, result.ack)) {
       return result;
     }
   }
   result.attempts = attempts;
-  result.error =
-      "no answer from the node to the mission upload (" + std::to_string(attempts) + " attempts)";
+  result.error = "no authenticated answer from the node to the mission upload (" +
+                 std::to_string(attempts) +
+                 " attempts; a node with another bus key, or a freshness file behind the "
+                 "node's, gets none)";
   return result;
 }
 
-ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, int attempts,
-                                 hal::Micros timeout_us) {
+ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+                                 hal::FreshnessStore& store, int attempts, hal::Micros timeout_us) {
   ReadBackResult result;
   if (bus.set_filters(kAnswerFilter) != hal::IoStatus::kOk) {
     result.error = "the bus refused the mission answer's filter";
@@ -199,7 +223,7 @@ ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, int attemp
   }
   const std::array<std::uint8_t, 1> request{m::kServiceReadBack};
   for (int attempt = 1; attempt <= attempts; ++attempt) {
-    const std::vector<std::uint8_t> answer = exchange(bus, clock, request, timeout_us);
+    const std::vector<std::uint8_t> answer = exchange(bus, clock, key, store, request, timeout_us);
     if (answer.empty()) {
       continue;
     }
@@ -213,8 +237,8 @@ ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, int attemp
       return result;  // no mission stored
     }
   }
-  result.error = "no answer from the node to the mission read-back (" + std::to_string(attempts) +
-                 " attempts)";
+  result.error = "no authenticated answer from the node to the mission read-back (" +
+                 std::to_string(attempts) + " attempts)";
   return result;
 }
 

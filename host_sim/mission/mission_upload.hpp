@@ -2,7 +2,10 @@
 // path as a mission on the wire, its upload to the node over ISO-TP and the read-back, on
 // any hal::CanBus (the node in this process over the loopback bus, or auv-fw on SocketCAN).
 // The ISO-TP is the firmware's own (firmware/protocol/isotp_*), run over CAN_RAW frames; the
-// HIL test also uploads through the Linux kernel's CAN_ISOTP sockets (tests/hil).
+// HIL test also uploads through the Linux kernel's CAN_ISOTP sockets (tests/hil). Every
+// request is sealed under the bus key with the next value of the operator's transfer stream
+// (protocol/transfer_auth.hpp; stored before it is used, one per attempt), and only an
+// answer whose tag holds for that request is taken.
 #pragma once
 
 #include <cstdint>
@@ -11,9 +14,11 @@
 #include <vector>
 
 #include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/crypto/cmac.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
+#include "hal/freshness_store.hpp"
 
 namespace auv::sim {
 
@@ -39,6 +44,7 @@ struct UploadResult {
 /// times out or is dropped is sent again). The bus's filters are set to the node's answer
 /// id for the duration (callers set their own again after).
 [[nodiscard]] UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock,
+                                          const crypto::CmacKey& key, hal::FreshnessStore& store,
                                           const protocol::mission::WireMission& mission,
                                           int attempts, hal::Micros timeout_us);
 
@@ -49,10 +55,18 @@ struct ReadBackResult {
 };
 
 /// Asks the node for its stored mission.
-[[nodiscard]] ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, int attempts,
+[[nodiscard]] ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock,
+                                               const crypto::CmacKey& key,
+                                               hal::FreshnessStore& store, int attempts,
                                                hal::Micros timeout_us);
 
 /// The upload's bytes of a mission (encode() into a vector).
 [[nodiscard]] std::vector<std::uint8_t> upload_bytes(const protocol::mission::WireMission& mission);
+
+/// A request (an upload's bytes, or the read-back's one byte) sealed with `value` for the
+/// transfer: what goes on 0x600.
+[[nodiscard]] std::vector<std::uint8_t> sealed_request(const crypto::CmacKey& key,
+                                                       std::uint32_t value,
+                                                       std::span<const std::uint8_t> message);
 
 }  // namespace auv::sim

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # auv-sim upload from the outside: a scenario's path to a node in this process (loopback)
-# is stored and read back equal; its bytes are the documented layout with zlib's CRC-32; a
-# path the node cannot fly is refused with the reason (exit 3); bad input exits 2.
+# is stored and read back equal; its bytes are the documented layout with zlib's CRC-32,
+# sealed for the transfer (OpenSSL's CMAC agrees); a path the node cannot fly is refused
+# with the reason (exit 3); bad input exits 2.
 set -u
 sim=$1
 dir=$(mktemp -d)
@@ -18,13 +19,41 @@ crc=$(sed -n 's/.*"crc32": \([0-9]*\).*/\1/p' "$dir/out")
 node_crc=$(sed -n 's/.*"node_crc32": \([0-9]*\).*/\1/p' "$dir/out")
 check "the node's CRC is the upload's" "[ -n '$crc' ] && [ '$crc' = '$node_crc' ]"
 
-"$sim" upload lawnmower --print-hex >"$dir/hex"
-check "--print-hex: exit 0" "[ $? -eq 0 ]"
+# --print-hex seals the request (docs/security.md, "Missions"): it needs the bus key and a
+# freshness file, and each request takes the next value of the transfer stream.
+"$sim" upload lawnmower --print-hex >"$dir/out" 2>&1
+check "--print-hex without --key: exit 2, named" "[ $? -eq 2 ] && grep -q -- '--key FILE' '$dir/out'"
+key="$dir/bus.key"
+(umask 077 && echo 000102030405060708090a0b0c0d0e0f >"$key")
+"$sim" upload lawnmower --print-hex --print-read-back-hex --key "$key" --freshness "$dir/op.fresh" >"$dir/hex"
+check "--print-hex --print-read-back-hex: exit 0, two lines" "[ $? -eq 0 ] && [ \$(wc -l <'$dir/hex') -eq 2 ]"
 if command -v python3 >/dev/null; then
   check "--print-hex: zlib's crc32 of the bytes before the CRC field is the field" \
-    "python3 -c \"import sys,zlib; b=bytes.fromhex(open('$dir/hex').read().strip()); sys.exit(0 if len(b)==159 and zlib.crc32(b[:-4])==int.from_bytes(b[-4:],'little')==$crc else 1)\""
+    "python3 -c \"import sys,zlib; b=bytes.fromhex(open('$dir/hex').readline().strip())[:-12]; sys.exit(0 if len(b)==159 and zlib.crc32(b[:-4])==int.from_bytes(b[-4:],'little')==$crc else 1)\""
+  if python3 -c 'import cryptography' 2>/dev/null; then
+    # OpenSSL's CMAC (Python cryptography) over 0x600's data id, the value and the message.
+    check "the requests' tags are OpenSSL's AES-CMAC, values 1 and 2" "python3 - '$dir/hex' '$key' <<'PY'
+import sys
+from cryptography.hazmat.primitives.cmac import CMAC
+from cryptography.hazmat.primitives.ciphers import algorithms
+key = bytes.fromhex(open(sys.argv[2]).read().strip())
+values = []
+for line in open(sys.argv[1]):
+    b = bytes.fromhex(line.strip())
+    message, value, tag = b[:-12], b[-12:-8], b[-8:]
+    c = CMAC(algorithms.AES(key)); c.update(bytes([0x00, 0x06]) + value + message)
+    if c.finalize()[:8] != tag:
+        sys.exit(1)
+    values.append(int.from_bytes(value, 'little'))
+sys.exit(0 if values == [1, 2] else 1)
+PY"
+  fi
 fi
 check "--print-hex: service 01, version 01, five segments" "grep -q '^0101010005' '$dir/hex'"
+check "--print-read-back-hex: the read-back request 02" "sed -n 2p '$dir/hex' | grep -q '^0202000000'"
+chmod 644 "$key"
+"$sim" upload lawnmower --print-hex --key "$key" --freshness "$dir/op.fresh" >"$dir/out" 2>&1
+check "a key file others may read: exit 1, named" "[ $? -eq 1 ] && grep -q -- '--key $key' '$dir/out'"
 
 cat >"$dir/tight.toml" <<'TOML'
 name = "tight"
@@ -57,6 +86,9 @@ check "unknown scenario: named" "grep -q \"unknown scenario 'nowhere'\" '$dir/ou
 "$sim" upload lawnmower >"$dir/out" 2>&1
 check "no --bus: exit 2 with a message" "[ $? -eq 2 ] && grep -q -- '--bus' '$dir/out'"
 "$sim" upload lawnmower --bus nocan7 >"$dir/out" 2>&1
+check "a CAN interface without --key: exit 2, named" "[ $? -eq 2 ] && grep -q -- '--key FILE and --freshness FILE' '$dir/out'"
+chmod 600 "$key"
+"$sim" upload lawnmower --bus nocan7 --key "$key" --freshness "$dir/op.fresh" >"$dir/out" 2>&1
 check "missing CAN interface: exit 1, named" "[ $? -eq 1 ] && grep -q \"cannot open CAN interface 'nocan7'\" '$dir/out'"
 "$sim" upload lawnmower --bus loopback --mission-id 70000 >"$dir/out" 2>&1
 check "mission id beyond 16 bits: exit 2" "[ $? -eq 2 ]"

@@ -40,6 +40,7 @@
 #include "firmware/protocol/isotp_sender.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 #include "firmware/protocol/rx_checker.hpp"
+#include "firmware/protocol/transfer_auth.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/manual_clock.hpp"
@@ -82,7 +83,8 @@ struct Harness {
   std::uint32_t given_mission = 0;     // of them, on the mission transfer's ids
   std::uint32_t given_mission_rx = 0;  // of them, on 0x600 (the node's receive id)
   std::uint32_t tick = 0;
-  p::isotp::Sender<p::mission::kMaxMissionBytes> operator_tx;
+  p::isotp::Sender<p::mission::kMaxMissionBytes + p::mission::kRequestTrailerBytes> operator_tx;
+  std::uint32_t transfer_value = 0;  ///< the operator's transfer stream
 
   Harness() {
     (void)bus.b().set_filters(node::kNodeFilters);
@@ -115,8 +117,14 @@ struct Harness {
     seg.radius_cm = static_cast<std::uint32_t>(d[6]) * 100u;
     seg.sweep_urad = static_cast<std::uint32_t>(d[7]) * 50000u;
     seg.start_down_cm = 500 + v(6);
-    std::array<std::uint8_t, p::mission::kMaxMissionBytes> bytes{};
-    const std::size_t n = p::mission::encode(w, bytes);
+    // Sealed for the transfer with the operator's next value (transfer_auth.hpp), so the
+    // fuzzer reaches the node's decoding and check, not only its tag check.
+    std::array<std::uint8_t, p::mission::kMaxMissionBytes + p::mission::kRequestTrailerBytes>
+        bytes{};
+    const std::size_t encoded = p::mission::encode(w, bytes);
+    require(encoded > 0);
+    const std::size_t n =
+        p::mission::seal_request(auv::test::test_bus_key(), ++transfer_value, bytes, encoded);
     require(n > 0);
     operator_tx.reset();
     require(operator_tx.start(std::span<const std::uint8_t>(bytes.data(), n),
@@ -279,7 +287,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require(c.accepted + c.rejected() + h.node.rx_held() == h.given - h.given_mission);
   const node::MissionLinkCounters& m = h.node.mission_link().counters();
   require(m.messages <= h.given_mission_rx);
-  require(m.missions_stored + m.missions_refused <= m.messages);
+  require(m.missions_stored + m.missions_refused + m.requests_forged + m.requests_stale <=
+          m.messages);
   if (h.node.mission_link().has_mission()) {
     const p::mission::DecodeResult stored =
         node::check_mission(h.node.mission_link().mission(), h.node.mission_link().limits());

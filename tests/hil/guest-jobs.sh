@@ -225,7 +225,10 @@ run_isotp() {
   say "run isotp: kernel CAN_ISOTP upload and read-back of the lawnmower to auv-fw"
   bus_log_start "$d"
   fw_start "$d" "$HIL_FW_SYNC"
-  /hil/auv-sim upload lawnmower --print-hex >"$d/upload.hex" 2>"$d/upload.err"
+  # The two requests, sealed under the run's key with the first two values of a new
+  # transfer stream (auv-fw starts on a new freshness file too): the upload, the read-back.
+  /hil/auv-sim upload lawnmower --print-hex --print-read-back-hex --key /hil/bus.key \
+    --freshness "$d/operator.fresh" >"$d/upload.hex" 2>"$d/upload.err"
   # One isotprecv per answer: it prints the message and exits (a killed one loses what its
   # stdout buffer held), bound before the request goes out.
   : >"$d/answers.txt"
@@ -234,10 +237,10 @@ run_isotp() {
     recv_pid=$!
     sleep 0.3
     if [ "$request" = upload ]; then
-      sed 's/../& /g' "$d/upload.hex" | isotpsend -s 600 -d 608 -p CC:CC -P a vcan0 2>"$d/send1.err"
+      sed -n 1p "$d/upload.hex" | sed 's/../& /g' | isotpsend -s 600 -d 608 -p CC:CC -P a vcan0 2>"$d/send1.err"
       run_env "$d" "send_upload_rc=$?"
     else
-      echo "02" | isotpsend -s 600 -d 608 -p CC:CC -P a vcan0 2>"$d/send2.err"
+      sed -n 2p "$d/upload.hex" | sed 's/../& /g' | isotpsend -s 600 -d 608 -p CC:CC -P a vcan0 2>"$d/send2.err"
       run_env "$d" "send_readback_rc=$?"
     fi
     i=0

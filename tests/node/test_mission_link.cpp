@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,10 @@
 #include "firmware/protocol/isotp_receiver.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
 #include "firmware/protocol/mission_wire.hpp"
+#include "firmware/protocol/transfer_auth.hpp"
 #include "tests/node/node_bench.hpp"
+#include "tests/support/bus_key.hpp"
+#include "tests/support/failing_freshness_store.hpp"
 
 using namespace auv::node;
 using namespace auv::node::test;
@@ -76,8 +80,9 @@ std::vector<std::uint8_t> bytes_of(const m::WireMission& w) {
 /// The operator's end: its own ISO-TP over the bench's bus.
 struct Operator {
   NodeBench& bench;
-  isotp::Sender<m::kMaxMissionBytes> tx;
-  isotp::Receiver<m::kMaxReadBackBytes> rx;
+  isotp::Sender<m::kMaxMissionBytes + m::kRequestTrailerBytes> tx;
+  isotp::Receiver<m::kMaxReadBackBytes + m::kAnswerTrailerBytes> rx;
+  std::uint32_t value = 0;  ///< of the last request
 
   explicit Operator(NodeBench& b) : bench(b) {
     isotp::SenderConfig sc;
@@ -90,10 +95,32 @@ struct Operator {
     CHECK(rx.configure(rc));
   }
 
-  /// Sends message and runs both ends, 100 us a step, until the node's answer is whole.
+  /// Sends message, sealed with the operator's next transfer value (protocol/
+  /// transfer_auth.hpp), and runs both ends, 100 us a step, until the node's answer is
+  /// whole; returns the answer without its tag (empty: none, or one whose tag failed).
   std::vector<std::uint8_t> exchange(const std::vector<std::uint8_t>& message) {
-    CHECK(tx.start(message, std::uint64_t(bench.clock.now_us())) == isotp::TxError::kNone);
-    return run();
+    const std::optional<std::uint32_t> v = m::next_transfer_value(bench.sim_freshness);
+    CHECK_TRUE(v.has_value());
+    value = *v;
+    return exchange_sealed(seal(message, value));
+  }
+  /// The request as it goes on the bus.
+  static std::vector<std::uint8_t> seal(const std::vector<std::uint8_t>& message,
+                                        std::uint32_t with) {
+    std::vector<std::uint8_t> sealed(message);
+    sealed.resize(message.size() + m::kRequestTrailerBytes);
+    sealed.resize(m::seal_request(auv::test::test_bus_key(), with, sealed, message.size()));
+    return sealed;
+  }
+  /// Sends bytes as they are; the answer is checked against `value`.
+  std::vector<std::uint8_t> exchange_sealed(const std::vector<std::uint8_t>& sealed) {
+    CHECK(tx.start(sealed, std::uint64_t(bench.clock.now_us())) == isotp::TxError::kNone);
+    const std::vector<std::uint8_t> answer = run();
+    const auto opened = m::open_answer(auv::test::test_bus_key(), value, answer);
+    if (!opened) {
+      return {};
+    }
+    return {opened->begin(), opened->end()};
   }
 
   std::vector<std::uint8_t> run() {
@@ -629,4 +656,72 @@ TEST(MissionLink, ASegmentEndSwitchRightAfterAnAtOnceOneWaitsForTheNewPathsSegme
   bench.send_nav(at(2.0, 151.0));
   (void)bench.tick();
   LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
+}
+
+TEST(MissionLink, AForgedRequestGetsNoAnswerAndChangesNothing) {
+  Operator op(bench);
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower(42))));
+  // A stranger's upload: the right layout and CRC, a value above the last, any tag; and the
+  // same sealed under another key.
+  const std::vector<std::uint8_t> stranger = bytes_of(lawnmower(666));
+  std::vector<std::uint8_t> forged = Operator::seal(stranger, op.value + 1);
+  forged[forged.size() - 1] ^= 0x01;
+  CHECK_TRUE(op.exchange_sealed(forged).empty());
+  std::vector<std::uint8_t> other(stranger);
+  other.resize(stranger.size() + m::kRequestTrailerBytes);
+  const auv::crypto::CmacKey other_key(auv::test::kOtherBusKeyBytes);
+  other.resize(m::seal_request(other_key, op.value + 1, other, stranger.size()));
+  CHECK_TRUE(op.exchange_sealed(other).empty());
+  const MissionLinkCounters& c = bench.node.mission_link().counters();
+  LONGS_EQUAL(2, c.requests_forged);
+  LONGS_EQUAL(1, c.missions_stored);
+  LONGS_EQUAL(42, bench.node.mission_link().mission().id());
+  // The operator's next request still goes through (the stranger moved no value).
+  const auto data = op.exchange({m::kServiceReadBack});
+  CHECK(std::vector<std::uint8_t>(data.begin() + 1, data.end()) == bytes_of(lawnmower(42)));
+}
+
+TEST(MissionLink, ARecordedRequestPlayedBackGetsNoAnswerEvenAfterAReboot) {
+  Operator op(bench);
+  const std::vector<std::uint8_t> first = Operator::seal(bytes_of(lawnmower(1)), 1);
+  op.value = 1;
+  m::Ack ack;
+  CHECK(m::decode_ack(op.exchange_sealed(first), ack));
+  check_result(m::MissionResult::kOk, ack);
+  (void)m::next_transfer_value(bench.sim_freshness);  // the operator's store took value 1
+  check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower(2))));
+  // The recording of the first upload, played back: its tag holds, its value is spent.
+  CHECK_TRUE(op.exchange_sealed(first).empty());
+  LONGS_EQUAL(1, bench.node.mission_link().counters().requests_stale);
+  LONGS_EQUAL(2, bench.node.mission_link().mission().id());
+  // After a reboot onto its store the node still knows the value it took last.
+  m::TransferFreshness rebooted(bench.node_freshness);
+  LONGS_EQUAL(op.value, rebooted.last());
+  CHECK_FALSE(rebooted.take(1));
+  CHECK_FALSE(rebooted.take(op.value));
+  CHECK_TRUE(rebooted.take(op.value + 1));
+  // A store that cannot be read or written takes nothing (a value might be taken twice).
+  auv::test::FailingFreshnessStore broken(auv::hal::FreshnessStatus::kCorrupt,
+                                          auv::hal::FreshnessStatus::kIoError);
+  m::TransferFreshness stopped(broken);
+  CHECK_FALSE(stopped.take(1000));
+  auv::test::FailingFreshnessStore read_only(auv::hal::FreshnessStatus::kMissing,
+                                             auv::hal::FreshnessStatus::kIoError);
+  m::TransferFreshness unwritable(read_only);
+  CHECK_FALSE(unwritable.take(1000));
+  CHECK_FALSE(m::next_transfer_value(read_only).has_value());
+}
+
+TEST(MissionLink, AnAnswerHoldsOnlyForItsOwnRequest) {
+  Operator op(bench);
+  const std::vector<std::uint8_t> sealed = Operator::seal({m::kServiceReadBack}, 7);
+  op.value = 7;
+  CHECK(op.tx.start(sealed, std::uint64_t(bench.clock.now_us())) == isotp::TxError::kNone);
+  const std::vector<std::uint8_t> answer = op.run();
+  CHECK_TRUE(m::open_answer(auv::test::test_bus_key(), 7, answer).has_value());
+  // Played back to an operator whose request had another value, it is refused.
+  CHECK_FALSE(m::open_answer(auv::test::test_bus_key(), 8, answer).has_value());
+  std::vector<std::uint8_t> flipped(answer);
+  flipped[1] ^= 0x04;
+  CHECK_FALSE(m::open_answer(auv::test::test_bus_key(), 7, flipped).has_value());
 }
