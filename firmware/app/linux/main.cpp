@@ -83,6 +83,12 @@ void print_report(const app::Options& o, const N& n, const hal::CanBus& bus) {
       "out of range %u, unknown id %u, unsealed %u, bad seal %u, tags tried %u)\n",
       rx.accepted, rx.rejected(), rx.wrong_dlc, rx.bad_crc, rx.repeated_counter, rx.skipped_counter,
       rx.out_of_range, rx.unknown_id, rx.unsealed, rx.bad_seal, rx.tags_tried);
+  const node::MissionLinkCounters& m = n.mission_link().counters();
+  std::printf(
+      "auv-fw: mission transfer: messages %u, stored %u, refused %u, forged requests %u, stale "
+      "requests %u, transfers dropped %u\n",
+      m.messages, m.missions_stored, m.missions_refused, m.requests_forged, m.requests_stale,
+      m.transfers_dropped);
   const hal::CanBusCounters& c = bus.counters();
   std::printf(
       "auv-fw: bus tx %u (later %u, errors %u, dropped %u), rx %u (errors %u, overflows %u), "
