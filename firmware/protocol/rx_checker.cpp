@@ -66,12 +66,15 @@ RxStatus RxChecker::check(const CanFrame& frame) {
 }
 
 RxStatus RxChecker::hold(std::size_t message, const CanFrame& frame) {
-  const std::uint32_t last = stream_of_message(message).fresh.last();
-  if (last != 0 && e2e::counter_of(frame) == (last & e2e::kCounterMask)) {
-    return RxStatus::kRepeatedCounter;
-  }
+  // A frame with the last accepted group's counter is held too: it may be a restarted
+  // sender's (its seal's sync decides); if it is a repeat, it falls out first (in_window).
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
-    if (same_frame(held_[lowest_slot(m)].frame, frame)) {
+    Held& held = held_[lowest_slot(m)];
+    if (same_frame(held.frame, frame)) {
+      // The same bytes again (a sender whose value did not change since that frame's
+      // counter last came round, or a repeat): the held one stands for it, as young as
+      // this one, so that the oldest-first rule does not push it out of its group.
+      held.arrival = arrivals_++;
       return RxStatus::kRepeatedCounter;
     }
   }
@@ -88,7 +91,8 @@ RxStatus RxChecker::hold(std::size_t message, const CanFrame& frame) {
 }
 
 bool RxChecker::in_window(const Held& h) const {
-  const std::uint32_t last = stream_of_message(h.message).fresh.last();
+  const StreamState& stream = stream_of_message(h.message);
+  const std::uint32_t last = stream.fresh.last();
   const std::uint8_t gap = e2e::counter_delta(static_cast<std::uint8_t>(last & e2e::kCounterMask),
                                               e2e::counter_of(h.frame));
   return last == 0 || (gap >= 1 && gap <= kMaxSealGap);
@@ -106,8 +110,12 @@ std::size_t RxChecker::free_slot() const {
     if (age(h) > age(held_[oldest])) {
       oldest = s;
     }
-    if (!in_window(h) &&
-        (oldest_unusable == kStageCapacity || age(h) > age(held_[oldest_unusable]))) {
+    // Kept before the others: frames the next seals may carry, for a while. Frames of
+    // groups refused while their stream was out of reach stay in that window (their stream's
+    // last value does not move), and would push out the frames of the sync group that
+    // brings the stream back, each the one before it.
+    const bool kept = in_window(h) && age(h) < kKeptArrivals;
+    if (!kept && (oldest_unusable == kStageCapacity || age(h) > age(held_[oldest_unusable]))) {
       oldest_unusable = s;
     }
   }
@@ -126,14 +134,17 @@ RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {
                           static_cast<std::uint16_t>(bits::extract(word, 16, 16)),
                           static_cast<std::uint32_t>(bits::extract(word, 32, 32)), counter};
   const std::uint32_t last = stream.fresh.last();
-  if (last != 0 && fields.sent == (last & freshness::kSentMask)) {
-    return RxStatus::kRepeatedCounter;
-  }
+  // The last group's 8 bits: a repeat of it, unless the group's sync says where a restarted
+  // sender stands (its first group may carry them, once in 256).
+  const bool repeats_last = last != 0 && fields.sent == (last & freshness::kSentMask);
   const freshness::ReceiverFreshness& fresh = stream.fresh;
   const ValueTrial ahead =
-      match_seal(seal, frame, fields, fresh.value_of(fields.sent),
+      match_seal(seal, frame, fields, repeats_last ? std::nullopt : fresh.value_of(fields.sent),
                  [&](std::uint32_t value) { return fresh.sync_usable(value, fields.sent); });
   if (!ahead.tried) {
+    if (repeats_last) {
+      return RxStatus::kRepeatedCounter;
+    }
     if (stale_but_genuine(seal, frame, fields)) {
       stream.fresh.note_behind();  // its sender is behind: ask it to move on (request())
     }

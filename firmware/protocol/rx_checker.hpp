@@ -5,11 +5,11 @@
 // Rule: nothing a stranger sends can be acted on or move what the receiver expects.
 //   - Every frame of a group carries the low 4 bits of the group's freshness value as its
 //     counter, the one its seal carries.
-//   - A member frame (anything but a seal) that passes id, DLC, CRC and ranges, and is
-//     neither a repeat (the counter of its stream's last accepted group) nor a copy of a
-//     frame already held, is held (kPending), up to kStageCapacity frames. When a new one
-//     needs a place, the oldest frame whose counter its stream's next seals cannot carry
-//     (only a lost stream could want it) falls out first, else the oldest (unsealed).
+//   - A member frame (anything but a seal) that passes id, DLC, CRC and ranges, and is not
+//     a copy of a frame already held, is held (kPending), up to kStageCapacity frames. When
+//     a new one needs a place, the oldest frame whose counter its stream's next seals
+//     cannot carry (the last group's, a stranger's) or that was held longer than
+//     kKeptArrivals frames ago falls out first, else the oldest (unsealed).
 //   - A seal's freshness value follows from the choice of held frames: for a group that
 //     names its *_FRESHNESS member and a chosen sync, the sync's value (if above the last
 //     accepted one, with the seal's 8 bits); else the smallest value above the last with
@@ -51,7 +51,7 @@ struct RxCounters {
   std::uint32_t wrong_dlc = 0;         ///< length differs from the table's
   std::uint32_t bad_crc = 0;           ///< E2E CRC-8 mismatch
   std::uint32_t out_of_range = 0;      ///< a raw value outside its signal's range
-  std::uint32_t repeated_counter = 0;  ///< the counter of the last accepted group, or a copy
+  std::uint32_t repeated_counter = 0;  ///< a seal of the last accepted group, or a copy
   std::uint32_t skipped_counter = 0;   ///< seals whose freshness is stale or out of reach
   std::uint32_t unsealed = 0;          ///< held frames no seal vouched for, dropped
   std::uint32_t bad_seal = 0;          ///< seals whose tag matched no choice of held frames
@@ -78,8 +78,11 @@ class RxChecker {
   /// that pass CRC and ranges while a group is on its way.
   static constexpr std::size_t kStageCapacity = 32;
   /// Held frames whose counter is up to this far ahead of the last accepted group's are
-  /// kept before older ones when the stage is full (groups on their way).
+  /// kept before older ones when the stage is full (groups on their way)...
   static constexpr std::uint8_t kMaxSealGap = 3;
+  /// ... while fewer frames than this were held after them (a tick's group and a 20 %
+  /// garbage load's frames are about 50).
+  static constexpr std::uint32_t kKeptArrivals = 2 * kStageCapacity;
   /// Most choices of held frames tried for one seal; beyond them the seal is refused
   /// (kBadSeal). Only strangers' frames with a correct CRC, values in range and the
   /// group's very counter add choices (1 in 16 of them), and those held after the genuine

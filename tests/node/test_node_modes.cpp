@@ -201,7 +201,9 @@ TEST(NodeModes, AReplayedSealedCommandIsNotExecutedTwice) {
   }
   b.deliver();
   (void)b.collect();
-  LONGS_EQUAL(3, b.node.rx_counters().repeated_counter);  // ABORT, CMD_FRESHNESS, CMD_SEAL
+  // The played-back ABORT and CMD_FRESHNESS are held (and dropped at the next commit); the
+  // seal, with the last group's bits and its sync spent, is a repeat.
+  LONGS_EQUAL(1, b.node.rx_counters().repeated_counter);
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Idle}).result == AckResult::Accepted);
   b.send_frame(abort);  // played again after a later command: stale, not executed
   for (const p::CanFrame& f : seal) {

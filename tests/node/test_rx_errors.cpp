@@ -39,7 +39,9 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   out_of_range.data[6] = 0xFF;  // yaw raw 0x7FFF..: beyond +-31416
   out_of_range.data[7] = 0x7F;
   out_of_range.data[0] = p::e2e::compute_crc(out_of_range);
-  // The NAV_DEPTH frame the node accepted last tick, again (a replay).
+  // The NAV_DEPTH frame the node accepted last tick, again, twice (a replay): the first is
+  // held (the last group's counter may be a restarted sender's) and dropped, unsealed, when
+  // the next group commits; the second is a copy of a held frame.
   const auto last = static_cast<std::uint8_t>(b.tx.next_counter(p::ids::kNavDepth) - 1u);
   const p::CanFrame repeat = p::encode(p::NavDepth{start_pose_nav().depth_m, true}, last).frame;
   // A stranger's seal: correct CRC, the next counter and freshness bits, a made-up tag.
@@ -48,7 +50,7 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
       p::encode(p::NavSeal{static_cast<std::uint16_t>((next >> 4) & 0xFu), 0x7F, 0x12345678u},
                 b.tx.next_counter(p::ids::kNavSeal))
           .frame;
-  for (const p::CanFrame& bad : {wrong_dlc, bad_crc, out_of_range, repeat, seal}) {
+  for (const p::CanFrame& bad : {wrong_dlc, bad_crc, out_of_range, repeat, repeat, seal}) {
     b.send_frame(bad);
   }
   CHECK_TRUE(b.node.handle(unknown).kind == FrameKind::kRejected);
@@ -63,7 +65,9 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   LONGS_EQUAL(0, c.unsealed);
   CHECK((out.status.fault_bits & p::fault::kRxErrors) != 0);
   CHECK_TRUE(out.status.mode == NodeMode::Run);  // no reading this tick: holding, no more
-  // The next status has no new rejection: the bit clears.
+  // The next tick's group drops the held replay (unsealed: the bit again); then no new
+  // rejection: the bit clears.
+  CHECK((b.tick_with_nav().status.fault_bits & p::fault::kRxErrors) != 0);
   LONGS_EQUAL(0, b.tick_with_nav().status.fault_bits & p::fault::kRxErrors);
   // Once a second the counts go out (tick 10 here).
   TickOutput report;
@@ -74,7 +78,7 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   LONGS_EQUAL(1, report.rx.errors.unknown_id);
   LONGS_EQUAL(1, report.rx.content.out_of_range);
   LONGS_EQUAL(1, report.rx.content.bad_seal);
-  LONGS_EQUAL(0, report.rx.content.unsealed);
+  LONGS_EQUAL(1, report.rx.content.unsealed);
   LONGS_EQUAL(1, report.rx.sequence.repeated_counter);
   LONGS_EQUAL(0, report.rx.sequence.skipped_counter);
   LONGS_EQUAL(c.accepted & 0xFFFF, report.rx.sequence.accepted);

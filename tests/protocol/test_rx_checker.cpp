@@ -267,12 +267,16 @@ TEST(RxChecker, ARepeatedGroupIsRejectedAndReleasesNothingTwice) {
   EXPECT_STATUS(RxStatus::kPending, give(sync));
   EXPECT_STATUS(RxStatus::kPending, give(depth));
   EXPECT_STATUS(RxStatus::kOk, give(seal));
-  EXPECT_STATUS(RxStatus::kRepeatedCounter, give(sync));
-  EXPECT_STATUS(RxStatus::kRepeatedCounter, give(depth));
+  // The members are held (the last group's counter may be a restarted sender's, whose seal
+  // carries a sync); the seal with the last group's bits and no sync is a repeat.
+  EXPECT_STATUS(RxStatus::kPending, give(sync));
+  EXPECT_STATUS(RxStatus::kPending, give(depth));
   EXPECT_STATUS(RxStatus::kRepeatedCounter, give(seal));
   LONGS_EQUAL(0, checker.committed().size());
-  LONGS_EQUAL(3, checker.counters().repeated_counter);
+  LONGS_EQUAL(1, checker.counters().repeated_counter);
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(6));
+  LONGS_EQUAL(6, released_tick());
+  LONGS_EQUAL(2, checker.counters().unsealed);  // the played-back members, dropped
 }
 
 TEST(RxChecker, ARecordingPlayedBackLaterIsNeverAccepted) {
@@ -468,14 +472,25 @@ TEST(RxChecker, StrangersFramesNoNextSealCanCarryFallOutFirst) {
   EXPECT_STATUS(RxStatus::kOk, genuine_tick(1));
   EXPECT_STATUS(RxStatus::kPending, give(sim.sync(2)));
   EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
-  // Twice the capacity of well-formed NAV_POSITION frames whose counter is 8 past the
-  // group's: no seal soon can carry them, so they push out each other, not the group.
+  // Well-formed NAV_POSITION frames whose counter is 8 past the group's, as many as are
+  // held after the group's frames while they are kept (kKeptArrivals, twice the stage):
+  // no seal soon can carry them, so they push out each other, not the group.
   const auto far = static_cast<std::uint8_t>((sim.tx.next_counter(ids::kNavPosition) + 8) & 0x0F);
-  for (std::uint64_t i = 0; i < 2 * RxChecker::kStageCapacity; ++i) {
+  for (std::uint64_t i = 0; i + 2 < RxChecker::kKeptArrivals; ++i) {
     EXPECT_STATUS(RxStatus::kPending, give(well_formed(ids::kNavPosition, 8, i << 16, far)));
   }
   EXPECT_STATUS(RxStatus::kOk, give(sim.seal()));
   LONGS_EQUAL(2, released_tick());
+  // A longer flood outlasts that: the group's frames, no longer kept, are the oldest and
+  // fall out (a denial of service, docs/security.md), and the stream goes on.
+  EXPECT_STATUS(RxStatus::kPending, give(sim.sync(3)));
+  EXPECT_STATUS(RxStatus::kPending, give(sim.depth(1.0f)));
+  for (std::uint64_t i = 0; i < RxChecker::kKeptArrivals + RxChecker::kStageCapacity; ++i) {
+    EXPECT_STATUS(RxStatus::kPending,
+                  give(well_formed(ids::kNavPosition, 8, (i + 100) << 16, far)));
+  }
+  EXPECT_STATUS(RxStatus::kBadSeal, give(sim.seal()));
+  EXPECT_STATUS(RxStatus::kOk, genuine_tick(4));
 }
 
 TEST(RxChecker, LookAlikesHeldBeforeTheGenuineFramesCostOneTag) {
@@ -658,4 +673,86 @@ TEST(RxChecker, TheReportCountsModulo65536) {
   const Decoded<NodeRxErrors> decoded = decode<NodeRxErrors>(encode(r.errors, 0).frame);
   CHECK_TRUE(decoded.ok());
   LONGS_EQUAL(4464, decoded.message.bad_crc);
+}
+
+TEST(RxChecker, AStreamLostForLongerThanTheWindowComesBackAtItsNextSync) {
+  // A review of version 7: after a long loss the refused groups' frames stayed held (those
+  // whose counters look like the next groups' were kept before the others), so once they
+  // filled the stage each frame of the sync group pushed out the one before it, and for
+  // most alignments of the counter the stream never came back. A six-member group whose
+  // values change every tick; every alignment:
+  for (std::uint32_t before = 1; before <= 16; ++before) {
+    RamFreshnessStore rx_store;
+    RxChecker rx{test_bus_key(), rx_store, Node::Autopilot};
+    Sender tx;
+    const auto deliver = [&](std::uint32_t tick, bool heard) {
+      const float x = 0.001f * static_cast<float>(tick % 1000);
+      const CanFrame group[] = {
+          tx.sync(tick),
+          tx.depth(1.0f + x),
+          tx.tx.encode(NavAttitude{x, -x, 2 * x, true}).frame,
+          tx.tx.encode(NavBodyVelocity{1.0f + x, x, -x, true}).frame,
+          tx.tx.encode(NavBodyRates{x, 0.5f * x, -x, true}).frame,
+          tx.tx.encode(NavGroundVelocity{1.0f - x, x, 0.0f, true}).frame,
+      };
+      RxStatus status = RxStatus::kUnknownId;
+      const SealFrames seal = tx.seal();
+      if (heard) {
+        for (const CanFrame& f : group) {
+          (void)rx.check(f);
+        }
+        for (const CanFrame& f : seal) {
+          status = rx.check(f);
+        }
+      }
+      return status;
+    };
+    for (std::uint32_t t = 0; t < before; ++t) {
+      EXPECT_STATUS(RxStatus::kOk, deliver(t, true));
+    }
+    for (std::uint32_t lost = 0; lost < 200; ++lost) {  // 20 s of a 10 Hz stream
+      (void)deliver(100 + lost, false);
+    }
+    // Out of reach until its next sync (every 64 groups), then taken, and every group after.
+    int refused = 0;
+    std::uint32_t first_taken = 0;
+    for (std::uint32_t t = 1000; t < 1000 + 2 * freshness::kSyncEvery; ++t) {
+      const RxStatus status = deliver(t, true);
+      if (status == RxStatus::kOk && first_taken == 0) {
+        first_taken = t;
+      }
+      refused += status != RxStatus::kOk && first_taken != 0 ? 1 : 0;
+    }
+    CHECK_TRUE(first_taken != 0 && first_taken < 1000 + freshness::kSyncEvery);
+    LONGS_EQUAL(0, refused);
+  }
+}
+
+TEST(RxChecker, TheFirstGroupAfterASendersRebootIsTakenWhateverItsCounter) {
+  // A review of version 7: when the restarted sender's first counter equalled the last
+  // accepted one (1 in 16), its members were refused as repeats and the stream waited 64
+  // groups for the next sync. Every alignment:
+  for (std::uint32_t before = 1; before <= 16; ++before) {
+    RamFreshnessStore rx_store;
+    RxChecker rx{test_bus_key(), rx_store, Node::Autopilot};
+    RamFreshnessStore tx_store;
+    {
+      Sender tx(test_bus_key(), tx_store);
+      for (std::uint32_t t = 0; t < before; ++t) {
+        (void)rx.check(tx.sync(t));
+        (void)rx.check(tx.depth(1.0f));
+        for (const CanFrame& f : tx.seal()) {
+          (void)rx.check(f);
+        }
+      }
+    }
+    Sender restarted(test_bus_key(), tx_store);  // on its stored reserve, a sync first
+    (void)rx.check(restarted.sync(77));
+    (void)rx.check(restarted.depth(1.0f));
+    RxStatus status = RxStatus::kUnknownId;
+    for (const CanFrame& f : restarted.seal()) {
+      status = rx.check(f);
+    }
+    CHECK_EQUAL(RxStatus::kOk, status);
+  }
 }
