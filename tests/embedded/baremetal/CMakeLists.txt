@@ -4,6 +4,7 @@
 #   m4_image_check_rejects_*      the image check fails on known-bad images, for the reason
 #   m4_build_fails_on_heap_image  ... and so does the build that carries the check
 #   m4_provision_key              scripts/provision-key writes the key page, refuses bad keys
+#   m4_ (m3_) rx_bench_verifies_nav_groups  the receive path on the target (below)
 include(ExternalProject)
 
 set(AUV_NAV_LOG ${PROJECT_SOURCE_DIR}/tests/embedded/data/paper_spiral_nav.bin)
@@ -76,3 +77,25 @@ set_tests_properties(m4_build_fails_on_heap_image PROPERTIES RESOURCE_LOCK build
 add_test(NAME m4_provision_key
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/provision_key_test.sh
     ${PROJECT_SOURCE_DIR}/scripts/provision-key $<TARGET_FILE:auv_fw_m4>)
+
+# ---- the receive path on the target: NAV groups sealed and verified (issue 13 part 2) ---
+# tests/bench/baremetal/rx_bench_main.cpp: the target's CMAC against RFC 4493, 64 NAV groups
+# sealed and every one verified by the receive checker, with SysTick counts under -icount
+# (tests/bench/rx_bench_qemu.sh turns them into instructions per frame). Built for the
+# preset's CPU: the Cortex-M3 runs on mps2-an385, the Cortex-M4F on mps2-an386.
+auv_m4_image(auv_rx_bench SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/baremetal/rx_bench_main.cpp
+  $<TARGET_OBJECTS:auv_m4_semihosting> LIBS auv_protocol auv_hal_loopback)
+if(AUV_FIXED_CORE_M3_IMAGES)
+  set(auv_rx_bench_machine mps2-an385)
+  set(auv_rx_bench_test m3_rx_bench_verifies_nav_groups)
+else()
+  set(auv_rx_bench_machine mps2-an386)
+  set(auv_rx_bench_test m4_rx_bench_verifies_nav_groups)
+endif()
+add_test(NAME ${auv_rx_bench_test}
+  COMMAND ${AUV_QEMU_SYSTEM_ARM} -M ${auv_rx_bench_machine} -icount shift=6 -nographic
+    -monitor none -serial none -kernel $<TARGET_FILE:auv_rx_bench>
+    -semihosting-config enable=on,target=native)
+set_tests_properties(${auv_rx_bench_test} PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "frames_verified ticks [0-9]+ count 578"
+  FAIL_REGULAR_EXPRESSION "BENCH FAILED")
