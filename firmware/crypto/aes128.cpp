@@ -15,16 +15,24 @@ using u64 = std::uint64_t;
 constexpr u64 kOnes = 0x0101010101010101ull;
 constexpr u64 kLow7 = 0x7f7f7f7f7f7f7f7full;
 
+/// 0xff in each byte whose value is 1, 0x00 where it is 0 (bits: bytes of 0 or 1). A shift
+/// and a subtraction, not a multiplication: on a Cortex-M3 a 64-bit multiply (UMULL) ends
+/// early for small operands, so its time would tell the secret bytes (255 m = 256 m - m,
+/// byte by byte, and modulo 2^64 for the top one).
+constexpr u64 spread8(u64 bits) {
+  return (bits << 8) - bits;
+}
+
 /// x * a for each byte: shift, and reduce by 0x1b where the byte's top bit fell out.
 constexpr u64 xtime8(u64 a) {
-  return ((a & kLow7) << 1) ^ (((a >> 7) & kOnes) * 0x1bu);
+  return ((a & kLow7) << 1) ^ (spread8((a >> 7) & kOnes) & (kOnes * 0x1bu));
 }
 
 /// a * b for each byte pair, in constant time: every step masked, none branched.
 u64 mul8(u64 a, u64 b) {
   u64 product = 0;
   for (int i = 0; i < 8; ++i) {
-    product ^= a & (((b >> i) & kOnes) * 0xffu);
+    product ^= a & spread8((b >> i) & kOnes);
     a = xtime8(a);
   }
   return product;
@@ -42,12 +50,11 @@ constexpr std::array<u64, 8> kSquares = [] {
   return c;
 }();
 
-/// x^2 for each byte: the constants of its set bits, masked (a byte of 0 or 1 times a
-/// public constant below 256 stays in its byte).
+/// x^2 for each byte: the constants of its set bits, masked.
 u64 square8(u64 x) {
   u64 square = 0;
   for (std::size_t i = 0; i < kSquares.size(); ++i) {
-    square ^= ((x >> i) & kOnes) * kSquares[i];
+    square ^= spread8((x >> i) & kOnes) & (kOnes * kSquares[i]);
   }
   return square;
 }

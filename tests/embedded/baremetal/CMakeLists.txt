@@ -99,3 +99,17 @@ add_test(NAME ${auv_rx_bench_test}
 set_tests_properties(${auv_rx_bench_test} PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "frames_verified ticks [0-9]+ count 578"
   FAIL_REGULAR_EXPRESSION "BENCH FAILED")
+
+# ---- constant time on the Cortex-M3: no multiply in the code that handles the key and data
+if(AUV_FIXED_CORE_M3_IMAGES)
+  set(auv_no_multiply_args -DOBJDUMP=${CMAKE_OBJDUMP} -DARCHIVE=$<TARGET_FILE:auv_crypto>)
+  add_test(NAME m3_crypto_has_no_multiply_on_secrets
+    COMMAND ${CMAKE_COMMAND} ${auv_no_multiply_args}
+      -DMEMBERS=aes128.cpp.obj,aes128_bitsliced.cpp.obj,cmac.cpp.obj
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_multiply.cmake)
+  # The check can fail: the key wrap multiplies its public block counter (n x j).
+  add_test(NAME m3_crypto_multiply_check_finds_one
+    COMMAND ${CMAKE_COMMAND} ${auv_no_multiply_args} -DMEMBERS=key_wrap.cpp.obj
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_multiply.cmake)
+  set_tests_properties(m3_crypto_multiply_check_finds_one PROPERTIES WILL_FAIL ON)
+endif()
