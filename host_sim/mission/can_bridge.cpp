@@ -136,6 +136,7 @@ void CanBridge::apply(const p::CommittedFrame& frame, NodeReply& reply) {
       break;
     case p::ids::kNodeRxSequence:
       reply.node.rx.sequence = p::decode<p::NodeRxSequence>(frame).message;
+      reply.node.rx_report = true;  // the last of the three, in the group's id order
       break;
     case p::ids::kNodeFreshness: {
       // A sync served the checker; a request asks this side's stream to go on above it.

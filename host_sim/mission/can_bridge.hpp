@@ -28,6 +28,7 @@ struct NodeReport {
   std::uint32_t max_cycle_time_us = 0;
   std::uint32_t overruns = 0;
   protocol::RxReport rx{};
+  bool rx_report = false;  ///< the NODE_RX_* reports came in this reply (once a second)
   protocol::AbortReason abort_reason = protocol::AbortReason::None;  ///< NODE_ABORT, in ABORT
   protocol::AscentPhase ascent = protocol::AscentPhase::Controlled;
 };

@@ -221,6 +221,22 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
   conv["speed_s"] = when(s.convergence.speed_s);
   j["convergence"] = conv;
   j["world"] = world_json(s.world);
+  if (s.result.node_rx.reports > 0) {
+    const NodeRxTotals& r = s.result.node_rx;
+    nlohmann::ordered_json rx;
+    rx["from"] = "NODE_RX_* telemetry: 16-bit counts once a second, summed as differences";
+    rx["reports"] = r.reports;
+    rx["accepted"] = r.accepted;
+    rx["unknown_id"] = r.unknown_id;
+    rx["wrong_dlc"] = r.wrong_dlc;
+    rx["bad_crc"] = r.bad_crc;
+    rx["out_of_range"] = r.out_of_range;
+    rx["repeated_counter"] = r.repeated_counter;
+    rx["skipped_counter"] = r.skipped_counter;
+    rx["unsealed"] = r.unsealed;
+    rx["bad_seal"] = r.bad_seal;
+    j["node_rx"] = rx;
+  }
   os << j.dump(2) << "\n";
 }
 

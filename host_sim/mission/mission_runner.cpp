@@ -249,6 +249,23 @@ const char* abort_reason_name(p::AbortReason reason) {
   return "unknown";
 }
 
+void NodeRxTotals::add(const protocol::RxReport& report) {
+  const auto delta = [](std::uint16_t now, std::uint16_t before) {
+    return static_cast<std::uint64_t>(static_cast<std::uint16_t>(now - before));
+  };
+  unknown_id += delta(report.errors.unknown_id, last_.errors.unknown_id);
+  wrong_dlc += delta(report.errors.wrong_dlc, last_.errors.wrong_dlc);
+  bad_crc += delta(report.errors.bad_crc, last_.errors.bad_crc);
+  out_of_range += delta(report.content.out_of_range, last_.content.out_of_range);
+  unsealed += delta(report.content.unsealed, last_.content.unsealed);
+  bad_seal += delta(report.content.bad_seal, last_.content.bad_seal);
+  repeated_counter += delta(report.sequence.repeated_counter, last_.sequence.repeated_counter);
+  skipped_counter += delta(report.sequence.skipped_counter, last_.sequence.skipped_counter);
+  accepted += delta(report.sequence.accepted, last_.sequence.accepted);
+  last_ = report;
+  ++reports;
+}
+
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick) {
   if (options.paper_conditions) {
@@ -388,6 +405,10 @@ MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, BusCredenti
     auto& t = tick.autopilot.telemetry;
     t.heading_error_rad = core::math::wrap_pi(tick.nav.yaw_rad - t.heading_ref_rad);
     tick.node = reply.node;
+    if (reply.node.rx_report) {
+      result.node_rx.add(reply.node.rx);
+      reply.node.rx_report = false;
+    }
     tick.surfaced = world.plant().surfaced();
     op.after_tick(tick.time_s, tick.nav_sent, reply.node, result);
 

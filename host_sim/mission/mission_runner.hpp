@@ -70,6 +70,22 @@ struct MissionTick {
   NodeReport node;       ///< NODE_STATUS of this tick (mode, faults, cycle times)
 };
 
+/// The node's receive counts as its telemetry reports them (NODE_RX_*, 16-bit counts once a
+/// second; a 500 kbit/s bus carries fewer than 11,000 frames a second, so differences modulo
+/// 65,536 between two reports are exact): totals since the node started, as the simulator
+/// rebuilt them. They lag the node's own counters by at most a second.
+struct NodeRxTotals {
+  int reports = 0;
+  std::uint64_t unknown_id = 0, wrong_dlc = 0, bad_crc = 0;
+  std::uint64_t out_of_range = 0, unsealed = 0, bad_seal = 0;
+  std::uint64_t repeated_counter = 0, skipped_counter = 0, accepted = 0;
+  /// Adds what the report says came since the previous one.
+  void add(const protocol::RxReport& report);
+
+ private:
+  protocol::RxReport last_{};
+};
+
 struct MissionResult {
   bool configured = false;
   std::string error;  ///< set when the run could not start or broke off
@@ -98,6 +114,7 @@ struct MissionResult {
   double resumed_at_s = -1.0;                ///< first tick in RUN again after it
   double run_command_at_s = -1.0;            ///< first tick the operator's RUN went with
   int failsafe_entries = 0;
+  NodeRxTotals node_rx;  ///< from the node's telemetry
 };
 
 /// How far short of the path's end (along it) a run the node calls complete may end and

@@ -121,6 +121,21 @@ void clean_and_under_garbage(const Scenario& s, std::uint64_t seed, bool complet
   LONGS_EQUAL(0, rx.unknown_id);
   CHECK(rx.unsealed > 0 && rx.bad_seal > 0 && rx.repeated_counter > 0);
   CHECK(g.to_simulator > 0);
+  // The node's telemetry says the same (NODE_RX_*: 16-bit counts once a second, summed as
+  // differences by the simulator), up to the last second, also past 65,536.
+  const NodeRxTotals& told = dirty.result.node_rx;
+  CHECK(told.reports >= dirty.result.ticks / 10 - 1);
+  const auto lags_by_at_most_a_second = [](std::uint64_t node, std::uint64_t telemetry) {
+    return telemetry <= node && node - telemetry <= 2000;
+  };
+  CHECK_TRUE(lags_by_at_most_a_second(rx.wrong_dlc, told.wrong_dlc));
+  CHECK_TRUE(lags_by_at_most_a_second(rx.bad_crc, told.bad_crc));
+  CHECK_TRUE(lags_by_at_most_a_second(rx.unsealed, told.unsealed));
+  CHECK_TRUE(lags_by_at_most_a_second(rx.bad_seal, told.bad_seal));
+  CHECK_TRUE(lags_by_at_most_a_second(rx.accepted, told.accepted));
+  std::printf("\n  telemetry: %d reports, unsealed %llu of the node's %u, wrong dlc %llu of %u",
+              told.reports, static_cast<unsigned long long>(told.unsealed), rx.unsealed,
+              static_cast<unsigned long long>(told.wrong_dlc), rx.wrong_dlc);
   std::printf(
       "\n  garbage (seed %llu): %.1f frames, %.0f bits per tick = %.2f %% of %u bit/s; "
       "%llu to the simulator's filters of %llu\n  node rx: accepted %u, unknown id %u, wrong "
@@ -181,4 +196,21 @@ TEST(MissionUnderGarbage, WithCurrentAndAnotherSeed) {
   Scenario s = paper_spiral(0.25);
   s.duration_s = 150.0;
   clean_and_under_garbage(s, 2026, false);
+}
+
+TEST(MissionUnderGarbage, TelemetryCountsAddUpPastTheirSixteenBits) {
+  NodeRxTotals totals;
+  protocol::RxReport report{};
+  report.content.unsealed = 65000;
+  report.sequence.accepted = 12;
+  totals.add(report);
+  report.content.unsealed = 500;  // 1,036 more: the count wrapped between two reports
+  report.sequence.accepted = 20;
+  totals.add(report);
+  report.content.unsealed = 500;  // nothing new
+  totals.add(report);
+  LONGS_EQUAL(3, totals.reports);
+  LONGS_EQUAL(66036, totals.unsealed);
+  LONGS_EQUAL(20, totals.accepted);
+  LONGS_EQUAL(0, totals.bad_seal);
 }
