@@ -2,4 +2,7 @@
 # machine without CAN allows (frame conversion, error frames, kernel filters, open errors,
 # the monotonic clock). The HIL test exercises SocketCAN on a real vcan0.
 file(GLOB hal_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-auv_add_unit_test(NAME hal_tests SOURCES ${hal_test_sources} LIBS auv_hal_loopback auv_hal_linux)
+# hal/baremetal's memory flash page is plain C++: tested here on a host buffer.
+auv_add_unit_test(NAME hal_tests
+  SOURCES ${hal_test_sources} ${PROJECT_SOURCE_DIR}/hal/baremetal/memory_flash_page.cpp
+  LIBS auv_hal_loopback auv_hal_linux auv_hal_flash)

@@ -42,14 +42,14 @@ endfunction()
 # The flight image: the node runtime on the bare-metal hal back ends. hal/ is configured
 # after firmware/, so auv_hal_baremetal is linked by name.
 auv_m4_image(auv_fw_m4 SOURCES node_main.cpp bus_key.cpp
-  LIBS auv_node auv_hal_baremetal auv_hal_loopback auv_core auv_protocol)
+  LIBS auv_node auv_hal_baremetal auv_hal_flash auv_hal_loopback auv_core auv_protocol)
 auv_check_firmware_image(auv_fw_m4
   FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
   RAM_BUDGET ${AUV_FW_RAM_BUDGET_BYTES}
   STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES}
   CALLGRAPH_TARGETS auv_fw_m4 auv_m4_startup auv_core_math auv_core_guidance auv_core_control
                     auv_core_autopilot auv_protocol auv_crypto auv_node auv_hal_baremetal
-                    auv_hal_loopback
+                    auv_hal_flash auv_hal_loopback
   REPORT ${CMAKE_BINARY_DIR}/auv_fw_m4.size.txt)
 
 auv_m4_image(auv_replay_m4 SOURCES replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>

@@ -5,7 +5,9 @@
  * after the link by cmake/check_firmware_image.py.
  *
  * The last 4 KiB of flash hold the bus key alone (.auv_bus_key, docs/security.md): a page of
- * its own, erased (0xFF) in the image as built, written by scripts/provision-key.
+ * its own, erased (0xFF) in the image as built, written by scripts/provision-key. The 8 KiB
+ * before it are the freshness store's two pages (.auv_freshness, hal/flash/
+ * flash_freshness_store.hpp), erased in the image as built.
  *
  * RAM layout: a fixed stack at the bottom, then .data and .bss. The stack grows down
  * towards the start of RAM, so an overflow faults (below RAM) instead of silently
@@ -15,7 +17,8 @@ ENTRY(auv_reset_handler)
 
 MEMORY
 {
-  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 1020K
+  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 1012K
+  FRESH (rw)  : ORIGIN = 0x000FD000, LENGTH = 8K
   KEY   (r)   : ORIGIN = 0x000FF000, LENGTH = 4K
   RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
 }
@@ -61,6 +64,16 @@ SECTIONS
   {
     KEEP(*(.eh_frame))
   } > FLASH
+
+  /* The freshness store's two pages, erased (0xFF). */
+  .auv_freshness : ALIGN(4096)
+  {
+    auv_freshness_start = .;
+    FILL(0xFF);
+    BYTE(0xFF);  /* contents, so the section is in the image (0xFF), not zeroed space */
+    . = auv_freshness_start + 8K;
+    auv_freshness_end = .;
+  } > FRESH
 
   /* The bus key's page: only the key, nothing the image's code or checks put there. */
   .auv_bus_key : ALIGN(4)

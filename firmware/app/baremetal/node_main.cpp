@@ -3,8 +3,9 @@
 // bare-metal hal back ends: SysTick as the clock, the CAN controller's receive interrupt
 // feeding the bus. It boots on the paper spiral and waits in IDLE for CMD_MODE RUN. The bus
 // key comes from the image's key page (bus_key.hpp): without one the node never starts.
-// The freshness values live in RAM here (a reboot asks the peers to move on, freshness.hpp);
-// a vehicle keeps them in a reserved flash page (docs/security.md).
+// The freshness values live in the image's two freshness pages (.auv_freshness in mps2.ld,
+// hal/flash/flash_freshness_store.hpp), here written with plain stores (QEMU's "flash" is
+// RAM); a vehicle's port drives its flash controller behind the same FlashPage.
 #include <cstddef>
 #include <cstdint>
 
@@ -14,8 +15,9 @@
 #include "firmware/node/path_store.hpp"
 #include "firmware/node/tick_source.hpp"
 #include "hal/baremetal/irq_can_bus.hpp"
+#include "hal/baremetal/memory_flash_page.hpp"
 #include "hal/baremetal/systick_clock.hpp"
-#include "hal/loopback/ram_freshness_store.hpp"
+#include "hal/flash/flash_freshness_store.hpp"
 
 namespace {
 
@@ -25,7 +27,12 @@ constexpr std::uint32_t kCoreClock_hz = 25'000'000u;
 auv::hal::SysTickClock clock;
 auv::hal::IrqCanBus bus(clock);
 const auv::crypto::CmacKey key(auv::app::provisioned_bus_key());
-auv::hal::RamFreshnessStore freshness;
+extern "C" std::uint8_t auv_freshness_start[];  // mps2.ld: two 4 KiB pages
+constexpr std::size_t kFreshnessPageBytes = 4096;
+auv::hal::MemoryFlashPage freshness_a(auv_freshness_start, kFreshnessPageBytes);
+auv::hal::MemoryFlashPage freshness_b(auv_freshness_start + kFreshnessPageBytes,
+                                      kFreshnessPageBytes);
+auv::hal::FlashFreshnessStore freshness(freshness_a, freshness_b);
 auv::node::Node node(bus, clock, key, freshness);
 auv::node::RealtimeTickSource ticks(node, bus, clock);
 
