@@ -66,6 +66,10 @@ RxStatus RxChecker::check(const CanFrame& frame) {
 }
 
 RxStatus RxChecker::hold(std::size_t message, const CanFrame& frame) {
+  const StreamState& stream = stream_of_message(message);
+  if (!stream.receives || !stream.usable) {
+    return RxStatus::kSkippedCounter;  // no seal of it is ever taken here: never held
+  }
   // A frame with the last accepted group's counter is held too: it may be a restarted
   // sender's (its seal's sync decides); if it is a repeat, it falls out first (in_window).
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
@@ -104,6 +108,7 @@ std::size_t RxChecker::free_slot() const {
   }
   std::size_t oldest = 0;
   std::size_t oldest_unusable = kStageCapacity;
+  std::size_t oldest_old = kStageCapacity;
   for (std::size_t s = 0; s < kStageCapacity; ++s) {
     const Held& h = held_[s];
     const auto age = [this](const Held& x) { return arrivals_ - x.arrival; };
@@ -114,12 +119,23 @@ std::size_t RxChecker::free_slot() const {
     // groups refused while their stream was out of reach stay in that window (their stream's
     // last value does not move), and would push out the frames of the sync group that
     // brings the stream back, each the one before it.
-    const bool kept = in_window(h) && age(h) < kKeptArrivals;
-    if (!kept && (oldest_unusable == kStageCapacity || age(h) > age(held_[oldest_unusable]))) {
+    // And the newest frames, a group's worth, are never the first to go: else the frames
+    // of a group that is not kept (a sync group bringing a lost stream back) would push out
+    // each other behind frames a stranger sent before them.
+    const bool kept = in_window(h) && age(h) <= kKeptArrivals;
+    const bool recent = age(h) <= kRecentArrivals;
+    if (!recent && (oldest_old == kStageCapacity || age(h) > age(held_[oldest_old]))) {
+      oldest_old = s;
+    }
+    if (!kept && !recent &&
+        (oldest_unusable == kStageCapacity || age(h) > age(held_[oldest_unusable]))) {
       oldest_unusable = s;
     }
   }
-  return oldest_unusable < kStageCapacity ? oldest_unusable : oldest;
+  if (oldest_unusable < kStageCapacity) {
+    return oldest_unusable;
+  }
+  return oldest_old < kStageCapacity ? oldest_old : oldest;
 }
 
 RxStatus RxChecker::check_seal(std::size_t seal, const CanFrame& frame) {

@@ -9,7 +9,9 @@
 //     a copy of a frame already held, is held (kPending), up to kStageCapacity frames. When
 //     a new one needs a place, the oldest frame whose counter its stream's next seals
 //     cannot carry (the last group's, a stranger's) or that was held longer than
-//     kKeptArrivals frames ago falls out first, else the oldest (unsealed).
+//     kKeptArrivals frames ago falls out first, else the oldest; the newest
+//     kRecentArrivals go last (unsealed). Frames of a stream this side does not receive
+//     (or whose store failed) are never held (kSkippedCounter).
 //   - A seal's freshness value follows from the choice of held frames: for a group that
 //     names its *_FRESHNESS member and a chosen sync, the sync's value (if above the last
 //     accepted one, with the seal's 8 bits); else the smallest value above the last with
@@ -80,9 +82,11 @@ class RxChecker {
   /// Held frames whose counter is up to this far ahead of the last accepted group's are
   /// kept before older ones when the stage is full (groups on their way)...
   static constexpr std::uint8_t kMaxSealGap = 3;
-  /// ... while fewer frames than this were held after them (a tick's group and a 20 %
+  /// ... while fewer than this many frames were held after them (a tick's group and a 20 %
   /// garbage load's frames are about 50).
   static constexpr std::uint32_t kKeptArrivals = 2 * kStageCapacity;
+  /// The newest frames, as many as the largest group, fall out only when nothing older can.
+  static constexpr std::uint32_t kRecentArrivals = seal::largest_group();
   /// Most choices of held frames tried for one seal; beyond them the seal is refused
   /// (kBadSeal). Only strangers' frames with a correct CRC, values in range and the
   /// group's very counter add choices (1 in 16 of them), and those held after the genuine
