@@ -13,8 +13,6 @@
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
-#include <sched.h>
-#include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -32,13 +30,9 @@
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "host_sim/tools/replay_attack.hpp"
+#include "host_sim/tools/stranger_tool.hpp"
 
 namespace {
-
-volatile sig_atomic_t g_stop = 0;
-void on_signal(int) {
-  g_stop = 1;
-}
 
 constexpr const char* kUsage =
     "usage: can-attack --bus IFACE --replay CANDUMP_LOG [--replayed N] [--forged N]\n"
@@ -191,9 +185,7 @@ int main(int argc, char** argv) {
   }
 
   auv::hal::SocketCanBus bus;
-  if (const auto r = bus.open(iface); !r.ok()) {
-    std::fprintf(stderr, "can-attack: cannot open '%s': %s (%s)\n", iface,
-                 auv::hal::SocketCanBus::describe(r.error), std::strerror(r.errno_value));
+  if (!auv::sim::tool::open_bus(bus, "can-attack", iface)) {
     return 1;
   }
   ErrorFrameSender errors;
@@ -202,21 +194,13 @@ int main(int argc, char** argv) {
                  std::strerror(errno));
     return 1;
   }
-  signal(SIGINT, on_signal);
-  signal(SIGTERM, on_signal);
-  if (priority > 0) {
-    sched_param param{};
-    param.sched_priority = priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-      std::fprintf(stderr, "can-attack: SCHED_FIFO %d refused (%s); running without it\n", priority,
-                   std::strerror(errno));
-    }
-  }
+  auv::sim::tool::stop_on_signals();
+  auv::sim::tool::run_as_fifo("can-attack", priority);
 
   auv::hal::LinuxClock clock;
-  std::uint64_t syncs = 0, sent = 0, not_sent = 0, errors_sent = 0, errors_refused = 0;
+  std::uint64_t syncs = 0, sent = 0, not_sent = 0, retries = 0, errors_sent = 0, errors_refused = 0;
   int refused_errno = 0;
-  while (g_stop == 0) {
+  while (!auv::sim::tool::stop_requested()) {
     auv::protocol::CanFrame in;
     if (bus.receive(in, clock.now_us() + 100'000) != auv::hal::IoStatus::kOk) {
       continue;
@@ -227,12 +211,7 @@ int main(int argc, char** argv) {
     }
     ++syncs;
     for (const auv::protocol::CanFrame& f : attack.next_tick()) {
-      auv::hal::IoStatus s = bus.send(f);
-      for (int i = 0; i < 500 && s == auv::hal::IoStatus::kLater; ++i) {
-        clock.sleep_until(clock.now_us() + 200);
-        s = bus.send(f);
-      }
-      (s == auv::hal::IoStatus::kOk ? sent : not_sent) += 1;
+      (auv::sim::tool::send_waiting(bus, clock, f, retries) ? sent : not_sent) += 1;
     }
     for (int i = 0; i < error_frames; ++i) {
       if (errors.send(errors_sent + errors_refused)) {

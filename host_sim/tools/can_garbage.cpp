@@ -6,11 +6,8 @@
 // Frames of any id, length and content; a share on the protocol's ids, and a share made to
 // pass every check a frame can pass on its own (the table's DLC, values in range, a correct
 // E2E CRC with a random counter). See bus_garbage.hpp and docs/protocol.md.
-#include <sched.h>
-#include <signal.h>
 #include <time.h>
 
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -22,13 +19,9 @@
 #include "hal/linux/linux_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "host_sim/tools/bus_garbage.hpp"
+#include "host_sim/tools/stranger_tool.hpp"
 
 namespace {
-
-volatile sig_atomic_t g_stop = 0;
-void on_signal(int) {
-  g_stop = 1;
-}
 
 constexpr const char* kUsage =
     "usage: can-garbage --bus IFACE [--load FRACTION] [--bitrate BPS] [--seed N]\n"
@@ -83,23 +76,6 @@ bool parse_ids(const char* text, std::vector<std::uint16_t>& ids) {
     at = comma + 1;
   }
   return !ids.empty();
-}
-
-/// Sends one frame, waiting out a full queue (ENOBUFS) for up to 100 ms.
-bool send_frame(auv::hal::SocketCanBus& bus, auv::hal::LinuxClock& clock,
-                const auv::protocol::CanFrame& f, std::uint64_t& retries) {
-  for (int i = 0; i < 500; ++i) {
-    const auv::hal::IoStatus s = bus.send(f);
-    if (s == auv::hal::IoStatus::kOk) {
-      return true;
-    }
-    if (s == auv::hal::IoStatus::kError) {
-      return false;
-    }
-    ++retries;
-    clock.sleep_until(clock.now_us() + 200);
-  }
-  return false;
 }
 
 }  // namespace
@@ -164,25 +140,15 @@ int main(int argc, char** argv) {
   }
 
   auv::hal::SocketCanBus bus;
-  if (const auto r = bus.open(iface); !r.ok()) {
-    std::fprintf(stderr, "can-garbage: cannot open '%s': %s (%s)\n", iface,
-                 auv::hal::SocketCanBus::describe(r.error), std::strerror(r.errno_value));
+  if (!auv::sim::tool::open_bus(bus, "can-garbage", iface)) {
     return 1;
   }
   const auv::hal::CanFilter sync_only{auv::protocol::ids::kSync, 0x7FF};
   // Per SYNC: listen to SYNC only. Otherwise to (almost) nothing, read now and then.
   const auv::hal::CanFilter nothing{0x7FF, 0x7FF};
   (void)bus.set_filters({per_sync ? &sync_only : &nothing, 1});
-  signal(SIGINT, on_signal);
-  signal(SIGTERM, on_signal);
-  if (priority > 0) {
-    sched_param param{};
-    param.sched_priority = priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-      std::fprintf(stderr, "can-garbage: SCHED_FIFO %d refused (%s); running without it\n",
-                   priority, std::strerror(errno));
-    }
-  }
+  auv::sim::tool::stop_on_signals();
+  auv::sim::tool::run_as_fifo("can-garbage", priority);
 
   auv::sim::GarbageSource source(seed, mix, ids);
   auv::hal::LinuxClock clock;
@@ -191,7 +157,7 @@ int main(int argc, char** argv) {
       duration_s > 0 ? start_us + static_cast<auv::hal::Micros>(duration_s * 1e6) : 0;
   std::uint64_t frames = 0, bits = 0, syncs = 0, retries = 0, failed = 0;
   const auto put = [&](const auv::protocol::CanFrame& f) {
-    if (send_frame(bus, clock, f, retries)) {
+    if (auv::sim::tool::send_waiting(bus, clock, f, retries)) {
       ++frames;
       bits += auv::sim::frame_bits_on_wire(f);
     } else {
@@ -201,7 +167,7 @@ int main(int argc, char** argv) {
   auv::protocol::CanFrame next = source.next();
   double budget_bits = 0.0;
   auv::hal::Micros last_us = start_us;
-  while (g_stop == 0 && (end_us == 0 || clock.now_us() < end_us)) {
+  while (!auv::sim::tool::stop_requested() && (end_us == 0 || clock.now_us() < end_us)) {
     if (per_sync) {
       auv::protocol::CanFrame in;
       const auv::hal::IoStatus s = bus.receive(in, clock.now_us() + 100'000);

@@ -169,21 +169,30 @@ run_lockstep() { bus_mission lockstep "$HIL_FW_SYNC" "$HIL_SIM_OPTS $HIL_SIM_BUS
 # programs under test wait for it (without it the two emulated CPUs let the lockstep outrun
 # the stranger: a third of the ticks got none in one trial).
 run_garbage() {
-  d=/out/garbage
+  stranger_mission garbage garbage /hil/can-garbage $HIL_GARBAGE_OPTS --priority 50
+}
+
+# stranger_mission NAME TOOL COMMAND...: the lockstep mission with COMMAND on vcan0 from just
+# before the simulator starts until it ends; COMMAND's output in TOOL.out and TOOL.err, its
+# exit status as TOOL_rc in run.env.
+stranger_mission() {
+  d=/out/$1
+  tool=$2
+  shift 2
   mkdir -p "$d"
-  say "run garbage: can-garbage $HIL_GARBAGE_OPTS / auv-fw $HIL_FW_SYNC / auv-sim mission"
+  say "run $(basename "$d"): $* / auv-fw $HIL_FW_SYNC / auv-sim mission"
   bus_log_start "$d"
   fw_start "$d" "$HIL_FW_SYNC"
-  /hil/can-garbage $HIL_GARBAGE_OPTS --priority 50 >"$d/garbage.out" 2>"$d/garbage.err" &
-  garbage_pid=$!
+  "$@" >"$d/$tool.out" 2>"$d/$tool.err" &
+  stranger_pid=$!
   sleep 0.3
   sim_run "$d" "$HIL_SIM_OPTS $HIL_SIM_BUS"
-  kill -INT "$garbage_pid" 2>/dev/null
-  wait "$garbage_pid"
-  run_env "$d" "garbage_rc=$?"
+  kill -INT "$stranger_pid" 2>/dev/null
+  wait "$stranger_pid"
+  run_env "$d" "${tool}_rc=$?"
   fw_stop "$d"
   bus_log_stop
-  say "  $(wc -l <"$d/candump.log") frames on the bus; $(cat "$d/garbage.out")"
+  say "  $(wc -l <"$d/candump.log") frames on the bus; $(cat "$d/$tool.out")"
 }
 # attack: the lockstep mission again, both programs going on from the lockstep run's
 # freshness files (as a vehicle would after a reboot), with can-attack on vcan0: for every
@@ -192,24 +201,10 @@ run_garbage() {
 # command group and a forged node-output group (random tags) and two error frames
 # (CAN_ERR_FLAG). SCHED_FIFO, as can-garbage, so a tick's frames go out at its SYNC.
 run_attack() {
-  d=/out/attack
-  mkdir -p "$d"
-  say "run attack: can-attack $HIL_ATTACK_OPTS / auv-fw $HIL_FW_SYNC / auv-sim mission"
-  cp /out/lockstep/fw.fresh "$d/fw.fresh" 2>/dev/null || say "warning: no freshness file of auv-fw in /out/lockstep"
-  cp /out/lockstep/sim.fresh "$d/sim.fresh" 2>/dev/null || say "warning: no freshness file of auv-sim in /out/lockstep"
-  bus_log_start "$d"
-  fw_start "$d" "$HIL_FW_SYNC"
-  /hil/can-attack $HIL_ATTACK_OPTS --replay /out/lockstep/candump.log --priority 50 \
-    >"$d/attack.out" 2>"$d/attack.err" &
-  attack_pid=$!
-  sleep 0.3
-  sim_run "$d" "$HIL_SIM_OPTS $HIL_SIM_BUS"
-  kill -INT "$attack_pid" 2>/dev/null
-  wait "$attack_pid"
-  run_env "$d" "attack_rc=$?"
-  fw_stop "$d"
-  bus_log_stop
-  say "  $(wc -l <"$d/candump.log") frames on the bus; $(cat "$d/attack.out")"
+  mkdir -p /out/attack
+  cp /out/lockstep/fw.fresh /out/attack/fw.fresh 2>/dev/null || say "warning: no freshness file of auv-fw in /out/lockstep"
+  cp /out/lockstep/sim.fresh /out/attack/sim.fresh 2>/dev/null || say "warning: no freshness file of auv-sim in /out/lockstep"
+  stranger_mission attack attack /hil/can-attack $HIL_ATTACK_OPTS --replay /out/lockstep/candump.log --priority 50
 }
 
 # lawnmower: a path auv-fw does not have built in, uploaded by auv-sim over vcan0 before RUN

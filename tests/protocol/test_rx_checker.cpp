@@ -675,59 +675,6 @@ TEST(RxChecker, TheReportCountsModulo65536) {
   LONGS_EQUAL(4464, decoded.message.bad_crc);
 }
 
-TEST(RxChecker, AStreamLostForLongerThanTheWindowComesBackAtItsNextSync) {
-  // A review of version 7: after a long loss the refused groups' frames stayed held (those
-  // whose counters look like the next groups' were kept before the others), so once they
-  // filled the stage each frame of the sync group pushed out the one before it, and for
-  // most alignments of the counter the stream never came back. A six-member group whose
-  // values change every tick; every alignment:
-  for (std::uint32_t before = 1; before <= 16; ++before) {
-    RamFreshnessStore rx_store;
-    RxChecker rx{test_bus_key(), rx_store, Node::Autopilot};
-    Sender tx;
-    const auto deliver = [&](std::uint32_t tick, bool heard) {
-      const float x = 0.001f * static_cast<float>(tick % 1000);
-      const CanFrame group[] = {
-          tx.sync(tick),
-          tx.depth(1.0f + x),
-          tx.tx.encode(NavAttitude{x, -x, 2 * x, true}).frame,
-          tx.tx.encode(NavBodyVelocity{1.0f + x, x, -x, true}).frame,
-          tx.tx.encode(NavBodyRates{x, 0.5f * x, -x, true}).frame,
-          tx.tx.encode(NavGroundVelocity{1.0f - x, x, 0.0f, true}).frame,
-      };
-      RxStatus status = RxStatus::kUnknownId;
-      const SealFrames seal = tx.seal();
-      if (heard) {
-        for (const CanFrame& f : group) {
-          (void)rx.check(f);
-        }
-        for (const CanFrame& f : seal) {
-          status = rx.check(f);
-        }
-      }
-      return status;
-    };
-    for (std::uint32_t t = 0; t < before; ++t) {
-      EXPECT_STATUS(RxStatus::kOk, deliver(t, true));
-    }
-    for (std::uint32_t lost = 0; lost < 200; ++lost) {  // 20 s of a 10 Hz stream
-      (void)deliver(100 + lost, false);
-    }
-    // Out of reach until its next sync (every 64 groups), then taken, and every group after.
-    int refused = 0;
-    std::uint32_t first_taken = 0;
-    for (std::uint32_t t = 1000; t < 1000 + 2 * freshness::kSyncEvery; ++t) {
-      const RxStatus status = deliver(t, true);
-      if (status == RxStatus::kOk && first_taken == 0) {
-        first_taken = t;
-      }
-      refused += status != RxStatus::kOk && first_taken != 0 ? 1 : 0;
-    }
-    CHECK_TRUE(first_taken != 0 && first_taken < 1000 + freshness::kSyncEvery);
-    LONGS_EQUAL(0, refused);
-  }
-}
-
 TEST(RxChecker, TheFirstGroupAfterASendersRebootIsTakenWhateverItsCounter) {
   // A review of version 7: when the restarted sender's first counter equalled the last
   // accepted one (1 in 16), its members were refused as repeats and the stream waited 64

@@ -9,7 +9,6 @@
 // Mends: frames of streams this side does not receive are not held; the newest frames, a
 // group's worth, are the last to fall out (rx_checker.hpp).
 #include <cstdint>
-#include <memory>
 
 #include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/messages.hpp"
@@ -31,26 +30,51 @@ namespace {
 
 enum class Junk { kOtherStream, kNavLookAlikes };
 
-/// The 8 freshness bits a seal sends (anyone on the bus reads them).
-std::uint32_t sent_bits(const CanFrame& seal) {
-  return (seal.data[1] & 0x0Fu) |
-         static_cast<std::uint32_t>(bits::extract(bits::load(seal), 12, 4) << 4);
+/// A six-member NAV group a tick, its values changing with the tick (or, constant: NAV_DEPTH
+/// the same bytes whenever its counter comes round), delivered to `rx` when heard; the
+/// seal's status.
+RxStatus deliver_group(Sender& tx, RxChecker& rx, std::uint32_t tick, bool heard,
+                       bool constant_depth = false) {
+  const float x = 0.001f * static_cast<float>(tick % 1000);
+  const CanFrame group[] = {
+      tx.sync(tick),
+      tx.depth(constant_depth ? 1.0f : 1.0f + x),
+      tx.tx.encode(NavAttitude{x, -x, 2 * x, true}).frame,
+      tx.tx.encode(NavBodyVelocity{1.0f + x, x, -x, true}).frame,
+      tx.tx.encode(NavBodyRates{x, 0.5f * x, -x, true}).frame,
+      tx.tx.encode(NavGroundVelocity{1.0f - x, x, 0.0f, true}).frame,
+  };
+  RxStatus status = RxStatus::kUnknownId;
+  const SealFrames seal = tx.seal();
+  if (heard) {
+    for (const CanFrame& f : group) {
+      (void)rx.check(f);
+    }
+    for (const CanFrame& f : seal) {
+      status = rx.check(f);
+    }
+  }
+  return status;
 }
 
-/// Counter alignments (of 16) for which a stream lost for 200 groups, or restarted on its
-/// reserve, is not back within 512 groups while the stranger sends `junk` frames before
-/// each sync group.
-int blocked_alignments(Junk kind, int junk, bool restart) {
+/// Counter alignments (of 16) for which a stream lost for 200 groups is not back within
+/// 512 groups while the stranger sends `junk` frames before each sync group.
+int blocked_alignments(Junk kind, int junk) {
   int blocked = 0;
   for (std::uint32_t before = 1; before <= 16; ++before) {
     RamFreshnessStore rx_store;
     RxChecker rx{test_bus_key(), rx_store, Node::Autopilot};
-    RamFreshnessStore tx_store;
-    auto tx = std::make_unique<Sender>(test_bus_key(), tx_store);
-    std::uint32_t last_bits = 0;
+    Sender tx;
     std::uint64_t salt = 0;
-    const auto deliver = [&](std::uint32_t tick, bool heard, bool attack) {
-      if (attack && ((last_bits + 1) & 63u) == 0) {  // the next group carries a sync
+    for (std::uint32_t t = 0; t < before; ++t) {
+      CHECK(deliver_group(tx, rx, t, true) == RxStatus::kOk);
+    }
+    for (std::uint32_t lost = 0; lost < 200; ++lost) {
+      (void)deliver_group(tx, rx, 100 + lost, false);
+    }
+    int taken = 0;
+    for (std::uint32_t t = 1000; t < 1000 + 8 * freshness::kSyncEvery; ++t) {
+      if ((tx.tx.next_value(Stream::Nav) & 63u) == 0) {  // the bits on the bus say it syncs
         for (int i = 0; i < junk; ++i) {
           const std::uint64_t word = (++salt & 0xFFFFu) << 16;
           if (kind == Junk::kOtherStream) {
@@ -62,41 +86,7 @@ int blocked_alignments(Junk kind, int junk, bool restart) {
           }
         }
       }
-      const float x = 0.001f * static_cast<float>(tick % 1000);
-      const CanFrame group[] = {
-          tx->sync(tick),
-          tx->depth(1.0f + x),
-          tx->tx.encode(NavAttitude{x, -x, 2 * x, true}).frame,
-          tx->tx.encode(NavBodyVelocity{1.0f + x, x, -x, true}).frame,
-          tx->tx.encode(NavBodyRates{x, 0.5f * x, -x, true}).frame,
-          tx->tx.encode(NavGroundVelocity{1.0f - x, x, 0.0f, true}).frame,
-      };
-      RxStatus status = RxStatus::kUnknownId;
-      const SealFrames seal = tx->seal();
-      last_bits = sent_bits(seal.seal());
-      if (heard) {
-        for (const CanFrame& f : group) {
-          (void)rx.check(f);
-        }
-        for (const CanFrame& f : seal) {
-          status = rx.check(f);
-        }
-      }
-      return status;
-    };
-    for (std::uint32_t t = 0; t < before; ++t) {
-      CHECK(deliver(t, true, false) == RxStatus::kOk);
-    }
-    if (restart) {
-      tx = std::make_unique<Sender>(test_bus_key(), tx_store);  // on its reserve, 4,096 on
-    } else {
-      for (std::uint32_t lost = 0; lost < 200; ++lost) {
-        (void)deliver(100 + lost, false, false);
-      }
-    }
-    int taken = 0;
-    for (std::uint32_t t = 1000; t < 1000 + 8 * freshness::kSyncEvery; ++t) {
-      taken += deliver(t, true, true) == RxStatus::kOk ? 1 : 0;
+      taken += deliver_group(tx, rx, t, true) == RxStatus::kOk ? 1 : 0;
     }
     blocked += taken == 0 ? 1 : 0;
   }
@@ -109,12 +99,45 @@ TEST_GROUP(StrangerBlocking){};
 
 TEST(StrangerBlocking, FramesOfAStreamThisSideNeverTakesDoNotKeepALostStreamOut) {
   for (int junk : {0, 8, 26}) {
-    LONGS_EQUAL(0, blocked_alignments(Junk::kOtherStream, junk, false));
+    LONGS_EQUAL(0, blocked_alignments(Junk::kOtherStream, junk));
   }
 }
 
 TEST(StrangerBlocking, LookAlikesOfTheNextCountersDoNotKeepALostStreamOut) {
   for (int junk : {0, 8, 26}) {
-    LONGS_EQUAL(0, blocked_alignments(Junk::kNavLookAlikes, junk, false));
+    LONGS_EQUAL(0, blocked_alignments(Junk::kNavLookAlikes, junk));
+  }
+}
+
+TEST(StrangerBlocking, AStreamLostForLongerThanTheWindowComesBackAtItsNextSync) {
+  // The first review of version 7: after a long loss the refused groups' frames stayed
+  // held (those whose counters look like the next groups' were kept before the others), so
+  // once they filled the stage each frame of the sync group pushed out the one before it.
+  // Every alignment, with values that change every tick, and with a member whose bytes do
+  // not (its copies are refused as copies, and the held one stands for them):
+  for (const bool constant_depth : {false, true}) {
+    for (std::uint32_t before = 1; before <= 16; ++before) {
+      RamFreshnessStore rx_store;
+      RxChecker rx{test_bus_key(), rx_store, Node::Autopilot};
+      Sender tx;
+      for (std::uint32_t t = 0; t < before; ++t) {
+        EXPECT_STATUS(RxStatus::kOk, deliver_group(tx, rx, t, true, constant_depth));
+      }
+      for (std::uint32_t lost = 0; lost < 200; ++lost) {  // 20 s of a 10 Hz stream
+        (void)deliver_group(tx, rx, 100 + lost, false, constant_depth);
+      }
+      // Out of reach until its next sync (every 64 groups), then taken, and every one after.
+      int refused = 0;
+      std::uint32_t first_taken = 0;
+      for (std::uint32_t t = 1000; t < 1000 + 2 * freshness::kSyncEvery; ++t) {
+        const RxStatus status = deliver_group(tx, rx, t, true, constant_depth);
+        if (status == RxStatus::kOk && first_taken == 0) {
+          first_taken = t;
+        }
+        refused += status != RxStatus::kOk && first_taken != 0 ? 1 : 0;
+      }
+      CHECK_TRUE(first_taken != 0 && first_taken < 1000 + freshness::kSyncEvery);
+      LONGS_EQUAL(0, refused);
+    }
   }
 }
