@@ -302,9 +302,10 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
     if (per_position[p] == 0) {
       return Match::kNone;  // a member of the group never arrived (or fell out)
     }
-    choices = choices * per_position[p] > kStageCapacity * kMaxChoices
-                  ? kStageCapacity * kMaxChoices  // more than any budget: no overflow
-                  : choices * per_position[p];
+    // Capped above any budget (at most 8,192 x 32 before the cap: no overflow).
+    constexpr auto kCap = static_cast<std::uint32_t>(kStageCapacity) * kMaxChoices;
+    const std::uint32_t more = choices * per_position[p];
+    choices = more > kCap ? kCap : more;
     position[named] = static_cast<std::uint8_t>(p);
     first[named] = static_cast<std::uint8_t>(listed);
     count[named] = per_position[p];

@@ -177,7 +177,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::array<CanFrame, seal::largest_group()> sealed{};
     const bool sender_sealed = from_sender && seal::is_seal(kMessages[sender_index]);
     const std::size_t n = sender_sealed ? sender.sealed(sender_index, sealed) : 0;
-    for (RxChecker* checker : {&node_checker, &sim_checker}) {
+    for (const bool at_node : {true, false}) {
+      RxChecker* checker = at_node ? &node_checker : &sim_checker;
       const RxStatus checked = checker->check(frame);
       // The checker adds holding, seals and freshness to the stateless checks.
       if (stateless != RxStatus::kOk) {
@@ -186,7 +187,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         require(checked == RxStatus::kOk || checked == RxStatus::kBadSeal ||
                 checked == RxStatus::kRepeatedCounter || checked == RxStatus::kSkippedCounter);
       } else {
-        require(checked == RxStatus::kPending || checked == RxStatus::kRepeatedCounter);
+        // A member of a stream this side does not receive is never held.
+        const Message& seal_spec = kMessages[seal::kPlaces[message_index(frame.id)].seal_index];
+        const bool received = seal_spec.receiver == (at_node ? Node::Autopilot : Node::Sim);
+        require(checked == RxStatus::kPending || checked == RxStatus::kRepeatedCounter ||
+                (checked == RxStatus::kSkippedCounter && !received));
       }
       const RxCounters& c = checker->counters();
       require(c.accepted + c.rejected() + checker->held() == frames);
