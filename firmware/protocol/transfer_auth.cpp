@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "firmware/protocol/little_endian.hpp"
+
 namespace auv::protocol::mission {
 namespace {
 
@@ -12,16 +14,12 @@ using Tag = std::array<std::uint8_t, kTransferTagBytes>;
 constexpr std::array<std::uint8_t, 2> kRequestDataId{0x00, 0x06};
 constexpr std::array<std::uint8_t, 2> kAnswerDataId{0x08, 0x06};
 
-std::array<std::uint8_t, 4> le32(std::uint32_t v) {
-  return {static_cast<std::uint8_t>(v), static_cast<std::uint8_t>(v >> 8),
-          static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 24)};
-}
-
 Tag tag_of(const crypto::CmacKey& key, std::span<const std::uint8_t, 2> data_id,
            std::uint32_t value, std::span<const std::uint8_t> message) {
   crypto::CmacStream mac(key);
   mac.absorb(data_id);
-  const auto v = le32(value);
+  std::array<std::uint8_t, 4> v{};
+  store_le32(v, 0, value);
   mac.absorb(v);
   mac.absorb(message);
   const crypto::AesBlock full = mac.finish();
@@ -40,12 +38,9 @@ std::size_t seal_request(const crypto::CmacKey& key, std::uint32_t value,
     return 0;
   }
   const Tag tag = tag_of(key, kRequestDataId, value, buffer.first(length));
-  const auto v = le32(value);
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    buffer[length + i] = v[i];
-  }
+  store_le32(buffer, length, value);
   for (std::size_t i = 0; i < tag.size(); ++i) {
-    buffer[length + v.size() + i] = tag[i];
+    buffer[length + 4 + i] = tag[i];
   }
   return length + kRequestTrailerBytes;
 }
@@ -56,10 +51,7 @@ std::optional<OpenedRequest> open_request(const crypto::CmacKey& key,
     return std::nullopt;  // a request has at least its service byte
   }
   const std::size_t n = bytes.size() - kRequestTrailerBytes;
-  const std::uint32_t value = static_cast<std::uint32_t>(bytes[n]) |
-                              static_cast<std::uint32_t>(bytes[n + 1]) << 8 |
-                              static_cast<std::uint32_t>(bytes[n + 2]) << 16 |
-                              static_cast<std::uint32_t>(bytes[n + 3]) << 24;
+  const std::uint32_t value = load_le32(bytes, n);
   const Tag tag = tag_of(key, kRequestDataId, value, bytes.first(n));
   if (!crypto::equal_constant_time(tag, bytes.subspan(n + 4, kTransferTagBytes))) {
     return std::nullopt;

@@ -4,6 +4,7 @@
 #include <span>
 
 #include "firmware/protocol/crc32_ieee.hpp"
+#include "firmware/protocol/little_endian.hpp"
 
 namespace auv::hal {
 namespace {
@@ -13,21 +14,9 @@ constexpr std::uint8_t kRecordMarker = 0xA5;
 using Unit = std::array<std::uint8_t, kFlashProgramBytes>;
 using Block = std::array<std::uint8_t, FlashFreshnessStore::kRecordBytes>;
 
-void put32(Block& b, std::size_t at, std::uint32_t v) {
-  for (std::size_t i = 0; i < 4; ++i) {
-    b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
-  }
-}
-std::uint32_t get32(const Block& b, std::size_t at) {
-  std::uint32_t v = 0;
-  for (std::size_t i = 0; i < 4; ++i) {
-    v |= static_cast<std::uint32_t>(b[at + i]) << (8 * i);
-  }
-  return v;
-}
 std::uint64_t get64(const Block& b, std::size_t at) {
-  return static_cast<std::uint64_t>(get32(b, at)) | static_cast<std::uint64_t>(get32(b, at + 4))
-                                                        << 32;
+  return static_cast<std::uint64_t>(protocol::load_le32(b, at)) |
+         static_cast<std::uint64_t>(protocol::load_le32(b, at + 4)) << 32;
 }
 
 /// The CRC field (bytes 12..15) holds the CRC-32 of bytes 0..11.
@@ -35,10 +24,10 @@ std::uint32_t crc_of(const Block& b) {
   return protocol::crc32_ieee::of(std::span<const std::uint8_t>(b.data(), 12));
 }
 void seal(Block& b) {
-  put32(b, 12, crc_of(b));
+  protocol::store_le32(b, 12, crc_of(b));
 }
 bool sealed(const Block& b) {
-  return get32(b, 12) == crc_of(b);
+  return protocol::load_le32(b, 12) == crc_of(b);
 }
 bool erased(const Block& b) {
   for (const std::uint8_t byte : b) {
@@ -59,10 +48,10 @@ Block read_block(const FlashPage& page, std::size_t offset) {
 std::int64_t header_generation(const FlashPage& page) {
   const Block h = read_block(page, 0);
   if (!sealed(h) || h[0] != kMagic[0] || h[1] != kMagic[1] || h[2] != kMagic[2] ||
-      h[3] != kMagic[3] || get32(h, 8) != 0) {
+      h[3] != kMagic[3] || protocol::load_le32(h, 8) != 0) {
     return -1;
   }
-  return get32(h, 4);
+  return protocol::load_le32(h, 4);
 }
 
 /// A compaction began here (the header's first unit, with the magic, is written first and
@@ -167,8 +156,8 @@ FreshnessStatus FlashFreshnessStore::append(FlashPage& page, std::size_t slot, s
   Block r{};
   r[0] = kRecordMarker;
   r[1] = static_cast<std::uint8_t>(sender);
-  put32(r, 4, static_cast<std::uint32_t>(value));
-  put32(r, 8, static_cast<std::uint32_t>(value >> 32));
+  protocol::store_le32(r, 4, static_cast<std::uint32_t>(value));
+  protocol::store_le32(r, 8, static_cast<std::uint32_t>(value >> 32));
   seal(r);
   return program_block(page, (slot + 1) * kRecordBytes, r) == IoStatus::kOk
              ? FreshnessStatus::kOk
@@ -187,7 +176,7 @@ FreshnessStatus FlashFreshnessStore::compact() {
   for (std::size_t i = 0; i < kMagic.size(); ++i) {
     h[i] = kMagic[i];
   }
-  put32(h, 4, generation_ + 1);
+  protocol::store_le32(h, 4, generation_ + 1);
   seal(h);
   Unit head{};
   Unit commit{};

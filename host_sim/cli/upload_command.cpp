@@ -138,8 +138,10 @@ int run(const Options& o) {
   }
   if (printing) {
     // One line per request: the upload, then the read-back (each with a value of its own).
-    for (const bool upload : {true, false}) {
-      if ((upload && !o.print_hex) || (!upload && !o.print_read_back_hex)) {
+    const std::vector<std::uint8_t> read_back{m::kServiceReadBack};
+    for (const std::vector<std::uint8_t>* request :
+         {o.print_hex ? &bytes : nullptr, o.print_read_back_hex ? &read_back : nullptr}) {
+      if (request == nullptr) {
         continue;
       }
       const std::optional<std::uint32_t> value = m::next_transfer_value(*credentials.freshness);
@@ -148,9 +150,7 @@ int run(const Options& o) {
                   << ": the next transfer value could not be stored\n";
         return 1;
       }
-      const std::vector<std::uint8_t> read_back{m::kServiceReadBack};
-      std::cout << hex(sealed_request(*credentials.key, *value, upload ? bytes : read_back))
-                << "\n";
+      std::cout << hex(sealed_request(*credentials.key, *value, *request)) << "\n";
     }
     return 0;
   }
