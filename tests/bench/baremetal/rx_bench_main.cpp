@@ -19,28 +19,20 @@
 #include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
+#include "tests/bench/baremetal/systick_count.hpp"
 #include "tests/fixed/cortex_m3/replay_io.hpp"
+#include "tests/support/bus_key.hpp"
 
 namespace sh = auv::baremetal::semihosting;
 namespace p = auv::protocol;
+
+namespace systick = auv::bench::systick;
 
 namespace {
 
 constexpr std::uint32_t kGroups = 64;
 constexpr std::uint32_t kBlocks = 200;
 constexpr std::size_t kMaxGroupFrames = 10;  // SYNC, seven NAV parts, NAV_FRESHNESS, seal
-
-// The test key of tests/support/bus_key.hpp ("AUV-test-bus-key").
-constexpr auv::crypto::Aes128Key kKeyBytes{0x41, 0x55, 0x56, 0x2d, 0x74, 0x65, 0x73, 0x74,
-                                           0x2d, 0x62, 0x75, 0x73, 0x2d, 0x6b, 0x65, 0x79};
-
-volatile std::uint32_t& syst_csr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
-volatile std::uint32_t& syst_rvr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E014u);
-volatile std::uint32_t& syst_cvr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E018u);
-
-std::uint32_t elapsed(std::uint32_t start, std::uint32_t end) {
-  return (start - end) & 0xFFFFFFu;
-}
 
 struct Group {
   std::array<p::CanFrame, kMaxGroupFrames> frames{};
@@ -70,22 +62,10 @@ void report(const char* job, std::uint64_t ticks, std::uint64_t count) {
   sh::write(line.c_str());
 }
 
-/// The SysTick ticks of 10^6 instructions: 500,000 iterations of a two-instruction loop.
-std::uint64_t calibration() {
-  std::uint64_t total = 0;
-  for (std::uint32_t k = 0; k < 500; ++k) {
-    const std::uint32_t start = syst_cvr;
-    std::uint32_t n = 1000;
-    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-    total += elapsed(start, syst_cvr);
-  }
-  return total;
-}
-
 /// One tick's NAV group, encoded and sealed; returns the SysTick ticks it took.
 std::uint32_t seal_group(p::TxSequencer& tx, std::uint32_t k, Group& g) {
   const float x = 0.01f * static_cast<float>(k);
-  const std::uint32_t start = syst_cvr;
+  const std::uint32_t start = systick::now();
   g.count = 0;
   g.frames[g.count++] = tx.encode(p::Sync{k}).frame;
   g.frames[g.count++] = tx.encode(p::NavPosition{10.0f + x, -5.0f + x, true}).frame;
@@ -96,14 +76,14 @@ std::uint32_t seal_group(p::TxSequencer& tx, std::uint32_t k, Group& g) {
   g.frames[g.count++] = tx.encode(p::NavGroundVelocity{1.2f, 0.8f, 0.05f, true}).frame;
   g.frames[g.count++] = tx.encode(p::NavOrigin{0.0f, 0.0f, true}).frame;
   const p::SealFrames sealed = tx.seal(p::ids::kNavSeal);
-  const std::uint32_t end = syst_cvr;
+  const std::uint32_t end = systick::now();
   for (const p::CanFrame& f : sealed) {
     g.frames[g.count++] = f;
   }
   if (sealed.empty()) {
     fail("the sender refused to seal");
   }
-  return elapsed(start, end);
+  return systick::elapsed(start, end);
 }
 
 }  // namespace
@@ -113,28 +93,26 @@ extern "C" void auv_hard_fault_handler() noexcept {
 }
 
 extern "C" int auv_app_main() {
-  syst_rvr = 0xFFFFFFu;
-  syst_cvr = 0u;
-  syst_csr = 0x5u;  // enabled, processor clock, no interrupt
-  const std::uint64_t calibration_ticks = calibration();
+  systick::start();
+  const std::uint64_t calibration_ticks = systick::calibration(500);
 
-  const auv::crypto::CmacKey key(kKeyBytes);
+  const auv::crypto::CmacKey key(auv::test::kTestBusKeyBytes);
   // One AES-128 block (bit planes: what every tag uses), and the CMAC of 12 bytes (a
   // frame's data id, 8 bytes and 2 of freshness: one frame authenticated alone).
   auv::crypto::AesBlock block{};
   std::uint64_t aes_ticks = 0;
   for (std::uint32_t k = 0; k < kBlocks; ++k) {
-    const std::uint32_t start = syst_cvr;
+    const std::uint32_t start = systick::now();
     block = key.cipher().encrypt(block);
-    aes_ticks += elapsed(start, syst_cvr);
+    aes_ticks += systick::elapsed(start, systick::now());
   }
   std::array<std::uint8_t, 12> message{};
   std::uint64_t cmac_ticks = 0;
   for (std::uint32_t k = 0; k < kBlocks; ++k) {
     message[0] = static_cast<std::uint8_t>(k);
-    const std::uint32_t start = syst_cvr;
+    const std::uint32_t start = systick::now();
     const auv::crypto::AesBlock tag = auv::crypto::aes_cmac(key, message);
-    cmac_ticks += elapsed(start, syst_cvr);
+    cmac_ticks += systick::elapsed(start, systick::now());
     sink = sink + tag[0];
   }
   // RFC 4493 example 2 (16 bytes): the target's CMAC is the standard's.
@@ -160,12 +138,12 @@ extern "C" int auv_app_main() {
   std::uint64_t frames = 0;
   std::uint32_t accepted = 0;
   for (const Group& g : groups) {
-    const std::uint32_t start = syst_cvr;
+    const std::uint32_t start = systick::now();
     p::RxStatus status = p::RxStatus::kUnknownId;
     for (std::size_t i = 0; i < g.count; ++i) {
       status = rx.check(g.frames[i]);
     }
-    verify_ticks += elapsed(start, syst_cvr);
+    verify_ticks += systick::elapsed(start, systick::now());
     frames += g.count;
     accepted += status == p::RxStatus::kOk ? 1u : 0u;
   }

@@ -15,6 +15,7 @@
 #include "firmware/app/baremetal/semihosting.hpp"
 #include "firmware/core/autopilot/autopilot.hpp"
 #include "firmware/core/guidance/paper_mission.hpp"
+#include "tests/bench/baremetal/systick_count.hpp"
 #include "tests/fixed/cortex_m3/replay_io.hpp"
 
 #if defined(AUV_CORE_FIXED)
@@ -27,19 +28,12 @@ namespace sh = auv::baremetal::semihosting;
 namespace fr = auv::fixed_replay;
 using namespace auv::core;
 
+namespace systick = auv::bench::systick;
+
 namespace {
 
 constexpr std::uint32_t kWarmUp = 200;
 constexpr std::uint32_t kSteps = 3000;
-
-// SysTick (ARMv7-M): a 24-bit down counter on the processor clock.
-volatile std::uint32_t& syst_csr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
-volatile std::uint32_t& syst_rvr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E014u);
-volatile std::uint32_t& syst_cvr = *reinterpret_cast<volatile std::uint32_t*>(0xE000E018u);
-
-std::uint32_t elapsed(std::uint32_t start, std::uint32_t end) {
-  return (start - end) & 0xFFFFFFu;
-}
 
 Autopilot autopilot;
 volatile std::int32_t sink = 0;
@@ -57,18 +51,6 @@ NavSample decode(std::span<const std::uint8_t, fr::kRecordBytes> record) {
 #else
   return auv::baremetal::nav_record::decode(record);
 #endif
-}
-
-/// SysTick ticks of kSteps x 1000 iterations of a two-instruction loop (subs, bne).
-std::uint64_t calibration() {
-  std::uint64_t total = 0;
-  for (std::uint32_t k = 0; k < kSteps; ++k) {
-    const std::uint32_t start = syst_cvr;
-    std::uint32_t n = 1000;
-    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-    total += elapsed(start, syst_cvr);
-  }
-  return total;
 }
 
 std::uint64_t run(const char* path, ControllerKind kind) {
@@ -90,11 +72,11 @@ std::uint64_t run(const char* path, ControllerKind kind) {
       fail("log too short");
     }
     const NavSample nav = decode(record);
-    const std::uint32_t start = syst_cvr;
+    const std::uint32_t start = systick::now();
     const AutopilotOutput out = autopilot.step(nav);
-    const std::uint32_t end = syst_cvr;
+    const std::uint32_t end = systick::now();
     if (k >= kWarmUp) {
-      total += elapsed(start, end);
+      total += systick::elapsed(start, end);
     }
     sink = static_cast<std::int32_t>(out.status);
   }
@@ -131,10 +113,8 @@ extern "C" int auv_app_main() {
   while (*path == ' ') {
     ++path;
   }
-  syst_rvr = 0xFFFFFFu;
-  syst_cvr = 0u;
-  syst_csr = 0x5u;  // enabled, processor clock, no interrupt
-  const std::uint64_t calibration_ticks = calibration();
+  systick::start();
+  const std::uint64_t calibration_ticks = systick::calibration(kSteps);
   report("adaptive", run(path, ControllerKind::kAdaptive), calibration_ticks);
   report("baseline", run(path, ControllerKind::kBaseline), calibration_ticks);
   sh::exit(true);
