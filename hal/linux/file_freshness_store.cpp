@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>  // rename
 #include <cstring>
 
 #include "hal/linux/read_up_to.hpp"
@@ -31,51 +30,19 @@ std::uint64_t get(const std::uint8_t* in, int bytes) {
   return v;
 }
 
-bool write_all(int fd, const std::uint8_t* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd, data, size);
-    if (n < 0 && errno == EINTR) {
-      continue;
-    }
-    if (n <= 0) {
-      return false;
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 }  // namespace
 
-FileFreshnessStore::FileFreshnessStore(const char* path) {
-  const std::size_t n = path == nullptr ? 0 : std::strlen(path);
-  if (n == 0 || n + 5 > kMaxPathBytes) {  // room for ".tmp" and the NUL
-    return;
-  }
-  std::memcpy(path_.data(), path, n);
-  std::memcpy(temporary_.data(), path, n);
-  std::memcpy(temporary_.data() + n, ".tmp", 5);
-  const char* slash = std::strrchr(path, '/');
-  if (slash == nullptr) {
-    directory_[0] = '.';
-  } else if (slash == path) {
-    directory_[0] = '/';
-  } else {
-    std::memcpy(directory_.data(), path, static_cast<std::size_t>(slash - path));
-  }
-  usable_ = true;
-}
+FileFreshnessStore::FileFreshnessStore(const char* path) : file_(path) {}
 
 FreshnessStatus FileFreshnessStore::read_once() {
-  if (!usable_) {
+  if (!file_.usable()) {
     return FreshnessStatus::kIoError;
   }
   if (read_) {
     return file_status_;
   }
   read_ = true;
-  const int fd = ::open(path_.data(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(file_.path(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
     file_status_ = errno == ENOENT ? FreshnessStatus::kMissing : FreshnessStatus::kIoError;
     return file_status_;
@@ -145,26 +112,15 @@ FreshnessStatus FileFreshnessStore::store(std::size_t sender, std::uint64_t valu
     put(&buffer[8 + 24 * s + 8], values[s], 8);
     put(&buffer[8 + 24 * s + 16], ~values[s], 8);
   }
-  const int fd = ::open(temporary_.data(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-  if (fd < 0) {
-    return FreshnessStatus::kIoError;
-  }
-  const bool written = write_all(fd, buffer.data(), buffer.size()) && ::fsync(fd) == 0;
-  if (::close(fd) != 0 || !written || ::rename(temporary_.data(), path_.data()) != 0) {
-    (void)::unlink(temporary_.data());
+  const FileReplacer::Result replaced = file_.replace(buffer.data(), buffer.size());
+  if (replaced == FileReplacer::Result::kFailed) {
     return FreshnessStatus::kIoError;
   }
   values_ = values;  // the file holds them now
   stored_ = stored;
   file_status_ = FreshnessStatus::kOk;
-  // The rename made durable: without it a power cut could bring the old file back.
-  const int dir = ::open(directory_.data(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir < 0) {
-    return FreshnessStatus::kIoError;
-  }
-  const bool synced = ::fsync(dir) == 0;
-  ::close(dir);
-  return synced ? FreshnessStatus::kOk : FreshnessStatus::kIoError;
+  return replaced == FileReplacer::Result::kDurable ? FreshnessStatus::kOk
+                                                    : FreshnessStatus::kIoError;
 }
 
 }  // namespace auv::hal

@@ -11,6 +11,7 @@
 #include <array>
 
 #include "hal/freshness_store.hpp"
+#include "hal/linux/file_replacer.hpp"
 
 namespace auv::hal {
 
@@ -18,22 +19,19 @@ class FileFreshnessStore final : public FreshnessStore {
  public:
   /// A path too long (or empty) leaves the store unusable: every call is then kIoError.
   explicit FileFreshnessStore(const char* path);
-  [[nodiscard]] bool usable() const { return usable_; }
+  [[nodiscard]] bool usable() const { return file_.usable(); }
 
   FreshnessStatus load(std::size_t sender, std::uint64_t& value) override;
   FreshnessStatus store(std::size_t sender, std::uint64_t value) override;
 
   static constexpr std::size_t kFileBytes = 8 + kMaxFreshnessSenders * 24;
-  static constexpr std::size_t kMaxPathBytes = 256;
+  static constexpr std::size_t kMaxPathBytes = FileReplacer::kMaxPathBytes;
 
  private:
   /// Reads the file into the table once; kMissing (an empty table) when there is none.
   FreshnessStatus read_once();
 
-  std::array<char, kMaxPathBytes> path_{};       ///< PATH, NUL-terminated
-  std::array<char, kMaxPathBytes> temporary_{};  ///< PATH.tmp
-  std::array<char, kMaxPathBytes> directory_{};  ///< the folder holding PATH
-  bool usable_ = false;
+  FileReplacer file_;
   std::array<std::uint64_t, kMaxFreshnessSenders> values_{};
   std::array<bool, kMaxFreshnessSenders> stored_{};
   FreshnessStatus file_status_ = FreshnessStatus::kOk;

@@ -14,6 +14,29 @@ namespace auv::hal {
 namespace {
 
 constexpr std::size_t kDigits = 32;
+constexpr std::size_t kLongestFile = kDigits + 1 + 3 + 1;  // digits, " 255", newline
+
+/// The id after the digits: "" (0), or " " and 1-3 decimal digits up to 255; then an
+/// optional newline. -1: anything else.
+int parse_id(const char* rest, std::size_t size) {
+  if (size > 0 && rest[size - 1] == '\n') {
+    --size;
+  }
+  if (size == 0) {
+    return 0;
+  }
+  if (rest[0] != ' ' || size < 2 || size > 4) {
+    return -1;
+  }
+  int id = 0;
+  for (std::size_t i = 1; i < size; ++i) {
+    if (rest[i] < '0' || rest[i] > '9') {
+      return -1;
+    }
+    id = id * 10 + (rest[i] - '0');
+  }
+  return id <= 255 ? id : -1;
+}
 
 /// 0-15, or -1 for a character that is not a hexadecimal digit.
 int digit_value(char c) {
@@ -65,7 +88,7 @@ KeyFileResult load_key_file(const char* path) {
     result.status = KeyFileStatus::kExposed;
     return result;
   }
-  std::array<char, kDigits + 2> text{};  // one more than the longest valid file
+  std::array<char, kLongestFile + 1> text{};  // one more than the longest valid file
   const long read = read_up_to(fd, text.data(), text.size());
   if (read < 0) {
     ::close(fd);
@@ -75,12 +98,20 @@ KeyFileResult load_key_file(const char* path) {
   }
   const auto size = static_cast<std::size_t>(read);
   ::close(fd);
-  const bool newline = size == kDigits + 1 && text[kDigits] == '\n';
-  if (size != kDigits && !newline) {
+  if (size < kDigits || size > kLongestFile) {
     wipe(text);
     result.status = KeyFileStatus::kBadSize;
     return result;
   }
+  const int id = parse_id(text.data() + kDigits, size - kDigits);
+  if (id < 0) {
+    // A space and something after it is a bad id; anything else after the digits, a size.
+    result.status = text[kDigits] == ' ' && size > kDigits + 1 ? KeyFileStatus::kBadId
+                                                               : KeyFileStatus::kBadSize;
+    wipe(text);
+    return result;
+  }
+  result.id = static_cast<std::uint8_t>(id);
   for (std::size_t i = 0; i < kDigits; i += 2) {
     const int high = digit_value(text[i]);
     const int low = digit_value(text[i + 1]);
@@ -110,12 +141,45 @@ const char* describe(KeyFileStatus status) {
     case KeyFileStatus::kExposed:
       return "the key file may be read or written by group or others (chmod 600 it)";
     case KeyFileStatus::kBadSize:
-      return "the key file must hold exactly 32 hexadecimal digits (128 bits), one optional "
-             "newline, nothing else";
+      return "the key file must hold exactly 32 hexadecimal digits (128 bits), optionally a "
+             "space and the key id (0-255), one optional newline, nothing else";
+    case KeyFileStatus::kBadId:
+      return "the key id after the 32 digits must be a space and a number of 0-255";
     case KeyFileStatus::kBadDigit:
       return "the key file holds a character that is not a hexadecimal digit";
   }
   return "unknown key file status";
+}
+
+bool save_key_file(const char* path, std::span<const std::uint8_t, kBusKeyBytes> key,
+                   std::uint8_t id) {
+  return KeyFileStore(path).store(key, id) == KeyStoreStatus::kOk;
+}
+
+KeyStoreStatus KeyFileStore::store(std::span<const std::uint8_t, kBusKeyBytes> key,
+                                   std::uint8_t id) {
+  constexpr std::array<char, 16> kHex{'0', '1', '2', '3', '4', '5', '6', '7',
+                                      '8', '9', 'a', 'b', 'c', 'd', 'e', 'f'};
+  std::array<char, kLongestFile> text{};
+  std::size_t n = 0;
+  for (const std::uint8_t b : key) {
+    text[n++] = kHex[b >> 4];
+    text[n++] = kHex[b & 0x0F];
+  }
+  text[n++] = ' ';
+  if (id >= 100) {
+    text[n++] = static_cast<char>('0' + id / 100);
+  }
+  if (id >= 10) {
+    text[n++] = static_cast<char>('0' + (id / 10) % 10);
+  }
+  text[n++] = static_cast<char>('0' + id % 10);
+  text[n++] = '\n';
+  const FileReplacer::Result replaced =
+      file_.replace(reinterpret_cast<const std::uint8_t*>(text.data()), n);
+  wipe(text);
+  return replaced == FileReplacer::Result::kDurable ? KeyStoreStatus::kOk
+                                                    : KeyStoreStatus::kIoError;
 }
 
 }  // namespace auv::hal

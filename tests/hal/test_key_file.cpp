@@ -2,6 +2,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -56,11 +57,17 @@ TEST(KeyFile, MissingWronglySizedOrBadDigitsAreRefusedWithAZeroKey) {
       {std::string(kDigits) + " ", KeyFileStatus::kBadSize},
       {"2b7e151628aed2a6abf7158809cf4f3g", KeyFileStatus::kBadDigit},
       {"0x7e151628aed2a6abf7158809cf4f3c", KeyFileStatus::kBadDigit},
+      {std::string(kDigits) + " 256", KeyFileStatus::kBadId},
+      {std::string(kDigits) + " 1a", KeyFileStatus::kBadId},
+      {std::string(kDigits) + " -1\n", KeyFileStatus::kBadId},
+      {std::string(kDigits) + "  1", KeyFileStatus::kBadId},
+      {std::string(kDigits) + " 1000", KeyFileStatus::kBadId},
+      {std::string(kDigits) + "\t1", KeyFileStatus::kBadSize},
   };
   for (const auto& c : cases) {
     const std::string path = write_key_file("auv_key_bad", c.content, 0600);
     const KeyFileResult r = load_key_file(path.c_str());
-    CHECK(r.status == c.expected);
+    CHECK_TEXT(r.status == c.expected, ("content: \"" + c.content + "\"").c_str());
     for (auto b : r.key) {
       CHECK_EQUAL(0u, unsigned(b));
     }
@@ -88,9 +95,54 @@ TEST(KeyFile, ADirectoryIsNotAKeyFileAndEveryStatusIsDescribed) {
   CHECK_EQUAL(0, ::chmod(dir.c_str(), 0700));
   CHECK(load_key_file(dir.c_str()).status == KeyFileStatus::kNotRegular);
   std::filesystem::remove_all(dir);
-  for (int s = 0; s <= static_cast<int>(KeyFileStatus::kBadDigit); ++s) {
+  for (int s = 0; s <= static_cast<int>(KeyFileStatus::kBadId); ++s) {
     const std::string text = describe(static_cast<KeyFileStatus>(s));
     CHECK(text.size() > 8);
     CHECK(text.find("unknown") == std::string::npos);
   }
+}
+
+TEST(KeyFile, AKeyIdAfterASpaceIsReadAndAbsentMeansZero) {
+  const struct {
+    std::string content;
+    unsigned id;
+  } cases[] = {
+      {std::string(kDigits), 0},           {std::string(kDigits) + " 0", 0},
+      {std::string(kDigits) + " 7\n", 7},  {std::string(kDigits) + " 255", 255},
+      {std::string(kDigits) + " 042", 42},
+  };
+  for (const auto& c : cases) {
+    const std::string path = write_key_file("auv_key_id", c.content, 0600);
+    const KeyFileResult r = load_key_file(path.c_str());
+    CHECK(r.status == KeyFileStatus::kOk);
+    CHECK_EQUAL(c.id, unsigned(r.id));
+    CHECK_EQUAL(0x2bu, unsigned(r.key[0]));
+    std::remove(path.c_str());
+  }
+}
+
+TEST(KeyFile, ARotatedKeyReplacesTheFileOwnerOnlyAndReadsBack) {
+  const std::string path = write_key_file("auv_key_rotated", kDigits, 0600);
+  std::array<std::uint8_t, kBusKeyBytes> next{};
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    next[i] = static_cast<std::uint8_t>(0xF0 + i);
+  }
+  for (unsigned id : {1u, 10u, 99u, 100u, 255u}) {
+    KeyFileStore store(path.c_str());
+    CHECK(store.store(next, static_cast<std::uint8_t>(id)) == KeyStoreStatus::kOk);
+    const KeyFileResult r = load_key_file(path.c_str());
+    CHECK(r.status == KeyFileStatus::kOk);
+    CHECK_EQUAL(id, unsigned(r.id));
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      CHECK_EQUAL(unsigned(next[i]), unsigned(r.key[i]));
+    }
+    struct stat info {};
+    CHECK_EQUAL(0, ::stat(path.c_str(), &info));
+    CHECK_EQUAL(0600u, unsigned(info.st_mode & 0777));
+  }
+  CHECK_FALSE(std::filesystem::exists(path + ".tmp"));
+  std::remove(path.c_str());
+  // A folder that does not exist: nothing is stored, and the caller is told.
+  KeyFileStore nowhere("/nonexistent/folder/auv.key");
+  CHECK(nowhere.store(next, 1) == KeyStoreStatus::kIoError);
 }
