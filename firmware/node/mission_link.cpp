@@ -4,6 +4,8 @@
 #include <array>
 #include <optional>
 
+#include "firmware/protocol/key_change_wire.hpp"
+
 namespace auv::node {
 
 namespace m = protocol::mission;
@@ -17,8 +19,8 @@ std::uint64_t micros(hal::Micros now_us) {
 
 }  // namespace
 
-MissionLink::MissionLink(hal::CanBus& bus, const crypto::CmacKey& key, hal::FreshnessStore& store)
-    : bus_(bus), key_(key), freshness_(store) {
+MissionLink::MissionLink(hal::CanBus& bus, protocol::KeyRing& keys, hal::FreshnessStore& store)
+    : bus_(bus), keys_(keys), freshness_(store) {
   isotp::ReceiverConfig rc;
   rc.rx_id = kMissionRxId;
   rc.tx_id = kMissionTxId;
@@ -153,17 +155,25 @@ m::DecodeResult MissionLink::store_checked(const m::MissionView& view) {
 
 void MissionLink::on_message(std::span<const std::uint8_t> sealed, hal::Micros now_us,
                              MissionGate gate) {
-  const std::optional<m::OpenedRequest> request = m::open_request(key_, sealed);
-  if (!request) {
+  const m::OpenedRequest request = m::open_request(keys_.key(), keys_.id(), sealed);
+  if (request.status == m::RequestStatus::kUnknownKey) {
+    ++counters_.requests_unknown_key;  // an operator with another key, or a stranger
+    return;
+  }
+  if (request.status != m::RequestStatus::kOk) {
     ++counters_.requests_forged;  // a stranger's, or the wrong key: no answer
     return;
   }
-  if (!freshness_.take(request->value)) {
+  if (!freshness_.take(request.value)) {
     ++counters_.requests_stale;  // a recording played back (or a store that failed)
     return;
   }
-  request_value_ = request->value;
-  const std::span<const std::uint8_t> bytes = request->message;
+  request_value_ = request.value;
+  const std::span<const std::uint8_t> bytes = request.message;
+  if (bytes[0] == m::kServiceKeyChange) {
+    change_key(bytes, now_us, gate);
+    return;
+  }
   if (bytes.size() == 1 && bytes[0] == m::kServiceReadBack) {
     if (!has_mission()) {
       answer_ack(m::MissionResult::kNoMission, m::kNoIndex, 0, now_us);
@@ -186,6 +196,47 @@ void MissionLink::on_message(std::span<const std::uint8_t> sealed, hal::Micros n
     result = store_checked(view);
   }
   answer_ack(result.result, result.index, id, now_us);
+}
+
+void MissionLink::change_key(std::span<const std::uint8_t> bytes, hal::Micros now_us,
+                             MissionGate gate) {
+  std::array<std::uint8_t, hal::kBusKeyBytes> next{};
+  m::KeyChangeResult result = m::KeyChangeResult::kOk;
+  const std::optional<m::KeyChangeRequest> request = m::decode_key_change(bytes);
+  if (!request) {
+    result = m::KeyChangeResult::kBadLength;
+  } else if (gate != MissionGate::kIdle) {
+    result = m::KeyChangeResult::kBusy;  // the streams in flight would be refused
+  } else if (request->new_id != keys_.next_id()) {
+    result = m::KeyChangeResult::kBadId;
+  } else if (crypto::aes_key_unwrap(keys_.key().cipher(), request->wrapped, next) !=
+             crypto::KeyWrapStatus::kOk) {
+    result = m::KeyChangeResult::kBadWrap;
+  } else {
+    std::uint8_t any = 0;
+    for (const std::uint8_t b : next) {
+      any = static_cast<std::uint8_t>(any | b);
+    }
+    if (any == 0) {
+      result = m::KeyChangeResult::kWeakKey;  // what an erased key page reads as zero
+    } else if (!keys_.store(next, request->new_id)) {
+      result = m::KeyChangeResult::kStoreFailed;
+    }
+  }
+  const bool changed = result == m::KeyChangeResult::kOk;
+  const m::KeyAnswer answer_bytes{result, changed ? request->new_id : keys_.id()};
+  // Sealed under the key the request came under, before the switch.
+  answer(m::encode_key_answer(answer_bytes), {}, now_us);
+  if (changed) {
+    keys_.use(next, request->new_id);
+    ++counters_.keys_changed;
+  } else {
+    ++counters_.keys_refused;
+  }
+  volatile std::uint8_t* wipe = next.data();  // the new key lives on in the ring only
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    wipe[i] = 0;
+  }
 }
 
 void MissionLink::answer_ack(m::MissionResult result, std::uint8_t index, std::uint16_t id,
@@ -219,7 +270,7 @@ void MissionLink::answer(std::span<const std::uint8_t> head, std::span<const std
     for (std::size_t i = 0; i < body.size(); ++i) {
       buffer[head.size() + i] = body[i];
     }
-    return m::seal_answer(key_, request_value_, buffer, length);
+    return m::seal_answer(keys_.key(), request_value_, buffer, length);
   };
   if (tx_.start_composed(compose, micros(now_us)) != isotp::TxError::kNone) {
     ++counters_.answers_failed;

@@ -9,7 +9,10 @@
 // CRC-32 protects it, and the transfer's tag under the bus key authenticates it
 // (protocol/transfer_auth.hpp): a request is taken only when its tag holds and its
 // freshness value is above the last one taken (stored first); anything else gets no
-// answer, only a count. Every answer carries a tag bound to its request. Frames are sent
+// answer, only a count. Every answer carries a tag bound to its request. A key change
+// (protocol/key_change_wire.hpp) brings the next bus key wrapped under the current one; in
+// IDLE the link unwraps it, stores it (key_ring.hpp), answers under the old key and then
+// uses the new one for everything (the seals too). Frames are sent
 // as the bus takes them: what it refuses for a full queue waits in a small queue of the
 // link's own for the next service().
 #pragma once
@@ -22,6 +25,7 @@
 #include "firmware/node/mission_check.hpp"
 #include "firmware/protocol/isotp_receiver.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/key_ring.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 #include "firmware/protocol/transfer_auth.hpp"
@@ -38,12 +42,15 @@ struct MissionLinkCounters {
   std::uint32_t messages = 0;  ///< ISO-TP messages received whole
   std::uint32_t missions_stored = 0;
   std::uint32_t missions_refused = 0;
-  std::uint32_t transfers_dropped = 0;  ///< sequence error, timeout, overflow, interrupted
-  std::uint32_t frames_ignored = 0;     ///< of the link's id but unusable (isotp_receiver.hpp)
-  std::uint32_t answers_failed = 0;     ///< answers whose transfer did not complete
-  std::uint32_t frames_dropped = 0;     ///< frames the bus refused with the queue full
-  std::uint32_t requests_forged = 0;    ///< whole messages whose tag did not hold (no answer)
-  std::uint32_t requests_stale = 0;     ///< genuine tags with a value taken before (no answer)
+  std::uint32_t transfers_dropped = 0;     ///< sequence error, timeout, overflow, interrupted
+  std::uint32_t frames_ignored = 0;        ///< of the link's id but unusable (isotp_receiver.hpp)
+  std::uint32_t answers_failed = 0;        ///< answers whose transfer did not complete
+  std::uint32_t frames_dropped = 0;        ///< frames the bus refused with the queue full
+  std::uint32_t requests_forged = 0;       ///< whole messages whose tag did not hold (no answer)
+  std::uint32_t requests_stale = 0;        ///< genuine tags with a value taken before (no answer)
+  std::uint32_t requests_unknown_key = 0;  ///< sealed under another key id (no answer)
+  std::uint32_t keys_changed = 0;
+  std::uint32_t keys_refused = 0;  ///< genuine key changes refused (answered with the reason)
   protocol::mission::MissionResult last_result = protocol::mission::MissionResult::kOk;
   std::uint8_t last_index = protocol::mission::kNoIndex;
 };
@@ -53,14 +60,14 @@ struct MissionLinkCounters {
 [[nodiscard]] protocol::NodeHealth health_report(const MissionLinkCounters& link,
                                                  std::uint32_t contract_violations);
 
-/// Whether the node takes a new mission now (in IDLE and RUN; in RUN it is stored, and the
-/// flown path changes only on CMD_PATH).
-enum class MissionGate : std::uint8_t { kOpen, kClosed };
+/// What the node takes now: a new mission in IDLE and RUN (in RUN it is stored, and the
+/// flown path changes only on CMD_PATH), a new key in IDLE only.
+enum class MissionGate : std::uint8_t { kIdle, kRun, kClosed };
 
 class MissionLink {
  public:
-  /// Contract: key and store outlive the link (the store's transfer slot is its own).
-  MissionLink(hal::CanBus& bus, const crypto::CmacKey& key, hal::FreshnessStore& store);
+  /// Contract: keys and store outlive the link (the store's transfer slot is its own).
+  MissionLink(hal::CanBus& bus, protocol::KeyRing& keys, hal::FreshnessStore& store);
 
   /// true when frame is the link's (on either of its ids), whatever became of it.
   bool on_frame(const protocol::CanFrame& frame, hal::Micros now_us, MissionGate gate);
@@ -86,6 +93,7 @@ class MissionLink {
   [[nodiscard]] protocol::mission::DecodeResult store_checked(
       const protocol::mission::MissionView& view);
   void count_result(const protocol::mission::DecodeResult& result);
+  void change_key(std::span<const std::uint8_t> bytes, hal::Micros now_us, MissionGate gate);
   /// Sends head, then body, with the tag for the request of value `request_value_`.
   void answer(std::span<const std::uint8_t> head, std::span<const std::uint8_t> body,
               hal::Micros now_us);
@@ -94,7 +102,7 @@ class MissionLink {
   void send(const protocol::CanFrame& frame);
 
   hal::CanBus& bus_;
-  const crypto::CmacKey& key_;
+  protocol::KeyRing& keys_;
   protocol::mission::TransferFreshness freshness_;
   std::uint32_t request_value_ = 0;  ///< of the request being answered
   protocol::isotp::Receiver<protocol::mission::kMaxMissionBytes +

@@ -114,9 +114,10 @@ class BasicNode {
   static constexpr hal::Micros kNavTimeout_us = 300'000;
   static constexpr std::uint32_t kRxErrorsEveryTicks = 10;  ///< NODE_RX_* at 1 Hz
 
-  /// The clock only measures cycle times. `key` authenticates the bus (docs/security.md);
-  /// `freshness` keeps the streams' freshness across a reboot. Contract: all outlive the node.
-  BasicNode(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+  /// The clock only measures cycle times. `keys` authenticates the bus (docs/security.md)
+  /// and takes a rotated key (the seals of checker and sender follow it); `freshness` keeps
+  /// the streams' freshness across a reboot. Contract: all outlive the node.
+  BasicNode(hal::CanBus& bus, hal::Clock& clock, protocol::KeyRing& keys,
             hal::FreshnessStore& freshness);
   BasicNode(const BasicNode&) = delete;
   BasicNode& operator=(const BasicNode&) = delete;
@@ -141,6 +142,8 @@ class BasicNode {
 
   /// The mission transfer (mission_link.hpp): its stored mission and counters.
   [[nodiscard]] const MissionLink& mission_link() const { return mission_link_; }
+  /// The id of the bus key in use (0: the provisioned one; one more per rotation).
+  [[nodiscard]] std::uint8_t key_id() const { return keys_.id(); }
 
   [[nodiscard]] protocol::NodeMode mode() const { return mode_; }
   [[nodiscard]] const NodeParameters& parameters() const { return params_; }
@@ -237,6 +240,7 @@ class BasicNode {
   std::array<MissionWindow, 2> windows_{};
   std::size_t flown_ = 0;
   GridOrigin origin_{};  ///< the navigation's, from the last complete reading
+  protocol::KeyRing& keys_;
   MissionLink mission_link_;
   NodeParameters params_{};
   std::uint8_t path_id_ = path_id::kNone;

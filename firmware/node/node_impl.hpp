@@ -49,14 +49,15 @@ using p::CommandKind;
 using p::NodeMode;
 
 template <class Core>
-BasicNode<Core>::BasicNode(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
+BasicNode<Core>::BasicNode(hal::CanBus& bus, hal::Clock& clock, p::KeyRing& keys,
                            hal::FreshnessStore& freshness)
     : bus_(bus),
       clock_(clock),
-      checker_(key, freshness, p::Node::Autopilot),
-      sender_(bus, key, freshness),
+      checker_(keys.key(), freshness, p::Node::Autopilot),
+      sender_(bus, keys.key(), freshness),
       actuators_(sender_),
-      mission_link_(bus, key, freshness) {}
+      keys_(keys),
+      mission_link_(bus, keys, freshness) {}
 
 template <class Core>
 template <class M>
@@ -130,8 +131,9 @@ template <class Core>
 Handled BasicNode<Core>::handle(const p::CanFrame& frame) {
   // The mission transfer's frames carry ISO-TP's PCI in byte 0, not the E2E header.
   // In RUN a mission is stored for a CMD_PATH switch; the flown path is the autopilot's copy.
-  const MissionGate gate =
-      mode_ == NodeMode::Idle || mode_ == NodeMode::Run ? MissionGate::kOpen : MissionGate::kClosed;
+  const MissionGate gate = mode_ == NodeMode::Idle  ? MissionGate::kIdle
+                           : mode_ == NodeMode::Run ? MissionGate::kRun
+                                                    : MissionGate::kClosed;
   if (mission_link_.on_frame(frame, clock_.now_us(), gate)) {
     take_mission();
     return {FrameKind::kMission, 0};

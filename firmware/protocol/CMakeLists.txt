@@ -12,6 +12,8 @@ add_library(auv_protocol STATIC
   isotp_sender.cpp
   mission_wire.cpp
   transfer_auth.cpp
+  key_ring.cpp
+  key_change_wire.cpp
   rx_checker.cpp
   seal.cpp
   tx_sequencer.cpp

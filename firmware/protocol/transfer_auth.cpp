@@ -14,10 +14,14 @@ using Tag = std::array<std::uint8_t, kTransferTagBytes>;
 constexpr std::array<std::uint8_t, 2> kRequestDataId{0x00, 0x06};
 constexpr std::array<std::uint8_t, 2> kAnswerDataId{0x08, 0x06};
 
+/// The tag over data_id | prefix | value | message (prefix: the request's key id; none for
+/// an answer).
 Tag tag_of(const crypto::CmacKey& key, std::span<const std::uint8_t, 2> data_id,
-           std::uint32_t value, std::span<const std::uint8_t> message) {
+           std::span<const std::uint8_t> prefix, std::uint32_t value,
+           std::span<const std::uint8_t> message) {
   crypto::CmacStream mac(key);
   mac.absorb(data_id);
+  mac.absorb(prefix);
   std::array<std::uint8_t, 4> v{};
   store_le32(v, 0, value);
   mac.absorb(v);
@@ -32,31 +36,41 @@ Tag tag_of(const crypto::CmacKey& key, std::span<const std::uint8_t, 2> data_id,
 
 }  // namespace
 
-std::size_t seal_request(const crypto::CmacKey& key, std::uint32_t value,
+std::size_t seal_request(const crypto::CmacKey& key, std::uint8_t key_id, std::uint32_t value,
                          std::span<std::uint8_t> buffer, std::size_t length) {
   if (length > buffer.size() || buffer.size() - length < kRequestTrailerBytes) {
     return 0;
   }
-  const Tag tag = tag_of(key, kRequestDataId, value, buffer.first(length));
-  store_le32(buffer, length, value);
+  const std::array<std::uint8_t, 1> id{key_id};
+  const Tag tag = tag_of(key, kRequestDataId, id, value, buffer.first(length));
+  buffer[length] = key_id;
+  store_le32(buffer, length + 1, value);
   for (std::size_t i = 0; i < tag.size(); ++i) {
-    buffer[length + 4 + i] = tag[i];
+    buffer[length + 5 + i] = tag[i];
   }
   return length + kRequestTrailerBytes;
 }
 
-std::optional<OpenedRequest> open_request(const crypto::CmacKey& key,
-                                          std::span<const std::uint8_t> bytes) {
+OpenedRequest open_request(const crypto::CmacKey& key, std::uint8_t key_id,
+                           std::span<const std::uint8_t> bytes) {
+  OpenedRequest opened;
   if (bytes.size() <= kRequestTrailerBytes) {
-    return std::nullopt;  // a request has at least its service byte
+    return opened;  // a request has at least its service byte
   }
   const std::size_t n = bytes.size() - kRequestTrailerBytes;
-  const std::uint32_t value = load_le32(bytes, n);
-  const Tag tag = tag_of(key, kRequestDataId, value, bytes.first(n));
-  if (!crypto::equal_constant_time(tag, bytes.subspan(n + 4, kTransferTagBytes))) {
-    return std::nullopt;
+  opened.key_id = bytes[n];
+  opened.value = load_le32(bytes, n + 1);
+  if (opened.key_id != key_id) {
+    opened.status = RequestStatus::kUnknownKey;
+    return opened;
   }
-  return OpenedRequest{value, bytes.first(n)};
+  const Tag tag = tag_of(key, kRequestDataId, bytes.subspan(n, 1), opened.value, bytes.first(n));
+  if (!crypto::equal_constant_time(tag, bytes.subspan(n + 5, kTransferTagBytes))) {
+    return opened;
+  }
+  opened.status = RequestStatus::kOk;
+  opened.message = bytes.first(n);
+  return opened;
 }
 
 std::size_t seal_answer(const crypto::CmacKey& key, std::uint32_t request_value,
@@ -64,7 +78,7 @@ std::size_t seal_answer(const crypto::CmacKey& key, std::uint32_t request_value,
   if (length > buffer.size() || buffer.size() - length < kAnswerTrailerBytes) {
     return 0;
   }
-  const Tag tag = tag_of(key, kAnswerDataId, request_value, buffer.first(length));
+  const Tag tag = tag_of(key, kAnswerDataId, {}, request_value, buffer.first(length));
   for (std::size_t i = 0; i < tag.size(); ++i) {
     buffer[length + i] = tag[i];
   }
@@ -78,7 +92,7 @@ std::optional<std::span<const std::uint8_t>> open_answer(const crypto::CmacKey& 
     return std::nullopt;
   }
   const std::size_t n = bytes.size() - kAnswerTrailerBytes;
-  const Tag tag = tag_of(key, kAnswerDataId, request_value, bytes.first(n));
+  const Tag tag = tag_of(key, kAnswerDataId, {}, request_value, bytes.first(n));
   if (!crypto::equal_constant_time(tag, bytes.subspan(n))) {
     return std::nullopt;
   }

@@ -1,6 +1,6 @@
 // auv-sim: the host test bench. Subcommands: maneuver (open loop), mission (closed loop),
 // compare-tracks, report, campaign (Monte Carlo over the uncertain bench), upload (a
-// mission to the node).
+// mission to the node), rotate-key (the node's next bus key).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
@@ -10,6 +10,7 @@
 #include "host_sim/cli/maneuver_command.hpp"
 #include "host_sim/cli/mission_command.hpp"
 #include "host_sim/cli/report_command.hpp"
+#include "host_sim/cli/rotate_key_command.hpp"
 #include "host_sim/cli/upload_command.hpp"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   const auto run_compare = auv::sim::cli::add_compare_command(app);
   const auto run_report = auv::sim::cli::add_report_command(app);
   const auto run_upload = auv::sim::cli::add_upload_command(app);
+  const auto run_rotate_key = auv::sim::cli::add_rotate_key_command(app);
   std::string command_line;
   for (int i = 0; i < argc; ++i)
     command_line += (i == 0 ? "" : " ") + std::string(argv[i]);
@@ -46,6 +48,9 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("upload")) {
     return run_upload();
+  }
+  if (app.got_subcommand("rotate-key")) {
+    return run_rotate_key();
   }
   if (app.got_subcommand("campaign")) {
     return run_campaign();

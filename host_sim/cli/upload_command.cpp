@@ -50,8 +50,7 @@ std::string hex(const std::vector<std::uint8_t>& bytes) {
 int upload_over(hal::CanBus& bus, hal::Clock& clock, BusCredentials credentials, const Options& o,
                 const m::WireMission& w, const std::vector<std::uint8_t>& bytes) {
   const auto timeout_us = static_cast<hal::Micros>(o.timeout_s * 1e6);
-  const UploadResult up =
-      upload_mission(bus, clock, credentials.key, credentials.freshness, w, o.attempts, timeout_us);
+  const UploadResult up = upload_mission(bus, clock, credentials, w, o.attempts, timeout_us);
   if (!up.error.empty()) {
     std::cerr << "auv-sim upload: " << up.error << "\n";
     return 1;
@@ -79,8 +78,7 @@ int upload_over(hal::CanBus& bus, hal::Clock& clock, BusCredentials credentials,
               << "; its stored mission is unchanged\n";
     return 3;
   }
-  const ReadBackResult back =
-      read_back_mission(bus, clock, credentials.key, credentials.freshness, o.attempts, timeout_us);
+  const ReadBackResult back = read_back_mission(bus, clock, credentials, o.attempts, timeout_us);
   if (!back.error.empty()) {
     std::cerr << "auv-sim upload: " << back.error << "\n";
     return 1;
@@ -150,7 +148,8 @@ int run(const Options& o) {
                   << ": the next transfer value could not be stored\n";
         return 1;
       }
-      std::cout << hex(sealed_request(*credentials.key, *value, *request)) << "\n";
+      std::cout << hex(sealed_request(*credentials.key, credentials.key_id, *value, *request))
+                << "\n";
     }
     return 0;
   }
@@ -163,7 +162,8 @@ int run(const Options& o) {
     return 1;
   }
   hal::LinuxClock clock;
-  return upload_over(socketcan, clock, {*credentials.key, *credentials.freshness}, o, w.mission,
+  return upload_over(socketcan, clock,
+                     {*credentials.key, *credentials.freshness, credentials.key_id}, o, w.mission,
                      bytes);
 }
 

@@ -28,6 +28,7 @@ CredentialFiles open_credential_files(const std::string& key_path,
     return c;
   }
   c.key.emplace(loaded.key);
+  c.key_id = loaded.id;
   c.freshness = std::move(freshness);
   return c;
 }

@@ -15,6 +15,7 @@ namespace auv::sim {
 struct CredentialFiles {
   std::string error;  ///< empty: key and freshness hold usable credentials
   std::optional<crypto::CmacKey> key;
+  std::uint8_t key_id = 0;  ///< the key file's (0 when it names none)
   std::unique_ptr<hal::FileFreshnessStore> freshness;
 };
 

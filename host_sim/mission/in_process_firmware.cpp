@@ -31,24 +31,24 @@ InProcessFirmware::InProcessFirmware(CoreKind core, const crypto::Aes128Key& key
 
 InProcessFirmware::InProcessFirmware(const node::NodeConfig& config, CoreKind core,
                                      const crypto::Aes128Key& key)
-    : key_(key), node_store_(freshness_), core_(core) {
+    : keys_(key, 0, key_store_), node_store_(freshness_), core_(core) {
   start(config);
 }
 
 InProcessFirmware::InProcessFirmware(CoreKind core, const crypto::Aes128Key& key,
                                      hal::FreshnessStore& node_store)
-    : key_(key), node_store_(node_store), core_(core) {
+    : keys_(key, 0, key_store_), node_store_(node_store), core_(core) {
   start(node::NodeConfig{});
 }
 
 void InProcessFirmware::start(const node::NodeConfig& config) {
   (void)bus_.b().set_filters(node::kNodeFilters);  // as auv-fw does
   if (core_ == CoreKind::kFixed) {
-    fixed_node_.emplace(bus_.b(), clock_, key_, node_store_);
+    fixed_node_.emplace(bus_.b(), clock_, keys_, node_store_);
     boot(*fixed_node_, config);
     fixed_source_.emplace(*fixed_node_, bus_.b(), clock_);
   } else {
-    float_node_.emplace(bus_.b(), clock_, key_, node_store_);
+    float_node_.emplace(bus_.b(), clock_, keys_, node_store_);
     boot(*float_node_, config);
     float_source_.emplace(*float_node_, bus_.b(), clock_);
   }

@@ -14,6 +14,7 @@
 #include "hal/linux/linux_clock.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
+#include "hal/loopback/ram_key_store.hpp"
 
 namespace auv::sim {
 
@@ -59,7 +60,8 @@ class InProcessFirmware final : public hal::CanBus {
 
   hal::LoopbackBus bus_{};
   hal::LinuxClock clock_{};  ///< real time, for the node's cycle-time statistics only
-  crypto::CmacKey key_;
+  hal::RamKeyStore key_store_{};
+  protocol::KeyRing keys_;
   hal::RamFreshnessStore freshness_{};
   hal::FreshnessStore& node_store_;  ///< freshness_ unless the caller gave one
   CoreKind core_;

@@ -129,9 +129,8 @@ std::string start_session(CanBridge& bridge, hal::Clock& clock, bool real_bus,
     }
   }
   if (mission != nullptr) {
-    const UploadResult up =
-        upload_mission(bridge.bus(), upload_clock, credentials.key, credentials.freshness, *mission,
-                       3, real_bus ? 2'000'000 : 1'000'000);
+    const UploadResult up = upload_mission(bridge.bus(), upload_clock, credentials, *mission, 3,
+                                           real_bus ? 2'000'000 : 1'000'000);
     if (!bridge.listen()) {
       return "the bus refused the simulator's receive filters";
     }
@@ -296,7 +295,8 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
                    std::strerror(r.errno_value) + ")";
     return result;
   }
-  return run_mission_on(socketcan, false, {*credentials.key, *credentials.freshness}, scenario,
+  return run_mission_on(socketcan, false,
+                        {*credentials.key, *credentials.freshness, credentials.key_id}, scenario,
                         options, on_tick);
 }
 

@@ -16,6 +16,7 @@
 #include "hal/freshness_store.hpp"
 #include "host_sim/mission/can_bridge.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
+#include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/scenario.hpp"
 #include "host_sim/mission/truth_track.hpp"
 #include "host_sim/plant/plant.hpp"
@@ -141,12 +142,6 @@ core::AutopilotConfig autopilot_config_for(const Scenario& scenario, const Missi
 /// The bus is options.bus: "loopback" (a node in this process) or a SocketCAN interface.
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick);
-
-/// The simulator's side of the bus authentication: the key and its freshness store.
-struct BusCredentials {
-  const crypto::CmacKey& key;
-  hal::FreshnessStore& freshness;
-};
 
 /// The same over a bus the caller holds: node_in_process when the node behind it runs in
 /// this process (it answers at once: the upload's waits take no time), false for a real

@@ -84,14 +84,15 @@ void send_frame(hal::CanBus& bus, hal::Clock& clock, const hal::CanFrame& frame)
 
 /// One request out, sealed with the transfer stream's next value, and the node's answer
 /// back (without its tag); empty when no genuine answer came within timeout_us.
-std::vector<std::uint8_t> exchange(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
-                                   hal::FreshnessStore& store,
+std::vector<std::uint8_t> exchange(hal::CanBus& bus, hal::Clock& clock,
+                                   const BusCredentials& credentials,
                                    std::span<const std::uint8_t> message, hal::Micros timeout_us) {
-  const std::optional<std::uint32_t> value = m::next_transfer_value(store);
+  const crypto::CmacKey& key = credentials.key;
+  const std::optional<std::uint32_t> value = m::next_transfer_value(credentials.freshness);
   if (!value) {
     return {};  // the store failed: a value must never be used twice
   }
-  const std::vector<std::uint8_t> sealed = sealed_request(key, *value, message);
+  const std::vector<std::uint8_t> sealed = sealed_request(key, credentials.key_id, *value, message);
   // On the stack (4 KB): campaigns upload from several threads at once.
   isotp::Sender<m::kMaxMissionBytes + m::kRequestTrailerBytes> tx;
   isotp::Receiver<m::kMaxReadBackBytes + m::kAnswerTrailerBytes> rx;
@@ -151,12 +152,25 @@ std::vector<std::uint8_t> upload_bytes(const m::WireMission& mission) {
   return bytes;
 }
 
-std::vector<std::uint8_t> sealed_request(const crypto::CmacKey& key, std::uint32_t value,
+std::vector<std::uint8_t> sealed_request(const crypto::CmacKey& key, std::uint8_t key_id,
+                                         std::uint32_t value,
                                          std::span<const std::uint8_t> message) {
   std::vector<std::uint8_t> bytes(message.begin(), message.end());
   bytes.resize(message.size() + m::kRequestTrailerBytes);
-  bytes.resize(m::seal_request(key, value, bytes, message.size()));
+  bytes.resize(m::seal_request(key, key_id, value, bytes, message.size()));
   return bytes;
+}
+
+std::vector<std::uint8_t> key_change_request(const crypto::CmacKey& current,
+                                             std::uint8_t current_id,
+                                             std::span<const std::uint8_t, 16> next) {
+  m::KeyChangeRequest request;
+  request.new_id = static_cast<std::uint8_t>(current_id + 1u);
+  if (crypto::aes_key_wrap(current.cipher(), next, request.wrapped) != crypto::KeyWrapStatus::kOk) {
+    return {};
+  }
+  const auto bytes = m::encode_key_change(request);
+  return {bytes.begin(), bytes.end()};
 }
 
 WireMissionResult wire_mission(std::span<const g::PathSegment> path, double speed_mps,
@@ -187,9 +201,8 @@ WireMissionResult wire_mission(std::span<const g::PathSegment> path, double spee
   return r;
 }
 
-UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
-                            hal::FreshnessStore& store, const m::WireMission& mission, int attempts,
-                            hal::Micros timeout_us) {
+UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock, const BusCredentials& credentials,
+                            const m::WireMission& mission, int attempts, hal::Micros timeout_us) {
   UploadResult result;
   const std::vector<std::uint8_t> bytes = upload_bytes(mission);
   if (bytes.empty()) {
@@ -201,7 +214,7 @@ UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock, const crypto::C
     return result;
   }
   for (result.attempts = 1; result.attempts <= attempts; ++result.attempts) {
-    const std::vector<std::uint8_t> answer = exchange(bus, clock, key, store, bytes, timeout_us);
+    const std::vector<std::uint8_t> answer = exchange(bus, clock, credentials, bytes, timeout_us);
     if (!answer.empty() && m::decode_ack(answer, result.ack)) {
       return result;
     }
@@ -214,8 +227,9 @@ UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock, const crypto::C
   return result;
 }
 
-ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, const crypto::CmacKey& key,
-                                 hal::FreshnessStore& store, int attempts, hal::Micros timeout_us) {
+ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock,
+                                 const BusCredentials& credentials, int attempts,
+                                 hal::Micros timeout_us) {
   ReadBackResult result;
   if (bus.set_filters(kAnswerFilter) != hal::IoStatus::kOk) {
     result.error = "the bus refused the mission answer's filter";
@@ -223,7 +237,7 @@ ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, const cryp
   }
   const std::array<std::uint8_t, 1> request{m::kServiceReadBack};
   for (int attempt = 1; attempt <= attempts; ++attempt) {
-    const std::vector<std::uint8_t> answer = exchange(bus, clock, key, store, request, timeout_us);
+    const std::vector<std::uint8_t> answer = exchange(bus, clock, credentials, request, timeout_us);
     if (answer.empty()) {
       continue;
     }
@@ -239,6 +253,34 @@ ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock, const cryp
   }
   result.error = "no authenticated answer from the node to the mission read-back (" +
                  std::to_string(attempts) + " attempts)";
+  return result;
+}
+
+KeyChangeResult change_key(hal::CanBus& bus, hal::Clock& clock, const BusCredentials& credentials,
+                           std::span<const std::uint8_t, 16> next, int attempts,
+                           hal::Micros timeout_us) {
+  KeyChangeResult result;
+  if (bus.set_filters(kAnswerFilter) != hal::IoStatus::kOk) {
+    result.error = "the bus refused the mission answer's filter";
+    return result;
+  }
+  const std::vector<std::uint8_t> request =
+      key_change_request(credentials.key, credentials.key_id, next);
+  if (request.empty()) {
+    result.error = "the new key could not be wrapped";
+    return result;
+  }
+  for (int attempt = 1; attempt <= attempts; ++attempt) {
+    const std::vector<std::uint8_t> answer = exchange(bus, clock, credentials, request, timeout_us);
+    if (const auto decoded = m::decode_key_answer(answer)) {
+      result.answer = *decoded;
+      return result;
+    }
+  }
+  result.error = "no authenticated answer from the node to the key change (" +
+                 std::to_string(attempts) +
+                 " attempts; it may hold another key, or have changed it with the answer lost: "
+                 "try the new key)";
   return result;
 }
 

@@ -15,12 +15,21 @@
 
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/crypto/cmac.hpp"
+#include "firmware/protocol/key_change_wire.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
 #include "hal/freshness_store.hpp"
 
 namespace auv::sim {
+
+/// The simulator's (the operator's) side of the bus authentication: the key, its freshness
+/// store and the key's id (hal/linux/key_file.hpp; what transfer requests name).
+struct BusCredentials {
+  const crypto::CmacKey& key;
+  hal::FreshnessStore& freshness;
+  std::uint8_t key_id = 0;
+};
 
 struct WireMissionResult {
   std::string error;  ///< empty: mission holds the path
@@ -44,7 +53,7 @@ struct UploadResult {
 /// times out or is dropped is sent again). The bus's filters are set to the node's answer
 /// id for the duration (callers set their own again after).
 [[nodiscard]] UploadResult upload_mission(hal::CanBus& bus, hal::Clock& clock,
-                                          const crypto::CmacKey& key, hal::FreshnessStore& store,
+                                          const BusCredentials& credentials,
                                           const protocol::mission::WireMission& mission,
                                           int attempts, hal::Micros timeout_us);
 
@@ -56,17 +65,33 @@ struct ReadBackResult {
 
 /// Asks the node for its stored mission.
 [[nodiscard]] ReadBackResult read_back_mission(hal::CanBus& bus, hal::Clock& clock,
-                                               const crypto::CmacKey& key,
-                                               hal::FreshnessStore& store, int attempts,
+                                               const BusCredentials& credentials, int attempts,
                                                hal::Micros timeout_us);
+
+struct KeyChangeResult {
+  std::string error;  ///< empty: the node answered (answer holds its answer)
+  protocol::mission::KeyAnswer answer{};
+};
+
+/// Sends the node its next key (`next`, with id credentials.key_id + 1) wrapped under the
+/// current one, and waits for its answer, sealed under the current key.
+[[nodiscard]] KeyChangeResult change_key(hal::CanBus& bus, hal::Clock& clock,
+                                         const BusCredentials& credentials,
+                                         std::span<const std::uint8_t, 16> next, int attempts,
+                                         hal::Micros timeout_us);
 
 /// The upload's bytes of a mission (encode() into a vector).
 [[nodiscard]] std::vector<std::uint8_t> upload_bytes(const protocol::mission::WireMission& mission);
 
-/// A request (an upload's bytes, or the read-back's one byte) sealed with `value` for the
-/// transfer: what goes on 0x600.
+/// A request (an upload's bytes, or the read-back's one byte) sealed under the key of id
+/// `key_id` with `value` for the transfer: what goes on 0x600.
 [[nodiscard]] std::vector<std::uint8_t> sealed_request(const crypto::CmacKey& key,
-                                                       std::uint32_t value,
+                                                       std::uint8_t key_id, std::uint32_t value,
                                                        std::span<const std::uint8_t> message);
+
+/// The key change request for `next` under the current key `current` (its id + 1 named).
+[[nodiscard]] std::vector<std::uint8_t> key_change_request(const crypto::CmacKey& current,
+                                                           std::uint8_t current_id,
+                                                           std::span<const std::uint8_t, 16> next);
 
 }  // namespace auv::sim

@@ -29,10 +29,11 @@ key="$dir/bus.key"
 check "--print-hex --print-read-back-hex: exit 0, two lines" "[ $? -eq 0 ] && [ \$(wc -l <'$dir/hex') -eq 2 ]"
 if command -v python3 >/dev/null; then
   check "--print-hex: zlib's crc32 of the bytes before the CRC field is the field" \
-    "python3 -c \"import sys,zlib; b=bytes.fromhex(open('$dir/hex').readline().strip())[:-12]; sys.exit(0 if len(b)==159 and zlib.crc32(b[:-4])==int.from_bytes(b[-4:],'little')==$crc else 1)\""
+    "python3 -c \"import sys,zlib; b=bytes.fromhex(open('$dir/hex').readline().strip())[:-13]; sys.exit(0 if len(b)==159 and zlib.crc32(b[:-4])==int.from_bytes(b[-4:],'little')==$crc else 1)\""
   if python3 -c 'import cryptography' 2>/dev/null; then
-    # OpenSSL's CMAC (Python cryptography) over 0x600's data id, the value and the message.
-    check "the requests' tags are OpenSSL's AES-CMAC, values 1 and 2" "python3 - '$dir/hex' '$key' <<'PY'
+    # OpenSSL's CMAC (Python cryptography) over 0x600's data id, the key id, the value and
+    # the message.
+    check "the requests' tags are OpenSSL's AES-CMAC, key id 0, values 1 and 2" "python3 - '$dir/hex' '$key' <<'PY'
 import sys
 from cryptography.hazmat.primitives.cmac import CMAC
 from cryptography.hazmat.primitives.ciphers import algorithms
@@ -40,9 +41,9 @@ key = bytes.fromhex(open(sys.argv[2]).read().strip())
 values = []
 for line in open(sys.argv[1]):
     b = bytes.fromhex(line.strip())
-    message, value, tag = b[:-12], b[-12:-8], b[-8:]
-    c = CMAC(algorithms.AES(key)); c.update(bytes([0x00, 0x06]) + value + message)
-    if c.finalize()[:8] != tag:
+    message, key_id, value, tag = b[:-13], b[-13:-12], b[-12:-8], b[-8:]
+    c = CMAC(algorithms.AES(key)); c.update(bytes([0x00, 0x06]) + key_id + value + message)
+    if c.finalize()[:8] != tag or key_id != bytes([0]):
         sys.exit(1)
     values.append(int.from_bytes(value, 'little'))
 sys.exit(0 if values == [1, 2] else 1)
@@ -50,7 +51,7 @@ PY"
   fi
 fi
 check "--print-hex: service 01, version 01, five segments" "grep -q '^0101010005' '$dir/hex'"
-check "--print-read-back-hex: the read-back request 02" "sed -n 2p '$dir/hex' | grep -q '^0202000000'"
+check "--print-read-back-hex: the read-back request 02, key id 0, value 2" "sed -n 2p '$dir/hex' | grep -q '^020002000000'"
 chmod 644 "$key"
 "$sim" upload lawnmower --print-hex --key "$key" --freshness "$dir/op.fresh" >"$dir/out" 2>&1
 check "a key file others may read: exit 1, named" "[ $? -eq 1 ] && grep -q -- '--key $key' '$dir/out'"
@@ -94,5 +95,18 @@ check "missing CAN interface: exit 1, named" "[ $? -eq 1 ] && grep -q \"cannot o
 check "mission id beyond 16 bits: exit 2" "[ $? -eq 2 ]"
 "$sim" upload --help >"$dir/out" 2>&1
 check "--help explains the exit codes" "grep -q 'Exit 0 stored and read back equal' '$dir/out'"
+
+# Key rotation (docs/security.md, "Keys"): in this process, then the refusals before a bus.
+"$sim" rotate-key --bus loopback >"$dir/out" 2>&1
+check "rotate-key on a node in this process: exit 0" "[ $? -eq 0 ]"
+check "rotate-key: the node took id 1 and answers under the new key" \
+  "grep -q '\"node_key_id\": 1' '$dir/out' && grep -q '\"answers_under_new_key\": true' '$dir/out'"
+"$sim" rotate-key --bus nocan7 --key "$key" --freshness "$dir/op.fresh" >"$dir/out" 2>&1
+check "rotate-key without --new-key: exit 2, named" "[ $? -eq 2 ] && grep -q -- '--new-key' '$dir/out'"
+"$sim" rotate-key --bus nocan7 --key "$key" --freshness "$dir/op.fresh" --new-key "$dir/next.key" >"$dir/out" 2>&1
+check "rotate-key, missing CAN interface: exit 1, named, no new key written" \
+  "[ $? -eq 1 ] && grep -q \"cannot open CAN interface 'nocan7'\" '$dir/out' && [ ! -e '$dir/next.key' ]"
+"$sim" rotate-key --help >"$dir/out" 2>&1
+check "rotate-key --help explains the exit codes" "grep -q 'Exit 0 rotated' '$dir/out'"
 
 exit $fail

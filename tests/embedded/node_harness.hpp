@@ -23,7 +23,7 @@ template <class N>
 class BasicNodeHarness {
  public:
   BasicNodeHarness()
-      : node_(bus_.b(), clock_, test_bus_key(), node_freshness_),
+      : node_(bus_.b(), clock_, keys_.ring, node_freshness_),
         ticks_(node_, bus_.b(), clock_),
         tx_(test_bus_key(), bench_freshness_, protocol::Node::Sim) {}
   BasicNodeHarness(const BasicNodeHarness&) = delete;
@@ -96,6 +96,7 @@ class BasicNodeHarness {
   hal::LoopbackBus bus_;
   hal::ManualClock clock_;
   hal::RamFreshnessStore node_freshness_;
+  TestKeys keys_;
   hal::RamFreshnessStore bench_freshness_;
   N node_;
   node::BasicSyncTickSource<N> ticks_;

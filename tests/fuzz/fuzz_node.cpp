@@ -38,6 +38,7 @@
 #include "firmware/protocol/e2e.hpp"
 #include "firmware/protocol/isotp.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/key_change_wire.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 #include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/transfer_auth.hpp"
@@ -74,7 +75,8 @@ struct Harness {
   hal::ManualClock clock{0};
   hal::RamFreshnessStore node_store;
   hal::RamFreshnessStore sim_store;
-  node::Node node{bus.b(), clock, auv::test::test_bus_key(), node_store};
+  auv::test::TestKeys node_keys;
+  node::Node node{bus.b(), clock, node_keys.ring, node_store};
   // The well-formed frames of the harness itself, sealed with the test key.
   p::TxSequencer sim_tx{auv::test::test_bus_key(), sim_store, p::Node::Sim};
   // Checks everything the node sends (the simulator's receive side).
@@ -123,8 +125,33 @@ struct Harness {
         bytes{};
     const std::size_t encoded = p::mission::encode(w, bytes);
     require(encoded > 0);
-    const std::size_t n =
-        p::mission::seal_request(auv::test::test_bus_key(), ++transfer_value, bytes, encoded);
+    send_request(bytes, encoded, 0);
+  }
+
+  /// A key change (key_change_wire.hpp) whose id and wrapped key come from the data bytes,
+  /// sealed under the test key, naming key id 0 or (d[0] bit 7) 1: the node's decoding, id
+  /// and unwrap checks. A random wrap passes RFC 3394's check with a chance of 2^-64, so
+  /// the key never changes and the harness's seals stay good.
+  void key_change(const std::uint8_t* d) {
+    std::array<std::uint8_t, p::mission::kMaxMissionBytes + p::mission::kRequestTrailerBytes>
+        bytes{};
+    bytes[0] = p::mission::kServiceKeyChange;
+    bytes[1] = static_cast<std::uint8_t>(d[0] % 3);
+    for (std::size_t i = 0; i < p::mission::kWrappedKeyBytes; ++i) {
+      bytes[2 + i] = static_cast<std::uint8_t>(d[1 + i % 7] + i);
+    }
+    // Now and then a request one byte long or short.
+    const std::size_t length =
+        p::mission::kKeyChangeBytes + (d[7] % 7 == 0 ? 1 : 0) - (d[7] % 7 == 1 ? 1 : 0);
+    send_request(bytes, length, (d[0] & 0x80) != 0 ? 1 : 0);
+  }
+
+  /// Seals bytes[0, length) for the transfer with the operator's next value under the test
+  /// key (named as key_id) and sends it frame by frame.
+  template <std::size_t N>
+  void send_request(std::array<std::uint8_t, N>& bytes, std::size_t length, std::uint8_t key_id) {
+    const std::size_t n = p::mission::seal_request(auv::test::test_bus_key(), key_id,
+                                                   ++transfer_value, bytes, length);
     require(n > 0);
     operator_tx.reset();
     require(operator_tx.start(std::span<const std::uint8_t>(bytes.data(), n),
@@ -276,6 +303,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if ((flags & 0x20) != 0) {
       h.upload(r + 4);
     }
+    if ((flags & 0x40) != 0) {
+      h.key_change(r + 4);
+    }
     if ((flags & 0x04) != 0) {
       if ((flags & 0x08) != 0) {
         h.valid_navigation();
@@ -287,8 +317,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require(c.accepted + c.rejected() + h.node.rx_held() == h.given - h.given_mission);
   const node::MissionLinkCounters& m = h.node.mission_link().counters();
   require(m.messages <= h.given_mission_rx);
-  require(m.missions_stored + m.missions_refused + m.requests_forged + m.requests_stale <=
+  require(m.missions_stored + m.missions_refused + m.requests_forged + m.requests_stale +
+              m.requests_unknown_key + m.keys_changed + m.keys_refused <=
           m.messages);
+  require(m.keys_changed == 0 && h.node.key_id() == 0);  // no fuzzed wrap is genuine
   if (h.node.mission_link().has_mission()) {
     const p::mission::DecodeResult stored =
         node::check_mission(h.node.mission_link().mission(), h.node.mission_link().limits());

@@ -248,6 +248,47 @@ run_isotp() {
   say "  $(wc -l <"$d/answers.txt") answers; $(wc -l <"$d/candump.log") frames on the bus"
 }
 
+# rotate: the node's next bus key (docs/security.md, "Keys"). auv-fw on a copy of the run's
+# key file (it rewrites it), auv-sim rotate-key makes the new key and sends it wrapped under
+# the old; then an upload under the old key (no answer: another key's), one under the new
+# key (stored), and auv-fw restarted on its rewritten key file takes an upload under the new
+# key again (the rotated key outlived the reboot).
+run_rotate() {
+  d=/out/rotate
+  mkdir -p "$d"
+  say "run rotate: auv-sim rotate-key to auv-fw, uploads under the old and the new key, a restart"
+  cp /hil/bus.key "$d/fw.key" && chmod 600 "$d/fw.key"
+  bus_log_start "$d"
+  fw_args="--bus vcan0 --tick sync --key $d/fw.key --freshness $d/fw.fresh"
+  $FW_CPU /hil/auv-fw $fw_args >"$d/fw.out" 2>"$d/fw.err" &
+  fw_pid=$!
+  sleep 0.5
+  /hil/auv-sim rotate-key --bus vcan0 --key /hil/bus.key --freshness "$d/op.fresh" \
+    --new-key "$d/new.key" >"$d/rotate.json" 2>"$d/rotate.err"
+  run_env "$d" "rotate_rc=$?"
+  /hil/auv-sim upload lawnmower --bus vcan0 --key /hil/bus.key --freshness "$d/op.fresh" \
+    --attempts 2 --timeout-s 1 >"$d/old.json" 2>"$d/old.err"
+  run_env "$d" "old_key_upload_rc=$?"
+  /hil/auv-sim upload lawnmower --bus vcan0 --key "$d/new.key" --freshness "$d/op.fresh" \
+    >"$d/new.json" 2>"$d/new.err"
+  run_env "$d" "new_key_upload_rc=$?"
+  fw_stop "$d"
+  mv "$d/fw.out" "$d/fw1.out"
+  $FW_CPU /hil/auv-fw $fw_args >"$d/fw.out" 2>"$d/fw2.err" &
+  fw_pid=$!
+  sleep 0.5
+  /hil/auv-sim upload lawnmower --bus vcan0 --key "$d/new.key" --freshness "$d/op.fresh" \
+    >"$d/rebooted.json" 2>"$d/rebooted.err"
+  run_env "$d" "rebooted_upload_rc=$?"
+  fw_stop "$d"
+  mv "$d/fw.out" "$d/fw2.out"
+  bus_log_stop
+  run_env "$d" "fw_key_mode=$(stat -c %a "$d/fw.key")"
+  cmp -s "$d/fw.key" "$d/new.key"
+  run_env "$d" "fw_key_is_new_key=$?"
+  say "  $(wc -l <"$d/candump.log") frames on the bus"
+}
+
 # fixedcore: the paper mission with the fixed-point core behind the node, auv-fw --core fixed
 # over vcan0 (issue 12), against the host's in-process run of the same core.
 run_fixedcore() { bus_mission fixedcore "$HIL_FW_SYNC --core fixed" "$HIL_SIM_OPTS --core fixed $HIL_SIM_BUS"; }

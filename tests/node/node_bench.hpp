@@ -56,7 +56,8 @@ class NodeBench {
   hal::ManualClock clock{1'000'000};
   hal::RamFreshnessStore node_freshness;  ///< the node's store (survives a "reboot")
   hal::RamFreshnessStore sim_freshness;   ///< the simulator's
-  Node node{bus.b(), clock, auv::test::test_bus_key(), node_freshness};
+  auv::test::TestKeys node_keys;          ///< the node's key ring (rotations land in its store)
+  Node node{bus.b(), clock, node_keys.ring, node_freshness};
   p::TxSequencer tx{auv::test::test_bus_key(), sim_freshness, p::Node::Sim};
   p::RxChecker sim_rx{auv::test::test_bus_key(), sim_freshness,
                       p::Node::Sim};  ///< the simulator's receive side

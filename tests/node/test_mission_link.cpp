@@ -17,6 +17,7 @@
 #include "firmware/protocol/crc32_ieee.hpp"
 #include "firmware/protocol/isotp_receiver.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
+#include "firmware/protocol/key_change_wire.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 #include "firmware/protocol/transfer_auth.hpp"
 #include "tests/node/node_bench.hpp"
@@ -82,7 +83,9 @@ struct Operator {
   NodeBench& bench;
   isotp::Sender<m::kMaxMissionBytes + m::kRequestTrailerBytes> tx;
   isotp::Receiver<m::kMaxReadBackBytes + m::kAnswerTrailerBytes> rx;
-  std::uint32_t value = 0;  ///< of the last request
+  std::uint32_t value = 0;                                ///< of the last request
+  auv::crypto::CmacKey key{auv::test::kTestBusKeyBytes};  ///< the operator's key and its id
+  std::uint8_t key_id = 0;
 
   explicit Operator(NodeBench& b) : bench(b) {
     isotp::SenderConfig sc;
@@ -105,18 +108,18 @@ struct Operator {
     return exchange_sealed(seal(message, value));
   }
   /// The request as it goes on the bus.
-  static std::vector<std::uint8_t> seal(const std::vector<std::uint8_t>& message,
-                                        std::uint32_t with) {
+  [[nodiscard]] std::vector<std::uint8_t> seal(const std::vector<std::uint8_t>& message,
+                                               std::uint32_t with) const {
     std::vector<std::uint8_t> sealed(message);
     sealed.resize(message.size() + m::kRequestTrailerBytes);
-    sealed.resize(m::seal_request(auv::test::test_bus_key(), with, sealed, message.size()));
+    sealed.resize(m::seal_request(key, key_id, with, sealed, message.size()));
     return sealed;
   }
   /// Sends bytes as they are; the answer is checked against `value`.
   std::vector<std::uint8_t> exchange_sealed(const std::vector<std::uint8_t>& sealed) {
     CHECK(tx.start(sealed, std::uint64_t(bench.clock.now_us())) == isotp::TxError::kNone);
     const std::vector<std::uint8_t> answer = run();
-    const auto opened = m::open_answer(auv::test::test_bus_key(), value, answer);
+    const auto opened = m::open_answer(key, value, answer);
     if (!opened) {
       return {};
     }
@@ -664,13 +667,13 @@ TEST(MissionLink, AForgedRequestGetsNoAnswerAndChangesNothing) {
   // A stranger's upload: the right layout and CRC, a value above the last, any tag; and the
   // same sealed under another key.
   const std::vector<std::uint8_t> stranger = bytes_of(lawnmower(666));
-  std::vector<std::uint8_t> forged = Operator::seal(stranger, op.value + 1);
+  std::vector<std::uint8_t> forged = op.seal(stranger, op.value + 1);
   forged[forged.size() - 1] ^= 0x01;
   CHECK_TRUE(op.exchange_sealed(forged).empty());
   std::vector<std::uint8_t> other(stranger);
   other.resize(stranger.size() + m::kRequestTrailerBytes);
   const auv::crypto::CmacKey other_key(auv::test::kOtherBusKeyBytes);
-  other.resize(m::seal_request(other_key, op.value + 1, other, stranger.size()));
+  other.resize(m::seal_request(other_key, 0, op.value + 1, other, stranger.size()));
   CHECK_TRUE(op.exchange_sealed(other).empty());
   const MissionLinkCounters& c = bench.node.mission_link().counters();
   LONGS_EQUAL(2, c.requests_forged);
@@ -683,7 +686,7 @@ TEST(MissionLink, AForgedRequestGetsNoAnswerAndChangesNothing) {
 
 TEST(MissionLink, ARecordedRequestPlayedBackGetsNoAnswerEvenAfterAReboot) {
   Operator op(bench);
-  const std::vector<std::uint8_t> first = Operator::seal(bytes_of(lawnmower(1)), 1);
+  const std::vector<std::uint8_t> first = op.seal(bytes_of(lawnmower(1)), 1);
   op.value = 1;
   m::Ack ack;
   CHECK(m::decode_ack(op.exchange_sealed(first), ack));
@@ -714,7 +717,7 @@ TEST(MissionLink, ARecordedRequestPlayedBackGetsNoAnswerEvenAfterAReboot) {
 
 TEST(MissionLink, AnAnswerHoldsOnlyForItsOwnRequest) {
   Operator op(bench);
-  const std::vector<std::uint8_t> sealed = Operator::seal({m::kServiceReadBack}, 7);
+  const std::vector<std::uint8_t> sealed = op.seal({m::kServiceReadBack}, 7);
   op.value = 7;
   CHECK(op.tx.start(sealed, std::uint64_t(bench.clock.now_us())) == isotp::TxError::kNone);
   const std::vector<std::uint8_t> answer = op.run();
@@ -724,4 +727,125 @@ TEST(MissionLink, AnAnswerHoldsOnlyForItsOwnRequest) {
   std::vector<std::uint8_t> flipped(answer);
   flipped[1] ^= 0x04;
   CHECK_FALSE(m::open_answer(auv::test::test_bus_key(), 7, flipped).has_value());
+}
+
+// Key rotation (protocol/key_change_wire.hpp): the next key, wrapped under the current one.
+namespace {
+
+constexpr auv::crypto::Aes128Key kNextKeyBytes{0x6e, 0x65, 0x78, 0x74, 0x2d, 0x6b, 0x65, 0x79,
+                                               0x2d, 0x66, 0x6f, 0x72, 0x2d, 0x62, 0x75, 0x73};
+
+std::vector<std::uint8_t> key_change(const auv::crypto::Aes128Key& kek,
+                                     const auv::crypto::Aes128Key& next, std::uint8_t new_id) {
+  m::KeyChangeRequest request;
+  request.new_id = new_id;
+  const auv::crypto::Aes128 cipher(kek);
+  CHECK(auv::crypto::aes_key_wrap(cipher, next, request.wrapped) ==
+        auv::crypto::KeyWrapStatus::kOk);
+  const auto bytes = m::encode_key_change(request);
+  return {bytes.begin(), bytes.end()};
+}
+
+m::KeyAnswer key_answer(Operator& op, const std::vector<std::uint8_t>& request) {
+  const std::optional<m::KeyAnswer> answer = m::decode_key_answer(op.exchange(request));
+  CHECK_TRUE(answer.has_value());
+  return answer.value_or(m::KeyAnswer{});
+}
+
+}  // namespace
+
+TEST(MissionLink, TheNodeTakesItsNextKeyAnswersUnderTheOldOneAndThenUsesTheNew) {
+  Operator op(bench);
+  bench.boot();
+  const m::KeyAnswer answer =
+      key_answer(op, key_change(auv::test::kTestBusKeyBytes, kNextKeyBytes, 1));
+  STRCMP_EQUAL("key changed", std::string(m::to_string(answer.result)).c_str());
+  LONGS_EQUAL(1, answer.key_id);
+  // Stored before it is used: what a reboot finds.
+  LONGS_EQUAL(1, bench.node_keys.store.writes());
+  LONGS_EQUAL(1, bench.node_keys.store.id());
+  CHECK(bench.node_keys.store.key() == kNextKeyBytes);
+  LONGS_EQUAL(1, bench.node.key_id());
+  LONGS_EQUAL(1, bench.node.mission_link().counters().keys_changed);
+  // The operator still on the old key: no answer, counted as another key's.
+  CHECK_TRUE(op.exchange({m::kServiceReadBack}).empty());
+  LONGS_EQUAL(1, bench.node.mission_link().counters().requests_unknown_key);
+  // The same request under the old key but naming id 1: forged (its tag is the old key's).
+  op.key_id = 1;
+  CHECK_TRUE(op.exchange({m::kServiceReadBack}).empty());
+  LONGS_EQUAL(1, bench.node.mission_link().counters().requests_forged);
+  // Under the new key it is answered.
+  op.key = auv::crypto::CmacKey(kNextKeyBytes);
+  m::Ack ack;
+  CHECK(m::decode_ack(op.exchange({m::kServiceReadBack}), ack));
+  check_result(m::MissionResult::kNoMission, ack);
+  // The seals follow: a command sealed under the old key is refused, under the new one taken.
+  const std::uint32_t bad_before = bench.node.rx_counters().bad_seal;
+  p::CmdMode run;
+  run.mode = p::ModeRequest::Run;
+  (void)bench.command(run);
+  CHECK(bench.node.mode() != p::NodeMode::Run);
+  CHECK(bench.node.rx_counters().bad_seal > bad_before);
+  const auv::crypto::CmacKey next_key(kNextKeyBytes);
+  p::TxSequencer next_tx(next_key, bench.sim_freshness, p::Node::Sim);
+  bench.send_frame(next_tx.encode(run).frame);
+  for (const p::CanFrame& f : next_tx.seal(p::ids::kCmdSeal)) {
+    bench.send_frame(f);
+  }
+  p::CanFrame f;
+  while (bench.bus.b().receive(f, 0) == auv::hal::IoStatus::kOk) {
+    (void)bench.node.handle(f);
+  }
+  CHECK(bench.node.mode() == p::NodeMode::Run);
+}
+
+TEST(MissionLink, AKeyChangeThatIsNotRightIsRefusedWithItsReasonAndTheKeyStays) {
+  Operator op(bench);
+  bench.boot();
+  const auto refused = [&](const std::vector<std::uint8_t>& request, m::KeyChangeResult why) {
+    const m::KeyAnswer answer = key_answer(op, request);
+    STRCMP_EQUAL(std::string(m::to_string(why)).c_str(),
+                 std::string(m::to_string(answer.result)).c_str());
+    LONGS_EQUAL(0, answer.key_id);
+    LONGS_EQUAL(0, bench.node.key_id());
+    LONGS_EQUAL(0, bench.node_keys.store.writes());
+  };
+  const auto& current = auv::test::kTestBusKeyBytes;
+  refused(key_change(auv::test::kOtherBusKeyBytes, kNextKeyBytes, 1), m::KeyChangeResult::kBadWrap);
+  refused(key_change(current, kNextKeyBytes, 2), m::KeyChangeResult::kBadId);
+  refused(key_change(current, kNextKeyBytes, 0), m::KeyChangeResult::kBadId);
+  refused(key_change(current, auv::crypto::Aes128Key{}, 1), m::KeyChangeResult::kWeakKey);
+  std::vector<std::uint8_t> longer = key_change(current, kNextKeyBytes, 1);
+  longer.push_back(0);
+  refused(longer, m::KeyChangeResult::kBadLength);
+  std::vector<std::uint8_t> flipped = key_change(current, kNextKeyBytes, 1);
+  flipped[10] ^= 0x20;  // a changed bit of the wrapped key: the unwrap's check fails
+  refused(flipped, m::KeyChangeResult::kBadWrap);
+  bench.node_keys.store.set_failing(true);
+  refused(key_change(current, kNextKeyBytes, 1), m::KeyChangeResult::kStoreFailed);
+  bench.node_keys.store.set_failing(false);
+  p::CmdMode run;
+  run.mode = p::ModeRequest::Run;
+  (void)bench.command(run);
+  CHECK(bench.node.mode() == p::NodeMode::Run);
+  refused(key_change(current, kNextKeyBytes, 1), m::KeyChangeResult::kBusy);
+  LONGS_EQUAL(8, bench.node.mission_link().counters().keys_refused);
+  // The old key still works for everything.
+  m::Ack ack;
+  CHECK(m::decode_ack(op.exchange({m::kServiceReadBack}), ack));
+}
+
+TEST(MissionLink, ARecordedKeyChangePlayedBackGetsNoAnswer) {
+  Operator op(bench);
+  bench.boot();
+  const std::vector<std::uint8_t> sealed =
+      op.seal(key_change(auv::test::kTestBusKeyBytes, kNextKeyBytes, 1), 1);
+  (void)m::next_transfer_value(bench.sim_freshness);
+  op.value = 1;
+  CHECK_TRUE(m::decode_key_answer(op.exchange_sealed(sealed)).has_value());
+  LONGS_EQUAL(1, bench.node.key_id());
+  // Played back: it names the old key's id, which the node no longer holds.
+  CHECK_TRUE(op.exchange_sealed(sealed).empty());
+  LONGS_EQUAL(1, bench.node.mission_link().counters().requests_unknown_key);
+  LONGS_EQUAL(1, bench.node_keys.store.writes());
 }

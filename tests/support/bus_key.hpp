@@ -4,6 +4,8 @@
 #pragma once
 
 #include "firmware/crypto/cmac.hpp"
+#include "firmware/protocol/key_ring.hpp"
+#include "hal/loopback/ram_key_store.hpp"
 
 namespace auv::test {
 
@@ -17,5 +19,11 @@ inline constexpr crypto::Aes128Key kOtherBusKeyBytes{
   static const crypto::CmacKey key(kTestBusKeyBytes);
   return key;
 }
+
+/// A node's key ring on the test key (id 0), with the RAM store a rotation writes to.
+struct TestKeys {
+  hal::RamKeyStore store{};
+  protocol::KeyRing ring{kTestBusKeyBytes, 0, store};
+};
 
 }  // namespace auv::test

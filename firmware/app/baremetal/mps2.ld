@@ -7,7 +7,8 @@
  * The last 4 KiB of flash hold the bus key alone (.auv_bus_key, docs/security.md): a page of
  * its own, erased (0xFF) in the image as built, written by scripts/provision-key. The 8 KiB
  * before it are the freshness store's two pages (.auv_freshness, hal/flash/
- * flash_freshness_store.hpp), erased in the image as built.
+ * flash_freshness_store.hpp), and the 8 KiB before those the two pages of a rotated bus key
+ * (.auv_rotated_key, hal/flash/flash_key_store.hpp), all erased in the image as built.
  *
  * RAM layout: a fixed stack at the bottom, then .data and .bss. The stack grows down
  * towards the start of RAM, so an overflow faults (below RAM) instead of silently
@@ -17,7 +18,8 @@ ENTRY(auv_reset_handler)
 
 MEMORY
 {
-  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 1012K
+  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 1004K
+  ROTATED (rw): ORIGIN = 0x000FB000, LENGTH = 8K
   FRESH (rw)  : ORIGIN = 0x000FD000, LENGTH = 8K
   KEY   (r)   : ORIGIN = 0x000FF000, LENGTH = 4K
   RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
@@ -74,6 +76,15 @@ SECTIONS
     . = auv_freshness_start + 8K;
     auv_freshness_end = .;
   } > FRESH
+
+  /* The rotated key's two pages, erased (0xFF): empty until the first rotation. */
+  .auv_rotated_key : ALIGN(4096)
+  {
+    auv_rotated_key_start = .;
+    FILL(0xFF);
+    BYTE(0xFF);
+    . = auv_rotated_key_start + 8K;
+  } > ROTATED
 
   /* The bus key's page: only the key, nothing the image's code or checks put there. */
   .auv_bus_key : ALIGN(4)

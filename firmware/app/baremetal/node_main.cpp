@@ -5,7 +5,9 @@
 // key comes from the image's key page (bus_key.hpp): without one the node never starts.
 // The freshness values live in the image's two freshness pages (.auv_freshness in mps2.ld,
 // hal/flash/flash_freshness_store.hpp), here written with plain stores (QEMU's "flash" is
-// RAM); a vehicle's port drives its flash controller behind the same FlashPage.
+// RAM); a vehicle's port drives its flash controller behind the same FlashPage. A rotated
+// bus key (docs/security.md, "Keys") lives in two pages of its own (.auv_rotated_key,
+// hal/flash/flash_key_store.hpp) and, once there, is the key the node boots with.
 #include <cstddef>
 #include <cstdint>
 
@@ -18,6 +20,7 @@
 #include "hal/baremetal/memory_flash_page.hpp"
 #include "hal/baremetal/systick_clock.hpp"
 #include "hal/flash/flash_freshness_store.hpp"
+#include "hal/flash/flash_key_store.hpp"
 
 namespace {
 
@@ -26,14 +29,34 @@ constexpr std::uint32_t kCoreClock_hz = 25'000'000u;
 
 auv::hal::SysTickClock clock;
 auv::hal::IrqCanBus bus(clock);
-const auv::crypto::CmacKey key(auv::app::provisioned_bus_key());
-extern "C" std::uint8_t auv_freshness_start[];  // mps2.ld: two 4 KiB pages
+extern "C" std::uint8_t auv_freshness_start[];    // mps2.ld: two 4 KiB pages
+extern "C" std::uint8_t auv_rotated_key_start[];  // mps2.ld: two 4 KiB pages
 constexpr std::size_t kFreshnessPageBytes = 4096;
+constexpr std::size_t kKeyPageBytes = 4096;
+auv::hal::MemoryFlashPage rotated_a(auv_rotated_key_start, kKeyPageBytes);
+auv::hal::MemoryFlashPage rotated_b(auv_rotated_key_start + kKeyPageBytes, kKeyPageBytes);
+auv::hal::FlashKeyStore rotated(rotated_a, rotated_b);
+
+/// The key the node boots with: the last rotated one, else the provisioned one (id 0).
+struct BootKey {
+  auv::crypto::Aes128Key bytes{};
+  std::uint8_t id = 0;
+};
+BootKey boot_key() {
+  BootKey k;
+  if (!rotated.load(k.bytes, k.id)) {
+    k.bytes = auv::app::provisioned_bus_key();
+    k.id = 0;
+  }
+  return k;
+}
+const BootKey first_key = boot_key();
+auv::protocol::KeyRing keys(first_key.bytes, first_key.id, rotated);
 auv::hal::MemoryFlashPage freshness_a(auv_freshness_start, kFreshnessPageBytes);
 auv::hal::MemoryFlashPage freshness_b(auv_freshness_start + kFreshnessPageBytes,
                                       kFreshnessPageBytes);
 auv::hal::FlashFreshnessStore freshness(freshness_a, freshness_b);
-auv::node::Node node(bus, clock, key, freshness);
+auv::node::Node node(bus, clock, keys, freshness);
 auv::node::RealtimeTickSource ticks(node, bus, clock);
 
 // The controller's receive FIFO output registers, as a bxCAN's (STM32F4 CAN1 FIFO 0).

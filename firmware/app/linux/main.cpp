@@ -19,6 +19,7 @@
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
+#include "hal/loopback/ram_key_store.hpp"
 
 namespace {
 
@@ -86,9 +87,11 @@ void print_report(const app::Options& o, const N& n, const hal::CanBus& bus) {
   const node::MissionLinkCounters& m = n.mission_link().counters();
   std::printf(
       "auv-fw: mission transfer: messages %u, stored %u, refused %u, forged requests %u, stale "
-      "requests %u, transfers dropped %u\n",
+      "requests %u, requests under another key %u, keys changed %u, key changes refused %u, "
+      "transfers dropped %u, key id now %u\n",
       m.messages, m.missions_stored, m.missions_refused, m.requests_forged, m.requests_stale,
-      m.transfers_dropped);
+      m.requests_unknown_key, m.keys_changed, m.keys_refused, m.transfers_dropped,
+      static_cast<unsigned>(n.key_id()));
   const hal::CanBusCounters& c = bus.counters();
   std::printf(
       "auv-fw: bus tx %u (later %u, errors %u, dropped %u), rx %u (errors %u, overflows %u), "
@@ -203,6 +206,7 @@ int main(int argc, char** argv) {
   // interface; on the loopback,
   // where the stand-in vehicle is in this process, a key made for the run and RAM.
   crypto::Aes128Key key_bytes{};
+  std::uint8_t key_id = 0;
   if (app::is_loopback(options)) {
     std::random_device random;
     for (std::uint8_t& b : key_bytes) {
@@ -216,8 +220,14 @@ int main(int argc, char** argv) {
       return 1;
     }
     key_bytes = loaded.key;
+    key_id = loaded.id;
   }
-  static const crypto::CmacKey key(key_bytes);
+  // A rotated key replaces the key file (on the loopback: RAM, the run's key is its own).
+  static hal::RamKeyStore ram_keys;
+  static hal::KeyFileStore file_keys(app::is_loopback(options) ? "" : options.key_path);
+  static protocol::KeyRing keys(
+      key_bytes, key_id,
+      app::is_loopback(options) ? static_cast<hal::KeyStore&>(ram_keys) : file_keys);
   key_bytes.fill(0);
   static hal::RamFreshnessStore ram_freshness;
   static hal::FileFreshnessStore file_freshness(app::is_loopback(options) ? ""
@@ -258,9 +268,9 @@ int main(int argc, char** argv) {
 
   // static: the node is 28 KB, and lives as long as the process.
   if (options.core == app::CoreBuild::kFixed) {
-    static node::FixedCoreNode n(*bus, clock, key, freshness);
-    return fly(options, n, *bus, clock, loopback, key);
+    static node::FixedCoreNode n(*bus, clock, keys, freshness);
+    return fly(options, n, *bus, clock, loopback, keys.key());
   }
-  static node::Node n(*bus, clock, key, freshness);
-  return fly(options, n, *bus, clock, loopback, key);
+  static node::Node n(*bus, clock, keys, freshness);
+  return fly(options, n, *bus, clock, loopback, keys.key());
 }
