@@ -20,6 +20,45 @@ bool same_frame(const CanFrame& a, const CanFrame& b) {
   return true;
 }
 
+/// Puts `total` into rank[from..], each at most its count - 1, as far back as they allow:
+/// the lexicographically first ranks of that sum. Contract: they hold it.
+void fill_back(std::span<std::uint8_t> rank, std::span<const std::uint8_t> counts, std::size_t from,
+               std::uint32_t total) {
+  for (std::size_t j = rank.size(); j-- > from;) {
+    const std::uint32_t most = counts[j] - 1u;
+    const std::uint32_t r = total < most ? total : most;
+    rank[j] = static_cast<std::uint8_t>(r);
+    total -= r;
+  }
+}
+
+/// The next choice's ranks (of runs with `counts` frames): the same sum's next in
+/// lexicographic order, else the first of the next sum; false when every choice was tried
+/// (the largest sum is `most`).
+bool next_choice(std::span<std::uint8_t> rank, std::span<const std::uint8_t> counts,
+                 std::uint32_t& sum, std::uint32_t most) {
+  if (rank.empty()) {
+    return false;  // a seal that names no member has one choice: none
+  }
+  // The last digit j that can grow while the digits after it give one up; those then as
+  // far back as they go.
+  std::uint32_t tail = rank[rank.size() - 1];
+  for (std::size_t j = rank.size() - 1; j-- > 0;) {
+    if (tail > 0 && rank[j] + 1u < counts[j]) {
+      ++rank[j];
+      fill_back(rank, counts, j + 1, tail - 1);
+      return true;
+    }
+    tail += rank[j];
+  }
+  if (sum >= most) {
+    return false;  // every choice was tried
+  }
+  ++sum;
+  fill_back(rank, counts, 0, sum);
+  return true;
+}
+
 }  // namespace
 
 RxChecker::RxChecker(const crypto::CmacKey& key, hal::FreshnessStore& store, Node self)
@@ -193,45 +232,55 @@ RxChecker::ValueTrial RxChecker::match_seal(std::size_t seal, const CanFrame& se
   // whatever a stranger holds, and its chance of a forgery stays kMaxChoices x 2^-32; and a
   // stranger's sync cannot stand in for the genuine one (each is tried with its own frame).
   ValueTrial trial;
-  std::uint32_t budget = kMaxChoices;
   const std::size_t member = seal::freshness_member(seal);
-  const std::uint8_t position = seal::kPlaces[member].position;
-  if (((fields.members >> position) & 1u) == 0) {
-    if (plain) {
-      trial.tried = true;
-      trial.value = *plain;
-      trial.match = find_group(seal, seal_frame, fields, *plain, kNoPin, budget);
-    }
-    return trial;
-  }
-  // The held *_FRESHNESS frames of the group, newest first (as in find_group).
-  std::array<std::uint8_t, kStageCapacity> frames{};
-  std::size_t n = 0;
+  const std::uint8_t fresh_position = seal::kPlaces[member].position;
+  const bool names_fresh = ((fields.members >> fresh_position) & 1u) != 0;
+  // The held frames that may stand for a member the seal names: its counter, and for the
+  // *_FRESHNESS member a value to try (values[slot]).
+  std::array<std::uint32_t, kStageCapacity> values{};
+  std::uint32_t candidates = 0;
+  bool fresh_value = false;   // some held *_FRESHNESS frame gives a value to try
+  bool fresh_may_be = false;  // some could be this seal's (a request, or a sync of its bits)
   for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
     const std::size_t s = lowest_slot(m);
-    if (held_[s].message == member && e2e::counter_of(held_[s].frame) == fields.counter) {
-      frames[n++] = static_cast<std::uint8_t>(s);
-    }
-  }
-  newest_first(std::span<std::uint8_t>(frames).first(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t word = bits::load(held_[frames[i]].frame);
-    const bool sync = static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync;
-    const auto synced = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
-    const std::optional<std::uint32_t> value =
-        sync ? (sync_usable(synced) ? std::optional<std::uint32_t>(synced) : std::nullopt) : plain;
-    if (!value) {
+    const Held& h = held_[s];
+    const seal::Place place = seal::kPlaces[h.message];
+    if (place.seal_index != seal || ((fields.members >> place.position) & 1u) == 0 ||
+        e2e::counter_of(h.frame) != fields.counter) {
       continue;
     }
-    trial.tried = true;
-    trial.match = find_group(seal, seal_frame, fields, *value, frames[i], budget);
-    if (trial.match != Match::kNone) {
-      trial.value = *value;
-      return trial;
+    if (place.position == fresh_position) {
+      const std::uint64_t word = bits::load(h.frame);
+      const bool sync =
+          static_cast<FreshnessKind>(bits::extract(word, 12, 2)) == FreshnessKind::Sync;
+      const auto synced = static_cast<std::uint32_t>(bits::extract(word, 16, 32));
+      fresh_may_be =
+          fresh_may_be || !sync || (synced != 0 && (synced & freshness::kSentMask) == fields.sent);
+      const std::optional<std::uint32_t> value =
+          sync ? (sync_usable(synced) ? std::optional<std::uint32_t>(synced) : std::nullopt)
+               : plain;
+      if (!value) {
+        continue;  // stale, or out of reach: no choice with it has a value
+      }
+      values[s] = *value;
+      fresh_value = true;
     }
+    candidates |= slot_bit(s);
   }
-  // The member never arrived (or fell out): a seal in reach that matches nothing.
-  trial.tried = trial.tried || (n == 0 && plain.has_value());
+  // Tried: some choice has a value to try. A seal in reach that names its *_FRESHNESS
+  // member while no held frame can be that member (none held, or only syncs whose low bits
+  // are not the seal's) lacks a member, as when any other never arrived: tried, a bad seal
+  // (no choice verified). A sync with the seal's bits at or below the last accepted value
+  // leaves it untried: stale (a skipped counter; stale_but_genuine looks for the evidence
+  // that the sender is behind).
+  trial.tried =
+      names_fresh ? fresh_value || (!fresh_may_be && plain.has_value()) : plain.has_value();
+  if (trial.tried) {
+    std::uint32_t budget = kMaxChoices;
+    trial.match = find_group(seal_frame, fields, candidates, values,
+                             names_fresh ? fresh_position : seal::kMaxMembers, plain.value_or(0),
+                             budget, trial.value);
+  }
   return trial;
 }
 
@@ -264,29 +313,16 @@ bool RxChecker::stale_but_genuine(std::size_t seal, const CanFrame& frame,
   return behind.match == Match::kFound;
 }
 
-RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_frame,
-                                       const SealFields& fields, std::uint32_t value,
-                                       std::size_t pinned, std::uint32_t& budget) {
-  const std::uint16_t members = fields.members;
-  const std::uint8_t counter = fields.counter;
-  // The pinned slot (a freshness frame: match_seal) stands alone for its member position.
-  const std::uint8_t pinned_position =
-      pinned < kStageCapacity ? seal::kPlaces[held_[pinned].message].position : 0xFF;
-  const auto candidate = [&](std::size_t s) {
-    const Held& h = held_[s];
-    const seal::Place place = seal::kPlaces[h.message];
-    return place.seal_index == seal && ((members >> place.position) & 1u) != 0 &&
-           e2e::counter_of(h.frame) == counter &&
-           (place.position != pinned_position || s == pinned);
-  };
-  // The held frames of each member the seal names, with its counter, as runs in one list
-  // (counted per member position, then placed: two passes over the held frames).
+RxChecker::Match RxChecker::find_group(const CanFrame& seal_frame, const SealFields& fields,
+                                       std::uint32_t candidates,
+                                       const std::array<std::uint32_t, kStageCapacity>& values,
+                                       std::size_t fresh_position, std::uint32_t plain,
+                                       std::uint32_t& budget, std::uint32_t& value) {
+  // The candidates of each member the seal names, as runs in one list in member order
+  // (counted per member position, then placed: two passes over the candidates).
   std::array<std::uint8_t, seal::kMaxMembers> per_position{};
-  for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
-    const std::size_t s = lowest_slot(m);
-    if (candidate(s)) {
-      ++per_position[seal::kPlaces[held_[s].message].position];
-    }
+  for (std::uint32_t m = candidates; m != 0; m &= m - 1u) {
+    ++per_position[seal::kPlaces[held_[lowest_slot(m)].message].position];
   }
   std::array<std::uint8_t, seal::kMaxMembers> position{};
   std::array<std::uint8_t, seal::kMaxMembers> first{};
@@ -294,18 +330,15 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
   std::array<std::uint8_t, seal::kMaxMembers> run_of{};  // position -> k
   std::size_t named = 0;
   std::size_t listed = 0;
-  std::uint32_t choices = 1;
+  std::size_t fresh_run = seal::kMaxMembers;
   for (std::size_t p = 0; p < seal::kMaxMembers; ++p) {
-    if (((members >> p) & 1u) == 0) {
+    if (((fields.members >> p) & 1u) == 0) {
       continue;
     }
     if (per_position[p] == 0) {
       return Match::kNone;  // a member of the group never arrived (or fell out)
     }
-    // Capped above any budget (at most 8,192 x 32 before the cap: no overflow).
-    constexpr auto kCap = static_cast<std::uint32_t>(kStageCapacity) * kMaxChoices;
-    const std::uint32_t more = choices * per_position[p];
-    choices = more > kCap ? kCap : more;
+    fresh_run = p == fresh_position ? named : fresh_run;
     position[named] = static_cast<std::uint8_t>(p);
     first[named] = static_cast<std::uint8_t>(listed);
     count[named] = per_position[p];
@@ -315,54 +348,84 @@ RxChecker::Match RxChecker::find_group(std::size_t seal, const CanFrame& seal_fr
   }
   std::array<std::uint8_t, kStageCapacity> slots{};
   std::array<std::uint8_t, seal::kMaxMembers> placed{};
-  for (std::uint32_t m = used_; m != 0; m &= m - 1u) {
+  for (std::uint32_t m = candidates; m != 0; m &= m - 1u) {
     const std::size_t s = lowest_slot(m);
-    if (candidate(s)) {
-      const std::size_t k = run_of[seal::kPlaces[held_[s].message].position];
-      slots[first[k] + placed[k]++] = static_cast<std::uint8_t>(s);
-    }
+    const std::size_t k = run_of[seal::kPlaces[held_[s].message].position];
+    slots[first[k] + placed[k]++] = static_cast<std::uint8_t>(s);
   }
-  // Each member's frames newest first: a genuine group's frames go just before its seal, so
-  // what a stranger held earlier (look-alikes, a recording played back) comes later in the
-  // search, and the genuine choice is usually the first one tried.
+  // Each member's frames newest first (rank 0 the newest): a genuine group's frames go just
+  // before its seal, so what a stranger held earlier (look-alikes, a recording played back)
+  // ranks after them, and what it sends after them ranks before them one each.
   for (std::size_t k = 0; k < named; ++k) {
     newest_first(std::span<std::uint8_t>(slots).subspan(first[k], count[k]));
   }
-  // The choices in turn (mixed radix, the last member fastest) until one gives the tag or
-  // the budget is spent; the tag's state before each member is kept, so a change
-  // recomputes only from the member that changed.
-  std::array<std::uint8_t, seal::kMaxMembers> digit{};
+  // The choices by the sum of their ranks, the sum 0 (the newest of every member) first;
+  // within a sum in lexicographic order of the ranks, the *_FRESHNESS member's slowest
+  // (a change of the value recomputes the whole tag), then the others in member order, the
+  // last fastest. The tag's state before each member is kept, so a choice recomputes only
+  // from the first member whose frame differs from the last choice's.
+  std::array<std::uint8_t, seal::kMaxMembers> order{};  // digit j -> run
+  std::size_t n = 0;
+  if (fresh_run < named) {
+    order[n++] = static_cast<std::uint8_t>(fresh_run);
+  }
+  for (std::size_t k = 0; k < named; ++k) {
+    if (k != fresh_run) {
+      order[n++] = static_cast<std::uint8_t>(k);
+    }
+  }
+  std::array<std::uint8_t, seal::kMaxMembers> rank{};   // per digit
+  std::array<std::uint8_t, seal::kMaxMembers> ranks{};  // per digit: count of its run
+  std::uint32_t most = 0;                               // the largest sum
+  for (std::size_t j = 0; j < n; ++j) {
+    ranks[j] = count[order[j]];
+    most += ranks[j] - 1u;
+  }
+  std::uint32_t sum = 0;
+  std::array<std::uint8_t, seal::kMaxMembers> pick{};   // per run: the slot of this choice
+  std::array<std::uint8_t, seal::kMaxMembers> added{};  // per run: the slot state[k+1] holds
   std::array<seal::Digest, seal::kMaxMembers + 1> state{};
-  state[0] = seal::Digest(key_, value, seal_frame);
-  std::size_t valid = 0;  // state[0..valid] belong to the current choice
-  for (std::uint32_t choice = 0; choice < choices; ++choice) {
+  std::size_t valid = 0;  // state[1..valid] hold added[0..valid-1]; state[0] needs started
+  bool started = false;
+  std::uint32_t state_value = 0;
+  for (;;) {
     if (budget == 0) {
       return Match::kExhausted;
     }
     --budget;
-    for (std::size_t k = valid; k < named; ++k) {
-      state[k + 1] = state[k];
-      state[k + 1].add(held_[slots[first[k] + digit[k]]].frame);
+    for (std::size_t j = 0; j < n; ++j) {
+      pick[order[j]] = slots[first[order[j]] + rank[j]];
     }
+    const std::uint32_t v = fresh_run < named ? values[pick[fresh_run]] : plain;
+    if (!started || v != state_value) {
+      state[0] = seal::Digest(key_, v, seal_frame);
+      state_value = v;
+      started = true;
+      valid = 0;
+    }
+    std::size_t k = 0;
+    while (k < valid && added[k] == pick[k]) {
+      ++k;
+    }
+    for (; k < named; ++k) {
+      state[k + 1] = state[k];
+      state[k + 1].add(held_[pick[k]].frame);
+      added[k] = pick[k];
+    }
+    valid = named;
     ++counters_.tags_tried;
     if (state[named].tag() == fields.tag) {
-      for (std::size_t k = 0; k < named; ++k) {
-        chosen_[position[k]] = slots[first[k] + digit[k]];
+      for (std::size_t r = 0; r < named; ++r) {
+        chosen_[position[r]] = pick[r];
       }
+      value = v;
       return Match::kFound;
     }
-    std::size_t k = named;
-    while (k > 0) {
-      --k;
-      if (digit[k] + 1u < count[k]) {
-        ++digit[k];
-        break;
-      }
-      digit[k] = 0;
+    if (!next_choice(std::span<std::uint8_t>(rank).first(n),
+                     std::span<const std::uint8_t>(ranks).first(n), sum, most)) {
+      return Match::kNone;
     }
-    valid = k;
   }
-  return Match::kNone;
 }
 
 void RxChecker::commit(std::size_t seal, std::uint16_t members) {

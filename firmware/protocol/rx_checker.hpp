@@ -18,13 +18,26 @@
 //     the 8 bits it carries, at most 128 ahead (freshness.hpp). No choice with a value:
 //     kSkippedCounter (a replay, or a stream lost for longer; when the tag holds with a
 //     value at or below the last, the sender is behind, and request() asks it to move on).
+//     A seal in reach whose *_FRESHNESS member no held frame can be (none held, or only
+//     syncs of other low bits than the seal's) lacks a member: kBadSeal, as for any other.
 //   - A seal commits its group when a choice of held frames with its counter, one per
-//     member it names, gives its tag under the bus key with the value it stands for. The
-//     choices are tried newest frames first (a genuine group's frames go just before its
-//     seal), at most kMaxChoices of them (so a forged seal succeeds with a chance of at most
-//     kMaxChoices x 2^-32); none within them: kBadSeal. Then those frames are released
-//     (committed(), in member order), every other held frame of the group is dropped (unsealed),
-//     and the value becomes the stream's last accepted one, its floor stored first when one is due.
+//     member it names, gives its tag under the bus key with the value it stands for. Each
+//     member's frames are ranked newest first (rank 0: the newest; a genuine group's frames
+//     go just before its seal, so what a stranger held earlier ranks after them, and each
+//     frame it sends after them puts them one rank back), and the choices are tried in order
+//     of the sum of their ranks: the newest of every member first, then every choice with
+//     one frame a rank back, and so on (within a sum in lexicographic order of the ranks,
+//     the *_FRESHNESS member's slowest, then the others in member order). The *_FRESHNESS
+//     member's held frames (those with a value to try) are ranked and counted as any other
+//     member's, so a stranger's sync after the genuine one costs one rank, not a whole
+//     search of the other members. So k frames a stranger sends after a genuine group's cost
+//     at most the choices whose ranks sum to k or less (k + 1 for one member; 1 + m for
+//     k = 1 and m members with more than one frame), whatever it held before them. At most
+//     kMaxChoices choices are tried (so a forged seal succeeds with a chance of at most
+//     kMaxChoices x 2^-32); the first that gives the tag commits; none within them:
+//     kBadSeal. Then those frames are released (committed(), in member order), every other
+//     held frame of the group is dropped (unsealed), and the value becomes the stream's last
+//     accepted one, its floor stored first when one is due.
 // A frame that fails a check moves nothing; without the key no frame gets that far.
 #pragma once
 
@@ -90,7 +103,11 @@ class RxChecker {
   /// Most choices of held frames tried for one seal; beyond them the seal is refused
   /// (kBadSeal). Only strangers' frames with a correct CRC, values in range and the
   /// group's very counter add choices (1 in 16 of them), and those held after the genuine
-  /// frames are tried first.
+  /// frames are tried first (the sum of ranks, above). A member's candidates are not
+  /// capped: the budget bounds the work, and the sum order reaches a member's deep ranks
+  /// only after every choice of a smaller sum, so a cap of N would only refuse groups the
+  /// budget still reaches (N look-alikes of one member after its genuine frame cost N + 1
+  /// choices when the other members have none).
   static constexpr std::uint32_t kMaxChoices = 256;
 
   /// Checks one frame and counts the outcome. kOk: a seal committed its group, whose frames
@@ -167,8 +184,6 @@ class RxChecker {
     Match match = Match::kNone;
     std::uint32_t value = 0;  ///< of the match
   };
-  static constexpr std::size_t kNoPin = kStageCapacity;
-
   RxStatus check_seal(std::size_t seal, const CanFrame& frame);
   /// The choices of held frames for the seal, each with the value it stands for: plain
   /// (none: the seal is out of reach) unless the chosen *_FRESHNESS frame is a sync that
@@ -176,11 +191,15 @@ class RxChecker {
   template <class SyncUsable>
   ValueTrial match_seal(std::size_t seal, const CanFrame& seal_frame, const SealFields& fields,
                         std::optional<std::uint32_t> plain, SyncUsable sync_usable);
-  /// The first choice of held frames (newest first) that gives the seal's tag with `value`,
-  /// in chosen_; `pinned` (a slot, or kNoPin) alone for its member position. Each choice
-  /// tried takes one from `budget`.
-  Match find_group(std::size_t seal, const CanFrame& seal_frame, const SealFields& fields,
-                   std::uint32_t value, std::size_t pinned, std::uint32_t& budget);
+  /// The first choice of the held frames in `candidates` (one per member the seal names)
+  /// that gives the seal's tag, in order of the sum of their newness ranks (the rule above),
+  /// in chosen_ and its value in `value`: values[slot] of the frame chosen for the member at
+  /// `fresh_position` (seal::kMaxMembers: none; then `plain`). Each choice tried takes one
+  /// from `budget`.
+  Match find_group(const CanFrame& seal_frame, const SealFields& fields, std::uint32_t candidates,
+                   const std::array<std::uint32_t, kStageCapacity>& values,
+                   std::size_t fresh_position, std::uint32_t plain, std::uint32_t& budget,
+                   std::uint32_t& value);
   /// Orders held slots by arrival, the newest first.
   void newest_first(std::span<std::uint8_t> slots) const;
   /// A seal whose value is out of reach verifies with a value at or below the last one.
