@@ -56,6 +56,15 @@ protocol::NodeHealth health_report(const MissionLinkCounters& link,
   return h;
 }
 
+protocol::NodeAuth auth_report(const MissionLinkCounters& link) {
+  const auto low16 = [](std::uint32_t x) { return static_cast<std::uint16_t>(x & 0xFFFFu); };
+  protocol::NodeAuth a;
+  a.requests_forged = low16(link.requests_forged);
+  a.requests_stale = low16(link.requests_stale);
+  a.requests_unknown_key = low16(link.requests_unknown_key);
+  return a;
+}
+
 bool MissionLink::on_frame(const protocol::CanFrame& frame, hal::Micros now_us, MissionGate gate) {
   if (frame.id == kMissionTxId) {
     return true;  // our own id: another sender on it is a stranger's, and not ours to use

@@ -59,6 +59,8 @@ struct MissionLinkCounters {
 /// (8 and 16 bits; the receiver takes differences, as with NODE_RX_*).
 [[nodiscard]] protocol::NodeHealth health_report(const MissionLinkCounters& link,
                                                  std::uint32_t contract_violations);
+/// NODE_AUTH: the refused requests, each modulo 65536.
+[[nodiscard]] protocol::NodeAuth auth_report(const MissionLinkCounters& link);
 
 /// What the node takes now: a new mission in IDLE and RUN (in RUN it is stored, and the
 /// flown path changes only on CMD_PATH), a new key in IDLE only.

@@ -635,6 +635,7 @@ void BasicNode<Core>::send_outputs(const TickTime& time, const NavStatus& nav) {
       (void)sender_.send(r.content);
       (void)sender_.send(r.sequence);
       (void)sender_.send(health_report(mission_link_.counters(), contract::violation_count()));
+      (void)sender_.send(auth_report(mission_link_.counters()));
     }
   }
   if (mode_ == NodeMode::Abort) {

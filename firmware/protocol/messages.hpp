@@ -302,6 +302,21 @@ struct NodeHealth {
   }
 };
 
+/// The transfer's refused requests since start, each modulo 65536 (the receiver takes
+/// differences; fewer than 4,000 requests a second fit on a 500 kbit/s bus).
+struct NodeAuth {
+  static constexpr std::uint16_t kId = ids::kNodeAuth;
+  std::uint16_t requests_forged = 0;
+  std::uint16_t requests_stale = 0;
+  std::uint16_t requests_unknown_key = 0;
+  template <class Self, class F>
+  static constexpr void visit(Self& m, F&& f) {
+    f(m.requests_forged);
+    f(m.requests_stale);
+    f(m.requests_unknown_key);
+  }
+};
+
 struct TlmTracking {
   static constexpr std::uint16_t kId = ids::kTlmTracking;
   float cross_track_m = 0.0f;     ///< [m]

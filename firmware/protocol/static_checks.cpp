@@ -15,12 +15,12 @@ static_assert(
     all_match<CmdMode, CmdPath, CmdParam, CmdSeal, CmdFreshness, CmdAck, Sync, ActCommand,
               NavPosition, NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates, NavGroundVelocity,
               NavSeal, NavOrigin, NavFreshness, NodeStatus, NodeRxErrors, NodeRxContent,
-              NodeRxSequence, NodeAbort, NodeHealth, NodeFreshness, TlmTracking, TlmAdaptive,
-              TlmSteering, TlmGuidance, TlmHeading, TlmControl, NodeSeal>(),
+              NodeRxSequence, NodeAbort, NodeHealth, NodeFreshness, NodeAuth, TlmTracking,
+              TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading, TlmControl, NodeSeal>(),
     "a message struct does not match its table entry");
 
-// Every table entry has a struct: 31 structs above, 31 entries.
-static_assert(kMessageCount == 31, "a table message has no typed struct above");
+// Every table entry has a struct: 32 structs above, 32 entries.
+static_assert(kMessageCount == 32, "a table message has no typed struct above");
 
 }  // namespace
 }  // namespace auv::protocol

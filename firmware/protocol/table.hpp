@@ -57,6 +57,8 @@ inline constexpr std::uint16_t kTlmSteering = 0x302;
 inline constexpr std::uint16_t kTlmGuidance = 0x303;
 inline constexpr std::uint16_t kTlmHeading = 0x304;
 inline constexpr std::uint16_t kTlmControl = 0x305;
+/// After the telemetry, so that it is NODE_SEAL's last member and no member moved.
+inline constexpr std::uint16_t kNodeAuth = 0x306;
 inline constexpr std::uint16_t kNodeSeal = 0x307;
 }  // namespace ids
 
@@ -260,6 +262,11 @@ inline constexpr auto kNodeHealth = std::to_array<Signal>({
     integer("frames_ignored",      40, 8,  0, 255,   "", "Frames of the mission link's id it could not use (modulo 256)"),
     integer("contract_violations", 48, 16, 0, 65535, "", "Broken contracts, programming errors found at run time (modulo 65536)"),
 });
+inline constexpr auto kNodeAuth = std::to_array<Signal>({
+    integer("requests_forged",      16, 16, 0, 65535, "", "Transfer requests whose tag did not hold, no answer (modulo 65536)"),
+    integer("requests_stale",       32, 16, 0, 65535, "", "Transfer requests with a freshness value taken before: replays (modulo 65536)"),
+    integer("requests_unknown_key", 48, 16, 0, 65535, "", "Transfer requests under another key id than the node's (modulo 65536)"),
+});
 inline constexpr auto kTlmTracking = std::to_array<Signal>({
     scaled("cross_track_m",    12, 18, kS, 0.001, 0, -131.071, 131.071, "m",   "Signed cross-track error e_y (> 0: starboard of the path)"),
     scaled("vertical_track_m", 30, 17, kS, 0.001, 0, -65.535,  65.535,  "m",   "Signed vertical-track error z - z_d"),
@@ -294,7 +301,7 @@ inline constexpr auto kTlmControl = std::to_array<Signal>({
     scaled("surge_ref_mps",     48, 16, kS, 0.001, 0, -32.767, 32.767, "m/s", "Surge reference u_d"),
 });
 
-inline constexpr auto kNodeSeal = seal_signals(15);
+inline constexpr auto kNodeSeal = seal_signals(16);
 
 }  // namespace table_detail
 // clang-format on
@@ -370,6 +377,8 @@ inline constexpr auto kMessages = std::to_array<Message>({
      "Guidance angles: desired course, desired heading, reference", ids::kNodeSeal},
     {ids::kTlmControl, "TLM_CONTROL", 8, Node::Autopilot, Node::Sim, 100, table_detail::kTlmControl,
      "Control-law outputs and actuator saturation", ids::kNodeSeal},
+    {ids::kNodeAuth, "NODE_AUTH", 8, Node::Autopilot, Node::Sim, 1000, table_detail::kNodeAuth,
+     "The mission transfer's refused requests, since start", ids::kNodeSeal},
     {ids::kNodeSeal, "NODE_SEAL", 8, Node::Autopilot, Node::Sim, 100, table_detail::kNodeSeal,
      "Seal of everything the autopilot sent since the last NODE_SEAL (a tick, or an ack)", kIsSeal},
 });

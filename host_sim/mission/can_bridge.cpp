@@ -138,6 +138,10 @@ void CanBridge::apply(const p::CommittedFrame& frame, NodeReply& reply) {
       reply.node.rx.sequence = p::decode<p::NodeRxSequence>(frame).message;
       reply.node.rx_report = true;  // the last of the three, in the group's id order
       break;
+    case p::ids::kNodeAuth:
+      reply.node.auth = p::decode<p::NodeAuth>(frame).message;
+      reply.node.auth_report = true;
+      break;
     case p::ids::kNodeFreshness: {
       // A sync served the checker; a request asks this side's stream to go on above it.
       const p::NodeFreshness m = p::decode<p::NodeFreshness>(frame).message;

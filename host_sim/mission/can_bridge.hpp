@@ -20,7 +20,7 @@
 
 namespace auv::sim {
 
-/// NODE_STATUS and the NODE_RX_* counts as last received.
+/// NODE_STATUS, the NODE_RX_* and NODE_AUTH counts as last received.
 struct NodeReport {
   protocol::NodeMode mode = protocol::NodeMode::Boot;
   std::uint8_t fault_bits = 0;
@@ -28,7 +28,9 @@ struct NodeReport {
   std::uint32_t max_cycle_time_us = 0;
   std::uint32_t overruns = 0;
   protocol::RxReport rx{};
-  bool rx_report = false;  ///< the NODE_RX_* reports came in this reply (once a second)
+  bool rx_report = false;     ///< the NODE_RX_* reports came in this reply (once a second)
+  protocol::NodeAuth auth{};  ///< NODE_AUTH: the transfer's refused requests
+  bool auth_report = false;   ///< NODE_AUTH came in this reply (once a second)
   protocol::AbortReason abort_reason = protocol::AbortReason::None;  ///< NODE_ABORT, in ABORT
   protocol::AscentPhase ascent = protocol::AscentPhase::Controlled;
 };

@@ -235,6 +235,9 @@ void write_summary_json(std::ostream& os, const RunSummary& s) {
     rx["skipped_counter"] = r.skipped_counter;
     rx["unsealed"] = r.unsealed;
     rx["bad_seal"] = r.bad_seal;
+    rx["requests_forged"] = r.requests_forged;  // NODE_AUTH: the mission transfer's
+    rx["requests_stale"] = r.requests_stale;
+    rx["requests_unknown_key"] = r.requests_unknown_key;
     j["node_rx"] = rx;
   }
   os << j.dump(2) << "\n";

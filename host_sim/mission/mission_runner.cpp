@@ -265,6 +265,16 @@ void NodeRxTotals::add(const protocol::RxReport& report) {
   ++reports;
 }
 
+void NodeRxTotals::add(const protocol::NodeAuth& report) {
+  const auto delta = [](std::uint16_t now, std::uint16_t before) {
+    return static_cast<std::uint64_t>(static_cast<std::uint16_t>(now - before));
+  };
+  requests_forged += delta(report.requests_forged, last_auth_.requests_forged);
+  requests_stale += delta(report.requests_stale, last_auth_.requests_stale);
+  requests_unknown_key += delta(report.requests_unknown_key, last_auth_.requests_unknown_key);
+  last_auth_ = report;
+}
+
 MissionResult run_mission(const Scenario& scenario, const MissionOptions& options,
                           const std::function<void(const MissionTick&)>& on_tick) {
   if (options.paper_conditions) {
@@ -408,6 +418,10 @@ MissionResult run_mission_on(hal::CanBus& bus, bool node_in_process, BusCredenti
     if (reply.node.rx_report) {
       result.node_rx.add(reply.node.rx);
       reply.node.rx_report = false;
+    }
+    if (reply.node.auth_report) {
+      result.node_rx.add(reply.node.auth);
+      reply.node.auth_report = false;
     }
     tick.surfaced = world.plant().surfaced();
     op.after_tick(tick.time_s, tick.nav_sent, reply.node, result);

@@ -80,11 +80,15 @@ struct NodeRxTotals {
   std::uint64_t unknown_id = 0, wrong_dlc = 0, bad_crc = 0;
   std::uint64_t out_of_range = 0, unsealed = 0, bad_seal = 0;
   std::uint64_t repeated_counter = 0, skipped_counter = 0, accepted = 0;
+  /// The mission transfer's refused requests (NODE_AUTH, the same way).
+  std::uint64_t requests_forged = 0, requests_stale = 0, requests_unknown_key = 0;
   /// Adds what the report says came since the previous one.
   void add(const protocol::RxReport& report);
+  void add(const protocol::NodeAuth& report);
 
  private:
   protocol::RxReport last_{};
+  protocol::NodeAuth last_auth_{};
 };
 
 struct MissionResult {

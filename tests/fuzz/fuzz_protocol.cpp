@@ -222,9 +222,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     exercise_all<CmdMode, CmdPath, CmdParam, CmdSeal, CmdFreshness, CmdAck, Sync, ActCommand,
                  NavPosition, NavDepth, NavAttitude, NavBodyVelocity, NavBodyRates,
                  NavGroundVelocity, NavSeal, NavOrigin, NavFreshness, NodeStatus, NodeRxErrors,
-                 NodeRxContent, NodeRxSequence, NodeAbort, NodeHealth, NodeFreshness, TlmTracking,
-                 TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading, TlmControl, NodeSeal>(
-        frame, stateless);
+                 NodeRxContent, NodeRxSequence, NodeAbort, NodeHealth, NodeFreshness, NodeAuth,
+                 TlmTracking, TlmAdaptive, TlmSteering, TlmGuidance, TlmHeading, TlmControl,
+                 NodeSeal>(frame, stateless);
   }
   return 0;
 }

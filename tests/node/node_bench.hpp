@@ -32,10 +32,12 @@ struct TickOutput {
   p::TlmTracking tracking{};
   p::RxReport rx{};  ///< NODE_RX_ERRORS, NODE_RX_CONTENT, NODE_RX_SEQUENCE
   p::NodeHealth health{};
+  p::NodeAuth auth{};
   bool has_act = false;
   bool has_status = false;
   bool has_rx_errors = false;  ///< the three NODE_RX_* came (every tenth tick)
   bool has_health = false;     ///< NODE_HEALTH came (every tenth tick)
+  bool has_auth = false;       ///< NODE_AUTH came (every tenth tick)
 };
 
 /// The vehicle at the paper mission's start pose, at rest, every part valid.
@@ -190,6 +192,10 @@ class NodeBench {
       case p::ids::kNodeHealth:
         out.health = p::decode<p::NodeHealth>(f).message;
         out.has_health = true;
+        break;
+      case p::ids::kNodeAuth:
+        out.auth = p::decode<p::NodeAuth>(f).message;
+        out.has_auth = true;
         break;
       default:
         break;

@@ -849,3 +849,41 @@ TEST(MissionLink, ARecordedKeyChangePlayedBackGetsNoAnswer) {
   LONGS_EQUAL(1, bench.node.mission_link().counters().requests_unknown_key);
   LONGS_EQUAL(1, bench.node_keys.store.writes());
 }
+
+TEST(MissionLink, NodeAuthReportsTheRefusedRequestsOnceASecond) {
+  Operator op(bench);
+  const auto report = [&] {
+    for (int k = 0; k < 10; ++k) {
+      const TickOutput out = bench.tick_with_nav();
+      if (out.has_auth) {
+        return out.auth;
+      }
+    }
+    FAIL("no NODE_AUTH in ten ticks");
+    return p::NodeAuth{};
+  };
+  const p::NodeAuth before = report();
+  // Three forged (a flipped tag bit), two replayed, one under another key id.
+  std::vector<std::uint8_t> genuine = op.seal({m::kServiceReadBack}, 50);
+  op.value = 50;
+  CHECK_FALSE(op.exchange_sealed(genuine).empty());
+  for (int k = 0; k < 3; ++k) {
+    std::vector<std::uint8_t> forged = op.seal({m::kServiceReadBack}, 60 + k);
+    forged.back() ^= 0x10;
+    CHECK_TRUE(op.exchange_sealed(forged).empty());
+  }
+  CHECK_TRUE(op.exchange_sealed(genuine).empty());
+  CHECK_TRUE(op.exchange_sealed(genuine).empty());
+  op.key_id = 7;
+  CHECK_TRUE(op.exchange_sealed(op.seal({m::kServiceReadBack}, 70)).empty());
+  const p::NodeAuth after = report();
+  LONGS_EQUAL(3, static_cast<std::uint16_t>(after.requests_forged - before.requests_forged));
+  LONGS_EQUAL(2, static_cast<std::uint16_t>(after.requests_stale - before.requests_stale));
+  LONGS_EQUAL(1,
+              static_cast<std::uint16_t>(after.requests_unknown_key - before.requests_unknown_key));
+  // The same as the link's own counters (which do not wrap here).
+  const MissionLinkCounters& c = bench.node.mission_link().counters();
+  LONGS_EQUAL(c.requests_forged, after.requests_forged);
+  LONGS_EQUAL(c.requests_stale, after.requests_stale);
+  LONGS_EQUAL(c.requests_unknown_key, after.requests_unknown_key);
+}

@@ -92,19 +92,19 @@ TEST(NodeModes, RunAbortIdleAndWhatEachRefuses) {
 
 TEST(NodeModes, IdleSendsNeutralCommandsAndTheWholeTickInOrder) {
   b.boot();
-  // Tick 0: with the NODE_RX_* and NODE_HEALTH counts, and (the stream's first group) the
-  // sync of its freshness.
+  // Tick 0: with the NODE_RX_*, NODE_HEALTH and NODE_AUTH counts, and (the stream's first group)
+  // the sync of its freshness.
   const TickOutput out = b.tick_with_nav();
   const std::uint32_t expected[] = {
       p::ids::kActCommand,    p::ids::kTlmTracking,    p::ids::kTlmAdaptive, p::ids::kTlmSteering,
       p::ids::kTlmGuidance,   p::ids::kTlmHeading,     p::ids::kTlmControl,  p::ids::kNodeRxErrors,
-      p::ids::kNodeRxContent, p::ids::kNodeRxSequence, p::ids::kNodeHealth,  p::ids::kNodeStatus,
-      p::ids::kNodeFreshness, p::ids::kNodeSeal};
-  LONGS_EQUAL(14, out.ids.size());
+      p::ids::kNodeRxContent, p::ids::kNodeRxSequence, p::ids::kNodeHealth,  p::ids::kNodeAuth,
+      p::ids::kNodeStatus,    p::ids::kNodeFreshness,  p::ids::kNodeSeal};
+  LONGS_EQUAL(15, out.ids.size());
   for (std::size_t i = 0; i < out.ids.size(); ++i) {
     LONGS_EQUAL(expected[i], out.ids[i]);
   }
-  LONGS_EQUAL(13, out.released);  // everything but the seal, released by it
+  LONGS_EQUAL(14, out.released);  // everything but the seal, released by it
   CHECK_TRUE(out.status.mode == NodeMode::Idle);
   DOUBLES_EQUAL(0.0, out.act.port_rpm, 0.0);
   DOUBLES_EQUAL(0.0, out.act.starboard_rpm, 0.0);

@@ -89,6 +89,7 @@ int main() {
   print(NodeRxSequence{7, 8, 40000}, 15);
   print(NodeAbort{AbortReason::NavigationLost, AscentPhase::OpenLoop}, 13);
   print(NodeHealth{3, 1, 250, 7, 65535}, 14);
+  print(NodeAuth{3, 65535, 2}, 5);
   print(TlmTracking{1.234f, -0.456f, 0.0123f}, 14);
   print(TlmAdaptive{1.5f, 0.25f, 1.2345f}, 15);
   print(TlmSteering{-0.1234567f, 0.0352f}, 0);

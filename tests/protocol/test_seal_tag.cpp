@@ -32,10 +32,10 @@ TEST(SealTag, GroupsAreTheTablesAndInIdOrder) {
   LONGS_EQUAL(message_index(ids::kNavOrigin), seal::member_index(nav_seal, 7));
   LONGS_EQUAL(message_index(ids::kNavFreshness), seal::member_index(nav_seal, 8));
   LONGS_EQUAL(4, seal::member_count(message_index(ids::kCmdSeal)));
-  // ACT, NODE_STATUS, the three NODE_RX_*, NODE_ABORT, NODE_HEALTH, NODE_FRESHNESS, the six
-  // TLM and CMD_ACK.
-  LONGS_EQUAL(15, seal::member_count(message_index(ids::kNodeSeal)));
-  LONGS_EQUAL(15, seal::largest_group());
+  // ACT, NODE_STATUS, the three NODE_RX_*, NODE_ABORT, NODE_HEALTH, NODE_FRESHNESS,
+  // NODE_AUTH, the six TLM and CMD_ACK: the sixteen a seal can name.
+  LONGS_EQUAL(16, seal::member_count(message_index(ids::kNodeSeal)));
+  LONGS_EQUAL(16, seal::largest_group());
   LONGS_EQUAL(2, seal::kPlaces[message_index(ids::kCmdParam)].position);
   LONGS_EQUAL(0, seal::stream_of(message_index(ids::kCmdSeal)));
   LONGS_EQUAL(2, seal::stream_of(message_index(ids::kNodeSeal)));

@@ -90,9 +90,9 @@ TEST(BusLoad, FrameLengthsOfClassicBaseFrames) {
 TEST(BusLoad, MessageSetUsesUnderFivePercentOf500kbit) {
   // Per 100 ms tick: SYNC and NAV_ORIGIN (6 B) 2 * 115, NAV_DEPTH (5 B) 105, fifteen 8-byte
   // frames (ACT, five NAV, NAV_SEAL, NODE_STATUS, six TLM, NODE_SEAL) 15 * 135 = 2025: 2360
-  // bits -> 23600 bit/s; NODE_RX_ERRORS, NODE_RX_CONTENT, NODE_RX_SEQUENCE and NODE_HEALTH
-  // 4 * 135 bit/s once a second.
-  LONGS_EQUAL(24140, bus_load::periodic_worst_case_bits_per_s());
-  // Nominal: 2 * 95 + 87 + 15 * 111 = 1942 per tick -> 19420, + 4 * 111.
-  LONGS_EQUAL(19864, bus_load::periodic_nominal_bits_per_s());
+  // bits -> 23600 bit/s; NODE_RX_ERRORS, NODE_RX_CONTENT, NODE_RX_SEQUENCE, NODE_HEALTH and
+  // NODE_AUTH 5 * 135 bit/s once a second.
+  LONGS_EQUAL(24275, bus_load::periodic_worst_case_bits_per_s());
+  // Nominal: 2 * 95 + 87 + 15 * 111 = 1942 per tick -> 19420, + 5 * 111.
+  LONGS_EQUAL(19975, bus_load::periodic_nominal_bits_per_s());
 }
