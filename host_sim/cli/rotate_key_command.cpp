@@ -18,6 +18,7 @@
 #include "host_sim/mission/credential_files.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_upload.hpp"
+#include "host_sim/mission/open_can_interface.hpp"
 
 namespace auv::sim::cli {
 namespace {
@@ -142,11 +143,8 @@ int run(const Options& o) {
   }
   // The bus first: nothing is written for a rotation that cannot start.
   hal::SocketCanBus socketcan;
-  const hal::SocketCanBus::OpenResult r = socketcan.open(o.bus.c_str());
-  if (!r.ok()) {
-    std::cerr << "auv-sim rotate-key: cannot open CAN interface '" << o.bus
-              << "': " << hal::SocketCanBus::describe(r.error) << " ("
-              << std::strerror(r.errno_value) << ")\n";
+  if (const std::string opened = open_can_interface(socketcan, o.bus); !opened.empty()) {
+    std::cerr << "auv-sim rotate-key: " << opened << "\n";
     return 1;
   }
   const auto next_id = static_cast<std::uint8_t>(credentials.key_id + 1u);

@@ -17,6 +17,7 @@
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/mission_upload.hpp"
+#include "host_sim/mission/open_can_interface.hpp"
 #include "host_sim/mission/scenario.hpp"
 
 namespace auv::sim::cli {
@@ -154,11 +155,8 @@ int run(const Options& o) {
     return 0;
   }
   hal::SocketCanBus socketcan;
-  const hal::SocketCanBus::OpenResult r = socketcan.open(o.bus.c_str());
-  if (!r.ok()) {
-    std::cerr << "auv-sim upload: cannot open CAN interface '" << o.bus
-              << "': " << hal::SocketCanBus::describe(r.error) << " ("
-              << std::strerror(r.errno_value) << ")\n";
+  if (const std::string opened = open_can_interface(socketcan, o.bus); !opened.empty()) {
+    std::cerr << "auv-sim upload: " << opened << "\n";
     return 1;
   }
   hal::LinuxClock clock;

@@ -14,6 +14,7 @@
 #include "host_sim/mission/credential_files.hpp"
 #include "host_sim/mission/in_process_firmware.hpp"
 #include "host_sim/mission/mission_upload.hpp"
+#include "host_sim/mission/open_can_interface.hpp"
 #include "host_sim/mission/paper_conditions.hpp"
 #include "host_sim/mission/simulated_world.hpp"
 
@@ -297,12 +298,9 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     return refused;
   }
   hal::SocketCanBus socketcan;
-  const hal::SocketCanBus::OpenResult r = socketcan.open(options.bus.c_str());
-  if (!r.ok()) {
+  if (std::string opened = open_can_interface(socketcan, options.bus); !opened.empty()) {
     MissionResult result;
-    result.error = "cannot open CAN interface '" + options.bus +
-                   "': " + hal::SocketCanBus::describe(r.error) + " (" +
-                   std::strerror(r.errno_value) + ")";
+    result.error = std::move(opened);
     return result;
   }
   return run_mission_on(socketcan, false,

@@ -159,6 +159,19 @@ struct Operator {
   }
 };
 
+/// The next once-a-second report (NODE_HEALTH, NODE_AUTH) the node sends, within ten ticks.
+template <class T>
+T next_report(NodeBench& bench, bool TickOutput::*has, T TickOutput::*report) {
+  for (int k = 0; k < 10; ++k) {
+    const TickOutput out = bench.tick_with_nav();
+    if (out.*has) {
+      return out.*report;
+    }
+  }
+  FAIL("no report in ten ticks");
+  return T{};
+}
+
 void check_result(m::MissionResult expected, const m::Ack& ack) {
   STRCMP_EQUAL(std::string(m::to_string(expected)).c_str(),
                std::string(m::to_string(ack.result)).c_str());
@@ -204,14 +217,7 @@ TEST(MissionLink, AnUploadedLawnmowerIsAckedWithItsCrcReadBackAndFlown) {
 TEST(MissionLink, NodeHealthCountsTheLinkAndTheBrokenContracts) {
   Operator op(bench);
   const auto report = [&] {
-    for (int k = 0; k < 10; ++k) {
-      const TickOutput out = bench.tick_with_nav();
-      if (out.has_health) {
-        return out.health;
-      }
-    }
-    FAIL("no NODE_HEALTH in ten ticks");
-    return auv::protocol::NodeHealth{};
+    return next_report(bench, &TickOutput::has_health, &TickOutput::health);
   };
   const auto before = report();
   check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower())));
@@ -852,16 +858,7 @@ TEST(MissionLink, ARecordedKeyChangePlayedBackGetsNoAnswer) {
 
 TEST(MissionLink, NodeAuthReportsTheRefusedRequestsOnceASecond) {
   Operator op(bench);
-  const auto report = [&] {
-    for (int k = 0; k < 10; ++k) {
-      const TickOutput out = bench.tick_with_nav();
-      if (out.has_auth) {
-        return out.auth;
-      }
-    }
-    FAIL("no NODE_AUTH in ten ticks");
-    return p::NodeAuth{};
-  };
+  const auto report = [&] { return next_report(bench, &TickOutput::has_auth, &TickOutput::auth); };
   const p::NodeAuth before = report();
   // Three forged (a flipped tag bit), two replayed, one under another key id.
   std::vector<std::uint8_t> genuine = op.seal({m::kServiceReadBack}, 50);

@@ -103,6 +103,16 @@ RxStatus genuine_group(Sender& tx, RxChecker& rx, std::uint32_t tick) {
   return status;
 }
 
+/// Genuine groups until the next one carries its stream's sync (every kSyncEvery values);
+/// the tick of that next group.
+std::uint32_t genuine_groups_to_a_sync(Sender& tx, RxChecker& rx) {
+  std::uint32_t tick = 0;
+  while (tx.tx.next_value(Stream::Nav) % freshness::kSyncEvery != 0) {
+    CHECK_EQUAL(RxStatus::kOk, genuine_group(tx, rx, tick++));
+  }
+  return tick;
+}
+
 /// The SYNC tick the last check released, or 0xFFFFFFFF.
 std::uint32_t released_tick(const RxChecker& rx) {
   for (const CommittedFrame& f : rx.committed()) {
@@ -304,10 +314,7 @@ TEST(ChoiceOrder, AStrangersSyncAfterTheGenuineOneCostsOneRankNotTheBudget) {
   RamFreshnessStore store;
   RxChecker rx{test_bus_key(), store, Node::Autopilot};
   Sender tx;
-  std::uint32_t tick = 0;
-  while (tx.tx.next_value(Stream::Nav) % freshness::kSyncEvery != 0) {
-    CHECK_EQUAL(RxStatus::kOk, genuine_group(tx, rx, tick++));
-  }
+  std::uint32_t tick = genuine_groups_to_a_sync(tx, rx);
   const std::uint32_t value = tx.tx.next_value(Stream::Nav);
   const auto counter = static_cast<std::uint8_t>(value & 0xFu);
   std::uint32_t salt = 0;
@@ -341,10 +348,7 @@ TEST(ChoiceOrder, ASealWhoseOnlyHeldSyncCannotBeItsValueIsABadSeal) {
   RamFreshnessStore store;
   RxChecker rx{test_bus_key(), store, Node::Autopilot};
   Sender tx;
-  std::uint32_t tick = 0;
-  while (tx.tx.next_value(Stream::Nav) % freshness::kSyncEvery != 0) {
-    CHECK_EQUAL(RxStatus::kOk, genuine_group(tx, rx, tick++));
-  }
+  std::uint32_t tick = genuine_groups_to_a_sync(tx, rx);
   const std::uint32_t value = tx.tx.next_value(Stream::Nav);
   const auto counter = static_cast<std::uint8_t>(value & 0xFu);
   for (const CanFrame& f : nav_frames(tx, tick++)) {
