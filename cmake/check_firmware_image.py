@@ -87,6 +87,11 @@ def symbols(nm, image):
     return out
 
 
+# Flash pages the node stores into (the freshness log, the rotated key): NOLOAD sections
+# in flash (firmware/app/baremetal/mps2.ld).
+STORE_SECTIONS = (".auv_freshness", ".auv_rotated_key")
+
+
 def sections(readelf, image):
     """Allocated sections: name -> (type, size, flags, address, file offset)."""
     out = {}
@@ -341,10 +346,13 @@ def main():
         failures.append(f"unwinding table {s} ({size} B) from: " + (", ".join(who) or "?"))
     lines.append("  unwinding tables: " + (", ".join(f"{s} {n} B" for s, n in unwind) or "none"))
 
-    flash = {s: v[1] for s, v in secs.items() if v[0] != "NOBITS"}
+    # The store pages are flash the image reserves but does not write (NOLOAD, mps2.ld: an
+    # update keeps what the node stored): flash, not RAM.
+    flash = {s: v[1] for s, v in secs.items() if v[0] != "NOBITS" or s in STORE_SECTIONS}
     # .data (in RAM, its initial values in flash) and everything zero-initialised.
     ram = {s: v[1] for s, v in secs.items()
-           if s != ".stack" and (v[0] == "NOBITS" or (s.startswith(".data") and "W" in v[2]))}
+           if s != ".stack" and s not in STORE_SECTIONS
+           and (v[0] == "NOBITS" or (s.startswith(".data") and "W" in v[2]))}
     stack_reserved = secs.get(".stack", ("", 0, ""))[1]
     flash_total, ram_total = sum(flash.values()), sum(ram.values())
 

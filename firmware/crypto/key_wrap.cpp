@@ -106,6 +106,13 @@ KeyWrapStatus aes_key_unwrap(const Aes128& kek, std::span<const std::uint8_t> wr
       key[i * kKeyWrapBlockBytes + k] = intact ? r[i][k] : u8{0};
     }
   }
+  // The unwrapped key lives on in `key` only (volatile: not optimised away).
+  for (Half& block : r) {
+    volatile u8* p = block.data();
+    for (std::size_t k = 0; k < block.size(); ++k) {
+      p[k] = 0;
+    }
+  }
   return intact ? KeyWrapStatus::kOk : KeyWrapStatus::kIntegrity;
 }
 

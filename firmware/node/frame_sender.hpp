@@ -24,8 +24,9 @@ struct [[nodiscard]] SendResult {
 
 class FrameSender {
  public:
-  /// Frames held back: more than a tick's worth (12), so one bad tick loses nothing.
-  static constexpr std::size_t kBacklogCapacity = 16;
+  /// Frames held back: more than a tick's worth, so one bad tick loses nothing (the largest
+  /// group, NODE_SEAL's sixteen members, with its *_FRESHNESS and its seal: 18).
+  static constexpr std::size_t kBacklogCapacity = protocol::seal::largest_group() + 4;
 
   /// Contract: key and store outlive the sender.
   FrameSender(hal::CanBus& bus, const crypto::CmacKey& key, hal::FreshnessStore& freshness)

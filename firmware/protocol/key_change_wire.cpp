@@ -14,7 +14,7 @@ std::string_view to_string(KeyChangeResult result) {
     case KeyChangeResult::kBadWrap:
       return "the new key was not wrapped under the node's key";
     case KeyChangeResult::kWeakKey:
-      return "the new key is the current one or all zero";
+      return "the new key is all zero";
     case KeyChangeResult::kStoreFailed:
       return "the node could not store the new key and keeps the old one";
     case KeyChangeResult::kBusy:

@@ -36,7 +36,7 @@ enum class KeyChangeResult : std::uint8_t {
   kBadLength = 1,    ///< the request is not 26 bytes
   kBadId = 2,        ///< the new id is not the node's next one
   kBadWrap = 3,      ///< the unwrap's integrity check failed (not wrapped under this key)
-  kWeakKey = 4,      ///< the new key is the current one, or all zero bytes
+  kWeakKey = 4,      ///< the new key is all zero bytes (what an erased or zeroed page reads)
   kStoreFailed = 5,  ///< the node could not store it: it keeps the current key
   kBusy = 6,         ///< not in IDLE: keys change only between runs
 };

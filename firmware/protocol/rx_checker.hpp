@@ -89,8 +89,9 @@ class RxChecker {
   /// store outlive the checker.
   RxChecker(const crypto::CmacKey& key, hal::FreshnessStore& store, Node self);
 
-  /// Held member frames: a group (at most 13) and the next, plus room for strangers' frames
-  /// that pass CRC and ranges while a group is on its way.
+  /// Held member frames: a group and the next (the largest has 16 members, NODE_SEAL's, and
+  /// a receiver sees it only when it is the simulator; the node's largest is NAV_SEAL's 9),
+  /// plus room for strangers' frames that pass CRC and ranges while a group is on its way.
   static constexpr std::size_t kStageCapacity = 32;
   /// Held frames whose counter is up to this far ahead of the last accepted group's are
   /// kept before older ones when the stage is full (groups on their way)...

@@ -87,17 +87,29 @@ KeyStoreStatus FlashKeyStore::store(std::span<const std::uint8_t, kBusKeyBytes> 
     r[kKeyAt + i] = key[i];
   }
   protocol::store_le32(r, kCrcAt, crc_of(r));
-  bool ok = page.erase() == IoStatus::kOk;
-  for (std::size_t unit = 0; ok && unit < kRecordBytes / kFlashProgramBytes; ++unit) {
+  // What the flash says counts, not what the calls said: a unit that was written but
+  // reported failed still makes the record the one a reboot takes.
+  (void)page.erase();
+  for (std::size_t unit = 0; unit < kRecordBytes / kFlashProgramBytes; ++unit) {
     const std::size_t at = unit * kFlashProgramBytes;
-    ok = page.program(at, std::span<const std::uint8_t, kFlashProgramBytes>(
-                              r.data() + at, kFlashProgramBytes)) == IoStatus::kOk;
+    if (page.program(at, std::span<const std::uint8_t, kFlashProgramBytes>(
+                             r.data() + at, kFlashProgramBytes)) != IoStatus::kOk) {
+      break;
+    }
   }
   wipe(r);
-  if (!ok) {
-    return KeyStoreStatus::kIoError;
+  if (boots_with(key, id)) {
+    return KeyStoreStatus::kOk;
   }
-  // Read back: kOk only when the next boot finds this key.
+  // Not the key a reboot takes: make sure no part of it ever is (kIoError must mean "the old
+  // key survives"), erasing the page again. A record of the same id whole on both pages (an
+  // erase that failed too) would leave a reboot's choice to the tie: said, not hidden.
+  (void)page.erase();
+  return KeyStoreStatus::kIoError;
+}
+
+bool FlashKeyStore::boots_with(std::span<const std::uint8_t, kBusKeyBytes> key,
+                               std::uint8_t id) const {
   std::array<std::uint8_t, kBusKeyBytes> check{};
   std::uint8_t check_id = 0;
   bool same = load(check, check_id) && check_id == id;
@@ -108,10 +120,7 @@ KeyStoreStatus FlashKeyStore::store(std::span<const std::uint8_t, kBusKeyBytes> 
   for (std::size_t i = 0; i < check.size(); ++i) {
     p[i] = 0;
   }
-  if (!same) {
-    return KeyStoreStatus::kIoError;
-  }
-  return KeyStoreStatus::kOk;
+  return same;
 }
 
 }  // namespace auv::hal

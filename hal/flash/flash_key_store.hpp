@@ -7,7 +7,9 @@
 // newest record and writes the new one there, so a cut leaves the old key whole; the newest
 // of two whole records is the one whose id is ahead (modulo 256, by less than 128). With no
 // whole record the node runs on its provisioned key (id 0, firmware/app/baremetal/bus_key.hpp).
-// Wear: one erase per rotation.
+// A store says kOk exactly when a reboot would take the new key (read back), whatever the
+// flash calls reported; otherwise it erases the page it wrote, so kIoError leaves the old key
+// the one a reboot takes. Wear: one erase per rotation (two when a store fails).
 #pragma once
 
 #include <array>
@@ -36,6 +38,9 @@ class FlashKeyStore final : public KeyStore {
   [[nodiscard]] int newest() const;
   [[nodiscard]] bool read_record(std::size_t page,
                                  std::array<std::uint8_t, kRecordBytes>& out) const;
+  /// A reboot would take `key` as key `id`.
+  [[nodiscard]] bool boots_with(std::span<const std::uint8_t, kBusKeyBytes> key,
+                                std::uint8_t id) const;
 
   std::array<FlashPage*, 2> pages_;
 };

@@ -52,7 +52,11 @@ FileReplacer::Result FileReplacer::replace(const std::uint8_t* data, std::size_t
   if (!usable_) {
     return Result::kFailed;
   }
-  const int fd = ::open(temporary_.data(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  // A new file of our own: never one planted at PATH.tmp (a link, or a file another user
+  // may read) that would then receive a key.
+  (void)::unlink(temporary_.data());
+  const int fd =
+      ::open(temporary_.data(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
   if (fd < 0) {
     return Result::kFailed;
   }

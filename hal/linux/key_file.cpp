@@ -178,8 +178,10 @@ KeyStoreStatus KeyFileStore::store(std::span<const std::uint8_t, kBusKeyBytes> k
   const FileReplacer::Result replaced =
       file_.replace(reinterpret_cast<const std::uint8_t*>(text.data()), n);
   wipe(text);
-  return replaced == FileReplacer::Result::kDurable ? KeyStoreStatus::kOk
-                                                    : KeyStoreStatus::kIoError;
+  // Renamed but the folder's fsync failed: the file holds the new key, which the next start
+  // reads; only a power cut might bring the old one back, and the operator keeps both key
+  // files. Said stored, so that the node uses the key its key file holds.
+  return replaced == FileReplacer::Result::kFailed ? KeyStoreStatus::kIoError : KeyStoreStatus::kOk;
 }
 
 }  // namespace auv::hal

@@ -29,6 +29,31 @@ Key key_of(unsigned n) {
   return k;
 }
 
+/// A page whose n-th program call fails: after writing the unit (`writes`: a flash that
+/// reports an error it did not have) or without writing it.
+struct FaultyPage final : auv::hal::FlashPage {
+  Page inner;
+  int fail_on = -1;
+  bool writes = false;
+  int programs = 0;
+  [[nodiscard]] std::size_t size() const override { return inner.size(); }
+  void read(std::size_t offset, std::span<std::uint8_t> out) const override {
+    inner.read(offset, out);
+  }
+  auv::hal::IoStatus erase() override { return inner.erase(); }
+  auv::hal::IoStatus program(
+      std::size_t offset,
+      std::span<const std::uint8_t, auv::hal::kFlashProgramBytes> unit) override {
+    if (programs++ != fail_on) {
+      return inner.program(offset, unit);
+    }
+    if (writes) {
+      (void)inner.program(offset, unit);
+    }
+    return auv::hal::IoStatus::kError;
+  }
+};
+
 }  // namespace
 
 TEST_GROUP(FlashKeyStore) {
@@ -128,4 +153,36 @@ TEST(FlashKeyStore, ATornOrForeignRecordIsNoKeyAndAFailingPageIsReported) {
   Page f(&dead);
   dead.cut_after(0);
   CHECK(FlashKeyStore(e, f).store(key_of(3), 3) == KeyStoreStatus::kIoError);
+}
+
+TEST(FlashKeyStore, AStoreSaysStoredExactlyWhenARebootTakesTheNewKey) {
+  // The review's case: the third rotation's CRC unit fails. Whether the flash wrote it or
+  // not, the answer must be what a reboot takes, and a retry must go through.
+  for (const bool writes : {true, false}) {
+    FaultyPage fa;
+    FaultyPage fb;
+    FlashKeyStore store(fa, fb);
+    CHECK(store.store(key_of(1), 1) == KeyStoreStatus::kOk);  // page a
+    CHECK(store.store(key_of(2), 2) == KeyStoreStatus::kOk);  // page b
+    fa.fail_on = fa.programs + 3;                             // the next record's CRC unit
+    fa.writes = writes;
+    const KeyStoreStatus third = store.store(key_of(3), 3);
+    Key key{};
+    std::uint8_t id = 0;
+    CHECK_TRUE(FlashKeyStore(fa, fb).load(key, id));
+    if (third == KeyStoreStatus::kOk) {
+      CHECK_TRUE(writes);  // only a unit that is on the flash makes it stored
+      LONGS_EQUAL(3, id);
+      CHECK(key == key_of(3));
+    } else {
+      CHECK_FALSE(writes);
+      LONGS_EQUAL(2, id);  // the old key, whole
+      CHECK(key == key_of(2));
+      // The retry with another key under the same id goes through and is what boots.
+      CHECK(store.store(key_of(33), 3) == KeyStoreStatus::kOk);
+      CHECK_TRUE(FlashKeyStore(fa, fb).load(key, id));
+      LONGS_EQUAL(3, id);
+      CHECK(key == key_of(33));
+    }
+  }
 }

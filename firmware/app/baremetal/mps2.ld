@@ -8,7 +8,8 @@
  * its own, erased (0xFF) in the image as built, written by scripts/provision-key. The 8 KiB
  * before it are the freshness store's two pages (.auv_freshness, hal/flash/
  * flash_freshness_store.hpp), and the 8 KiB before those the two pages of a rotated bus key
- * (.auv_rotated_key, hal/flash/flash_key_store.hpp), all erased in the image as built.
+ * (.auv_rotated_key, hal/flash/flash_key_store.hpp), neither of them in the image (NOLOAD:
+ * an update keeps what the node stored).
  *
  * RAM layout: a fixed stack at the bottom, then .data and .bss. The stack grows down
  * towards the start of RAM, so an overflow faults (below RAM) instead of silently
@@ -67,22 +68,24 @@ SECTIONS
     KEEP(*(.eh_frame))
   } > FLASH
 
-  /* The freshness store's two pages, erased (0xFF). */
-  .auv_freshness : ALIGN(4096)
+  /* The freshness store's two pages and the rotated key's two pages: NOLOAD, so that an
+   * image written to the flash (a firmware update) leaves what the node stored there: a
+   * node that forgot its freshness would take recorded groups again, and one that forgot
+   * its rotated key would fall back to the provisioned one. A new board's flash reads
+   * erased (0xFF): empty stores. QEMU's MPS2 "flash" is RAM and reads zero: the freshness
+   * store refuses that (the streams stop) and the key store finds no key (the provisioned
+   * one is used), so a run of the node image under QEMU must erase these pages before the
+   * node starts (the node image does not run under QEMU yet: issue 12). */
+  .auv_freshness (NOLOAD) : ALIGN(4096)
   {
     auv_freshness_start = .;
-    FILL(0xFF);
-    BYTE(0xFF);  /* contents, so the section is in the image (0xFF), not zeroed space */
     . = auv_freshness_start + 8K;
     auv_freshness_end = .;
   } > FRESH
 
-  /* The rotated key's two pages, erased (0xFF): empty until the first rotation. */
-  .auv_rotated_key : ALIGN(4096)
+  .auv_rotated_key (NOLOAD) : ALIGN(4096)
   {
     auv_rotated_key_start = .;
-    FILL(0xFF);
-    BYTE(0xFF);
     . = auv_rotated_key_start + 8K;
   } > ROTATED
 

@@ -50,7 +50,7 @@ BootKey boot_key() {
   }
   return k;
 }
-const BootKey first_key = boot_key();
+BootKey first_key = boot_key();  // wiped once the ring holds it (auv_app_main)
 auv::protocol::KeyRing keys(first_key.bytes, first_key.id, rotated);
 auv::hal::MemoryFlashPage freshness_a(auv_freshness_start, kFreshnessPageBytes);
 auv::hal::MemoryFlashPage freshness_b(auv_freshness_start + kFreshnessPageBytes,
@@ -94,6 +94,10 @@ extern "C" void auv_can_rx_handler() noexcept {
 extern "C" int auv_app_main() {
   if (!auv::app::is_provisioned(auv::app::provisioned_bus_key())) {
     auv_default_handler();  // no key: no node (scripts/provision-key writes one)
+  }
+  volatile std::uint8_t* copy = first_key.bytes.data();  // the ring holds the key now
+  for (std::size_t i = 0; i < first_key.bytes.size(); ++i) {
+    copy[i] = 0;
   }
   clock.start(kCoreClock_hz);
   if (bus.set_filters(auv::node::kNodeFilters) != auv::hal::IoStatus::kOk) {
