@@ -4,7 +4,7 @@
 // firmware/node/can_actuator_output.hpp); a bare-metal board could drive PWM directly.
 #pragma once
 
-#include "firmware/core/autopilot/actuator_command.hpp"
+#include "hal/actuator_command.hpp"
 #include "hal/io_status.hpp"
 
 namespace auv::hal {
@@ -13,7 +13,7 @@ class ActuatorOutput {
  public:
   /// Hands one command to the actuators. kLater: it could not go out now (a full queue);
   /// kError: the path to the actuators failed. Either way the previous command stands.
-  virtual IoStatus write(const core::ActuatorCommand& command) = 0;
+  virtual IoStatus write(const ActuatorCommand& command) = 0;
 
  protected:
   ActuatorOutput() = default;

@@ -1,6 +1,6 @@
 // The node's view of its navigation: seven parts (position, depth, attitude, body velocity,
 // body rates, ground velocity, and the grid origin the position is relative to), each with
-// its own validity, gathered into one NavSample and its origin.
+// its own validity, gathered into one NavSample (hal/nav_sample.hpp) and its origin.
 //
 // Implementations: the node's CAN input (the six NAV frames,
 // firmware/node/can_navigation_input.hpp); a bare-metal board could read an INS directly.
@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "firmware/core/autopilot/nav_sample.hpp"
+#include "hal/nav_sample.hpp"
 
 namespace auv::hal {
 
@@ -26,7 +26,7 @@ inline constexpr std::uint8_t kAll = 0x7F;
 struct NavReading {
   /// The latest value of every part (zero for a part never received); sample.valid is
   /// true when every part's latest value said valid.
-  core::NavSample sample{};
+  NavSample sample{};
   /// The point of the 1 km grid (mission coordinates) the sample's north and east are from.
   std::int32_t origin_north_km = 0;
   std::int32_t origin_east_km = 0;

@@ -5,7 +5,7 @@
 
 namespace auv::node {
 
-hal::IoStatus CanActuatorOutput::write(const core::ActuatorCommand& command) {
+hal::IoStatus CanActuatorOutput::write(const hal::ActuatorCommand& command) {
   protocol::ActCommand m;
   m.port_rpm = command.rpm_port;
   m.starboard_rpm = command.rpm_stbd;

@@ -12,7 +12,7 @@ class CanActuatorOutput final : public hal::ActuatorOutput {
   explicit CanActuatorOutput(FrameSender& sender) : sender_(sender) {}
 
   /// kLater: the frame waits in the sender's backlog.
-  hal::IoStatus write(const core::ActuatorCommand& command) override;
+  hal::IoStatus write(const hal::ActuatorCommand& command) override;
 
   /// The last command had a value outside the wire's range (limited when encoded).
   [[nodiscard]] bool last_saturated() const { return last_saturated_; }

@@ -57,38 +57,38 @@ bool accept_into(const Frame& frame, std::uint32_t id, hal::NavReading& reading_
   switch (id) {
     case p::ids::kNavPosition:
       return take_part<p::NavPosition>(frame, reading_, part::kPosition,
-                                       [](const p::NavPosition& m, core::NavSample& s) {
+                                       [](const p::NavPosition& m, hal::NavSample& s) {
                                          s.north_m = m.north_m;
                                          s.east_m = m.east_m;
                                        });
     case p::ids::kNavDepth:
       return take_part<p::NavDepth>(
           frame, reading_, part::kDepth,
-          [](const p::NavDepth& m, core::NavSample& s) { s.depth_m = m.depth_m; });
+          [](const p::NavDepth& m, hal::NavSample& s) { s.depth_m = m.depth_m; });
     case p::ids::kNavAttitude:
       return take_part<p::NavAttitude>(frame, reading_, part::kAttitude,
-                                       [](const p::NavAttitude& m, core::NavSample& s) {
+                                       [](const p::NavAttitude& m, hal::NavSample& s) {
                                          s.roll_rad = m.roll_rad;
                                          s.pitch_rad = m.pitch_rad;
                                          s.yaw_rad = m.yaw_rad;
                                        });
     case p::ids::kNavBodyVelocity:
       return take_part<p::NavBodyVelocity>(frame, reading_, part::kBodyVelocity,
-                                           [](const p::NavBodyVelocity& m, core::NavSample& s) {
+                                           [](const p::NavBodyVelocity& m, hal::NavSample& s) {
                                              s.surge_mps = m.u_mps;
                                              s.sway_mps = m.v_mps;
                                              s.heave_mps = m.w_mps;
                                            });
     case p::ids::kNavBodyRates:
       return take_part<p::NavBodyRates>(frame, reading_, part::kBodyRates,
-                                        [](const p::NavBodyRates& m, core::NavSample& s) {
+                                        [](const p::NavBodyRates& m, hal::NavSample& s) {
                                           s.roll_rate_rps = m.p_rps;
                                           s.pitch_rate_rps = m.q_rps;
                                           s.yaw_rate_rps = m.r_rps;
                                         });
     case p::ids::kNavGroundVelocity:
       return take_part<p::NavGroundVelocity>(frame, reading_, part::kGroundVelocity,
-                                             [](const p::NavGroundVelocity& m, core::NavSample& s) {
+                                             [](const p::NavGroundVelocity& m, hal::NavSample& s) {
                                                s.ground_north_mps = m.north_mps;
                                                s.ground_east_mps = m.east_mps;
                                                s.ground_down_mps = m.down_mps;

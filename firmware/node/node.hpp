@@ -39,6 +39,7 @@
 #include "firmware/node/can_navigation_input.hpp"
 #include "firmware/node/cycle_stats.hpp"
 #include "firmware/node/frame_sender.hpp"
+#include "firmware/node/hal_conversions.hpp"
 #include "firmware/node/mission_link.hpp"
 #include "firmware/node/mission_monitor.hpp"
 #include "firmware/node/mission_window.hpp"

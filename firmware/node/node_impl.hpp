@@ -458,7 +458,7 @@ core::ActuatorCommand BasicNode<Core>::run_tick(const hal::NavReading& reading, 
   if (health == NavHealth::kHolding) {
     return command_;  // a reading is late: hold, the watchdog decides when that ends
   }
-  core::NavSample sample = reading.sample;
+  core::NavSample sample = to_core(reading.sample);
   sample.time_s = static_cast<float>(static_cast<double>(node_time_us) * 1e-6);
   if (switch_ == PathSwitchState::kDue) {
     // The last step left the segment: this one flies the new path (the switch between two
@@ -518,7 +518,7 @@ void BasicNode<Core>::tick(const TickTime& time) {
       output_stage_.reset(out);  // RUN's next command slews from what the actuators got
     }
     command_ = out;
-    (void)actuators_.write(out);  // kLater: in the backlog; kError: counted, tx-failed bit
+    (void)actuators_.write(to_hal(out));  // kLater: in the backlog; kError: counted, tx-failed bit
     limited_ = limited_ || actuators_.last_saturated();
   }
   send_outputs(time, nav);
@@ -546,7 +546,7 @@ void BasicNode<Core>::supervise(const hal::NavReading& reading, const NavStatus&
   // The reading the autopilot just stepped on, and its errors to the path.
   in.navigation = mode_ == NodeMode::Run && nav.health == NavHealth::kFresh;
   if (in.navigation) {
-    const core::NavSample& n = reading.sample;
+    const hal::NavSample& n = reading.sample;
     const core::AutopilotTelemetry& t = autopilot_out_.telemetry;
     in.cross_track_m = t.cross_track_m;
     in.progress_m = t.progress_m;
@@ -587,7 +587,7 @@ template <class Core>
 core::ActuatorCommand BasicNode<Core>::ascent_command(const hal::NavReading& reading,
                                                       const NavStatus& nav) {
   if (nav.health == NavHealth::kFresh) {
-    const core::NavSample& n = reading.sample;
+    const hal::NavSample& n = reading.sample;
     core::AscentInputs in;
     in.depth_m = n.depth_m;
     in.pitch_rad = n.pitch_rad;

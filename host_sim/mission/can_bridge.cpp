@@ -6,6 +6,7 @@
 
 #include "firmware/core/math.hpp"
 #include "firmware/node/can_navigation_input.hpp"
+#include "firmware/node/hal_conversions.hpp"
 #include "firmware/node/telemetry_frames.hpp"
 #include "firmware/protocol/codec.hpp"
 
@@ -67,7 +68,7 @@ core::NavSample CanBridge::send_navigation(const core::NavSample& nav, node::Gri
                             send_frame(f);
                             (void)input.accept(f);
                           });
-  core::NavSample out = input.take().sample;
+  core::NavSample out = node::to_core(input.take().sample);
   out.time_s = nav.time_s;
   return out;
 }
@@ -86,7 +87,7 @@ core::NavSample CanBridge::as_received(const core::NavSample& nav, node::GridOri
   (void)input.accept(p::encode(f.velocity, 0).frame);
   (void)input.accept(p::encode(f.rates, 0).frame);
   (void)input.accept(p::encode(f.ground, 0).frame);
-  core::NavSample out = input.take().sample;
+  core::NavSample out = node::to_core(input.take().sample);
   out.time_s = nav.time_s;
   return out;
 }

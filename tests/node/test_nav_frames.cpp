@@ -79,7 +79,7 @@ TEST(NavFrames, EveryFieldComesBackInItsPlaceWithinHalfItsResolution) {
     CHECK_TRUE(r.sample.valid);
     LONGS_EQUAL(north_km, r.origin_north_km);
     LONGS_EQUAL(east_km, r.origin_east_km);
-    const core::NavSample& m = r.sample;
+    const hal::NavSample& m = r.sample;
     CHECK_NEAR(n.north_m, m.north_m, kMetre);
     CHECK_NEAR(n.east_m, m.east_m, kMetre);
     CHECK_NEAR(n.depth_m, m.depth_m, kMetre);
