@@ -11,6 +11,7 @@ add_library(auv_protocol STATIC
   isotp_receiver.cpp
   isotp_sender.cpp
   mission_wire.cpp
+  integer_scaling.cpp
   transfer_auth.cpp
   key_ring.cpp
   key_change_wire.cpp

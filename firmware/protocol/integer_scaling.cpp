@@ -1,0 +1,81 @@
+// Float <-> raw steps in integers.
+#include "firmware/protocol/integer_scaling.hpp"
+
+#include <bit>
+
+namespace auv::protocol {
+
+std::int64_t scaled_steps(float x, std::int64_t n) {
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+  const bool negative = (bits >> 31) != 0;
+  const auto biased = static_cast<std::int32_t>((bits >> 23) & 0xFFu);
+  const std::uint32_t fraction = bits & 0x7FFFFFu;
+  // x = mantissa * 2^shift (a subnormal has no hidden bit and the smallest exponent).
+  const std::uint64_t mantissa = biased == 0 ? fraction : (fraction | 0x800000u);
+  const std::int32_t shift = (biased == 0 ? 1 : biased) - 150;
+  const std::uint64_t product = mantissa * static_cast<std::uint64_t>(n);  // < 2^48
+  std::uint64_t magnitude = 0;
+  if (shift >= 0) {
+    magnitude = product << shift;  // the contract keeps it below 2^62
+  } else if (shift > -63) {
+    const auto drop = static_cast<std::uint32_t>(-shift);
+    const std::uint64_t whole = product >> drop;
+    const std::uint64_t rest = product & ((std::uint64_t{1} << drop) - 1u);
+    const std::uint64_t half = std::uint64_t{1} << (drop - 1u);
+    magnitude = whole + (rest >= half ? 1u : 0u);  // half away from zero
+  }
+  const auto signed_magnitude = static_cast<std::int64_t>(magnitude);
+  return negative ? -signed_magnitude : signed_magnitude;
+}
+
+float steps_to_float(std::int64_t steps, std::int64_t n) {
+  if (steps == 0) {
+    return 0.0f;
+  }
+  const bool negative = steps < 0;
+  const std::uint64_t a =
+      negative ? 0u - static_cast<std::uint64_t>(steps) : static_cast<std::uint64_t>(steps);
+  const auto d = static_cast<std::uint64_t>(n);
+  // a * 2^k / d with at least 26 significant bits (24, a guard bit and more), the rest as
+  // a sticky bit: enough to round once, correctly.
+  const auto width_a = static_cast<int>(std::bit_width(a));
+  const auto width_d = static_cast<int>(std::bit_width(d));
+  const int want = 26 + width_d - width_a;
+  const int room = 62 - width_a;
+  const int k = want < 0 ? 0 : (want > room ? room : want);
+  const std::uint64_t scaled = a << k;
+  std::uint64_t q = scaled / d;
+  const bool sticky = scaled % d != 0;
+  // Round q to 24 significant bits, to nearest, ties to even (a tie only without sticky).
+  int exponent = -k;  // value = q * 2^exponent (before rounding)
+  const auto width = static_cast<int>(std::bit_width(q));
+  if (width > 24) {
+    const auto drop = static_cast<std::uint32_t>(width - 24);
+    const std::uint64_t rest = q & ((std::uint64_t{1} << drop) - 1u);
+    const std::uint64_t half = std::uint64_t{1} << (drop - 1u);
+    q >>= drop;
+    exponent += static_cast<int>(drop);
+    if (rest > half || (rest == half && (sticky || (q & 1u) != 0))) {
+      ++q;
+      if (q == (std::uint64_t{1} << 24)) {
+        q >>= 1;
+        ++exponent;
+      }
+    }
+  } else {
+    // Not reached: k gives q at least 25 bits (a < 2^40 leaves room for it). Kept so that
+    // the bits below are built from a normalised q whatever happens.
+    while (std::bit_width(q) < 24u) {
+      q <<= 1;
+      --exponent;
+    }
+  }
+  // q in [2^23, 2^24): the float q * 2^exponent, built from its bits (normal for every
+  // |steps| < 2^40 and n < 2^24).
+  const auto biased = static_cast<std::uint32_t>(exponent + 23 + 127);
+  const std::uint32_t bits =
+      (negative ? 0x80000000u : 0u) | (biased << 23) | (static_cast<std::uint32_t>(q) & 0x7FFFFFu);
+  return std::bit_cast<float>(bits);
+}
+
+}  // namespace auv::protocol
