@@ -16,7 +16,7 @@
 #include "hal/loopback/manual_clock.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
 #include "host_sim/mission/credential_files.hpp"
-#include "host_sim/mission/in_process_firmware.hpp"
+#include "host_sim/mission/in_process_operator.hpp"
 #include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/open_can_interface.hpp"
 
@@ -124,12 +124,9 @@ int run(const Options& o) {
                    "(in this process both keys are made for the run)\n";
       return 2;
     }
-    const crypto::Aes128Key first = random_bus_key();
-    InProcessFirmware firmware(CoreKind::kFloat, first);
-    const crypto::CmacKey key(first);
-    hal::RamFreshnessStore freshness;
-    hal::ManualClock clock(1'000'000);
-    return rotate_over(firmware, clock, {key, freshness, 0}, random_bus_key(), 1, o, false);
+    InProcessOperator local;
+    return rotate_over(local.firmware, local.clock, local.credentials(), random_bus_key(), 1, o,
+                       false);
   }
   if (o.key_path.empty() || o.freshness_path.empty() || o.new_key_path.empty()) {
     std::cerr << "auv-sim rotate-key: on a CAN interface --key, --freshness and --new-key are "

@@ -14,7 +14,7 @@
 #include "hal/loopback/manual_clock.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
 #include "host_sim/mission/credential_files.hpp"
-#include "host_sim/mission/in_process_firmware.hpp"
+#include "host_sim/mission/in_process_operator.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/mission_upload.hpp"
 #include "host_sim/mission/open_can_interface.hpp"
@@ -120,12 +120,8 @@ int run(const Options& o) {
       return 2;
     }
     // A node in this process: the node's check, without hardware.
-    const crypto::Aes128Key key_bytes = random_bus_key();
-    InProcessFirmware firmware(CoreKind::kFloat, key_bytes);
-    const crypto::CmacKey key(key_bytes);
-    hal::RamFreshnessStore freshness;
-    hal::ManualClock clock(1'000'000);
-    return upload_over(firmware, clock, {key, freshness}, o, w.mission, bytes);
+    InProcessOperator local;
+    return upload_over(local.firmware, local.clock, local.credentials(), o, w.mission, bytes);
   }
   // The requests are sealed under the bus key with the next values of this side's transfer
   // stream, so the files come first, on a bus as for the printed requests.
