@@ -15,7 +15,11 @@ Fails (exit 1) when the image
     recursion, which has no bound;
   * with --forbid-soft-float (the fixed-point core on a Cortex-M3): links a soft-float
     helper of libgcc (__aeabi_f*, __aeabi_d*, __addsf3, __floatsisf, ...) or a float
-    function of libm (sinf, sqrt, ...); the report names the functions that call them.
+    function of libm (sinf, sqrt, ...); the report names the functions that call them;
+  * with --forbid-double (a node image on the Cortex-M4F, whose FPU is single precision):
+    links a double-precision helper of libgcc (__aeabi_dadd, __aeabi_f2d, __muldf3, ...,
+    and the float to 64-bit integer conversions, which libgcc computes in double) or a
+    double function of libm (sin, sqrt, ...); the report names the callers too.
 Prints the size report and, with --report, writes it to a file.
 """
 
@@ -62,6 +66,25 @@ SOFT_FLOAT_SYMBOLS = [
     (r"^(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|exp2|expm1|log|log2|log10|"
      r"log1p|pow|sqrt|cbrt|hypot|fmod|remainder|floor|ceil|round|lround|trunc|frexp|ldexp|"
      r"modf|fabs|copysign|nearbyint|rint|__ieee754_\w+)f?$", "floating-point libm function"),
+]
+
+# Double precision done in software (the M4F's FPU has single-precision instructions
+# only): what a node image must not link (issue 12).
+DOUBLE_SYMBOLS = [
+    (r"^__aeabi_d(add|sub|rsub|mul|div|neg|cmp|cmpeq|cmplt|cmple|cmpge|cmpgt|cmpun)$",
+     "double arithmetic (EABI)"),
+    (r"^__aeabi_cd(cmpeq|cmple|rcmple)$", "double comparison (EABI)"),
+    (r"^__aeabi_(f2d|d2f|d2h|d2iz|d2uiz|d2lz|d2ulz|i2d|ui2d|l2d|ul2d)$",
+     "double conversion (EABI)"),
+    (r"^__aeabi_(f2lz|f2ulz)$", "float to 64-bit integer (libgcc computes it in double)"),
+    (r"^__(add|sub|mul|div|neg)df3$", "double arithmetic"),
+    (r"^__(eq|ne|lt|le|gt|ge|unord|cmp)df2$", "double comparison"),
+    (r"^__(extendsfdf2|truncdfsf2|fix(uns)?df(s|d|t)i|float(un)?(s|d|t)idf)$",
+     "double conversion"),
+    (r"^(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|exp2|expm1|log|log2|log10|"
+     r"log1p|pow|sqrt|cbrt|hypot|fmod|remainder|floor|ceil|round|lround|llround|trunc|frexp|"
+     r"ldexp|modf|fabs|copysign|nearbyint|rint)$", "double libm function"),
+    (r"^__(ieee754|kernel)_\w*[^f]$", "double libm kernel"),
 ]
 
 UNWIND_SECTIONS = (".ARM.exidx", ".ARM.extab", ".eh_frame", ".eh_frame_hdr",
@@ -315,6 +338,9 @@ def main():
     ap.add_argument("--callgraph-dir", action="append", default=[])
     ap.add_argument("--forbid-soft-float", action="store_true",
                     help="fail when a soft-float helper or a float libm function is linked")
+    ap.add_argument("--forbid-double", action="store_true",
+                    help="fail when a double-precision helper or a double libm function is "
+                         "linked")
     ap.add_argument("--exception-frame-bytes", type=int, default=EXCEPTION_FRAME_BYTES,
                     help="stack of one exception entry (104: Cortex-M4F with FPU state; "
                          "32: Cortex-M3)")
@@ -337,6 +363,8 @@ def main():
     lines.append("  forbidden symbols (heap, exceptions, RTTI): " + ("FOUND" if bad else "none"))
     soft_float = sorted({m for m, _ in syms
                          for pattern, _ in SOFT_FLOAT_SYMBOLS if re.search(pattern, m)})
+    doubles = sorted({m for m, _ in syms
+                      for pattern, _ in DOUBLE_SYMBOLS if re.search(pattern, m)})
 
     secs = sections(a.readelf, a.image)
     map_file = os.path.splitext(a.image)[0] + ".map"
@@ -382,24 +410,27 @@ def main():
 
     ci_frames, ci_edges = read_callgraphs(a.callgraph_dir)
     dis_frames, dis_edges = disassembly_graph(a.objdump, a.image)
-    if a.forbid_soft_float:
+    def forbid(helpers, what, summary):
         # Who calls them: the place in the code to fix (helpers calling helpers left out).
         callers = collections.defaultdict(set)
         for caller, callees in dis_edges.items():
-            if caller not in soft_float:
-                for callee in callees & set(soft_float):
+            if caller not in helpers:
+                for callee in callees & set(helpers):
                     callers[callee].add(demangle_short(caller))
-        if soft_float:
+        if helpers:
             described = []
-            for helper in soft_float:
+            for helper in helpers:
                 # Our functions first (the place to fix), library internals after.
                 who = sorted(callers.get(helper, ()), key=lambda n: (n.startswith("_"), n))
                 shown = ", ".join(who[:3]) + (f" and {len(who) - 3} more" if len(who) > 3 else "")
                 described.append(f"{helper}" + (f" (called from {shown})" if who else ""))
-            failures.append(f"soft-float helpers linked ({len(soft_float)}): " +
-                            "; ".join(described))
-        lines.append("  soft-float helpers and float libm functions: " +
-                     (f"FOUND ({len(soft_float)})" if soft_float else "none"))
+            failures.append(f"{what} linked ({len(helpers)}): " + "; ".join(described))
+        lines.append(f"  {summary}: " + (f"FOUND ({len(helpers)})" if helpers else "none"))
+
+    if a.forbid_soft_float:
+        forbid(soft_float, "soft-float helpers", "soft-float helpers and float libm functions")
+    if a.forbid_double:
+        forbid(doubles, "double-precision helpers", "double-precision helpers and libm functions")
     defined = {m for m, _ in syms}
     virtuals = virtual_functions(a.nm, a.image, secs)
     analysis = StackAnalysis(ci_frames, ci_edges, dis_frames, dis_edges, defined, virtuals)

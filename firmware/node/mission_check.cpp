@@ -6,6 +6,7 @@
 
 #include "firmware/core/guidance/corner_rounding.hpp"
 #include "firmware/node/mission_window.hpp"
+#include "firmware/protocol/integer_scaling.hpp"
 
 namespace auv::node {
 
@@ -30,7 +31,8 @@ float metres(std::int32_t cm, std::int64_t origin_cm = 0) {
 }
 
 bool within(std::int64_t cm, float bound_m) {
-  const std::int64_t bound_cm = static_cast<std::int64_t>(bound_m * 100.0f);
+  // The bound is whole centimetres (the wire's 1,000 km), where rounding is truncation.
+  const std::int64_t bound_cm = protocol::scaled_steps(bound_m, 100);
   return cm >= -bound_cm && cm <= bound_cm;
 }
 

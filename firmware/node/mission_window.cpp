@@ -6,6 +6,7 @@
 #include "firmware/contract/contract.hpp"
 #include "firmware/core/guidance/corner_rounding.hpp"
 #include "firmware/node/mission_check.hpp"
+#include "firmware/protocol/integer_scaling.hpp"
 
 namespace auv::node {
 
@@ -181,7 +182,8 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
         return std::int64_t{1} << kFractionBits;
       }
       const float at_m = t_start_m + straight_m * static_cast<float>(k) / static_cast<float>(n);
-      return std::llround(at_m / length_m * static_cast<float>(std::int64_t{1} << kFractionBits));
+      return protocol::nearest_integer(at_m / length_m *
+                                       static_cast<float>(std::int64_t{1} << kFractionBits));
     };
     const std::int64_t origin_north_mm = std::int64_t{origin_.north_km} * kMmPerKm;
     const std::int64_t origin_east_mm = std::int64_t{origin_.east_km} * kMmPerKm;
@@ -213,7 +215,8 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
   // step would be 3e-5 rad): whole turns of 6,283,185 urad off in integers, their
   // 0.307 urad each in float.
   const std::int64_t bearing_urad = std::int64_t{s.start_bearing_urad} + sign * from;
-  const std::int64_t turns = std::llround(static_cast<float>(bearing_urad) / 6283185.307f);
+  const std::int64_t turns =
+      protocol::nearest_integer(static_cast<float>(bearing_urad) / 6283185.307f);
   out.arc.start_bearing_rad = static_cast<float>(bearing_urad - turns * 6283185) * 1e-6f -
                               static_cast<float>(turns) * 3.07179586e-7f;
   out.arc.sweep_rad = static_cast<float>(to - from) * 1e-6f;
@@ -347,7 +350,7 @@ bool MissionWindow::move_on(std::size_t core_index) {
 }
 
 void MissionWindow::moved_on(float dropped_progress_m) {
-  offset_mm_ += std::llround(dropped_progress_m * 1000.0f);
+  offset_mm_ += protocol::nearest_integer(dropped_progress_m * 1000.0f);
 }
 
 void MissionWindow::stay() {

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "firmware/node/node.hpp"
+#include "firmware/node/seconds.hpp"
 
 #include "firmware/contract/contract.hpp"
 #include "firmware/node/telemetry_frames.hpp"
@@ -459,7 +460,7 @@ core::ActuatorCommand BasicNode<Core>::run_tick(const hal::NavReading& reading, 
     return command_;  // a reading is late: hold, the watchdog decides when that ends
   }
   core::NavSample sample = to_core(reading.sample);
-  sample.time_s = static_cast<float>(static_cast<double>(node_time_us) * 1e-6);
+  sample.time_s = seconds_of(node_time_us);
   if (switch_ == PathSwitchState::kDue) {
     // The last step left the segment: this one flies the new path (the switch between two
     // steps, as an AT_ONCE one, so that the monitors see the new path's progress next).
@@ -538,11 +539,8 @@ void BasicNode<Core>::supervise(const hal::NavReading& reading, const NavStatus&
     failsafe_since_us_ = node_time_us;
   }
   MonitorInputs in;
-  in.run_time_s = static_cast<float>(static_cast<double>(node_time_us - run_started_us_) * 1e-6);
-  in.navigation_lost_s =
-      in_failsafe_
-          ? static_cast<float>(static_cast<double>(node_time_us - failsafe_since_us_) * 1e-6)
-          : 0.0f;
+  in.run_time_s = seconds_of(node_time_us - run_started_us_);
+  in.navigation_lost_s = in_failsafe_ ? seconds_of(node_time_us - failsafe_since_us_) : 0.0f;
   // The reading the autopilot just stepped on, and its errors to the path.
   in.navigation = mode_ == NodeMode::Run && nav.health == NavHealth::kFresh;
   if (in.navigation) {

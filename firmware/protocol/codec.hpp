@@ -35,26 +35,34 @@ concept WireMessage = requires(M& m) {
 
 namespace codec_detail {
 
+/// A field's raw bits for its signal, limited to the signal's range (saturated reported).
 template <class T>
-constexpr double to_value(const T& field) {
+RawValue to_raw(const Signal& signal, const T& field) {
   if constexpr (std::is_same_v<T, bool>) {
-    return field ? 1.0 : 0.0;
+    return integer_to_raw(signal, field ? 1 : 0);
   } else if constexpr (std::is_enum_v<T>) {
-    return static_cast<double>(static_cast<std::underlying_type_t<T>>(field));
+    return integer_to_raw(signal,
+                          static_cast<std::int64_t>(static_cast<std::underlying_type_t<T>>(field)));
+  } else if constexpr (std::is_integral_v<T>) {
+    static_assert(sizeof(T) <= 4, "a signal is at most 32 bits long");
+    return integer_to_raw(signal, static_cast<std::int64_t>(field));
   } else {
-    return static_cast<double>(field);
+    static_assert(std::is_same_v<T, float>);
+    return float_to_raw(signal, field);
   }
 }
 
-/// Contract: value came out of a range-checked frame, so it fits T.
+/// Contract: bits came out of a range-checked frame, so they fit T.
 template <class T>
-constexpr void from_value(double value, T& field) {
+void from_raw(const Signal& signal, std::uint64_t bits, T& field) {
   if constexpr (std::is_same_v<T, bool>) {
-    field = value != 0.0;
+    field = bits != 0;
   } else if constexpr (std::is_enum_v<T>) {
-    field = static_cast<T>(static_cast<std::underlying_type_t<T>>(value));
+    field = static_cast<T>(static_cast<std::underlying_type_t<T>>(bits));
+  } else if constexpr (std::is_integral_v<T>) {
+    field = static_cast<T>(bits);
   } else {
-    field = static_cast<T>(value);
+    field = raw_to_float(signal, bits);
   }
 }
 
@@ -102,21 +110,24 @@ template <WireMessage M>
   return suits && count == spec.signals.size();
 }
 
-/// All values of a message in table order.
-template <WireMessage M>
-[[nodiscard]] constexpr SignalValues to_values(const M& message) {
-  SignalValues values{};
-  std::size_t i = 0;
-  M::visit(message, [&](const auto& field) { values[i++] = codec_detail::to_value(field); });
-  return values;
-}
-
+/// The raw fields of a message in table order and which of them were limited.
 template <WireMessage M>
 [[nodiscard]] Encoded encode(const M& message, std::uint8_t counter) {
   static_assert(fields_match_table<M>(), "visit() does not match the table's signals");
-  const SignalValues values = to_values(message);
   const Message& spec = spec_of<M>();
-  return pack(spec, std::span<const double>(values).first(spec.signals.size()), counter);
+  RawFields fields{};
+  std::uint16_t saturated = 0;
+  std::size_t i = 0;
+  M::visit(message, [&](const auto& field) {
+    const RawValue raw = codec_detail::to_raw(spec.signals[i], field);
+    fields[i] = raw.bits;
+    saturated = static_cast<std::uint16_t>(saturated | (raw.saturated ? 1u << i : 0u));
+    ++i;
+  });
+  Encoded out =
+      pack(spec, std::span<const std::uint64_t>(fields).first(spec.signals.size()), counter);
+  out.saturated_mask = saturated;
+  return out;
 }
 
 template <WireMessage M>
@@ -132,10 +143,14 @@ namespace codec_detail {
 /// The payload of a frame already checked to be a valid M.
 template <WireMessage M>
 void read_payload(const CanFrame& frame, Decoded<M>& out) {
-  SignalValues values{};
-  unpack(spec_of<M>(), frame, values);
+  const Message& spec = spec_of<M>();
+  RawFields fields{};
+  unpack(spec, frame, fields);
   std::size_t i = 0;
-  M::visit(out.message, [&](auto& field) { codec_detail::from_value(values[i++], field); });
+  M::visit(out.message, [&](auto& field) {
+    codec_detail::from_raw(spec.signals[i], fields[i], field);
+    ++i;
+  });
   out.counter = e2e::counter_of(frame);
   out.status = RxStatus::kOk;
 }

@@ -4,28 +4,55 @@
 #include <bit>
 
 namespace auv::protocol {
+namespace {
 
-std::int64_t scaled_steps(float x, std::int64_t n) {
+/// n / d and its remainder by 32-bit divisions of one byte each (the remainder stays below
+/// d < 2^24, so remainder * 256 + a byte fits 32 bits): a 64-bit division would call
+/// libgcc's __udivmoddi4, which the image check refuses for its unwinding table.
+std::uint64_t divide(std::uint64_t n, std::uint32_t d, std::uint32_t& remainder) {
+  std::uint64_t quotient = 0;
+  std::uint32_t rest = 0;
+  for (int byte = 7; byte >= 0; --byte) {
+    const std::uint32_t digit = (rest << 8) | static_cast<std::uint32_t>((n >> (8 * byte)) & 0xFFu);
+    quotient = (quotient << 8) | (digit / d);
+    rest = digit % d;
+  }
+  remainder = rest;
+  return quotient;
+}
+
+}  // namespace
+
+std::int64_t scaled_steps(float x, std::int64_t n, std::int64_t offset_steps) {
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
   const bool negative = (bits >> 31) != 0;
   const auto biased = static_cast<std::int32_t>((bits >> 23) & 0xFFu);
   const std::uint32_t fraction = bits & 0x7FFFFFu;
-  // x = mantissa * 2^shift (a subnormal has no hidden bit and the smallest exponent).
+  // |x| = mantissa * 2^shift (a subnormal has no hidden bit and the smallest exponent).
   const std::uint64_t mantissa = biased == 0 ? fraction : (fraction | 0x800000u);
   const std::int32_t shift = (biased == 0 ? 1 : biased) - 150;
   const std::uint64_t product = mantissa * static_cast<std::uint64_t>(n);  // < 2^48
-  std::uint64_t magnitude = 0;
+  // |x| * n = whole + r with r in [0, 1): at_half says r >= 1/2, above_half r > 1/2.
+  std::uint64_t whole = 0;
+  bool at_half = false;
+  bool above_half = false;
   if (shift >= 0) {
-    magnitude = product << shift;  // the contract keeps it below 2^62
+    whole = product << shift;  // the contract keeps it below 2^60
   } else if (shift > -63) {
     const auto drop = static_cast<std::uint32_t>(-shift);
-    const std::uint64_t whole = product >> drop;
+    whole = product >> drop;
     const std::uint64_t rest = product & ((std::uint64_t{1} << drop) - 1u);
     const std::uint64_t half = std::uint64_t{1} << (drop - 1u);
-    magnitude = whole + (rest >= half ? 1u : 0u);  // half away from zero
-  }
-  const auto signed_magnitude = static_cast<std::int64_t>(magnitude);
-  return negative ? -signed_magnitude : signed_magnitude;
+    at_half = rest >= half;
+    above_half = rest > half;
+  }  // else |x| * n < 2^-14: whole 0, r below a half
+  // In the frame of x's sign, s * (x * n - offset) = w + r with w whole; round that half
+  // away from zero (r adds a step from w >= 0 at a half, from w < 0 only above one), then
+  // turn back.
+  const auto signed_whole = static_cast<std::int64_t>(whole);
+  const std::int64_t w = negative ? signed_whole + offset_steps : signed_whole - offset_steps;
+  const std::int64_t rounded = w + ((w >= 0 ? at_half : above_half) ? 1 : 0);
+  return negative ? -rounded : rounded;
 }
 
 float steps_to_float(std::int64_t steps, std::int64_t n) {
@@ -44,8 +71,9 @@ float steps_to_float(std::int64_t steps, std::int64_t n) {
   const int room = 62 - width_a;
   const int k = want < 0 ? 0 : (want > room ? room : want);
   const std::uint64_t scaled = a << k;
-  std::uint64_t q = scaled / d;
-  const bool sticky = scaled % d != 0;
+  std::uint32_t remainder = 0;
+  std::uint64_t q = divide(scaled, static_cast<std::uint32_t>(d), remainder);
+  const bool sticky = remainder != 0;
   // Round q to 24 significant bits, to nearest, ties to even (a tie only without sticky).
   int exponent = -k;  // value = q * 2^exponent (before rounding)
   const auto width = static_cast<int>(std::bit_width(q));
@@ -63,7 +91,7 @@ float steps_to_float(std::int64_t steps, std::int64_t n) {
       }
     }
   } else {
-    // Not reached: k gives q at least 25 bits (a < 2^40 leaves room for it). Kept so that
+    // Not reached: k gives q at least 25 bits (a < 2^62 leaves room for it). Kept so that
     // the bits below are built from a normalised q whatever happens.
     while (std::bit_width(q) < 24u) {
       q <<= 1;
@@ -71,7 +99,7 @@ float steps_to_float(std::int64_t steps, std::int64_t n) {
     }
   }
   // q in [2^23, 2^24): the float q * 2^exponent, built from its bits (normal for every
-  // |steps| < 2^40 and n < 2^24).
+  // |steps| < 2^62 and n < 2^24).
   const auto biased = static_cast<std::uint32_t>(exponent + 23 + 127);
   const std::uint32_t bits =
       (negative ? 0x80000000u : 0u) | (biased << 23) | (static_cast<std::uint32_t>(q) & 0x7FFFFFu);

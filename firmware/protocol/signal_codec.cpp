@@ -1,54 +1,49 @@
-// Fixed-point scaling, saturation and range checks of table signals.
+// Integer scaling, saturation and range checks of table signals.
 #include "firmware/protocol/signal_codec.hpp"
 
 #include <bit>
-#include <cmath>
 #include <cstddef>
 
 #include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/e2e.hpp"
+#include "firmware/protocol/integer_scaling.hpp"
 #include "firmware/protocol/table.hpp"
 
 namespace auv::protocol {
 namespace {
 
-RawValue float32_to_raw(const Signal& signal, double physical) {
+constexpr std::uint32_t kFloatSignBit = 0x80000000u;
+constexpr std::uint32_t kFloatExponentMask = 0x7F800000u;
+constexpr std::uint32_t kFloatLargestFinite = 0x7F7FFFFFu;
+/// |x| >= 2^36 (biased exponent 127 + 36): beyond every scaled signal's range (at most 2^32
+/// steps of at least one step per unit, plus an offset below 2^31 steps), and below the
+/// 2^60 that scaled_steps takes with 2^24 steps per unit.
+constexpr std::uint32_t kFloatBeyondEveryScale = (127u + 36u) << 23;
+
+bool is_nan(std::uint32_t bits) {
+  return (bits & ~kFloatSignBit) > kFloatExponentMask;
+}
+
+RawValue limited(std::int64_t raw, const Signal& signal, bool saturated) {
+  const std::int64_t lowest = raw_min(signal);
+  const std::int64_t highest = raw_max(signal);
   RawValue out;
-  double limited = physical;
-  if (std::isnan(physical)) {
-    limited = 0.0;
-    out.saturated = true;
-  } else if (physical > signal.max) {
-    limited = signal.max;
-    out.saturated = true;
-  } else if (physical < signal.min) {
-    limited = signal.min;
-    out.saturated = true;
-  }
-  // limited is inside float's range, so the conversion is defined.
-  out.bits = std::bit_cast<std::uint32_t>(static_cast<float>(limited));
+  out.saturated = saturated || raw < lowest || raw > highest;
+  const std::int64_t in = raw < lowest ? lowest : (raw > highest ? highest : raw);
+  out.bits = static_cast<std::uint64_t>(in) & bits::mask(signal.length);
   return out;
 }
 
-RawValue scaled_to_raw(const Signal& signal, double physical) {
+RawValue float32_to_raw(std::uint32_t bits) {
   RawValue out;
-  const std::int64_t lowest = raw_min(signal);
-  const std::int64_t highest = raw_max(signal);
-  std::int64_t raw = 0;
-  const double steps = std::isnan(physical) ? -signal.offset / signal.factor
-                                            : (physical - signal.offset) / signal.factor;
-  out.saturated = std::isnan(physical);
-  if (steps < static_cast<double>(lowest)) {
-    raw = lowest;
-    // Within half a step of the limit the value still rounds onto it.
-    out.saturated = out.saturated || steps <= static_cast<double>(lowest) - 0.5;
-  } else if (steps > static_cast<double>(highest)) {
-    raw = highest;
-    out.saturated = out.saturated || steps >= static_cast<double>(highest) + 0.5;
+  if (is_nan(bits)) {
+    out.saturated = true;                                          // bits 0: +0.0f
+  } else if ((bits & kFloatExponentMask) == kFloatExponentMask) {  // an infinity
+    out.saturated = true;
+    out.bits = (bits & kFloatSignBit) | kFloatLargestFinite;
   } else {
-    raw = round_to_int(steps);
+    out.bits = bits;
   }
-  out.bits = static_cast<std::uint64_t>(raw) & bits::mask(signal.length);
   return out;
 }
 
@@ -59,54 +54,63 @@ std::int64_t raw_of(const Signal& signal, std::uint64_t bits) {
 
 }  // namespace
 
-RawValue to_raw(const Signal& signal, double physical) {
-  return signal.kind == SignalKind::Float32 ? float32_to_raw(signal, physical)
-                                            : scaled_to_raw(signal, physical);
+RawValue float_to_raw(const Signal& signal, float physical) {
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(physical);
+  if (signal.kind == SignalKind::Float32) {
+    return float32_to_raw(bits);
+  }
+  if (is_nan(bits)) {
+    return limited(-std::int64_t{signal.offset_steps}, signal, true);
+  }
+  if ((bits & ~kFloatSignBit) >= kFloatBeyondEveryScale) {  // includes the infinities
+    return limited((bits & kFloatSignBit) != 0 ? raw_min(signal) : raw_max(signal), signal, true);
+  }
+  return limited(scaled_steps(physical, signal.steps_per_unit, signal.offset_steps), signal, false);
 }
 
-double to_physical(const Signal& signal, std::uint64_t bits) {
+RawValue integer_to_raw(const Signal& signal, std::int64_t value) {
+  return limited(value, signal, false);
+}
+
+float raw_to_float(const Signal& signal, std::uint64_t bits) {
   if (signal.kind == SignalKind::Float32) {
-    return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
+    return std::bit_cast<float>(static_cast<std::uint32_t>(bits));
   }
-  return static_cast<double>(raw_of(signal, bits)) * signal.factor + signal.offset;
+  return steps_to_float(raw_of(signal, bits) + signal.offset_steps, signal.steps_per_unit);
 }
 
 bool in_range(const Signal& signal, std::uint64_t bits) {
   if (signal.kind == SignalKind::Float32) {
-    const double value = to_physical(signal, bits);
-    return std::isfinite(value) && value >= signal.min && value <= signal.max;
+    return (static_cast<std::uint32_t>(bits) & kFloatExponentMask) != kFloatExponentMask;
   }
   const std::int64_t raw = raw_of(signal, bits);
   return raw >= raw_min(signal) && raw <= raw_max(signal);
 }
 
-Encoded pack(const Message& message, std::span<const double> values, std::uint8_t counter) {
+Encoded pack(const Message& message, std::span<const std::uint64_t> fields, std::uint8_t counter) {
   Encoded out;
   out.frame.id = message.id;
   out.frame.dlc = message.dlc;
   std::uint64_t word = 0;
   const std::size_t count =
-      values.size() < message.signals.size() ? values.size() : message.signals.size();
+      fields.size() < message.signals.size() ? fields.size() : message.signals.size();
   for (std::size_t i = 0; i < count; ++i) {
     const Signal& signal = message.signals[i];
-    const RawValue raw = to_raw(signal, values[i]);
-    word = bits::insert(word, signal.start_bit, signal.length, raw.bits);
-    if (raw.saturated) {
-      out.saturated_mask = static_cast<std::uint16_t>(out.saturated_mask | (1u << i));
-    }
+    word =
+        bits::insert(word, signal.start_bit, signal.length, fields[i] & bits::mask(signal.length));
   }
   bits::store(word, out.frame);
   e2e::protect(out.frame, counter);
   return out;
 }
 
-void unpack(const Message& message, const CanFrame& frame, std::span<double> values) {
+void unpack(const Message& message, const CanFrame& frame, std::span<std::uint64_t> fields) {
   const std::uint64_t word = bits::load(frame);
   const std::size_t count =
-      values.size() < message.signals.size() ? values.size() : message.signals.size();
+      fields.size() < message.signals.size() ? fields.size() : message.signals.size();
   for (std::size_t i = 0; i < count; ++i) {
     const Signal& signal = message.signals[i];
-    values[i] = to_physical(signal, bits::extract(word, signal.start_bit, signal.length));
+    fields[i] = bits::extract(word, signal.start_bit, signal.length);
   }
 }
 

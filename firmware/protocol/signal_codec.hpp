@@ -1,6 +1,7 @@
-// Untyped codec: physical values <-> raw bits of one signal, and value arrays <-> frames of
-// one table message. The typed API in codec.hpp is built on it; tools that walk the table
-// (DBC writer, fuzzer) use it directly.
+// Untyped codec: a value <-> the raw bits of one signal, and raw bits <-> frames of one
+// table message, in integers only (issue 12: no double arithmetic in a node image; a float
+// is scaled by integer_scaling.hpp with the signal's integer scale). The typed API in
+// codec.hpp is built on it; tools that walk the table (DBC writer, fuzzer) use it directly.
 #pragma once
 
 #include <array>
@@ -13,23 +14,28 @@
 
 namespace auv::protocol {
 
-/// One physical value per payload signal, in table order. Values are carried as double so
-/// that 32-bit integers and 24-bit fixed-point values scale without rounding loss.
-using SignalValues = std::array<double, kMaxSignals>;
+/// The fields of one message as they go on the wire, one per payload signal in table order.
+using RawFields = std::array<std::uint64_t, kMaxSignals>;
 
 struct RawValue {
   std::uint64_t bits = 0;  ///< the field as it goes on the wire (two's complement if signed)
   bool saturated = false;  ///< the value was outside [min, max] (or NaN) and was limited
 };
 
-/// Nearest raw value to physical within the signal's [min, max]. Out of range saturates to
-/// the nearer limit; NaN becomes the raw value nearest to 0. Both report saturated.
-[[nodiscard]] RawValue to_raw(const Signal& signal, double physical);
+/// The raw step nearest to physical within the signal's [min, max] (ties away from zero in
+/// steps); Float32: the float itself. Out of range saturates to the nearer limit; NaN
+/// becomes the raw value nearest to 0. Both report saturated.
+[[nodiscard]] RawValue float_to_raw(const Signal& signal, float physical);
 
-/// physical = raw * factor + offset (Float32: the float itself).
-[[nodiscard]] double to_physical(const Signal& signal, std::uint64_t bits);
+/// An integer value of an unscaled unsigned signal (factor 1, offset 0: codec.hpp's
+/// integer, enum and bool fields), limited to [min, max] and reported when it was not in.
+[[nodiscard]] RawValue integer_to_raw(const Signal& signal, std::int64_t value);
 
-/// The field holds a value in [min, max] (Float32: finite and in [min, max]).
+/// The nearest float to raw * factor + offset (Float32: the float itself).
+[[nodiscard]] float raw_to_float(const Signal& signal, std::uint64_t bits);
+
+/// The field holds a value in [min, max] (Float32: finite; every float signal of the table
+/// spans all finite floats, table_checks.cpp).
 [[nodiscard]] bool in_range(const Signal& signal, std::uint64_t bits);
 
 struct [[nodiscard]] Encoded {
@@ -38,14 +44,15 @@ struct [[nodiscard]] Encoded {
   [[nodiscard]] bool saturated() const { return saturated_mask != 0; }
 };
 
-/// Frame of message with the given values and E2E counter. Contract: values.size() equals
-/// message.signals.size().
-[[nodiscard]] Encoded pack(const Message& message, std::span<const double> values,
+/// Frame of message with the given raw fields (each cut to its signal's length) and E2E
+/// counter; saturated_mask stays 0 (the conversions above report it). Contract:
+/// fields.size() equals message.signals.size().
+[[nodiscard]] Encoded pack(const Message& message, std::span<const std::uint64_t> fields,
                            std::uint8_t counter);
 
-/// Payload values of a frame of message, in table order. Contract: the frame passed
-/// check_integrity for this message; values.size() >= message.signals.size().
-void unpack(const Message& message, const CanFrame& frame, std::span<double> values);
+/// Raw payload fields of a frame of message, in table order. Contract: the frame passed
+/// check_integrity for this message; fields.size() >= message.signals.size().
+void unpack(const Message& message, const CanFrame& frame, std::span<std::uint64_t> fields);
 
 struct Integrity {
   RxStatus status = RxStatus::kUnknownId;

@@ -45,6 +45,12 @@ struct Signal {
   /// table 8 bytes a signal smaller than int64 would on a node's flash.
   std::int32_t valid_raw_min = 0;
   std::uint32_t valid_raw_max = 0;
+  /// A scaled signal's factor and offset as integers, also filled in by with_raw_range:
+  /// raw steps per physical unit (1 / factor, whole for every signal of the table) and the
+  /// offset in steps (offset / factor, whole too); the codec scales with these alone
+  /// (integer_scaling.hpp), so a node image has no double arithmetic. 0 for Float32.
+  std::int32_t steps_per_unit = 0;
+  std::int32_t offset_steps = 0;
 };
 
 /// Message::sealed_by of a seal (no message has id 0).
@@ -96,11 +102,45 @@ inline constexpr std::size_t kMaxSignals = 16;
   return round_to_int((s.max - s.offset) / s.factor);
 }
 
-/// The signal with its valid raw range filled in.
+/// A scaled signal's factor and offset as integers: steps per unit N = 1 / factor and the
+/// offset in steps (offset * N). Exact when both are whole (within 1e-9 relative).
+struct IntegerScale {
+  std::int64_t steps_per_unit = 0;
+  std::int64_t offset_steps = 0;
+  bool exact = false;
+};
+
+[[nodiscard]] constexpr IntegerScale integer_scale(const Signal& s) {
+  IntegerScale out;
+  if (s.kind == SignalKind::Float32 || !(s.factor > 0.0) || s.factor > 1.0) {
+    return out;
+  }
+  const double n = 1.0 / s.factor;
+  const std::int64_t whole_n = round_to_int(n);
+  const double offset_steps = s.offset * static_cast<double>(whole_n);
+  const std::int64_t whole_offset = round_to_int(offset_steps);
+  const auto near = [](double a, double b) {
+    const double d = a > b ? a - b : b - a;
+    return d <= 1e-9 * (a > 0.0 ? a : -a) + 1e-12;
+  };
+  out.steps_per_unit = whole_n;
+  out.offset_steps = whole_offset;
+  out.exact = whole_n > 0 && whole_n < (std::int64_t{1} << 24) &&
+              near(n, static_cast<double>(whole_n)) &&
+              near(offset_steps, static_cast<double>(whole_offset)) &&
+              whole_offset > -(std::int64_t{1} << 31) && whole_offset < (std::int64_t{1} << 31);
+  return out;
+}
+
+/// The signal with its valid raw range and integer scale filled in (table_checks.cpp
+/// refuses a table whose scaled signal has no exact integer scale).
 [[nodiscard]] constexpr Signal with_raw_range(Signal s) {
   if (s.kind != SignalKind::Float32) {
     s.valid_raw_min = static_cast<std::int32_t>(derived_raw_min(s));
     s.valid_raw_max = static_cast<std::uint32_t>(derived_raw_max(s));
+    const IntegerScale scale = integer_scale(s);
+    s.steps_per_unit = static_cast<std::int32_t>(scale.steps_per_unit);
+    s.offset_steps = static_cast<std::int32_t>(scale.offset_steps);
   }
   return s;
 }

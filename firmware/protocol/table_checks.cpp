@@ -2,6 +2,7 @@
 // rule below fails the build of auv_protocol with the rule's message.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "firmware/protocol/can_frame.hpp"
 #include "firmware/protocol/messages.hpp"
@@ -42,7 +43,10 @@ constexpr bool signal_fits(const Signal& s, std::uint8_t dlc) {
     return false;
   }
   if (s.kind == SignalKind::Float32) {
-    return s.length == 32 && s.factor == 1.0 && s.offset == 0.0;
+    // in_range checks a float signal for finiteness alone: it must span every finite float.
+    constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+    return s.length == 32 && s.factor == 1.0 && s.offset == 0.0 && s.min == -kFloatMax &&
+           s.max == kFloatMax;
   }
   // The valid raw range must be exactly representable: min and max on the grid of the
   // factor, inside what the bits can hold.
@@ -50,6 +54,12 @@ constexpr bool signal_fits(const Signal& s, std::uint8_t dlc) {
   const double max_steps = (s.max - s.offset) / s.factor;
   if (raw_min(s) != derived_raw_min(s) || raw_max(s) != derived_raw_max(s)) {
     return false;  // the stored range is not the one the description gives (with_raw_range)
+  }
+  // The codec scales in integers only: the factor's inverse and the offset in steps whole.
+  const IntegerScale scale = integer_scale(s);
+  if (!scale.exact || s.steps_per_unit != scale.steps_per_unit ||
+      s.offset_steps != scale.offset_steps) {
+    return false;
   }
   const double min_error = min_steps - static_cast<double>(raw_min(s));
   const double max_error = max_steps - static_cast<double>(raw_max(s));

@@ -85,10 +85,9 @@ bool TxSequencer::persist(std::size_t stream) {
 std::optional<CanFrame> TxSequencer::freshness_frame(std::size_t seal_index, std::size_t stream) {
   const std::size_t member = seal::freshness_member(seal_index);
   StreamState& own = streams_[stream];
-  std::array<double, 3> values{};
+  std::array<std::uint64_t, 3> fields{};
   if (own.fresh.sync_due()) {
-    values = {static_cast<double>(FreshnessKind::Sync), static_cast<double>(stream),
-              static_cast<double>(own.fresh.next())};
+    fields = {static_cast<std::uint64_t>(FreshnessKind::Sync), stream, own.fresh.next()};
     own.fresh.sync_sent();
   } else {
     // A request for a peer's stream, if this side asks one.
@@ -99,11 +98,10 @@ std::optional<CanFrame> TxSequencer::freshness_frame(std::size_t seal_index, std
     if (asked == seal::kStreamCount) {
       return std::nullopt;
     }
-    values = {static_cast<double>(FreshnessKind::Request), static_cast<double>(asked),
-              static_cast<double>(*streams_[asked].request)};
+    fields = {static_cast<std::uint64_t>(FreshnessKind::Request), asked, *streams_[asked].request};
     streams_[asked].request.reset();
   }
-  const CanFrame frame = pack(kMessages[member], values, next_counter_of_seal(seal_index)).frame;
+  const CanFrame frame = pack(kMessages[member], fields, next_counter_of_seal(seal_index)).frame;
   join_group(member, frame);
   return frame;
 }
@@ -125,11 +123,10 @@ SealFrames TxSequencer::seal(std::uint16_t seal_id) {
   const std::uint32_t value = s.fresh.take();
   const auto counter = static_cast<std::uint8_t>(value & e2e::kCounterMask);
   const std::uint16_t members = members_[index];
-  std::array<double, 3> values{static_cast<double>((value >> 4) & 0xFu),
-                               static_cast<double>(members), 0.0};
+  std::array<std::uint64_t, 3> fields{(value >> 4) & 0xFu, members, 0};
   // The tag covers the seal's counter, freshness bits and members, not itself: pack once
   // without it, then with it. Table order is member order.
-  seal::Digest digest(key_, value, pack(spec, values, counter).frame);
+  seal::Digest digest(key_, value, pack(spec, fields, counter).frame);
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     const seal::Place place = seal::kPlaces[i];
     if (i != index && place.seal_index == index && ((members >> place.position) & 1u) != 0) {
@@ -137,8 +134,8 @@ SealFrames TxSequencer::seal(std::uint16_t seal_id) {
     }
   }
   members_[index] = 0;
-  values[2] = static_cast<double>(digest.tag());
-  out.frames[out.count++] = pack(spec, values, counter).frame;
+  fields[2] = digest.tag();
+  out.frames[out.count++] = pack(spec, fields, counter).frame;
   if (s.raise) {  // after the group: its members carry the counter of the value just taken
     s.fresh.raise_above(*s.raise);
     s.raise.reset();

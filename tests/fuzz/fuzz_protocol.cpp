@@ -21,11 +21,13 @@
 //   - a decoded message re-encodes without saturation, and decoding that again gives the
 //     same values (the codec is a projection onto the wire grid).
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 #include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/codec.hpp"
@@ -50,13 +52,21 @@ void require_at(bool condition, const char* what, int line) {
 }
 #define require(condition) require_at((condition), #condition, __LINE__)
 
-bool same_values(const SignalValues& a, const SignalValues& b) {
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!(a[i] == b[i])) {  // values from range-checked frames are never NaN
-      return false;
+/// The bits of every field of a message, in table order (a float as its bit pattern, so
+/// that -0.0f and 0.0f differ).
+template <class M>
+RawFields field_bits(const M& message) {
+  RawFields bits{};
+  std::size_t i = 0;
+  M::visit(message, [&](const auto& field) {
+    using T = std::remove_cvref_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, float>) {
+      bits[i++] = std::bit_cast<std::uint32_t>(field);
+    } else {  // bool, enum, integer
+      bits[i++] = static_cast<std::uint64_t>(field);
     }
-  }
-  return true;
+  });
+  return bits;
 }
 
 template <class M>
@@ -75,7 +85,7 @@ void exercise(const CanFrame& frame, RxStatus stateless) {
   require(again.frame.id == frame.id && again.frame.dlc == frame.dlc);
   const Decoded<M> twice = decode<M>(again.frame);
   require(twice.ok() && twice.counter == decoded.counter);
-  require(same_values(to_values(decoded.message), to_values(twice.message)));
+  require(field_bits(decoded.message) == field_bits(twice.message));
 }
 
 template <class... Ms>

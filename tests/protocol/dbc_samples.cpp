@@ -45,22 +45,22 @@ void print(const M& message, unsigned counter) {
 /// The seal of the members printed since its last one, for freshness value `value`.
 void print_seal(std::uint16_t seal_id, std::uint32_t value) {
   const std::size_t index = message_index(seal_id);
-  std::array<double, 3> values{static_cast<double>((value >> 4) & 0xFu), 0.0, 0.0};
+  std::array<std::uint64_t, 3> fields{(value >> 4) & 0xFu, 0, 0};
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
-      values[1] += static_cast<double>(1u << seal::kPlaces[i].position);
+      fields[1] |= 1u << seal::kPlaces[i].position;
     }
   }
   const auto c = static_cast<std::uint8_t>(value & 15u);
-  seal::Digest digest(auv::test::test_bus_key(), value, pack(kMessages[index], values, c).frame);
+  seal::Digest digest(auv::test::test_bus_key(), value, pack(kMessages[index], fields, c).frame);
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
       digest.add(last[i]);
       open[i] = false;
     }
   }
-  values[2] = static_cast<double>(digest.tag());
-  emit(pack(kMessages[index], values, c).frame, value & 15u);
+  fields[2] = digest.tag();
+  emit(pack(kMessages[index], fields, c).frame, value & 15u);
 }
 
 }  // namespace

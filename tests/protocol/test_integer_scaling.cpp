@@ -17,8 +17,11 @@ using namespace auv::protocol;
 
 namespace {
 
-std::int64_t reference_steps(float x, std::int64_t n) {
-  const long double product = static_cast<long double>(x) * static_cast<long double>(n);
+std::int64_t reference_steps(float x, std::int64_t n, std::int64_t offset_steps = 0) {
+  // x * n has at most 48 significant bits and offset_steps fits beside them for the
+  // ranges below (|x * n| < 2^60 with the offset 0, < 2^40 with one): exact in 64 bits.
+  const long double product = static_cast<long double>(x) * static_cast<long double>(n) -
+                              static_cast<long double>(offset_steps);
   const long double magnitude = std::fabs(product);
   const long double whole = std::floor(magnitude);
   const auto rounded = static_cast<std::int64_t>(whole) + (magnitude - whole >= 0.5L ? 1 : 0);
@@ -70,7 +73,7 @@ TEST(IntegerScaling, StepsOfAFloatAreTheExactProductRoundedHalfAway) {
   const std::int64_t scales[] = {1, 10, 100, 1000, 5000, 10000, 10000000};
   long checked = 0;
   for (const std::int64_t n : scales) {
-    const double limit = 4.0e18 / static_cast<double>(n);  // |x n| < 2^62
+    const double limit = 1.0e18 / static_cast<double>(n);  // |x n| < 2^60
     std::uniform_real_distribution<double> exponent(-30.0, std::log10(limit < 1e9 ? limit : 1e9));
     for (int i = 0; i < 200000; ++i) {
       float x = static_cast<float>(std::pow(10.0, exponent(random)));
@@ -96,15 +99,55 @@ TEST(IntegerScaling, StepsOfAFloatAreTheExactProductRoundedHalfAway) {
   CHECK(checked > 1000000);
 }
 
+TEST(IntegerScaling, AnOffsetIsTakenBeforeRoundingSoTiesGoAwayFromZeroInSteps) {
+  // The depth-like signals: raw 0 at -10 or -1000 units. A tie rounds away from zero of
+  // the steps, not of x: where the offset flips the sign (x in (0, 10) for an offset of
+  // +10 units) the two differ, and the double codec rounded in steps.
+  std::mt19937 random(5);
+  const std::int64_t scales[] = {1, 10, 1000, 10000, 10000000};
+  const std::int64_t offsets_units[] = {0, -10, -1000, 10, 1000};
+  long checked = 0;
+  for (const std::int64_t n : scales) {
+    for (const std::int64_t units : offsets_units) {
+      const std::int64_t offset = units * n;
+      std::uniform_real_distribution<float> value(-2000.0f, 2000.0f);
+      for (int i = 0; i < 20000; ++i) {
+        const float x = value(random);
+        LONGLONGS_EQUAL(reference_steps(x, n, offset), scaled_steps(x, n, offset));
+        ++checked;
+      }
+      // Halves around the offset's zero, where x and the steps have opposite signs.
+      for (std::int64_t k = -300; k <= 300; ++k) {
+        const float half =
+            static_cast<float>((static_cast<double>(offset + k) + 0.5) / static_cast<double>(n));
+        for (const float x : {half, std::nextafter(half, 1e30f), std::nextafter(half, -1e30f)}) {
+          LONGLONGS_EQUAL(reference_steps(x, n, offset), scaled_steps(x, n, offset));
+          ++checked;
+        }
+      }
+    }
+  }
+  // 2.5 units above an offset of -10: 12.5 steps, away from zero to 13 (not 2.5 -> 3 - 10).
+  LONGLONGS_EQUAL(13, scaled_steps(2.5f, 1, -10));
+  LONGLONGS_EQUAL(-8, scaled_steps(2.5f, 1, 10));  // -7.5 steps -> -8
+  LONGLONGS_EQUAL(10, scaled_steps(0.0f, 1000, -10));
+  LONGLONGS_EQUAL(10, scaled_steps(-0.0f, 1000, -10));
+  CHECK(checked > 500000);
+}
+
 TEST(IntegerScaling, AFloatOfStepsIsTheNearestFloatToTheQuotient) {
   std::mt19937_64 random(11);
-  const std::int64_t scales[] = {1, 10, 100, 1000, 5000, 10000, 10000000};
+  // 1000000: the node's microseconds to seconds; the huge ones: its clock after years.
+  const std::int64_t scales[] = {1, 10, 100, 1000, 5000, 10000, 1000000, 10000000};
   for (const std::int64_t n : scales) {
     std::uniform_int_distribution<std::int64_t> wide(-(std::int64_t{1} << 39),
                                                      std::int64_t{1} << 39);
+    std::uniform_int_distribution<std::int64_t> huge(-(std::int64_t{1} << 61),
+                                                     std::int64_t{1} << 61);
     std::uniform_int_distribution<std::int64_t> small(-100000, 100000);
-    for (int i = 0; i < 200000; ++i) {
-      const std::int64_t steps = (i % 2 == 0) ? wide(random) : small(random);
+    for (int i = 0; i < 300000; ++i) {
+      const std::int64_t steps =
+          (i % 3 == 0) ? wide(random) : ((i % 3 == 1) ? small(random) : huge(random));
       const float got = steps_to_float(steps, n);
       CHECK_TEXT(same_bits(reference_float(steps, n), got),
                  (std::to_string(steps) + " / " + std::to_string(n)).c_str());

@@ -32,6 +32,36 @@ TEST(Saturation, PositionBeyondRangeClampsAndFlagsItsSignal) {
   DOUBLES_EQUAL(-8388.607, decoded.message.east_m, 1e-3);
 }
 
+TEST(Saturation, InfinitiesAndHugeValuesClampToTheLimitOfTheirSign) {
+  // Beyond 2^36 the integer scaling does not multiply (x * N could overflow): every such
+  // value is past every scaled signal's range, in the direction of its sign.
+  NavPosition position;
+  position.north_m = std::numeric_limits<float>::infinity();
+  position.east_m = -1.0e30f;
+  Encoded encoded = encode(position, 0);
+  LONGS_EQUAL(0b110, encoded.saturated_mask);
+  CHECK_EQUAL(std::int64_t{8388607}, reference::field(encoded.frame, 16, 24, true));
+  CHECK_EQUAL(std::int64_t{-8388607}, reference::field(encoded.frame, 40, 24, true));
+  position.north_m = -std::numeric_limits<float>::infinity();
+  position.east_m = 6.9e10f;  // just above 2^36
+  encoded = encode(position, 0);
+  LONGS_EQUAL(0b110, encoded.saturated_mask);
+  CHECK_EQUAL(std::int64_t{-8388607}, reference::field(encoded.frame, 16, 24, true));
+  CHECK_EQUAL(std::int64_t{8388607}, reference::field(encoded.frame, 40, 24, true));
+}
+
+TEST(Saturation, DecodedValuesAreTheNearestFloatToTheirStep) {
+  NavPosition position;
+  position.valid = true;
+  position.north_m = 0.001f;
+  position.east_m = -8388.607f;
+  const Decoded<NavPosition> decoded = decode<NavPosition>(encode(position, 0).frame);
+  CHECK(decoded.ok());
+  // raw 1 and -8388607 at 1 mm: the floats nearest to 1/1000 and -8388607/1000.
+  CHECK(0.001f == decoded.message.north_m);
+  CHECK(-8388.607f == decoded.message.east_m);
+}
+
 TEST(Saturation, RpmFarOutsideDoesNotWrapInThirteenBits) {
   ActCommand command;
   // 40000 would wrap to 40000 - 5 * 8192 = -960 in a 13-bit field.

@@ -1,5 +1,6 @@
 # Cortex-M4F images for the MPS2 AN386 (QEMU mps2-an386), built by the cortex-m4f preset:
-#   auv_fw_m4.elf      the flight image: node + core + protocol on hal/baremetal; budgets
+#   auv_fw_m4.elf      the flight image: node + core + protocol on hal/baremetal; budgets,
+#                      no double precision (the FPU is single precision; issue 12)
 #   auv_replay_m4.elf  the replay: NavSample log in (semihosting), actuator commands out
 # Both must pass the image check (cmake/AuvImageChecks.cmake): no heap, no exceptions, no
 # unwinding tables, within the budgets. docs/embedded.md explains the numbers.
@@ -50,7 +51,8 @@ auv_check_firmware_image(auv_fw_m4
   CALLGRAPH_TARGETS auv_fw_m4 auv_m4_startup auv_core_math auv_core_guidance auv_core_control
                     auv_core_autopilot auv_protocol auv_crypto auv_node auv_hal_baremetal
                     auv_hal_flash auv_hal_loopback
-  REPORT ${CMAKE_BINARY_DIR}/auv_fw_m4.size.txt)
+  REPORT ${CMAKE_BINARY_DIR}/auv_fw_m4.size.txt
+  FORBID_DOUBLE)
 
 auv_m4_image(auv_replay_m4 SOURCES replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>
   LIBS auv_core)

@@ -2,6 +2,7 @@
 #   m4_replay_matches_host        the recorded paper mission through the autopilot on QEMU
 #                                 mps2-an386, compared with the host build of the same core
 #   m4_image_check_rejects_*      the image check fails on known-bad images, for the reason
+#                                 (_double: the flight image's FORBID_DOUBLE)
 #   m4_build_fails_on_heap_image  ... and so does the build that carries the check
 #   m4_provision_key              scripts/provision-key writes the key page, refuses bad keys
 #   m4_ (m3_) rx_bench_verifies_nav_groups  the receive path on the target (below)
@@ -41,15 +42,17 @@ set(check_args
   RAM_BUDGET ${AUV_FW_RAM_BUDGET_BYTES}
   STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES})
 
-# auv_bad_image(<name> <source> <expected message regex> [compile options...])
+# auv_bad_image(<name> <source> <expected message regex> [CHECK <check options...>]
+#               [compile options...])
 function(auv_bad_image name source expect)
+  cmake_parse_arguments(B "" "" "CHECK" ${ARGN})
   set(target bad_${name}_m4)
   auv_m4_image(${target} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bad/${source} LENIENT)
-  if(ARGN)
-    target_compile_options(${target} PRIVATE ${ARGN})
+  if(B_UNPARSED_ARGUMENTS)
+    target_compile_options(${target} PRIVATE ${B_UNPARSED_ARGUMENTS})
   endif()
   auv_image_check_command(cmd ${target} ${check_args}
-    CALLGRAPH_TARGETS ${target} auv_m4_startup)
+    CALLGRAPH_TARGETS ${target} auv_m4_startup ${B_CHECK})
   list(JOIN cmd "|" cmd_joined)
   add_test(NAME m4_image_check_rejects_${name}
     COMMAND ${CMAKE_COMMAND} "-DEXPECT=${expect}" "-DCOMMAND=${cmd_joined}"
@@ -62,6 +65,8 @@ auv_bad_image(throw bad_throw.cpp "__cxa_throw.*unwinding table" -fexceptions -f
 auv_bad_image(ram bad_ram.cpp "static RAM [0-9]+ B exceeds the budget")
 auv_bad_image(flash bad_flash.cpp "flash [0-9]+ B exceeds the budget")
 auv_bad_image(stack bad_stack.cpp "recursion .*worst-case stack [0-9]+ B exceeds")
+auv_bad_image(double bad_double.cpp
+  "double-precision helpers linked .*__aeabi_dcmpgt .called from auv_app_main" CHECK FORBID_DOUBLE)
 
 # The same check as a build step fails the build (the heap image's check target is not
 # part of the default build; this test asks for it).

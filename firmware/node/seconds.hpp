@@ -1,0 +1,18 @@
+// The node's microsecond times as float seconds for the core and the monitors, in integers
+// only (issue 12: no double arithmetic in a node image): the float nearest to us / 10^6.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/protocol/integer_scaling.hpp"
+
+namespace auv::node {
+
+inline constexpr std::int64_t kMicrosecondsPerSecond = 1'000'000;
+
+/// Contract: microseconds < 2^62 (146,000 years).
+[[nodiscard]] inline float seconds_of(std::uint64_t microseconds) {
+  return protocol::steps_to_float(static_cast<std::int64_t>(microseconds), kMicrosecondsPerSecond);
+}
+
+}  // namespace auv::node
