@@ -10,9 +10,9 @@ namespace auv::node {
 
 inline constexpr std::int64_t kMicrosecondsPerSecond = 1'000'000;
 
-/// Contract: microseconds < 2^62 (146,000 years).
-[[nodiscard]] inline float seconds_of(std::uint64_t microseconds) {
-  return protocol::steps_to_float(static_cast<std::int64_t>(microseconds), kMicrosecondsPerSecond);
+/// Contract: |microseconds| < 2^62 (146,000 years; hal::Micros is signed).
+[[nodiscard]] inline float seconds_of(std::int64_t microseconds) {
+  return protocol::steps_to_float(microseconds, kMicrosecondsPerSecond);
 }
 
 }  // namespace auv::node

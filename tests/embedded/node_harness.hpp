@@ -64,6 +64,8 @@ class BasicNodeHarness {
   }
 
   [[nodiscard]] const N& node() const { return node_; }
+  /// The last ACT_COMMAND frame the node sent, as it went on the bus.
+  [[nodiscard]] const protocol::CanFrame& last_act_frame() const { return act_frame_; }
 
  private:
   void send(const protocol::Encoded& e) { (void)bus_.a().send(e.frame); }
@@ -87,6 +89,7 @@ class BasicNodeHarness {
         const auto d = protocol::decode<protocol::ActCommand>(frame);
         if (d.ok()) {
           act = d.message;
+          act_frame_ = frame;
         }
       }
     }
@@ -102,6 +105,7 @@ class BasicNodeHarness {
   node::BasicSyncTickSource<N> ticks_;
   protocol::TxSequencer tx_;
   std::uint32_t tick_ = 0;
+  protocol::CanFrame act_frame_{};
 };
 
 using NodeHarness = BasicNodeHarness<node::Node>;

@@ -1,6 +1,8 @@
 # Cortex-M4 tests (cortex-m4f preset; added by firmware/app/baremetal/CMakeLists.txt):
 #   m4_replay_matches_host        the recorded paper mission through the autopilot on QEMU
 #                                 mps2-an386, compared with the host build of the same core
+#   m4_node_replay_matches_host   ... through the node (sealed NAV groups on a loopback bus,
+#                                 lockstep), its ACT_COMMAND frames against the host's
 #   m4_image_check_rejects_*      the image check fails on known-bad images, for the reason
 #                                 (_double: the flight image's FORBID_DOUBLE)
 #   m4_build_fails_on_heap_image  ... and so does the build that carries the check
@@ -23,7 +25,7 @@ ExternalProject_Add(auv_host_replay
              "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
-  BUILD_BYPRODUCTS ${host_replay_dir}/auv-nav-replay)
+  BUILD_BYPRODUCTS ${host_replay_dir}/auv-nav-replay ${host_replay_dir}/auv-node-replay)
 
 add_test(NAME m4_replay_matches_host
   COMMAND ${CMAKE_COMMAND}
@@ -35,6 +37,50 @@ add_test(NAME m4_replay_matches_host
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay_m4.txt
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
 set_tests_properties(m4_replay_matches_host PROPERTIES TIMEOUT 180)
+
+# The paper mission through the node on the target (issue 12): the bench side of the
+# lockstep harness sends the recorded navigation as sealed NAV groups on a loopback bus,
+# the node verifies them, steps and commands. A test image, not a flight image: the bench
+# side (its sequencer, key and bus) shares the RAM, so its RAM budget is the 128 KiB
+# region's; the node's code is the flight image's, with its no-double check.
+auv_m4_image(auv_node_replay_m4
+  SOURCES node_replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>
+  LIBS auv_node auv_hal_loopback auv_core auv_protocol)
+auv_check_firmware_image(auv_node_replay_m4
+  FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
+  RAM_BUDGET 131072
+  STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES}
+  CALLGRAPH_TARGETS auv_node_replay_m4 auv_m4_startup auv_m4_semihosting auv_core_math
+                    auv_core_guidance auv_core_control auv_core_autopilot auv_protocol
+                    auv_crypto auv_node auv_hal_loopback
+  FORBID_DOUBLE)
+add_test(NAME m4_node_replay_matches_host
+  COMMAND ${CMAKE_COMMAND}
+    -DQEMU=${AUV_QEMU_SYSTEM_ARM}
+    -DIMAGE=$<TARGET_FILE:auv_node_replay_m4>
+    -DNAV=${AUV_NAV_LOG}
+    -DHOST_TOOL=${host_replay_dir}/auv-node-replay
+    -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance.txt
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m4.txt
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
+set_tests_properties(m4_node_replay_matches_host PROPERTIES TIMEOUT 300
+  FIXTURES_SETUP node_replay_output)
+# ... and the comparison tells another run from the same one (its output, tampered).
+foreach(what mode command)
+  set(tampered ${CMAKE_CURRENT_BINARY_DIR}/node_replay_m4_${what}.txt)
+  if(what STREQUAL "mode")
+    set(expect "1 with a different mode")
+  else()
+    set(expect "at tick 1000, 1 ticks differ .bound 1.: FAIL")
+  endif()
+  add_test(NAME m4_node_replay_compare_catches_${what}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m4.txt
+      -DOUT=${tampered} -DWHAT=${what} -DTOOL=${host_replay_dir}/auv-node-replay
+      -DNAV=${AUV_NAV_LOG} -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance.txt
+      "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/tamper_node_replay.cmake)
+  set_tests_properties(m4_node_replay_compare_catches_${what} PROPERTIES
+    FIXTURES_REQUIRED node_replay_output)
+endforeach()
 
 # ---- the image check can fail ------------------------------------------------------------
 set(check_args

@@ -23,8 +23,7 @@
 #include "firmware/app/baremetal/nav_record.hpp"
 #include "firmware/app/baremetal/replay_line.hpp"
 #include "firmware/app/baremetal/replay_setup.hpp"
-
-namespace rec = auv::baremetal::nav_record;
+#include "tests/embedded/host_replay/nav_log_file.hpp"
 
 namespace {
 
@@ -35,26 +34,6 @@ struct Tick {
   std::uint32_t status = 0;
   std::array<float, 4> values{};
 };
-
-bool read_log(const char* path, std::vector<auv::core::NavSample>& samples) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<std::uint8_t, rec::kHeaderBytes> header{};
-  if (!in.read(reinterpret_cast<char*>(header.data()), header.size())) {
-    return false;
-  }
-  const rec::Header h = rec::decode_header(header);
-  if (!h.ok) {
-    return false;
-  }
-  for (std::uint32_t i = 0; i < h.count; ++i) {
-    std::array<std::uint8_t, rec::kRecordBytes> record{};
-    if (!in.read(reinterpret_cast<char*>(record.data()), record.size())) {
-      return false;
-    }
-    samples.push_back(rec::decode(record));
-  }
-  return true;
-}
 
 std::vector<Tick> replay(const std::vector<auv::core::NavSample>& samples, bool print) {
   auv::core::Autopilot autopilot;
@@ -189,7 +168,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<auv::core::NavSample> samples;
-  if (!read_log(argv[1], samples)) {
+  if (!auv::test::read_nav_log(argv[1], samples)) {
     std::fprintf(stderr, "error: %s is not a complete NavSample log\n", argv[1]);
     return 1;
   }
