@@ -15,6 +15,7 @@
 
 #include "firmware/app/baremetal/semihosting.hpp"
 #include "firmware/crypto/cmac.hpp"
+#include "firmware/protocol/integer_scaling.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/rx_checker.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
@@ -64,13 +65,20 @@ void report(const char* job, std::uint64_t ticks, std::uint64_t count) {
 
 /// One tick's NAV group, encoded and sealed; returns the SysTick ticks it took.
 std::uint32_t seal_group(p::TxSequencer& tx, std::uint32_t k, Group& g) {
-  const float x = 0.01f * static_cast<float>(k);
+  // Values that move with k, made in integers (no float arithmetic: the Cortex-M3 build of
+  // this image is checked to link no soft-float helper, so the protocol's is measured alone).
+  const auto moving = [k](std::int64_t hundredths) {
+    return p::steps_to_float(hundredths + static_cast<std::int64_t>(k), 100);
+  };
+  const p::NavPosition position{moving(1000), moving(-500), true};
+  const p::NavDepth depth{moving(2000), true};
+  const p::NavAttitude attitude{0.01f, -0.02f, moving(100), true};
   const std::uint32_t start = systick::now();
   g.count = 0;
   g.frames[g.count++] = tx.encode(p::Sync{k}).frame;
-  g.frames[g.count++] = tx.encode(p::NavPosition{10.0f + x, -5.0f + x, true}).frame;
-  g.frames[g.count++] = tx.encode(p::NavDepth{20.0f + x, true}).frame;
-  g.frames[g.count++] = tx.encode(p::NavAttitude{0.01f, -0.02f, 1.0f + x, true}).frame;
+  g.frames[g.count++] = tx.encode(position).frame;
+  g.frames[g.count++] = tx.encode(depth).frame;
+  g.frames[g.count++] = tx.encode(attitude).frame;
   g.frames[g.count++] = tx.encode(p::NavBodyVelocity{1.5f, 0.01f, -0.02f, true}).frame;
   g.frames[g.count++] = tx.encode(p::NavBodyRates{0.001f, 0.002f, 0.01f, true}).frame;
   g.frames[g.count++] = tx.encode(p::NavGroundVelocity{1.2f, 0.8f, 0.05f, true}).frame;

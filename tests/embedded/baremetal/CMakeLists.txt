@@ -136,13 +136,22 @@ add_test(NAME m4_provision_key
 # preset's CPU: the Cortex-M3 runs on mps2-an385, the Cortex-M4F on mps2-an386.
 auv_m4_image(auv_rx_bench SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/baremetal/rx_bench_main.cpp
   $<TARGET_OBJECTS:auv_m4_semihosting> LIBS auv_protocol auv_hal_loopback)
+# The receive and send paths link no floating point done in software: no soft-float helper
+# at all on the Cortex-M3 (the integer codec; what an FPU-less node image needs), no double
+# on the M4F.
 if(AUV_FIXED_CORE_M3_IMAGES)
   set(auv_rx_bench_machine mps2-an385)
   set(auv_rx_bench_test m3_rx_bench_verifies_nav_groups)
+  set(auv_rx_bench_float_check FORBID_SOFT_FLOAT EXCEPTION_FRAME_BYTES 32)
 else()
   set(auv_rx_bench_machine mps2-an386)
   set(auv_rx_bench_test m4_rx_bench_verifies_nav_groups)
+  set(auv_rx_bench_float_check FORBID_DOUBLE)
 endif()
+auv_check_firmware_image(auv_rx_bench ${check_args}
+  CALLGRAPH_TARGETS auv_rx_bench auv_m4_startup auv_m4_semihosting auv_protocol auv_crypto
+                    auv_hal_loopback
+  ${auv_rx_bench_float_check})
 add_test(NAME ${auv_rx_bench_test}
   COMMAND ${AUV_QEMU_SYSTEM_ARM} -M ${auv_rx_bench_machine} -icount shift=6 -nographic
     -monitor none -serial none -kernel $<TARGET_FILE:auv_rx_bench>
