@@ -19,7 +19,9 @@ Fails (exit 1) when the image
   * with --forbid-double (a node image on the Cortex-M4F, whose FPU is single precision):
     links a double-precision helper of libgcc (__aeabi_dadd, __aeabi_f2d, __muldf3, ...,
     and the float to 64-bit integer conversions, which libgcc computes in double) or a
-    double function of libm (sin, sqrt, ...); the report names the callers too.
+    double function of libm (sin, sqrt, ...); the report names the callers too;
+  * with --forbid-symbol REGEX (repeatable): defines a symbol whose demangled name matches
+    (the flight image: the message table's descriptions, which only the host's tools read).
 Prints the size report and, with --report, writes it to a file.
 """
 
@@ -341,6 +343,8 @@ def main():
     ap.add_argument("--forbid-double", action="store_true",
                     help="fail when a double-precision helper or a double libm function is "
                          "linked")
+    ap.add_argument("--forbid-symbol", action="append", default=[], metavar="REGEX",
+                    help="fail when a symbol whose demangled name matches REGEX is defined")
     ap.add_argument("--exception-frame-bytes", type=int, default=EXCEPTION_FRAME_BYTES,
                     help="stack of one exception entry (104: Cortex-M4F with FPU state; "
                          "32: Cortex-M3)")
@@ -360,6 +364,11 @@ def main():
                 bad.append(f"{readable} ({why})")
     if bad:
         failures.append("forbidden symbols linked: " + "; ".join(sorted(set(bad))))
+    for rule in a.forbid_symbol:
+        matched = sorted({readable for _, readable in syms if re.search(rule, readable)})
+        if matched:
+            failures.append(f"symbols this image must not define ({rule}): " + "; ".join(matched))
+        lines.append(f"  symbols matching {rule}: " + (f"FOUND ({len(matched)})" if matched else "none"))
     lines.append("  forbidden symbols (heap, exceptions, RTTI): " + ("FOUND" if bad else "none"))
     soft_float = sorted({m for m, _ in syms
                          for pattern, _ in SOFT_FLOAT_SYMBOLS if re.search(pattern, m)})

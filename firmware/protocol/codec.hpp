@@ -37,7 +37,7 @@ namespace codec_detail {
 
 /// A field's raw bits for its signal, limited to the signal's range (saturated reported).
 template <class T>
-RawValue to_raw(const Signal& signal, const T& field) {
+RawValue to_raw(const SignalLayout& signal, const T& field) {
   if constexpr (std::is_same_v<T, bool>) {
     return integer_to_raw(signal, field ? 1 : 0);
   } else if constexpr (std::is_enum_v<T>) {
@@ -54,7 +54,7 @@ RawValue to_raw(const Signal& signal, const T& field) {
 
 /// Contract: bits came out of a range-checked frame, so they fit T.
 template <class T>
-void from_raw(const Signal& signal, std::uint64_t bits, T& field) {
+void from_raw(const SignalLayout& signal, std::uint64_t bits, T& field) {
   if constexpr (std::is_same_v<T, bool>) {
     field = bits != 0;
   } else if constexpr (std::is_enum_v<T>) {
@@ -86,12 +86,20 @@ constexpr bool field_suits(const Signal& s) {
 
 }  // namespace codec_detail
 
-/// The table entry of a message type.
+/// The table entry of a message type (compile-time checks and the host's tools).
 template <WireMessage M>
 [[nodiscard]] constexpr const Message& spec_of() {
   constexpr std::size_t index = message_index(M::kId);
   static_assert(index < kMessageCount, "message type has no table entry");
   return kMessages[index];
+}
+
+/// The run-time layout of a message type (layout.hpp).
+template <WireMessage M>
+[[nodiscard]] constexpr const MessageLayout& layout_of() {
+  constexpr std::size_t index = message_index(M::kId);
+  static_assert(index < kMessageCount, "message type has no table entry");
+  return kLayouts[index];
 }
 
 /// Compile-time check that M's visit() walks the table's signals: same count, suitable types.
@@ -114,18 +122,18 @@ template <WireMessage M>
 template <WireMessage M>
 [[nodiscard]] Encoded encode(const M& message, std::uint8_t counter) {
   static_assert(fields_match_table<M>(), "visit() does not match the table's signals");
-  const Message& spec = spec_of<M>();
+  const MessageLayout& layout = layout_of<M>();
+  const std::span<const SignalLayout> signals = signals_of(layout);
   RawFields fields{};
   std::uint16_t saturated = 0;
   std::size_t i = 0;
   M::visit(message, [&](const auto& field) {
-    const RawValue raw = codec_detail::to_raw(spec.signals[i], field);
+    const RawValue raw = codec_detail::to_raw(signals[i], field);
     fields[i] = raw.bits;
     saturated = static_cast<std::uint16_t>(saturated | (raw.saturated ? 1u << i : 0u));
     ++i;
   });
-  Encoded out =
-      pack(spec, std::span<const std::uint64_t>(fields).first(spec.signals.size()), counter);
+  Encoded out = pack(layout, std::span<const std::uint64_t>(fields).first(signals.size()), counter);
   out.saturated_mask = saturated;
   return out;
 }
@@ -143,12 +151,13 @@ namespace codec_detail {
 /// The payload of a frame already checked to be a valid M.
 template <WireMessage M>
 void read_payload(const CanFrame& frame, Decoded<M>& out) {
-  const Message& spec = spec_of<M>();
+  const MessageLayout& layout = layout_of<M>();
+  const std::span<const SignalLayout> signals = signals_of(layout);
   RawFields fields{};
-  unpack(spec, frame, fields);
+  unpack(layout, frame, fields);
   std::size_t i = 0;
   M::visit(out.message, [&](auto& field) {
-    codec_detail::from_raw(spec.signals[i], fields[i], field);
+    codec_detail::from_raw(signals[i], fields[i], field);
     ++i;
   });
   out.counter = e2e::counter_of(frame);

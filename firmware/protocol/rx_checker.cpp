@@ -65,7 +65,7 @@ RxChecker::RxChecker(const crypto::CmacKey& key, hal::FreshnessStore& store, Nod
     : key_(key), store_(store) {
   for (std::size_t k = 0; k < seal::kStreamCount; ++k) {
     StreamState& s = streams_[k];
-    s.receives = kMessages[message_index(seal::kStreamSeals[k])].receiver == self;
+    s.receives = kLayouts[message_index(seal::kStreamSeals[k])].receiver == self;
     std::uint64_t stored = 0;
     const hal::FreshnessStatus status =
         s.receives ? store_.load(k, stored) : hal::FreshnessStatus::kBadSender;
@@ -97,7 +97,7 @@ RxStatus RxChecker::check(const CanFrame& frame) {
     status = check_ranges(*integrity.message, frame);
   }
   if (status == RxStatus::kOk) {
-    const auto index = static_cast<std::size_t>(integrity.message - kMessages.data());
+    const std::size_t index = index_of(*integrity.message);
     status = seal::is_seal(*integrity.message) ? check_seal(index, frame) : hold(index, frame);
   }
   count(status);

@@ -25,6 +25,7 @@
 
 #include "firmware/crypto/cmac.hpp"
 #include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/layout.hpp"
 #include "firmware/protocol/table.hpp"
 
 namespace auv::protocol::seal {
@@ -35,6 +36,12 @@ inline constexpr std::size_t kMaxMembers = 16;
 [[nodiscard]] constexpr bool is_seal(const Message& m) {
   return m.sealed_by == kIsSeal;
 }
+[[nodiscard]] constexpr bool is_seal(const MessageLayout& m) {
+  return m.sealed_by == kIsSeal;
+}
+
+// What follows reads the layouts and ids, not the descriptions, where it may run at run
+// time (layout.hpp).
 
 /// Where a message sits in the groups: its seal's index in kMessages (its own for a seal)
 /// and its position among the seal's members (0 for a seal).
@@ -68,7 +75,7 @@ inline constexpr std::array<Place, kMessageCount> kPlaces = detail::make_places(
 [[nodiscard]] constexpr std::size_t member_count(std::size_t seal_index) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < kMessageCount; ++i) {
-    count += !is_seal(kMessages[i]) && kPlaces[i].seal_index == seal_index ? 1u : 0u;
+    count += !is_seal(kLayouts[i]) && kPlaces[i].seal_index == seal_index ? 1u : 0u;
   }
   return count;
 }
@@ -76,7 +83,7 @@ inline constexpr std::array<Place, kMessageCount> kPlaces = detail::make_places(
 /// Index in kMessages of the seal's member at position, or kMessageCount.
 [[nodiscard]] constexpr std::size_t member_index(std::size_t seal_index, std::size_t position) {
   for (std::size_t i = 0; i < kMessageCount; ++i) {
-    if (!is_seal(kMessages[i]) && kPlaces[i].seal_index == seal_index &&
+    if (!is_seal(kLayouts[i]) && kPlaces[i].seal_index == seal_index &&
         kPlaces[i].position == position) {
       return i;
     }
@@ -110,16 +117,18 @@ inline constexpr std::size_t kStreamCount = kStreamSeals.size();
 /// The stream of the seal at seal_index, as an index into kStreamSeals (kStreamCount: none).
 [[nodiscard]] constexpr std::size_t stream_of(std::size_t seal_index) {
   for (std::size_t k = 0; k < kStreamCount; ++k) {
-    if (kMessages[seal_index].id == kStreamSeals[k]) {
+    if (kMessageIds[seal_index] == kStreamSeals[k]) {
       return k;
     }
   }
   return kStreamCount;
 }
 
+namespace detail {
+
 /// Index in kMessages of the seal's *_FRESHNESS member (the member whose signals are the
-/// freshness layout), or kMessageCount.
-[[nodiscard]] constexpr std::size_t freshness_member(std::size_t seal_index) {
+/// freshness layout), or kMessageCount; from the names, at compile time.
+constexpr std::size_t find_freshness_member(std::size_t seal_index) {
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     const Message& m = kMessages[i];
     if (!is_seal(m) && kPlaces[i].seal_index == seal_index && m.signals.size() == 3 &&
@@ -128,6 +137,23 @@ inline constexpr std::size_t kStreamCount = kStreamSeals.size();
     }
   }
   return kMessageCount;
+}
+
+static_assert(kMessageCount < 256, "message indices are kept in 8 bits");
+inline constexpr std::array<std::uint8_t, kMessageCount> kFreshnessMembers = [] {
+  std::array<std::uint8_t, kMessageCount> out{};
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    out[i] = static_cast<std::uint8_t>(find_freshness_member(i));
+  }
+  return out;
+}();
+
+}  // namespace detail
+
+/// Index in kMessages of the seal's *_FRESHNESS member (the member whose signals are the
+/// freshness layout), or kMessageCount.
+[[nodiscard]] constexpr std::size_t freshness_member(std::size_t seal_index) {
+  return seal_index < kMessageCount ? detail::kFreshnessMembers[seal_index] : kMessageCount;
 }
 
 /// The tag of a group, built as its frames come (a value: a receiver keeps one per member

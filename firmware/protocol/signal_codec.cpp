@@ -24,7 +24,7 @@ bool is_nan(std::uint32_t bits) {
   return (bits & ~kFloatSignBit) > kFloatExponentMask;
 }
 
-RawValue limited(std::int64_t raw, const Signal& signal, bool saturated) {
+RawValue limited(std::int64_t raw, const SignalLayout& signal, bool saturated) {
   const std::int64_t lowest = raw_min(signal);
   const std::int64_t highest = raw_max(signal);
   RawValue out;
@@ -47,14 +47,14 @@ RawValue float32_to_raw(std::uint32_t bits) {
   return out;
 }
 
-std::int64_t raw_of(const Signal& signal, std::uint64_t bits) {
+std::int64_t raw_of(const SignalLayout& signal, std::uint64_t bits) {
   return signal.kind == SignalKind::Signed ? bits::sign_extend(bits, signal.length)
                                            : static_cast<std::int64_t>(bits);
 }
 
 }  // namespace
 
-RawValue float_to_raw(const Signal& signal, float physical) {
+RawValue float_to_raw(const SignalLayout& signal, float physical) {
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(physical);
   if (signal.kind == SignalKind::Float32) {
     return float32_to_raw(bits);
@@ -68,18 +68,18 @@ RawValue float_to_raw(const Signal& signal, float physical) {
   return limited(scaled_steps(physical, signal.steps_per_unit, signal.offset_steps), signal, false);
 }
 
-RawValue integer_to_raw(const Signal& signal, std::int64_t value) {
+RawValue integer_to_raw(const SignalLayout& signal, std::int64_t value) {
   return limited(value, signal, false);
 }
 
-float raw_to_float(const Signal& signal, std::uint64_t bits) {
+float raw_to_float(const SignalLayout& signal, std::uint64_t bits) {
   if (signal.kind == SignalKind::Float32) {
     return std::bit_cast<float>(static_cast<std::uint32_t>(bits));
   }
   return steps_to_float(raw_of(signal, bits) + signal.offset_steps, signal.steps_per_unit);
 }
 
-bool in_range(const Signal& signal, std::uint64_t bits) {
+bool in_range(const SignalLayout& signal, std::uint64_t bits) {
   if (signal.kind == SignalKind::Float32) {
     return (static_cast<std::uint32_t>(bits) & kFloatExponentMask) != kFloatExponentMask;
   }
@@ -87,15 +87,16 @@ bool in_range(const Signal& signal, std::uint64_t bits) {
   return raw >= raw_min(signal) && raw <= raw_max(signal);
 }
 
-Encoded pack(const Message& message, std::span<const std::uint64_t> fields, std::uint8_t counter) {
+Encoded pack(const MessageLayout& message, std::span<const std::uint64_t> fields,
+             std::uint8_t counter) {
   Encoded out;
   out.frame.id = message.id;
   out.frame.dlc = message.dlc;
   std::uint64_t word = 0;
-  const std::size_t count =
-      fields.size() < message.signals.size() ? fields.size() : message.signals.size();
+  const std::span<const SignalLayout> signals = signals_of(message);
+  const std::size_t count = fields.size() < signals.size() ? fields.size() : signals.size();
   for (std::size_t i = 0; i < count; ++i) {
-    const Signal& signal = message.signals[i];
+    const SignalLayout& signal = signals[i];
     word =
         bits::insert(word, signal.start_bit, signal.length, fields[i] & bits::mask(signal.length));
   }
@@ -104,12 +105,12 @@ Encoded pack(const Message& message, std::span<const std::uint64_t> fields, std:
   return out;
 }
 
-void unpack(const Message& message, const CanFrame& frame, std::span<std::uint64_t> fields) {
+void unpack(const MessageLayout& message, const CanFrame& frame, std::span<std::uint64_t> fields) {
   const std::uint64_t word = bits::load(frame);
-  const std::size_t count =
-      fields.size() < message.signals.size() ? fields.size() : message.signals.size();
+  const std::span<const SignalLayout> signals = signals_of(message);
+  const std::size_t count = fields.size() < signals.size() ? fields.size() : signals.size();
   for (std::size_t i = 0; i < count; ++i) {
-    const Signal& signal = message.signals[i];
+    const SignalLayout& signal = signals[i];
     fields[i] = bits::extract(word, signal.start_bit, signal.length);
   }
 }
@@ -119,7 +120,7 @@ Integrity check_integrity(const CanFrame& frame) {
   if (frame.id > kMaxStandardId) {
     return out;
   }
-  out.message = find_message(frame.id);
+  out.message = find_layout(frame.id);
   if (out.message == nullptr) {
     return out;
   }
@@ -133,9 +134,9 @@ Integrity check_integrity(const CanFrame& frame) {
   return out;
 }
 
-RxStatus check_ranges(const Message& message, const CanFrame& frame) {
+RxStatus check_ranges(const MessageLayout& message, const CanFrame& frame) {
   const std::uint64_t word = bits::load(frame);
-  for (const Signal& signal : message.signals) {
+  for (const SignalLayout& signal : signals_of(message)) {
     if (!in_range(signal, bits::extract(word, signal.start_bit, signal.length))) {
       return RxStatus::kOutOfRange;
     }

@@ -9,6 +9,7 @@
 #include <span>
 
 #include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/layout.hpp"
 #include "firmware/protocol/spec.hpp"
 #include "firmware/protocol/status.hpp"
 
@@ -25,18 +26,18 @@ struct RawValue {
 /// The raw step nearest to physical within the signal's [min, max] (ties away from zero in
 /// steps); Float32: the float itself. Out of range saturates to the nearer limit; NaN
 /// becomes the raw value nearest to 0. Both report saturated.
-[[nodiscard]] RawValue float_to_raw(const Signal& signal, float physical);
+[[nodiscard]] RawValue float_to_raw(const SignalLayout& signal, float physical);
 
 /// An integer value of an unscaled unsigned signal (factor 1, offset 0: codec.hpp's
 /// integer, enum and bool fields), limited to [min, max] and reported when it was not in.
-[[nodiscard]] RawValue integer_to_raw(const Signal& signal, std::int64_t value);
+[[nodiscard]] RawValue integer_to_raw(const SignalLayout& signal, std::int64_t value);
 
 /// The nearest float to raw * factor + offset (Float32: the float itself).
-[[nodiscard]] float raw_to_float(const Signal& signal, std::uint64_t bits);
+[[nodiscard]] float raw_to_float(const SignalLayout& signal, std::uint64_t bits);
 
 /// The field holds a value in [min, max] (Float32: finite; every float signal of the table
 /// spans all finite floats, table_checks.cpp).
-[[nodiscard]] bool in_range(const Signal& signal, std::uint64_t bits);
+[[nodiscard]] bool in_range(const SignalLayout& signal, std::uint64_t bits);
 
 struct [[nodiscard]] Encoded {
   CanFrame frame{};
@@ -46,24 +47,24 @@ struct [[nodiscard]] Encoded {
 
 /// Frame of message with the given raw fields (each cut to its signal's length) and E2E
 /// counter; saturated_mask stays 0 (the conversions above report it). Contract:
-/// fields.size() equals message.signals.size().
-[[nodiscard]] Encoded pack(const Message& message, std::span<const std::uint64_t> fields,
+/// fields.size() equals message.signal_count.
+[[nodiscard]] Encoded pack(const MessageLayout& message, std::span<const std::uint64_t> fields,
                            std::uint8_t counter);
 
 /// Raw payload fields of a frame of message, in table order. Contract: the frame passed
-/// check_integrity for this message; fields.size() >= message.signals.size().
-void unpack(const Message& message, const CanFrame& frame, std::span<std::uint64_t> fields);
+/// check_integrity for this message; fields.size() >= message.signal_count.
+void unpack(const MessageLayout& message, const CanFrame& frame, std::span<std::uint64_t> fields);
 
 struct Integrity {
   RxStatus status = RxStatus::kUnknownId;
-  const Message* message = nullptr;  ///< the table entry when the id is known
+  const MessageLayout* message = nullptr;  ///< the table entry when the id is known
 };
 
 /// Stateless checks in order: known 11-bit id, DLC as in the table, CRC.
 [[nodiscard]] Integrity check_integrity(const CanFrame& frame);
 
 /// Every payload signal within [min, max]. Contract: frame.dlc == message.dlc.
-[[nodiscard]] RxStatus check_ranges(const Message& message, const CanFrame& frame);
+[[nodiscard]] RxStatus check_ranges(const MessageLayout& message, const CanFrame& frame);
 
 /// check_integrity, then check_ranges: everything but the counter sequence.
 [[nodiscard]] RxStatus verify(const CanFrame& frame);

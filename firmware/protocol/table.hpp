@@ -385,17 +385,28 @@ inline constexpr auto kMessages = std::to_array<Message>({
 
 inline constexpr std::size_t kMessageCount = kMessages.size();
 
+/// The ids alone, in table order: what a search by id reads at run time, so that a node's
+/// image holds 2 bytes a message for it, not the descriptions (layout.hpp).
+inline constexpr std::array<std::uint16_t, kMessageCount> kMessageIds = [] {
+  std::array<std::uint16_t, kMessageCount> ids{};
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    ids[i] = kMessages[i].id;
+  }
+  return ids;
+}();
+
 /// Position of id in kMessages, or kMessageCount when the id is not in the table.
 [[nodiscard]] constexpr std::size_t message_index(std::uint32_t id) {
   for (std::size_t i = 0; i < kMessageCount; ++i) {
-    if (kMessages[i].id == id) {
+    if (kMessageIds[i] == id) {
       return i;
     }
   }
   return kMessageCount;
 }
 
-/// The table entry of id, or nullptr.
+/// The table entry of id, or nullptr. For the host's tools and compile-time checks: the
+/// nodes read layout.hpp's layouts, which hold no names, comments or doubles.
 [[nodiscard]] constexpr const Message* find_message(std::uint32_t id) {
   const std::size_t index = message_index(id);
   return index < kMessageCount ? &kMessages[index] : nullptr;

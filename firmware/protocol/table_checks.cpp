@@ -3,8 +3,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <span>
 
 #include "firmware/protocol/can_frame.hpp"
+#include "firmware/protocol/layout.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/seal.hpp"
 #include "firmware/protocol/table.hpp"
@@ -172,6 +174,32 @@ constexpr bool nav_position_limit_matches() {
   return found == 2;
 }
 
+// The run-time layouts (layout.hpp) say what the descriptions say, message for message.
+constexpr bool run_time_layouts_match() {
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    const Message& m = kMessages[i];
+    const MessageLayout& l = kLayouts[i];
+    if (l.id != m.id || kMessageIds[i] != m.id || l.dlc != m.dlc || l.sealed_by != m.sealed_by ||
+        l.sender != m.sender || l.receiver != m.receiver || l.signal_count != m.signals.size()) {
+      return false;
+    }
+    const std::span<const SignalLayout> signals = signals_of(l);
+    for (std::size_t k = 0; k < m.signals.size(); ++k) {
+      const Signal& s = m.signals[k];
+      const SignalLayout& t = signals[k];
+      if (t.start_bit != s.start_bit || t.length != s.length || t.kind != s.kind ||
+          t.raw_min != s.valid_raw_min || t.raw_max != s.valid_raw_max ||
+          t.steps_per_unit != s.steps_per_unit || t.offset_steps != s.offset_steps) {
+        return false;
+      }
+    }
+    if (find_layout(m.id) != &l || seal::is_seal(l) != seal::is_seal(m)) {
+      return false;
+    }
+  }
+  return find_layout(0x7FF) == nullptr;
+}
+
 static_assert(ids_ascending_and_standard(), "ids must be 11-bit and listed in ascending order");
 static_assert(message_names_unique(), "message names must be unique");
 static_assert(all_layouts_valid(),
@@ -179,6 +207,8 @@ static_assert(all_layouts_valid(),
               "range that is on its grid and representable, and a unique name");
 static_assert(nav_position_limit_matches(),
               "kNavPositionLimit_m must be NAV_POSITION's north_m and east_m range (+-)");
+static_assert(run_time_layouts_match(),
+              "layout.hpp's layouts must carry the table's ids, lengths, seals and signals");
 static_assert(groups_valid(),
               "every message must name a seal of its own sender; a seal has 1..16 members and "
               "the freshness/members/tag layout; one *_FRESHNESS member per stream");

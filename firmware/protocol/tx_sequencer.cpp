@@ -9,7 +9,7 @@ TxSequencer::TxSequencer(const crypto::CmacKey& key, hal::FreshnessStore& store,
     : key_(key), store_(store) {
   for (std::size_t k = 0; k < seal::kStreamCount; ++k) {
     StreamState& s = streams_[k];
-    s.sends = kMessages[message_index(seal::kStreamSeals[k])].sender == self;
+    s.sends = kLayouts[message_index(seal::kStreamSeals[k])].sender == self;
     if (!s.sends) {
       continue;
     }
@@ -101,7 +101,7 @@ std::optional<CanFrame> TxSequencer::freshness_frame(std::size_t seal_index, std
     fields = {static_cast<std::uint64_t>(FreshnessKind::Request), asked, *streams_[asked].request};
     streams_[asked].request.reset();
   }
-  const CanFrame frame = pack(kMessages[member], fields, next_counter_of_seal(seal_index)).frame;
+  const CanFrame frame = pack(kLayouts[member], fields, next_counter_of_seal(seal_index)).frame;
   join_group(member, frame);
   return frame;
 }
@@ -109,7 +109,7 @@ std::optional<CanFrame> TxSequencer::freshness_frame(std::size_t seal_index, std
 SealFrames TxSequencer::seal(std::uint16_t seal_id) {
   const std::size_t index = message_index(seal_id);
   const std::size_t stream = seal::stream_of(index);
-  const Message& spec = kMessages[index];
+  const MessageLayout& spec = kLayouts[index];
   SealFrames out;
   if (stream >= seal::kStreamCount || !streams_[stream].sends || !persist(stream)) {
     members_[index] = 0;

@@ -52,7 +52,7 @@ void print_seal(std::uint16_t seal_id, std::uint32_t value) {
     }
   }
   const auto c = static_cast<std::uint8_t>(value & 15u);
-  seal::Digest digest(auv::test::test_bus_key(), value, pack(kMessages[index], fields, c).frame);
+  seal::Digest digest(auv::test::test_bus_key(), value, pack(kLayouts[index], fields, c).frame);
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     if (i != index && seal::kPlaces[i].seal_index == index && open[i]) {
       digest.add(last[i]);
@@ -60,7 +60,7 @@ void print_seal(std::uint16_t seal_id, std::uint32_t value) {
     }
   }
   fields[2] = digest.tag();
-  emit(pack(kMessages[index], fields, c).frame, value & 15u);
+  emit(pack(kLayouts[index], fields, c).frame, value & 15u);
 }
 
 }  // namespace

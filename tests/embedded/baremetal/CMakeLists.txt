@@ -4,7 +4,8 @@
 #   m4_node_replay_matches_host   ... through the node (sealed NAV groups on a loopback bus,
 #                                 lockstep), its ACT_COMMAND frames against the host's
 #   m4_image_check_rejects_*      the image check fails on known-bad images, for the reason
-#                                 (_double: the flight image's FORBID_DOUBLE)
+#                                 (_double, _table: the flight image's FORBID_DOUBLE and
+#                                 FORBID_SYMBOLS of the table's descriptions)
 #   m4_build_fails_on_heap_image  ... and so does the build that carries the check
 #   m4_provision_key              scripts/provision-key writes the key page, refuses bad keys
 #   m4_ (m3_) rx_bench_verifies_nav_groups  the receive path on the target (below)
@@ -111,6 +112,9 @@ auv_bad_image(throw bad_throw.cpp "__cxa_throw.*unwinding table" -fexceptions -f
 auv_bad_image(ram bad_ram.cpp "static RAM [0-9]+ B exceeds the budget")
 auv_bad_image(flash bad_flash.cpp "flash [0-9]+ B exceeds the budget")
 auv_bad_image(stack bad_stack.cpp "recursion .*worst-case stack [0-9]+ B exceeds")
+auv_bad_image(table bad_table.cpp
+  "symbols this image must not define .*auv::protocol::kMessages"
+  CHECK FORBID_SYMBOLS ${AUV_TABLE_DESCRIPTION_SYMBOLS})
 auv_bad_image(double bad_double.cpp
   "double-precision helpers linked .*__aeabi_dcmpgt .called from auv_app_main" CHECK FORBID_DOUBLE)
 

@@ -113,7 +113,8 @@ bool read_tolerance(const char* path, const p::Message& act,
 }
 
 /// The raw steps of each ACT_COMMAND signal in a frame's data.
-std::vector<long long> steps_of(const p::Message& act, const Tick& t) {
+std::vector<long long> steps_of(const Tick& t) {
+  const p::MessageLayout& act = p::layout_of<p::ActCommand>();
   p::CanFrame frame;
   frame.id = act.id;
   frame.dlc = act.dlc;
@@ -121,8 +122,8 @@ std::vector<long long> steps_of(const p::Message& act, const Tick& t) {
   p::RawFields fields{};
   p::unpack(act, frame, fields);
   std::vector<long long> steps;
-  for (std::size_t i = 0; i < act.signals.size(); ++i) {
-    const p::Signal& s = act.signals[i];
+  for (const p::SignalLayout& s : p::signals_of(act)) {
+    const std::size_t i = steps.size();
     steps.push_back(s.kind == p::SignalKind::Signed ? p::bits::sign_extend(fields[i], s.length)
                                                     : static_cast<long long>(fields[i]));
   }
@@ -166,7 +167,7 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
     std::size_t at = 0;
     std::size_t differ = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const long long d = std::llabs(steps_of(act, host[i])[c] - steps_of(act, target[i])[c]);
+      const long long d = std::llabs(steps_of(host[i])[c] - steps_of(target[i])[c]);
       differ += d != 0 ? 1u : 0u;
       if (d > worst) {
         worst = d;
