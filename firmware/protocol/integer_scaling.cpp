@@ -3,6 +3,8 @@
 
 #include <bit>
 
+#include "firmware/contract/contract.hpp"
+
 namespace auv::protocol {
 namespace {
 
@@ -24,6 +26,10 @@ std::uint64_t divide(std::uint64_t n, std::uint32_t d, std::uint32_t& remainder)
 }  // namespace
 
 std::int64_t scaled_steps(float x, std::int64_t n, std::int64_t offset_steps) {
+  AUV_EXPECTS(n > 0 && n < (std::int64_t{1} << 24));
+  AUV_EXPECTS(offset_steps > -(std::int64_t{1} << 40) && offset_steps < (std::int64_t{1} << 40));
+  // |x| < 2^36 keeps |x * n| below 2^60 (and excludes NaN and the infinities).
+  AUV_EXPECTS((std::bit_cast<std::uint32_t>(x) & 0x7FFFFFFFu) < ((127u + 36u) << 23));
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
   const bool negative = (bits >> 31) != 0;
   const auto biased = static_cast<std::int32_t>((bits >> 23) & 0xFFu);
@@ -37,7 +43,9 @@ std::int64_t scaled_steps(float x, std::int64_t n, std::int64_t offset_steps) {
   bool at_half = false;
   bool above_half = false;
   if (shift >= 0) {
-    whole = product << shift;  // the contract keeps it below 2^60
+    // The contract (|x| < 2^36) means shift <= 12 and whole < 2^60; beyond it the shift is
+    // held there, so a broken contract gives a wrong step, not an undefined shift.
+    whole = product << static_cast<std::uint32_t>(shift < 12 ? shift : 12);
   } else if (shift > -63) {
     const auto drop = static_cast<std::uint32_t>(-shift);
     whole = product >> drop;
@@ -56,12 +64,16 @@ std::int64_t scaled_steps(float x, std::int64_t n, std::int64_t offset_steps) {
 }
 
 float steps_to_float(std::int64_t steps, std::int64_t n) {
-  if (steps == 0) {
-    return 0.0f;
+  constexpr std::uint64_t kLargest = (std::uint64_t{1} << 62) - 1u;
+  AUV_EXPECTS(n > 0 && n < (std::int64_t{1} << 24));
+  AUV_EXPECTS(steps > -(std::int64_t{1} << 62) && steps < (std::int64_t{1} << 62));
+  if (steps == 0 || !(n > 0 && n < (std::int64_t{1} << 24))) {
+    return 0.0f;  // a broken contract on n: no division by zero
   }
   const bool negative = steps < 0;
-  const std::uint64_t a =
+  const std::uint64_t magnitude =
       negative ? 0u - static_cast<std::uint64_t>(steps) : static_cast<std::uint64_t>(steps);
+  const std::uint64_t a = magnitude < kLargest ? magnitude : kLargest;  // the shifts' room
   const auto d = static_cast<std::uint64_t>(n);
   // a * 2^k / d with at least 26 significant bits (24, a guard bit and more), the rest as
   // a sticky bit: enough to round once, correctly.

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstddef>
 
+#include "firmware/contract/contract.hpp"
 #include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/e2e.hpp"
 #include "firmware/protocol/integer_scaling.hpp"
@@ -89,6 +90,7 @@ bool in_range(const SignalLayout& signal, std::uint64_t bits) {
 
 Encoded pack(const MessageLayout& message, std::span<const std::uint64_t> fields,
              std::uint8_t counter) {
+  AUV_EXPECTS(fields.size() == message.signal_count);  // else: the fields there are, packed
   Encoded out;
   out.frame.id = message.id;
   out.frame.dlc = message.dlc;
@@ -106,6 +108,7 @@ Encoded pack(const MessageLayout& message, std::span<const std::uint64_t> fields
 }
 
 void unpack(const MessageLayout& message, const CanFrame& frame, std::span<std::uint64_t> fields) {
+  AUV_EXPECTS(fields.size() >= message.signal_count);  // else: as many as fit
   const std::uint64_t word = bits::load(frame);
   const std::span<const SignalLayout> signals = signals_of(message);
   const std::size_t count = fields.size() < signals.size() ? fields.size() : signals.size();
@@ -135,6 +138,7 @@ Integrity check_integrity(const CanFrame& frame) {
 }
 
 RxStatus check_ranges(const MessageLayout& message, const CanFrame& frame) {
+  AUV_EXPECTS(frame.dlc == message.dlc);  // check_integrity first; bits past dlc read as 0
   const std::uint64_t word = bits::load(frame);
   for (const SignalLayout& signal : signals_of(message)) {
     if (!in_range(signal, bits::extract(word, signal.start_bit, signal.length))) {
