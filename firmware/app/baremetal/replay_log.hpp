@@ -41,6 +41,36 @@ inline const char* path_argument(std::array<char, 256>& cmdline) {
   return *p == '\0' ? nullptr : p;
 }
 
+/// The log's path (path_argument); fails (exit 1) when the command line names none.
+inline const char* log_path_or_fail(std::array<char, 256>& cmdline) {
+  const char* path = path_argument(cmdline);
+  if (path == nullptr) {
+    fail("no log file on the semihosting command line");
+  }
+  return path;
+}
+
+/// "DONE <count>" and exit 0: the whole log was replayed.
+[[noreturn]] inline void done(std::uint32_t count) {
+  std::array<char, 16> line{};  // "DONE " + up to 10 digits + "\n" + NUL
+  std::array<char, 10> digits{};
+  std::size_t n = 0;
+  do {
+    digits[n++] = static_cast<char>('0' + count % 10u);
+    count /= 10u;
+  } while (count != 0u);
+  std::size_t at = 0;
+  for (const char c : {'D', 'O', 'N', 'E', ' '}) {
+    line[at++] = c;
+  }
+  while (n > 0) {
+    line[at++] = digits[--n];
+  }
+  line[at] = '\n';
+  semihosting::write(line.data());
+  semihosting::exit(true);
+}
+
 /// Reads the log at `path` through: on_start() before the first record (configure), then
 /// on_record(tick, record) for each. Fails (exit 1) on a missing file, a bad header or a
 /// short log. Returns the record count.

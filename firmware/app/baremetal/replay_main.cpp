@@ -31,12 +31,8 @@ extern "C" void auv_hard_fault_handler() noexcept {
 
 extern "C" int auv_app_main() {
   std::array<char, 256> cmdline{};
-  const char* path = replay::path_argument(cmdline);
-  if (path == nullptr) {
-    replay::fail("no log file on the semihosting command line");
-  }
   const std::uint32_t count = replay::replay_log(
-      path,
+      replay::log_path_or_fail(cmdline),
       [] {
         if (!auv::baremetal::setup_replay(autopilot)) {
           replay::fail("the autopilot refused the replay configuration");
@@ -48,10 +44,5 @@ extern "C" int auv_app_main() {
         auv::baremetal::format_replay_line(line, tick, out);
         sh::write(line.c_str());
       });
-  auv::baremetal::LineBuilder done;
-  done.text("DONE ");
-  done.unsigned_decimal(count);
-  done.text("\n");
-  sh::write(done.c_str());
-  sh::exit(true);
+  replay::done(count);
 }

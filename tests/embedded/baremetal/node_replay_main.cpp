@@ -34,12 +34,8 @@ extern "C" void auv_hard_fault_handler() noexcept {
 
 extern "C" int auv_app_main() {
   std::array<char, 256> cmdline{};
-  const char* path = replay::path_argument(cmdline);
-  if (path == nullptr) {
-    replay::fail("no log file on the semihosting command line");
-  }
   const std::uint32_t count = replay::replay_log(
-      path,
+      replay::log_path_or_fail(cmdline),
       [] {
         if (!harness.start(auv::node::NodeParameters{})) {
           replay::fail("the node did not boot into RUN");
@@ -51,10 +47,5 @@ extern "C" int auv_app_main() {
         auv::test::format_node_line(line, tick, harness.node().mode(), harness.last_act_frame());
         sh::write(line.c_str());
       });
-  auv::baremetal::LineBuilder done;
-  done.text("DONE ");
-  done.unsigned_decimal(count);
-  done.text("\n");
-  sh::write(done.c_str());
-  sh::exit(true);
+  replay::done(count);
 }

@@ -30,10 +30,7 @@ extern "C" void auv_hard_fault_handler() noexcept {
 
 extern "C" int auv_app_main() {
   std::array<char, 256> cmdline{};
-  const char* path = replay::path_argument(cmdline);
-  if (path == nullptr) {
-    replay::fail("no log file on the semihosting command line");
-  }
+  const char* path = replay::log_path_or_fail(cmdline);
   for (int which = 0; which < fr::kCases; ++which) {
     (void)replay::replay_log(
         path,
