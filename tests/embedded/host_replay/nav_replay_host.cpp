@@ -16,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "firmware/app/baremetal/replay_line.hpp"
 #include "firmware/app/baremetal/replay_setup.hpp"
 #include "tests/embedded/host_replay/nav_log_file.hpp"
+#include "tests/embedded/host_replay/replay_tool.hpp"
 
 namespace {
 
@@ -57,21 +59,7 @@ std::vector<Tick> replay(const std::vector<auv::core::NavSample>& samples, bool 
 
 // The target's ACT lines; `done` is set by its closing "DONE <n>" line.
 bool read_target(const char* path, std::vector<Tick>& ticks, bool& done) {
-  std::ifstream in(path);
-  if (!in) {
-    return false;
-  }
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    if (tag == "DONE") {
-      done = true;
-    }
-    if (tag != "ACT") {
-      continue;
-    }
+  return auv::test::read_tagged_lines(path, "ACT", done, [&](std::istringstream& words) {
     std::uint32_t index = 0;
     Tick t;
     words >> index >> t.status;
@@ -84,24 +72,12 @@ bool read_target(const char* path, std::vector<Tick>& ticks, bool& done) {
       return false;
     }
     ticks.push_back(t);
-  }
-  return true;
+    return true;
+  });
 }
 
 bool read_tolerance(const char* path, std::map<std::string, double>& bounds) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') {
-      continue;
-    }
-    std::istringstream words(line);
-    std::string name;
-    double bound = 0.0;
-    if (words >> name >> bound) {
-      bounds[name] = bound;
-    }
-  }
+  bounds = auv::test::read_bounds<double>(path);
   for (const char* c : kChannels) {
     if (bounds.count(c) == 0) {
       return false;
@@ -160,22 +136,20 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool comparing = argc == 6 && std::strcmp(argv[2], "--compare") == 0 &&
-                         std::strcmp(argv[4], "--tolerance") == 0;
-  if (argc != 2 && !comparing) {
-    std::fprintf(stderr,
-                 "usage: auv-nav-replay <nav.bin> [--compare <target.txt> --tolerance <t.txt>]\n");
+  const std::optional<auv::test::ReplayArgs> args =
+      auv::test::parse_replay_args(argc, argv, "auv-nav-replay");
+  if (!args) {
     return 2;
   }
   std::vector<auv::core::NavSample> samples;
-  if (!auv::test::read_nav_log(argv[1], samples)) {
-    std::fprintf(stderr, "error: %s is not a complete NavSample log\n", argv[1]);
+  if (!auv::test::read_nav_log(args->log, samples)) {
+    std::fprintf(stderr, "error: %s is not a complete NavSample log\n", args->log);
     return 1;
   }
-  const std::vector<Tick> host = replay(samples, !comparing);
+  const std::vector<Tick> host = replay(samples, !args->comparing());
   if (host.size() != samples.size()) {
     std::fprintf(stderr, "error: the replay configuration was refused\n");
     return 1;
   }
-  return comparing ? compare(host, argv[3], argv[5]) : 0;
+  return args->comparing() ? compare(host, args->target, args->tolerance) : 0;
 }

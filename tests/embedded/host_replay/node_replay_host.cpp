@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/codec.hpp"
 #include "tests/embedded/host_replay/nav_log_file.hpp"
+#include "tests/embedded/host_replay/replay_tool.hpp"
 #include "tests/embedded/node_harness.hpp"
 #include "tests/embedded/node_replay_line.hpp"
 
@@ -61,19 +63,7 @@ std::vector<Tick> replay(const std::vector<auv::core::NavSample>& samples, bool 
 
 // The target's NODE lines; `done` is set by its closing "DONE <n>" line.
 bool read_target(const char* path, std::vector<Tick>& ticks, bool& done) {
-  std::ifstream in(path);
-  if (!in) {
-    return false;
-  }
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    done = done || tag == "DONE";
-    if (tag != "NODE") {
-      continue;
-    }
+  return auv::test::read_tagged_lines(path, "NODE", done, [&](std::istringstream& words) {
     std::uint32_t index = 0;
     Tick t;
     std::string hex;
@@ -85,25 +75,13 @@ bool read_target(const char* path, std::vector<Tick>& ticks, bool& done) {
       t.data[i] = static_cast<std::uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
     }
     ticks.push_back(t);
-  }
-  return true;
+    return true;
+  });
 }
 
 bool read_tolerance(const char* path, const p::Message& act,
                     std::map<std::string, long long>& bounds) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') {
-      continue;
-    }
-    std::istringstream words(line);
-    std::string name;
-    long long bound = 0;
-    if (words >> name >> bound) {
-      bounds[name] = bound;
-    }
-  }
+  bounds = auv::test::read_bounds<long long>(path);
   for (const p::Signal& s : act.signals) {
     if (bounds.count(std::string(s.name)) == 0) {
       return false;
@@ -187,22 +165,20 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool comparing = argc == 6 && std::strcmp(argv[2], "--compare") == 0 &&
-                         std::strcmp(argv[4], "--tolerance") == 0;
-  if (argc != 2 && !comparing) {
-    std::fprintf(stderr,
-                 "usage: auv-node-replay <nav.bin> [--compare <target.txt> --tolerance <t.txt>]\n");
+  const std::optional<auv::test::ReplayArgs> args =
+      auv::test::parse_replay_args(argc, argv, "auv-node-replay");
+  if (!args) {
     return 2;
   }
   std::vector<auv::core::NavSample> samples;
-  if (!auv::test::read_nav_log(argv[1], samples)) {
-    std::fprintf(stderr, "error: %s is not a complete NavSample log\n", argv[1]);
+  if (!auv::test::read_nav_log(args->log, samples)) {
+    std::fprintf(stderr, "error: %s is not a complete NavSample log\n", args->log);
     return 1;
   }
-  const std::vector<Tick> host = replay(samples, !comparing);
+  const std::vector<Tick> host = replay(samples, !args->comparing());
   if (host.size() != samples.size()) {
     std::fprintf(stderr, "error: the node did not boot into RUN\n");
     return 1;
   }
-  return comparing ? compare(host, argv[3], argv[5]) : 0;
+  return args->comparing() ? compare(host, args->target, args->tolerance) : 0;
 }
