@@ -165,20 +165,6 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::optional<auv::test::ReplayArgs> args =
-      auv::test::parse_replay_args(argc, argv, "auv-node-replay");
-  if (!args) {
-    return 2;
-  }
-  std::vector<auv::core::NavSample> samples;
-  if (!auv::test::read_nav_log(args->log, samples)) {
-    std::fprintf(stderr, "error: %s is not a complete NavSample log\n", args->log);
-    return 1;
-  }
-  const std::vector<Tick> host = replay(samples, !args->comparing());
-  if (host.size() != samples.size()) {
-    std::fprintf(stderr, "error: the node did not boot into RUN\n");
-    return 1;
-  }
-  return args->comparing() ? compare(host, args->target, args->tolerance) : 0;
+  return auv::test::replay_tool_main(argc, argv, "auv-node-replay",
+                                     "the node did not boot into RUN", replay, compare);
 }

@@ -9,6 +9,9 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "tests/embedded/host_replay/nav_log_file.hpp"
 
 namespace auv::test {
 
@@ -73,6 +76,30 @@ std::map<std::string, Bound> read_bounds(const char* path) {
     }
   }
   return bounds;
+}
+
+/// A replay tool's main: the log through replay(samples, print) (the host's ticks; printed
+/// when not comparing), then compare(host, target, tolerance) when asked. Exit 2 on a bad
+/// command line, 1 on an unreadable log, a refused setup (`refused` says which) or a
+/// failed comparison.
+template <class Replay, class Compare>
+int replay_tool_main(int argc, char** argv, const char* tool, const char* refused, Replay&& replay,
+                     Compare&& compare) {
+  const std::optional<ReplayArgs> args = parse_replay_args(argc, argv, tool);
+  if (!args) {
+    return 2;
+  }
+  std::vector<core::NavSample> samples;
+  if (!read_nav_log(args->log, samples)) {
+    std::fprintf(stderr, "error: %s is not a complete NavSample log\n", args->log);
+    return 1;
+  }
+  const auto host = replay(samples, !args->comparing());
+  if (host.size() != samples.size()) {
+    std::fprintf(stderr, "error: %s\n", refused);
+    return 1;
+  }
+  return args->comparing() ? compare(host, args->target, args->tolerance) : 0;
 }
 
 }  // namespace auv::test
