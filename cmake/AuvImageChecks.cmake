@@ -2,6 +2,7 @@
 #     FLASH_BUDGET <bytes> RAM_BUDGET <bytes> STACK_BUDGET <bytes>
 #     CALLGRAPH_TARGETS <targets whose objects are linked into the image...>
 #     REPORT <file> [FORBID_SOFT_FLOAT] [FORBID_DOUBLE] [FORBID_SYMBOLS <regex...>]
+#     [FORBID_TEXT <text...>]
 #     [EXCLUDE_FROM_ALL])
 #
 # After <image target> links, cmake/check_firmware_image.py checks it: no heap (malloc,
@@ -12,7 +13,8 @@
 # over -fstack-usage frames) within the reserved stack. It prints the size report and
 # writes it to REPORT. FORBID_SOFT_FLOAT fails on any float done in software (the
 # Cortex-M3), FORBID_DOUBLE on any double-precision helper (a node image on the M4F),
-# FORBID_SYMBOLS on any defined symbol whose demangled name matches one of the patterns. A failed check fails the build; the check target stays out of date
+# FORBID_SYMBOLS on any defined symbol whose demangled name matches one of the patterns,
+# FORBID_TEXT on any of the texts in the image's loaded bytes. A failed check fails the build; the check target stays out of date
 # (its stamp is written only on success), so the next build fails again. EXCLUDE_FROM_ALL
 # leaves the check out of the default build (for the known-bad images of the tests).
 # The system interpreter first (Debian's python3; the script needs only its standard
@@ -24,7 +26,7 @@ set(AUV_IMAGE_CHECK_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/check_firmware_image.py)
 function(auv_image_check_command out_var target)
   cmake_parse_arguments(C "FORBID_SOFT_FLOAT;FORBID_DOUBLE"
     "FLASH_BUDGET;RAM_BUDGET;STACK_BUDGET;REPORT;EXCEPTION_FRAME_BYTES"
-    "CALLGRAPH_TARGETS;FORBID_SYMBOLS"
+    "CALLGRAPH_TARGETS;FORBID_SYMBOLS;FORBID_TEXT"
     ${ARGN})
   set(cmd ${AUV_PYTHON3} ${AUV_IMAGE_CHECK_SCRIPT}
     --image $<TARGET_FILE:${target}>
@@ -45,6 +47,9 @@ function(auv_image_check_command out_var target)
   endif()
   foreach(rule IN LISTS C_FORBID_SYMBOLS)
     list(APPEND cmd --forbid-symbol ${rule})
+  endforeach()
+  foreach(text IN LISTS C_FORBID_TEXT)
+    list(APPEND cmd --forbid-text ${text})
   endforeach()
   if(C_EXCEPTION_FRAME_BYTES)
     list(APPEND cmd --exception-frame-bytes ${C_EXCEPTION_FRAME_BYTES})

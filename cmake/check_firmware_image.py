@@ -21,7 +21,9 @@ Fails (exit 1) when the image
     and the float to 64-bit integer conversions, which libgcc computes in double) or a
     double function of libm (sin, sqrt, ...); the report names the callers too;
   * with --forbid-symbol REGEX (repeatable): defines a symbol whose demangled name matches
-    (the flight image: the message table's descriptions, which only the host's tools read).
+    (the flight image: the message table's descriptions, which only the host's tools read);
+  * with --forbid-text TEXT (repeatable): holds TEXT in its loaded bytes (a description's
+    text, which the compiler may place without a symbol of its own).
 Prints the size report and, with --report, writes it to a file.
 """
 
@@ -84,9 +86,12 @@ DOUBLE_SYMBOLS = [
     (r"^__(extendsfdf2|truncdfsf2|fix(uns)?df(s|d|t)i|float(un)?(s|d|t)idf)$",
      "double conversion"),
     (r"^(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|exp2|expm1|log|log2|log10|"
-     r"log1p|pow|sqrt|cbrt|hypot|fmod|remainder|floor|ceil|round|lround|llround|trunc|frexp|"
-     r"ldexp|modf|fabs|copysign|nearbyint|rint)$", "double libm function"),
-    (r"^__(ieee754|kernel)_\w*[^f]$", "double libm kernel"),
+     r"log1p|pow|sqrt|cbrt|hypot|fmod|remainder|remquo|floor|ceil|round|lround|llround|"
+     r"trunc|frexp|ldexp|scalbn|scalbln|ilogb|logb|modf|fabs|copysign|nearbyint|rint|lrint|"
+     r"llrint|nextafter|fmin|fmax|fma|fdim|erf|erfc|lgamma|tgamma|asinh|acosh|atanh|sincos|"
+     r"__fpclassifyd)$", "double libm function"),
+    (r"^__(ieee754|kernel)_(?!\w*f(_r)?$)\w+$", "double libm kernel"),
+    (r"^__(powi|mul|div)d(f2|c3)$", "double library routine"),
 ]
 
 UNWIND_SECTIONS = (".ARM.exidx", ".ARM.extab", ".eh_frame", ".eh_frame_hdr",
@@ -98,6 +103,20 @@ EXCEPTION_FRAME_BYTES = 104
 
 def run(cmd):
     return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+
+
+def loaded_bytes(objdump, image):
+    """The contents of the image's loaded sections (objdump -s, hex dump read back)."""
+    out = bytearray()
+    keep = False
+    for line in run([objdump, "-s", image]).splitlines():
+        if line.startswith("Contents of section"):
+            keep = not any(s in line for s in (".debug", ".comment", ".ARM.attributes", ".symtab"))
+            continue
+        m = re.match(r"^ [0-9a-f]+ ((?:[0-9a-f]{2,8} ){1,4})", line)
+        if m and keep:
+            out += bytes.fromhex(m.group(1).replace(" ", ""))
+    return bytes(out)
 
 
 def symbols(nm, image):
@@ -345,6 +364,8 @@ def main():
                          "linked")
     ap.add_argument("--forbid-symbol", action="append", default=[], metavar="REGEX",
                     help="fail when a symbol whose demangled name matches REGEX is defined")
+    ap.add_argument("--forbid-text", action="append", default=[], metavar="TEXT",
+                    help="fail when the image's loaded bytes hold TEXT")
     ap.add_argument("--exception-frame-bytes", type=int, default=EXCEPTION_FRAME_BYTES,
                     help="stack of one exception entry (104: Cortex-M4F with FPU state; "
                          "32: Cortex-M3)")
@@ -364,6 +385,13 @@ def main():
                 bad.append(f"{readable} ({why})")
     if bad:
         failures.append("forbidden symbols linked: " + "; ".join(sorted(set(bad))))
+    if a.forbid_text:
+        loaded = loaded_bytes(a.objdump, a.image)
+        for text in a.forbid_text:
+            found = text.encode() in loaded
+            if found:
+                failures.append(f"text this image must not hold: '{text}'")
+            lines.append(f"  text '{text}': " + ("FOUND" if found else "none"))
     for rule in a.forbid_symbol:
         matched = sorted({readable for _, readable in syms if re.search(rule, readable)})
         if matched:

@@ -26,10 +26,13 @@ std::uint64_t divide(std::uint64_t n, std::uint32_t d, std::uint32_t& remainder)
 }  // namespace
 
 std::int64_t scaled_steps(float x, std::int64_t n, std::int64_t offset_steps) {
-  AUV_EXPECTS(n > 0 && n < (std::int64_t{1} << 24));
+  const bool n_valid = n > 0 && n < (std::int64_t{1} << 24);
+  AUV_EXPECTS(n_valid);
   AUV_EXPECTS(offset_steps > -(std::int64_t{1} << 40) && offset_steps < (std::int64_t{1} << 40));
-  // |x| < 2^36 keeps |x * n| below 2^60 (and excludes NaN and the infinities).
-  AUV_EXPECTS((std::bit_cast<std::uint32_t>(x) & 0x7FFFFFFFu) < ((127u + 36u) << 23));
+  // |x| < 2^(60 - bit_width(n)) keeps |x * n| below 2^60 (and excludes NaN and infinities).
+  const auto n_width =
+      n_valid ? static_cast<std::uint32_t>(std::bit_width(static_cast<std::uint64_t>(n))) : 24u;
+  AUV_EXPECTS((std::bit_cast<std::uint32_t>(x) & 0x7FFFFFFFu) < ((127u + 60u - n_width) << 23));
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
   const bool negative = (bits >> 31) != 0;
   const auto biased = static_cast<std::int32_t>((bits >> 23) & 0xFFu);
@@ -43,9 +46,10 @@ std::int64_t scaled_steps(float x, std::int64_t n, std::int64_t offset_steps) {
   bool at_half = false;
   bool above_half = false;
   if (shift >= 0) {
-    // The contract (|x| < 2^36) means shift <= 12 and whole < 2^60; beyond it the shift is
-    // held there, so a broken contract gives a wrong step, not an undefined shift.
-    whole = product << static_cast<std::uint32_t>(shift < 12 ? shift : 12);
+    // The contract keeps whole below 2^60; beyond it the shift is held there, so a broken
+    // contract gives a wrong step, not an undefined shift (product < 2^48: room >= 12).
+    const auto room = static_cast<std::int32_t>(60u - std::bit_width(product));
+    whole = product << static_cast<std::uint32_t>(shift < room ? shift : room);
   } else if (shift > -63) {
     const auto drop = static_cast<std::uint32_t>(-shift);
     whole = product >> drop;

@@ -14,7 +14,8 @@ namespace auv::protocol {
 
 /// round_half_away_from_zero(x * n - offset_steps), exactly: the nearest step of a signal
 /// whose raw 0 is offset_steps / n (ties away from zero in steps, as the double codec
-/// rounded). Contract: x finite, 0 < n < 2^24, |x * n| < 2^60, |offset_steps| < 2^40.
+/// rounded). Contract: 0 < n < 2^24, |x| < 2^(60 - bit_width(n)) (so |x * n| < 2^60; x
+/// finite), |offset_steps| < 2^40.
 [[nodiscard]] std::int64_t scaled_steps(float x, std::int64_t n, std::int64_t offset_steps = 0);
 
 /// steps / n, rounded to the nearest float (ties to even), exactly. Contract: 0 < n < 2^24
@@ -22,7 +23,7 @@ namespace auv::protocol {
 [[nodiscard]] float steps_to_float(std::int64_t steps, std::int64_t n);
 
 /// The integer nearest to x, halves away from zero: std::llround without libgcc's float to
-/// int64 conversion, which computes in double. Contract: x finite, |x| < 2^60.
+/// int64 conversion, which computes in double. Contract: |x| < 2^59.
 [[nodiscard]] inline std::int64_t nearest_integer(float x) {
   return scaled_steps(x, 1);
 }

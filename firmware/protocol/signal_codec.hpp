@@ -24,8 +24,10 @@ struct RawValue {
 };
 
 /// The raw step nearest to physical within the signal's [min, max] (ties away from zero in
-/// steps); Float32: the float itself. Out of range saturates to the nearer limit; NaN
-/// becomes the raw value nearest to 0. Both report saturated.
+/// steps); Float32: the float itself. A value whose nearest step is out of range saturates
+/// to the nearer limit; NaN becomes the raw value nearest to 0. Both report saturated. (The
+/// double codec before session 16 also flagged a value exactly half a step beyond a limit
+/// that rounds onto it; only an unsigned limit of 1 or more could show the difference.)
 [[nodiscard]] RawValue float_to_raw(const SignalLayout& signal, float physical);
 
 /// An integer value of an unscaled unsigned signal (factor 1, offset 0: codec.hpp's

@@ -1,6 +1,8 @@
 // Freshness, open groups and tags of a sender (tx_sequencer.hpp).
 #include "firmware/protocol/tx_sequencer.hpp"
 
+#include "firmware/contract/contract.hpp"
+
 #include "firmware/protocol/signal_codec.hpp"
 
 namespace auv::protocol {
@@ -123,6 +125,7 @@ SealFrames TxSequencer::seal(std::uint16_t seal_id) {
   const std::uint32_t value = s.fresh.take();
   const auto counter = static_cast<std::uint8_t>(value & e2e::kCounterMask);
   const std::uint16_t members = members_[index];
+  AUV_EXPECTS(members != 0);  // callers seal only a group with a member (members >= 1)
   std::array<std::uint64_t, 3> fields{(value >> 4) & 0xFu, members, 0};
   // The tag covers the seal's counter, freshness bits and members, not itself: pack once
   // without it, then with it. Table order is member order.

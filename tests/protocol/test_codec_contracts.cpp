@@ -80,12 +80,17 @@ TEST(CodecContracts, ScalingOutsideItsRangeIsReportedAndDefined) {
   const float huge = steps_to_float(std::numeric_limits<std::int64_t>::max(), 1);
   LONGS_EQUAL(2, counted.since_start());
   CHECK(huge > 4.0e18f && huge < 5.0e18f);
-  // |x| >= 2^36 (the codec saturates before it calls): reported, no undefined shift.
+  // |x * n| >= 2^60 (the codec saturates before it calls): reported, no undefined shift.
   (void)scaled_steps(1.0e20f, 1000);
   LONGS_EQUAL(3, counted.since_start());
   (void)scaled_steps(std::numeric_limits<float>::infinity(), 1);
   LONGS_EQUAL(4, counted.since_start());
-  // Inside every contract: nothing reported.
+  (void)scaled_steps(0x1p50f, 1000);  // 2^50 * 1000 > 2^59.9: the bound is 2^(60 - 10)
+  LONGS_EQUAL(5, counted.since_start());
+  // Inside every contract: exact, nothing reported (up to 2^58 with one step a unit).
   LONGLONGS_EQUAL(1234, scaled_steps(1.234f, 1000));
-  LONGS_EQUAL(4, counted.since_start());
+  LONGLONGS_EQUAL(std::int64_t{1} << 40, nearest_integer(0x1p40f));
+  LONGLONGS_EQUAL(-(std::int64_t{1} << 58), nearest_integer(-0x1p58f));
+  LONGLONGS_EQUAL((std::int64_t{1} << 39) * 1000, scaled_steps(0x1p39f, 1000));
+  LONGS_EQUAL(5, counted.since_start());
 }

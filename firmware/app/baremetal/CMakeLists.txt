@@ -43,7 +43,10 @@ endfunction()
 # The message table's descriptions (names, comments, doubles: firmware/protocol/table.hpp):
 # for the DBC and the host's tools; a node's run time reads layout.hpp's layouts, and the
 # flight image may not define them (15.6 KB of flash when it did).
-set(AUV_TABLE_DESCRIPTION_SYMBOLS "^auv::protocol::kMessages" "^auv::protocol::table_detail::")
+set(AUV_TABLE_DESCRIPTION_SYMBOLS "^auv::protocol::kMessages" "^auv::protocol::table_detail::"
+  "^auv::protocol::kHeaderSignals" "^auv::protocol::k[A-Za-z]*Names$")
+# ... and their texts, which the compiler may place without a symbol: one message's comment.
+set(AUV_TABLE_DESCRIPTION_TEXT "Horizontal position relative to NAV_ORIGIN, NED")
 
 # The flight image: the node runtime on the bare-metal hal back ends. hal/ is configured
 # after firmware/, so auv_hal_baremetal is linked by name.
@@ -58,7 +61,8 @@ auv_check_firmware_image(auv_fw_m4
                     auv_hal_flash auv_hal_loopback
   REPORT ${CMAKE_BINARY_DIR}/auv_fw_m4.size.txt
   FORBID_DOUBLE
-  FORBID_SYMBOLS ${AUV_TABLE_DESCRIPTION_SYMBOLS})
+  FORBID_SYMBOLS ${AUV_TABLE_DESCRIPTION_SYMBOLS}
+  FORBID_TEXT ${AUV_TABLE_DESCRIPTION_TEXT})
 
 auv_m4_image(auv_replay_m4 SOURCES replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>
   LIBS auv_core)

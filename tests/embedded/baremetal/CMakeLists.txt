@@ -114,7 +114,10 @@ auv_bad_image(flash bad_flash.cpp "flash [0-9]+ B exceeds the budget")
 auv_bad_image(stack bad_stack.cpp "recursion .*worst-case stack [0-9]+ B exceeds")
 auv_bad_image(table bad_table.cpp
   "symbols this image must not define .*auv::protocol::kMessages"
-  CHECK FORBID_SYMBOLS ${AUV_TABLE_DESCRIPTION_SYMBOLS})
+  CHECK FORBID_SYMBOLS ${AUV_TABLE_DESCRIPTION_SYMBOLS} FORBID_TEXT ${AUV_TABLE_DESCRIPTION_TEXT})
+auv_bad_image(table_text bad_table.cpp
+  "text this image must not hold: 'Horizontal position relative to NAV_ORIGIN, NED'"
+  CHECK FORBID_TEXT ${AUV_TABLE_DESCRIPTION_TEXT})
 auv_bad_image(double bad_double.cpp
   "double-precision helpers linked .*__aeabi_dcmpgt .called from auv_app_main" CHECK FORBID_DOUBLE)
 

@@ -1,6 +1,6 @@
 # cmake -DSOURCE=<node_replay_m4.txt> -DOUT=<copy> -DWHAT=mode|command -DTOOL=<auv-node-replay>
 #       -DNAV=<nav.bin> -DTOLERANCE=<file> -DEXPECT=<regex> -P tamper_node_replay.cmake
-# A copy of the target's node replay output with tick 1000 changed: its mode (RUN -> ABORT),
+# A copy of the target's node replay output with tick 1000 changed: its mode (RUN -> FAILSAFE),
 # or its ACT_COMMAND frame replaced by tick 2000's; then the comparison of the copy must
 # fail, saying EXPECT (m4_node_replay_compare_catches_*): it tells another run from the
 # same one.

@@ -24,6 +24,7 @@
 
 #include "firmware/protocol/bits.hpp"
 #include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/e2e.hpp"
 #include "tests/embedded/host_replay/nav_log_file.hpp"
 #include "tests/embedded/host_replay/replay_tool.hpp"
 #include "tests/embedded/node_harness.hpp"
@@ -90,13 +91,20 @@ bool read_tolerance(const char* path, const p::Message& act,
   return true;
 }
 
-/// The raw steps of each ACT_COMMAND signal in a frame's data.
-std::vector<long long> steps_of(const Tick& t) {
+/// The ACT_COMMAND frame of a tick.
+p::CanFrame frame_of(const Tick& t) {
   const p::MessageLayout& act = p::layout_of<p::ActCommand>();
   p::CanFrame frame;
   frame.id = act.id;
   frame.dlc = act.dlc;
   std::memcpy(frame.data.data(), t.data.data(), t.data.size());
+  return frame;
+}
+
+/// The raw steps of each ACT_COMMAND signal in a frame's data.
+std::vector<long long> steps_of(const Tick& t) {
+  const p::MessageLayout& act = p::layout_of<p::ActCommand>();
+  const p::CanFrame frame = frame_of(t);
   p::RawFields fields{};
   p::unpack(act, frame, fields);
   std::vector<long long> steps;
@@ -128,18 +136,22 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
     status = 1;
   }
   const std::size_t n = std::min(target.size(), host.size());
-  std::size_t identical = 0, mode_mismatch = 0, running = 0;
+  std::size_t identical = 0, mode_mismatch = 0, running = 0, counter_mismatch = 0, bad_crc = 0;
   const auto run_mode = static_cast<std::uint32_t>(p::NodeMode::Run);
   for (std::size_t i = 0; i < n; ++i) {
     identical += host[i].data == target[i].data ? 1u : 0u;
     mode_mismatch += host[i].mode != target[i].mode ? 1u : 0u;
     running += target[i].mode == run_mode ? 1u : 0u;
+    const p::CanFrame frame = frame_of(target[i]);
+    counter_mismatch +=
+        p::e2e::counter_of(frame) != p::e2e::counter_of(frame_of(host[i])) ? 1u : 0u;
+    bad_crc += p::e2e::compute_crc(frame) != frame.data[0] ? 1u : 0u;
   }
   std::printf(
       "node replay: %zu ticks, %zu ACT_COMMAND frames identical, %zu with a different mode, "
-      "%zu in RUN on the target\n",
-      n, identical, mode_mismatch, running);
-  status = mode_mismatch == 0 && running == n ? status : 1;
+      "%zu with a different E2E counter, %zu with a bad CRC, %zu in RUN on the target\n",
+      n, identical, mode_mismatch, counter_mismatch, bad_crc, running);
+  status = mode_mismatch == 0 && counter_mismatch == 0 && bad_crc == 0 && running == n ? status : 1;
   for (std::size_t c = 0; c < act.signals.size(); ++c) {
     long long worst = 0;
     std::size_t at = 0;
