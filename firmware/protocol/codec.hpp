@@ -86,20 +86,22 @@ constexpr bool field_suits(const Signal& s) {
 
 }  // namespace codec_detail
 
+/// The table index of a message type.
+template <WireMessage M>
+inline constexpr std::size_t kTableIndex = message_index(M::kId);
+
 /// The table entry of a message type (compile-time checks and the host's tools).
 template <WireMessage M>
 [[nodiscard]] constexpr const Message& spec_of() {
-  constexpr std::size_t index = message_index(M::kId);
-  static_assert(index < kMessageCount, "message type has no table entry");
-  return kMessages[index];
+  static_assert(kTableIndex<M> < kMessageCount, "message type has no table entry");
+  return kMessages[kTableIndex<M>];
 }
 
 /// The run-time layout of a message type (layout.hpp).
 template <WireMessage M>
 [[nodiscard]] constexpr const MessageLayout& layout_of() {
-  constexpr std::size_t index = message_index(M::kId);
-  static_assert(index < kMessageCount, "message type has no table entry");
-  return kLayouts[index];
+  static_assert(kTableIndex<M> < kMessageCount, "message type has no table entry");
+  return kLayouts[kTableIndex<M>];
 }
 
 /// Compile-time check that M's visit() walks the table's signals: same count, suitable types.

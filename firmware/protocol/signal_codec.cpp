@@ -99,8 +99,7 @@ Encoded pack(const MessageLayout& message, std::span<const std::uint64_t> fields
   const std::size_t count = fields.size() < signals.size() ? fields.size() : signals.size();
   for (std::size_t i = 0; i < count; ++i) {
     const SignalLayout& signal = signals[i];
-    word =
-        bits::insert(word, signal.start_bit, signal.length, fields[i] & bits::mask(signal.length));
+    word = bits::insert(word, signal.start_bit, signal.length, fields[i]);  // cut to length
   }
   bits::store(word, out.frame);
   e2e::protect(out.frame, counter);

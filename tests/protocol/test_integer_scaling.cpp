@@ -161,10 +161,9 @@ TEST(IntegerScaling, AFloatOfStepsIsTheNearestFloatToTheQuotient) {
 }
 
 TEST(IntegerScaling, TodaysDoubleScalingAgreesAlmostEverywhere) {
-  // The codec's double path, (x - offset) / factor rounded: what the integer path will
-  // replace. They may differ where the double division by 0.001 is not exact and the
-  // product lands within its rounding of a half step; count it (reported, not asserted
-  // beyond "rare").
+  // The codec's double path until session 16, (x - offset) / factor rounded: what the
+  // integer path replaced. They may differ where the double division by 0.001 is not exact
+  // and the product lands within its rounding of a half step; count it (held to "rare").
   std::mt19937 random(3);
   std::uniform_real_distribution<float> value(-1000.0f, 1000.0f);
   int differ = 0;

@@ -103,4 +103,12 @@ std::uint32_t replay_log(const char* path, OnStart&& on_start, OnRecord&& on_rec
   return static_cast<std::uint32_t>(count);
 }
 
+/// A replay image's whole main: the log named on the command line through replay_log,
+/// then done(count).
+template <class OnStart, class OnRecord>
+[[noreturn]] void run(OnStart&& on_start, OnRecord&& on_record) {
+  std::array<char, 256> cmdline{};
+  done(replay_log(log_path_or_fail(cmdline), on_start, on_record));
+}
+
 }  // namespace auv::baremetal::replay

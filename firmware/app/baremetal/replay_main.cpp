@@ -4,7 +4,6 @@
 //
 //   qemu-system-arm -M mps2-an386 -nographic -kernel auv_replay_m4.elf
 //       -semihosting-config enable=on,target=native,arg=replay,arg=<nav.bin>
-#include <array>
 #include <cstdint>
 
 #include "firmware/app/baremetal/nav_record.hpp"
@@ -30,9 +29,7 @@ extern "C" void auv_hard_fault_handler() noexcept {
 }
 
 extern "C" int auv_app_main() {
-  std::array<char, 256> cmdline{};
-  const std::uint32_t count = replay::replay_log(
-      replay::log_path_or_fail(cmdline),
+  replay::run(
       [] {
         if (!auv::baremetal::setup_replay(autopilot)) {
           replay::fail("the autopilot refused the replay configuration");
@@ -44,5 +41,4 @@ extern "C" int auv_app_main() {
         auv::baremetal::format_replay_line(line, tick, out);
         sh::write(line.c_str());
       });
-  replay::done(count);
 }

@@ -7,7 +7,6 @@
 //
 //   qemu-system-arm -M mps2-an386 -nographic -kernel auv_node_replay_m4.elf
 //       -semihosting-config enable=on,target=native,arg=replay,arg=<nav.bin>
-#include <array>
 #include <cstdint>
 
 #include "firmware/app/baremetal/nav_record.hpp"
@@ -33,9 +32,7 @@ extern "C" void auv_hard_fault_handler() noexcept {
 }
 
 extern "C" int auv_app_main() {
-  std::array<char, 256> cmdline{};
-  const std::uint32_t count = replay::replay_log(
-      replay::log_path_or_fail(cmdline),
+  replay::run(
       [] {
         if (!harness.start(auv::node::NodeParameters{})) {
           replay::fail("the node did not boot into RUN");
@@ -47,5 +44,4 @@ extern "C" int auv_app_main() {
         auv::test::format_node_line(line, tick, harness.node().mode(), harness.last_act_frame());
         sh::write(line.c_str());
       });
-  replay::done(count);
 }

@@ -152,12 +152,17 @@ int compare(const std::vector<Tick>& host, const char* target_path, const char* 
       "%zu with a different E2E counter, %zu with a bad CRC, %zu in RUN on the target\n",
       n, identical, mode_mismatch, counter_mismatch, bad_crc, running);
   status = mode_mismatch == 0 && counter_mismatch == 0 && bad_crc == 0 && running == n ? status : 1;
+  std::vector<std::vector<long long>> host_steps, target_steps;
+  for (std::size_t i = 0; i < n; ++i) {
+    host_steps.push_back(steps_of(host[i]));
+    target_steps.push_back(steps_of(target[i]));
+  }
   for (std::size_t c = 0; c < act.signals.size(); ++c) {
     long long worst = 0;
     std::size_t at = 0;
     std::size_t differ = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const long long d = std::llabs(steps_of(host[i])[c] - steps_of(target[i])[c]);
+      const long long d = std::llabs(host_steps[i][c] - target_steps[i][c]);
       differ += d != 0 ? 1u : 0u;
       if (d > worst) {
         worst = d;
