@@ -3,7 +3,7 @@
 
 #include "firmware/protocol/messages.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 hal::IoStatus CanActuatorOutput::write(const hal::ActuatorCommand& command) {
   protocol::ActCommand m;
@@ -16,4 +16,4 @@ hal::IoStatus CanActuatorOutput::write(const hal::ActuatorCommand& command) {
   return r.status;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -2,10 +2,11 @@
 // nodes apply one consistent set per tick.
 #pragma once
 
+#include "firmware/core/variant.hpp"
 #include "firmware/node/frame_sender.hpp"
 #include "hal/actuator_output.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 class CanActuatorOutput final : public hal::ActuatorOutput {
  public:
@@ -22,4 +23,4 @@ class CanActuatorOutput final : public hal::ActuatorOutput {
   bool last_saturated_ = false;
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

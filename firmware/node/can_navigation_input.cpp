@@ -4,7 +4,7 @@
 #include "firmware/protocol/codec.hpp"
 #include "firmware/protocol/messages.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
 
 namespace p = protocol;
@@ -130,4 +130,4 @@ hal::NavReading CanNavigationInput::take() {
   return out;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -4,13 +4,14 @@
 #pragma once
 
 #include "firmware/core/autopilot/nav_sample.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/can_frame.hpp"
 #include "firmware/protocol/committed_frame.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/navigation_input.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 /// A navigation sample as the seven NAV messages (each part with the sample's valid flag).
 struct NavMessages {
@@ -57,4 +58,4 @@ class CanNavigationInput final : public hal::NavigationInput {
   hal::NavReading reading_{};
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

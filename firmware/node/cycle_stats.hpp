@@ -4,9 +4,10 @@
 
 #include <cstdint>
 
+#include "firmware/core/variant.hpp"
 #include "hal/clock.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 struct CycleStats {
   std::uint32_t ticks = 0;
@@ -28,4 +29,4 @@ struct CycleStats {
   void add_overruns(std::uint32_t n) { overruns += n; }
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -1,7 +1,7 @@
 // Transmit with a backlog.
 #include "firmware/node/frame_sender.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 void FrameSender::flush() {
   protocol::CanFrame frame;
@@ -46,4 +46,4 @@ hal::IoStatus FrameSender::send_frame(const protocol::CanFrame& frame) {
   return hal::IoStatus::kLater;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

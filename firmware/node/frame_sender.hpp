@@ -7,13 +7,14 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/codec.hpp"
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/frame_queue.hpp"
 #include "hal/freshness_store.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 struct [[nodiscard]] SendResult {
   /// kOk: sent. kLater: waiting in the backlog, goes with a later flush(). kError: dropped
@@ -61,4 +62,4 @@ class FrameSender {
   std::uint32_t dropped_ = 0;
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

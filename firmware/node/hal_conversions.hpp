@@ -6,10 +6,11 @@
 
 #include "firmware/core/autopilot/actuator_command.hpp"
 #include "firmware/core/autopilot/nav_sample.hpp"
+#include "firmware/core/variant.hpp"
 #include "hal/actuator_command.hpp"
 #include "hal/nav_sample.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 [[nodiscard]] inline core::NavSample to_core(const hal::NavSample& s) {
   core::NavSample c;
@@ -37,4 +38,4 @@ namespace auv::node {
   return hal::ActuatorCommand{c.rpm_port, c.rpm_stbd, c.rudder_rad, c.stern_rad};
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

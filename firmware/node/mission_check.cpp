@@ -8,7 +8,7 @@
 #include "firmware/node/mission_window.hpp"
 #include "firmware/protocol/integer_scaling.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 namespace g = core::guidance;
 using protocol::mission::DecodeResult;
@@ -249,4 +249,4 @@ DecodeResult check_mission(const protocol::mission::MissionView& mission,
   return check_any(mission, limits);
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

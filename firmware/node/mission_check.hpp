@@ -26,10 +26,11 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 struct MissionLimits {
   float min_speed_mps = 0.5f;
@@ -101,4 +102,4 @@ template <std::size_t kCapacity>
       mission.count(), [&mission](std::size_t i) { return mission.segment(i); }, path);
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -6,7 +6,7 @@
 
 #include "firmware/protocol/key_change_wire.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 namespace m = protocol::mission;
 namespace isotp = protocol::isotp;
@@ -286,4 +286,4 @@ void MissionLink::answer(std::span<const std::uint8_t> head, std::span<const std
   }
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/core/variant.hpp"
 #include "firmware/node/mission_check.hpp"
 #include "firmware/protocol/isotp_receiver.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
@@ -32,7 +33,7 @@
 #include "hal/can_bus.hpp"
 #include "hal/frame_queue.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 /// Operator to node, and node to operator (protocol/mission_wire.hpp).
 inline constexpr std::uint32_t kMissionRxId = protocol::mission::kOperatorId;
@@ -124,4 +125,4 @@ class MissionLink {
   bool changed_ = false;
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -1,7 +1,7 @@
 // The monitors, in the order they are checked: a tick that trips several names the first.
 #include "firmware/node/mission_monitor.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
 
 float magnitude(float x) {
@@ -107,4 +107,4 @@ AbortReason MissionMonitor::check(const MonitorInputs& in) {
   return AbortReason::None;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

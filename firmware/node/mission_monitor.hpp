@@ -14,9 +14,10 @@
 
 #include <cstdint>
 
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/enums.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 /// The reasons are the wire's (NODE_ABORT.reason, protocol/enums.hpp).
 using AbortReason = protocol::AbortReason;
@@ -92,4 +93,4 @@ class MissionMonitor {
   float window_start_progress_m_ = 0.0f;
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -8,7 +8,7 @@
 #include "firmware/node/mission_check.hpp"
 #include "firmware/protocol/integer_scaling.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 namespace g = core::guidance;
 using protocol::mission::MissionResult;
@@ -376,4 +376,4 @@ std::uint8_t MissionWindow::mission_segment(std::size_t core_index) const {
   return count_ > 0 ? refs_[count_ - 1].segment : 0;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

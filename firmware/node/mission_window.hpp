@@ -30,9 +30,10 @@
 
 #include "firmware/core/autopilot/autopilot.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 /// The navigation's origin, a point of the 1 km grid in mission coordinates (NAV_ORIGIN).
 struct GridOrigin {
@@ -177,4 +178,4 @@ template <class Autopilot>
   return true;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -1,7 +1,7 @@
 // Navigation freshness.
 #include "firmware/node/nav_watchdog.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 NavStatus NavWatchdog::update(hal::Micros now_us, bool complete, bool valid) {
   if (has_fresh_ && now_us < last_fresh_us_) {
@@ -28,4 +28,4 @@ NavStatus NavWatchdog::update(hal::Micros now_us, bool complete, bool valid) {
   return s;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -10,9 +10,10 @@
 
 #include <cstdint>
 
+#include "firmware/core/variant.hpp"
 #include "hal/clock.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 enum class NavHealth : std::uint8_t { kFresh, kHolding, kLost };
 
@@ -42,4 +43,4 @@ class NavWatchdog {
   NavStatus last_{};
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

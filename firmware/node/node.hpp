@@ -35,6 +35,7 @@
 #include "firmware/core/autopilot/ascent.hpp"
 #include "firmware/core/autopilot/autopilot.hpp"
 #include "firmware/core/autopilot/command_shaper.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/node/can_actuator_output.hpp"
 #include "firmware/node/can_navigation_input.hpp"
 #include "firmware/node/cycle_stats.hpp"
@@ -53,7 +54,7 @@
 #include "hal/clock.hpp"
 #include "hal/freshness_store.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 /// What the node listens to: commands and CMD_SEAL 0x040..0x043, CMD_FRESHNESS 0x044, SYNC,
 /// the NAV block and NAV_SEAL 0x110..0x117, NAV_FRESHNESS 0x118, and the mission transfer's
@@ -282,4 +283,4 @@ class BasicNode {
 using Node = BasicNode<core::Autopilot>;
 extern template class BasicNode<core::Autopilot>;
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -4,8 +4,8 @@
 
 #include "firmware/node/node_impl.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 template class BasicNode<core::FixedCoreAutopilot>;
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

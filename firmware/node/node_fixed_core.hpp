@@ -5,11 +5,12 @@
 #pragma once
 
 #include "firmware/core/fixed/fixed_core_autopilot.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/node/node.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 using FixedCoreNode = BasicNode<core::FixedCoreAutopilot>;
 extern template class BasicNode<core::FixedCoreAutopilot>;
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

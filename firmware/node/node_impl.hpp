@@ -5,6 +5,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "firmware/core/variant.hpp"
 #include "firmware/node/node.hpp"
 #include "firmware/node/seconds.hpp"
 
@@ -12,7 +13,7 @@
 #include "firmware/node/telemetry_frames.hpp"
 #include "firmware/protocol/codec.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 namespace node_detail {
 
 namespace p = protocol;
@@ -658,4 +659,4 @@ void BasicNode<Core>::send_outputs(const TickTime& time, const NavStatus& nav) {
   dropped_at_status_ = sender_.dropped();
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

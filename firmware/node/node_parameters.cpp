@@ -1,12 +1,13 @@
 // Parameter bounds and the autopilot configuration.
 #include "firmware/node/node_parameters.hpp"
 
-#include <cmath>
+#include <array>
 #include <iterator>
 
 #include "firmware/core/guidance/los.hpp"
+#include "firmware/protocol/float_order.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
 
 using protocol::AckResult;
@@ -51,10 +52,15 @@ const MonitorParameter* monitor_parameter(std::uint8_t id) {
   return &kMonitorParameters[id - param::kArmTrackingAfter];
 }
 
-/// A choice of 0 .. last: the value must be exactly one of them.
+/// The choices' values as floats (written out: an integer to float conversion is a
+/// soft-float helper on a core without an FPU).
+constexpr std::array<float, 3> kChoices{0.0f, 1.0f, 2.0f};
+
+/// A choice of 0 .. last: the value must be exactly one of them. The comparisons here are
+/// protocol/float_order.hpp's, integer only, so that the fixed build needs no FPU.
 bool choice(float value, std::uint8_t& out, std::uint8_t last = 1) {
   for (std::uint8_t option = 0; option <= last; ++option) {
-    if (value == static_cast<float>(option)) {
+    if (protocol::float_equal(value, kChoices[option])) {
       out = option;
       return true;
     }
@@ -63,7 +69,8 @@ bool choice(float value, std::uint8_t& out, std::uint8_t last = 1) {
 }
 
 bool within(float value, float low, float high) {
-  return std::isfinite(value) && value >= low && value <= high;
+  return protocol::is_finite_float(value) && protocol::float_less_equal(low, value) &&
+         protocol::float_less_equal(value, high);
 }
 
 }  // namespace
@@ -92,7 +99,7 @@ AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
       p.autopilot.gains = pick == 1 ? core::GainPreset::kTuned : core::GainPreset::kPaper;
       return AckResult::Accepted;
     case param::kSurgeRef:
-      if (!(within(value, 0.0f, kSurgeRefMax_mps) && value > 0.0f)) {
+      if (!(within(value, 0.0f, kSurgeRefMax_mps) && protocol::float_less(0.0f, value))) {
         return AckResult::ValueOutOfRange;
       }
       p.autopilot.surge_ref_mps = value;
@@ -123,7 +130,8 @@ AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
       p.failsafe_stern_rise_rad = value;
       return AckResult::Accepted;
     case param::kCornerRadius:
-      if (!(value == 0.0f || within(value, kCornerRadiusMin_m, kCornerRadiusMax_m))) {
+      if (!(protocol::float_equal(value, 0.0f) ||
+            within(value, kCornerRadiusMin_m, kCornerRadiusMax_m))) {
         return AckResult::ValueOutOfRange;
       }
       p.autopilot.corner_radius_m = value;
@@ -152,8 +160,10 @@ float parameter_value(const NodeParameters& p, std::uint8_t id) {
       return p.autopilot.surge_ref_mps;
     case param::kLookaheadFactor:
       return p.autopilot.lookahead_factor;
-    case param::kGuidanceLaw:
-      return static_cast<float>(static_cast<std::uint8_t>(p.autopilot.guidance_law));
+    case param::kGuidanceLaw: {
+      const auto law = static_cast<std::uint8_t>(p.autopilot.guidance_law);
+      return law < kChoices.size() ? kChoices[law] : 0.0f;
+    }
     case param::kPropeller:
       return p.autopilot.stock_propellers ? 1.0f : 0.0f;
     case param::kFailsafeSternRise:
@@ -167,4 +177,4 @@ float parameter_value(const NodeParameters& p, std::uint8_t id) {
   }
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -38,10 +38,11 @@
 #include <cstdint>
 
 #include "firmware/core/autopilot/autopilot_config.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/node/mission_monitor.hpp"
 #include "firmware/protocol/enums.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 namespace param {
 inline constexpr std::uint8_t kController = 0;
@@ -88,4 +89,4 @@ struct NodeParameters {
 /// The value of a parameter as CMD_ACK echoes it (0 for an unknown id).
 [[nodiscard]] float parameter_value(const NodeParameters& p, std::uint8_t id);
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -6,7 +6,7 @@
 #include "firmware/core/guidance/paper_mission.hpp"
 #include "firmware/node/mission_check.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
 
 namespace g = core::guidance;
@@ -93,4 +93,4 @@ std::uint8_t builtin_path_id(std::span<const g::PathSegment> segments) {
   return path_id::kNone;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -15,9 +15,10 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 namespace path_id {
 inline constexpr std::uint8_t kNone = 0;  ///< no path selected
@@ -72,4 +73,4 @@ class PathStore {
   std::size_t pinned_ = kNone;  ///< the slot the flight reads, kNone: none
 };
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -4,9 +4,10 @@
 
 #include <cstdint>
 
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/integer_scaling.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 inline constexpr std::int64_t kMicrosecondsPerSecond = 1'000'000;
 
@@ -15,4 +16,4 @@ inline constexpr std::int64_t kMicrosecondsPerSecond = 1'000'000;
   return protocol::steps_to_float(microseconds, kMicrosecondsPerSecond);
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

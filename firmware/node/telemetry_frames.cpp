@@ -1,7 +1,7 @@
 // AutopilotTelemetry <-> TLM_* messages.
 #include "firmware/node/telemetry_frames.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 TelemetryFrames telemetry_frames(const core::AutopilotTelemetry& t) {
   TelemetryFrames f{};
@@ -67,4 +67,4 @@ void apply(const protocol::TlmControl& m, core::AutopilotTelemetry& t) {
   t.stern_saturated = m.stern_plane_saturated;
 }
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

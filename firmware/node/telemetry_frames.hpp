@@ -7,9 +7,10 @@
 #pragma once
 
 #include "firmware/core/autopilot/autopilot.hpp"
+#include "firmware/core/variant.hpp"
 #include "firmware/protocol/messages.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 struct TelemetryFrames {
   protocol::TlmTracking tracking;
@@ -29,4 +30,4 @@ void apply(const protocol::TlmGuidance& m, core::AutopilotTelemetry& t);
 void apply(const protocol::TlmHeading& m, core::AutopilotTelemetry& t);
 void apply(const protocol::TlmControl& m, core::AutopilotTelemetry& t);
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT

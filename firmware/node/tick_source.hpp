@@ -13,11 +13,12 @@
 
 #include <cstdint>
 
+#include "firmware/core/variant.hpp"
 #include "firmware/node/node.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
 
-namespace auv::node {
+namespace auv::node::inline AUV_CORE_VARIANT {
 
 /// Most receive calls per service, so a babbling bus cannot starve the tick.
 inline constexpr std::uint32_t kMaxReceivesPerService = 512;
@@ -165,4 +166,4 @@ class BasicRealtimeTickSource {
 using SyncTickSource = BasicSyncTickSource<Node>;
 using RealtimeTickSource = BasicRealtimeTickSource<Node>;
 
-}  // namespace auv::node
+}  // namespace auv::node::inline AUV_CORE_VARIANT
