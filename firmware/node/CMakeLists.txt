@@ -7,6 +7,15 @@ target_include_directories(auv_node PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(auv_node PUBLIC auv_core auv_protocol auv_hal)
 auv_firmware_target(auv_node)
 
+# The node compiled a second time in the core's fixed-point build (AUV_CORE_FIXED, from
+# auv_core_fx): node::fx::Node flies core::fx::Autopilot directly, and computes in the
+# core's Q formats where it computes at all, so that an image without an FPU links no
+# soft-float helper (docs/fixed-point.md "The node in the fixed build").
+add_library(auv_node_fx STATIC ${node_sources})
+target_include_directories(auv_node_fx PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(auv_node_fx PUBLIC auv_core_fx auv_protocol auv_hal)
+auv_firmware_target(auv_node_fx)
+
 # The same node on the fixed-point core (node_fixed_core.hpp), behind the fixed core's
 # float boundary: auv-fw --core fixed and the simulator link it; the flight image does not
 # (it is the float core's node).

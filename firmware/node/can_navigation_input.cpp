@@ -1,7 +1,9 @@
 // NAV_* frames -> NavReading.
 #include "firmware/node/can_navigation_input.hpp"
 
+#include "firmware/node/node_real.hpp"
 #include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/integer_scaling.hpp"
 #include "firmware/protocol/messages.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
@@ -25,8 +27,8 @@ bool take_part(const Frame& frame, hal::NavReading& r, std::uint8_t part, Apply 
 }
 
 /// Whether NAV_POSITION can carry the position: beyond its range the codec saturates.
-bool position_carried(float north_m, float east_m) {
-  const float limit = p::kNavPositionLimit_m;
+bool position_carried(core::Real north_m, core::Real east_m) {
+  constexpr core::Real limit = real_of(p::kNavPositionLimit_m);
   return north_m >= -limit && north_m <= limit && east_m >= -limit && east_m <= limit;
 }
 
@@ -35,17 +37,18 @@ bool position_carried(float north_m, float east_m) {
 NavMessages nav_messages(const core::NavSample& n, std::int32_t origin_north_km,
                          std::int32_t origin_east_km) {
   NavMessages m;
-  m.origin = {static_cast<float>(origin_north_km), static_cast<float>(origin_east_km), n.valid};
+  m.origin = {float_of_whole(origin_north_km), float_of_whole(origin_east_km), n.valid};
   // A position beyond the wire's range goes out invalid rather than saturated, so the node
   // treats it as lost navigation (its failsafe) instead of flying the range's edge.
-  m.position = {
-      n.north_m, n.east_m,
-      n.valid && position_carried(static_cast<float>(n.north_m), static_cast<float>(n.east_m))};
-  m.depth = {n.depth_m, n.valid};
-  m.attitude = {n.roll_rad, n.pitch_rad, n.yaw_rad, n.valid};
-  m.velocity = {n.surge_mps, n.sway_mps, n.heave_mps, n.valid};
-  m.rates = {n.roll_rate_rps, n.pitch_rate_rps, n.yaw_rate_rps, n.valid};
-  m.ground = {n.ground_north_mps, n.ground_east_mps, n.ground_down_mps, n.valid};
+  m.position = {float_of(n.north_m), float_of(n.east_m),
+                n.valid && position_carried(n.north_m, n.east_m)};
+  m.depth = {float_of(n.depth_m), n.valid};
+  m.attitude = {float_of(n.roll_rad), float_of(n.pitch_rad), float_of(n.yaw_rad), n.valid};
+  m.velocity = {float_of(n.surge_mps), float_of(n.sway_mps), float_of(n.heave_mps), n.valid};
+  m.rates = {float_of(n.roll_rate_rps), float_of(n.pitch_rate_rps), float_of(n.yaw_rate_rps),
+             n.valid};
+  m.ground = {float_of(n.ground_north_mps), float_of(n.ground_east_mps),
+              float_of(n.ground_down_mps), n.valid};
   return m;
 }
 
@@ -98,9 +101,10 @@ bool accept_into(const Frame& frame, std::uint32_t id, hal::NavReading& reading_
       if (!d.ok()) {
         return false;
       }
-      // Whole kilometres on the wire (factor 1): the decoded float is an integer.
-      reading_.origin_north_km = static_cast<std::int32_t>(d.message.north_km);
-      reading_.origin_east_km = static_cast<std::int32_t>(d.message.east_km);
+      // Whole kilometres on the wire (factor 1): the decoded float is an integer (taken in
+      // integers: a float to int conversion is a soft-float helper without an FPU).
+      reading_.origin_north_km = static_cast<std::int32_t>(p::nearest_integer(d.message.north_km));
+      reading_.origin_east_km = static_cast<std::int32_t>(p::nearest_integer(d.message.east_km));
       reading_.updated = static_cast<std::uint8_t>(reading_.updated | part::kOrigin);
       reading_.valid = d.message.valid ? static_cast<std::uint8_t>(reading_.valid | part::kOrigin)
                                        : static_cast<std::uint8_t>(reading_.valid & ~part::kOrigin);

@@ -5,7 +5,9 @@
 #include <cstdint>
 
 #include "firmware/core/guidance/corner_rounding.hpp"
+#include "firmware/core/math.hpp"
 #include "firmware/node/mission_window.hpp"
+#include "firmware/node/node_real.hpp"
 #include "firmware/protocol/integer_scaling.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
@@ -19,25 +21,54 @@ using protocol::mission::WireSegment;
 
 namespace {
 
-constexpr float kTwoPi = 6.28318530718f;
+constexpr core::Real kTwoPi = core::R(6.28318530718);
 /// A run of legs the window cannot start inside (see check_any): 12 legs and 2 km, so that
 /// a window holds two such runs and the pieces around them (32 pieces, 16 km of reach).
 constexpr std::size_t kMaxUncutLegs = 12;
-constexpr float kMaxUncutM = 2000.0f;
+constexpr core::Real kMaxUncutM = core::R(2000.0);
 
-/// cm less an origin, in metres (exact below 2^24 cm, 167 km from the origin).
-float metres(std::int32_t cm, std::int64_t origin_cm = 0) {
-  return static_cast<float>(std::int64_t{cm} - origin_cm) * 0.01f;
+#if !defined(AUV_CORE_FIXED)
+// The limits were float literals before they were Reals: the same floats.
+static_assert(kTwoPi == 6.28318530718f && core::R(0.364) == 0.364f && core::R(0.09) == 0.09f &&
+              core::R(0.3) == 0.3f && core::R(0.5) == 0.5f);
+#endif
+
+/// cm less an origin, in metres (float: exact below 2^24 cm, 167 km from the origin).
+core::Real metres(std::int32_t cm, std::int64_t origin_cm = 0) {
+  return from_cm(std::int64_t{cm} - origin_cm);
 }
 
-bool within(std::int64_t cm, float bound_m) {
-  // The bound is whole centimetres (the wire's 1,000 km), where rounding is truncation.
-  const std::int64_t bound_cm = protocol::scaled_steps(bound_m, 100);
+/// A bound in whole centimetres (the wire's 1,000 km).
+std::int64_t whole_cm(core::LargeReal bound_m) {
+#if defined(AUV_CORE_FIXED)
+  return core::fixed::round_shift(std::int64_t{bound_m.raw()} * 100, bound_m.kFractionBits);
+#else
+  return protocol::scaled_steps(bound_m, 100);
+#endif
+}
+
+bool within(std::int64_t cm, core::LargeReal bound_m) {
+  const std::int64_t bound_cm = whole_cm(bound_m);
   return cm >= -bound_cm && cm <= bound_cm;
 }
 
+/// The fixed build's segments fit its Reals (kMaxFixedSegmentCm); the float build's all do.
+bool length_carried(const WireSegment& s) {
+#if defined(AUV_CORE_FIXED)
+  if (s.kind == SegmentKind::kLine) {
+    const std::int64_t dn = std::int64_t{s.north1_cm} - s.north0_cm;
+    const std::int64_t de = std::int64_t{s.east1_cm} - s.east0_cm;  // each < 2^31: no overflow
+    return dn * dn + de * de <= kMaxFixedSegmentCm * kMaxFixedSegmentCm;
+  }
+  return std::int64_t{s.radius_cm} * std::int64_t{s.sweep_urad} <= kMaxFixedSegmentCm * 1'000'000;
+#else
+  (void)s;
+  return true;
+#endif
+}
+
 /// Every coordinate of the segment within the position bound; an arc with its extent.
-bool positions_carried(const WireSegment& s, float bound_m) {
+bool positions_carried(const WireSegment& s, core::LargeReal bound_m) {
   if (s.kind == SegmentKind::kLine) {
     return within(s.north0_cm, bound_m) && within(s.east0_cm, bound_m) &&
            within(s.north1_cm, bound_m) && within(s.east1_cm, bound_m);
@@ -60,14 +91,18 @@ Anchor anchor_of(const WireSegment& s) {
                                       : Anchor{s.centre_north_cm, s.centre_east_cm};
 }
 
-float distance_m(const g::NedPoint& a, const g::NedPoint& b) {
-  const float dn = static_cast<float>(a.north_m - b.north_m);
-  const float de = static_cast<float>(a.east_m - b.east_m);
-  const float dd = static_cast<float>(a.down_m - b.down_m);
+core::Real distance_m(const g::NedPoint& a, const g::NedPoint& b) {
+  const core::Real dn = a.north_m - b.north_m;
+  const core::Real de = a.east_m - b.east_m;
+  const core::Real dd = a.down_m - b.down_m;
+#if defined(AUV_CORE_FIXED)
+  return core::math::hypot(core::math::hypot(dn, de), dd);
+#else
   return std::sqrt(dn * dn + de * de + dd * dd);
+#endif
 }
 
-bool depth_ok(float depth_m, float deepest_m, const MissionLimits& limits) {
+bool depth_ok(core::Real depth_m, core::Real deepest_m, const MissionLimits& limits) {
   return depth_m >= limits.min_depth_m && depth_m <= deepest_m;
 }
 
@@ -93,9 +128,9 @@ MissionResult to_segment(const WireSegment& in, std::int64_t origin_north_cm,
       out.kind = g::SegmentKind::kArc;
       out.arc.centre_north_m = metres(in.centre_north_cm, origin_north_cm);
       out.arc.centre_east_m = metres(in.centre_east_cm, origin_east_cm);
-      out.arc.radius_m = static_cast<float>(in.radius_cm) * 0.01f;
-      out.arc.start_bearing_rad = static_cast<float>(in.start_bearing_urad) * 1e-6f;
-      out.arc.sweep_rad = static_cast<float>(in.sweep_urad) * 1e-6f;
+      out.arc.radius_m = from_cm(in.radius_cm);
+      out.arc.start_bearing_rad = from_micro(in.start_bearing_urad);
+      out.arc.sweep_rad = from_micro(in.sweep_urad);
       out.arc.direction = in.kind == SegmentKind::kArcClockwise
                               ? g::TurnDirection::kClockwise
                               : g::TurnDirection::kCounterClockwise;
@@ -105,7 +140,7 @@ MissionResult to_segment(const WireSegment& in, std::int64_t origin_north_cm,
     default:
       return MissionResult::kBadKind;
   }
-  if (g::validate(out) != g::PathError::kOk || !(g::segment_length_m(out) >= 0.1f)) {
+  if (g::validate(out) != g::PathError::kOk || !(g::segment_length_m(out) >= core::R(0.1))) {
     return MissionResult::kDegenerate;
   }
   return MissionResult::kOk;
@@ -137,22 +172,22 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
       mission.count() > core::guidance::kMaxPathSegments) {
     return {MissionResult::kTooManySegments, kNoIndex};
   }
-  const float speed_mps = static_cast<float>(mission.speed_mmps()) * 0.001f;
+  const core::Real speed_mps = from_mm(mission.speed_mmps());
   if (!(speed_mps >= limits.min_speed_mps && speed_mps <= limits.max_speed_mps)) {
     return {MissionResult::kBadSpeed, kNoIndex};
   }
-  const float mission_deepest_m = static_cast<float>(mission.max_depth_cm()) * 0.01f;
-  const float deepest_m =
+  const core::Real mission_deepest_m = from_cm(mission.max_depth_cm());
+  const core::Real deepest_m =
       mission_deepest_m < limits.max_depth_m ? mission_deepest_m : limits.max_depth_m;
 
-  float total_m = 0.0f;
+  core::LargeReal total_m = core::RL(0);
   std::size_t uncut_legs = 0;  // consecutive legs without a straight part, joined by corners
-  float uncut_m = 0.0f;
+  core::Real uncut_m = core::R(0);
   for (std::size_t i = 0; i < mission.count(); ++i) {
     const auto index = static_cast<std::uint8_t>(i);
     const WireSegment s = mission.segment(i);
     // Positions first: a coordinate beyond them may not even convert faithfully.
-    if (!positions_carried(s, limits.max_position_m)) {
+    if (!positions_carried(s, limits.max_position_m) || !length_carried(s)) {
       return {MissionResult::kPositionOutOfRange, index};
     }
     // This segment and its neighbours seen from a point of it (float's centimetres hold a
@@ -172,17 +207,17 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
     if (has_previous && !(distance_m(g::segment_end(previous), start) <= limits.join_tolerance_m)) {
       return {MissionResult::kGap, index};
     }
-    const float length_m = static_cast<float>(g::segment_length_m(segment));
-    total_m += length_m;
+    const core::Real length_m = g::segment_length_m(segment);
+    total_m += core::LargeReal(length_m);
     if (!(total_m <= limits.max_length_m)) {
       return {MissionResult::kPositionOutOfRange, index};
     }
-    const float climb_m = std::fabs(static_cast<float>(end.down_m - start.down_m));
+    const core::Real climb_m = core::math::abs(end.down_m - start.down_m);
     if (!(climb_m <= limits.max_slope * length_m)) {
       return {MissionResult::kTooSteep, index};
     }
     if (segment.kind == g::SegmentKind::kArc) {
-      const float radius_m = static_cast<float>(segment.arc.radius_m);
+      const core::Real radius_m = segment.arc.radius_m;
       if (!(radius_m <= limits.max_radius_m)) {
         return {MissionResult::kPositionOutOfRange, index};
       }
@@ -191,12 +226,12 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
         return {MissionResult::kTooTight, index};
       }
       // A helix's depth per turn against the turn's length (the same slope, said per turn).
-      const float per_turn_m = std::fabs(static_cast<float>(segment.arc.depth_change_per_turn_m));
+      const core::Real per_turn_m = core::math::abs(segment.arc.depth_change_per_turn_m);
       if (!(per_turn_m <= limits.max_slope * kTwoPi * radius_m)) {
         return {MissionResult::kTooSteep, index};
       }
     }
-    if (limits.corner_radius_m > 0.0f) {
+    if (limits.corner_radius_m > core::R(0)) {
       g::PathSegment next{};
       const bool has_next =
           i + 1 < mission.count() && to_segment(mission.segment(i + 1), anchor.north_cm,
@@ -212,12 +247,12 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
           has_previous ? g::corner_between(previous, segment, limits.corner_radius_m) : g::Corner{};
       const g::Corner after =
           has_next ? g::corner_between(segment, next, limits.corner_radius_m) : g::Corner{};
-      const bool uncut = segment.kind == g::SegmentKind::kLine &&
-                         !(length_m - static_cast<float>(before.tangent_m + after.tangent_m) >=
-                           MissionWindow::kMinStraightM);
+      const bool uncut =
+          segment.kind == g::SegmentKind::kLine &&
+          !(length_m - (before.tangent_m + after.tangent_m) >= MissionWindow::kMinStraightM);
       if (!uncut || !before.rounded) {
         uncut_legs = 0;
-        uncut_m = 0.0f;
+        uncut_m = core::R(0);
       }
       if (uncut) {
         ++uncut_legs;
@@ -228,8 +263,7 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
       }
     }
     // Depth is linear along every segment: its ends bound it.
-    if (!depth_ok(static_cast<float>(start.down_m), deepest_m, limits) ||
-        !depth_ok(static_cast<float>(end.down_m), deepest_m, limits)) {
+    if (!depth_ok(start.down_m, deepest_m, limits) || !depth_ok(end.down_m, deepest_m, limits)) {
       return {MissionResult::kDepthOutOfRange, index};
     }
   }

@@ -33,21 +33,27 @@
 namespace auv::node::inline AUV_CORE_VARIANT {
 
 struct MissionLimits {
-  float min_speed_mps = 0.5f;
-  float max_speed_mps = 2.5f;
-  float min_radius_m = 20.0f;
-  float max_turn_rate_rps = 0.09f;
-  float max_slope = 0.364f;  ///< tan(20 deg)
-  float min_depth_m = 0.3f;
-  float max_depth_m = 100.0f;
-  float join_tolerance_m = 0.5f;
-  float max_position_m = 1'000'000.0f;
-  float max_radius_m = 5000.0f;
-  float max_length_m = 1'341'000.0f;
+  core::Real min_speed_mps = core::R(0.5);
+  core::Real max_speed_mps = core::R(2.5);
+  core::Real min_radius_m = core::R(20.0);
+  core::Real max_turn_rate_rps = core::R(0.09);
+  core::Real max_slope = core::R(0.364);  ///< tan(20 deg)
+  core::Real min_depth_m = core::R(0.3);
+  core::Real max_depth_m = core::R(100.0);
+  core::Real join_tolerance_m = core::R(0.5);
+  core::LargeReal max_position_m = core::RL(1'000'000.0);
+  core::Real max_radius_m = core::R(5000.0);
+  core::LargeReal max_length_m = core::RL(1'341'000.0);
   /// The node's corner radius (parameter 7), 0 = corners not rounded: each leg must hold
   /// the tangents of the corners at its ends (core/guidance/corner_rounding.hpp).
-  float corner_radius_m = 0.0f;
+  core::Real corner_radius_m = core::R(0);
 };
+
+/// The fixed build's longest segment [cm] (a line's horizontal length, an arc's): each is
+/// seen from a point of its own or of a neighbour in the core's Q15.16 (+-32 km), so a
+/// mission there has legs of at most 10 km (a survey line longer is uploaded as several).
+/// The float build has no such limit.
+inline constexpr std::int64_t kMaxFixedSegmentCm = 1'000'000;
 
 /// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or
 /// kBadKind.

@@ -24,6 +24,7 @@
 
 #include "firmware/core/variant.hpp"
 #include "firmware/node/mission_check.hpp"
+#include "firmware/node/node_real.hpp"
 #include "firmware/protocol/isotp_receiver.hpp"
 #include "firmware/protocol/isotp_sender.hpp"
 #include "firmware/protocol/key_ring.hpp"
@@ -85,7 +86,7 @@ class MissionLink {
   [[nodiscard]] const MissionLinkCounters& counters() const { return counters_; }
   [[nodiscard]] const MissionLimits& limits() const { return limits_; }
   /// The corner radius the guidance rounds with (node parameter 7), for the check.
-  void set_corner_radius(float radius_m) { limits_.corner_radius_m = radius_m; }
+  void set_corner_radius(float radius_m) { limits_.corner_radius_m = real_of(radius_m); }
 
   /// Set after every stored mission; the node clears it once it has taken the mission.
   [[nodiscard]] bool mission_changed() const { return changed_; }

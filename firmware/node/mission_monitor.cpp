@@ -1,15 +1,25 @@
 // The monitors, in the order they are checked: a tick that trips several names the first.
 #include "firmware/node/mission_monitor.hpp"
 
+#include "firmware/node/node_real.hpp"
+#include "firmware/protocol/float_order.hpp"
+
 namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
 
-float magnitude(float x) {
-  return x < 0.0f ? -x : x;
+using Large = core::LargeReal;
+
+Large magnitude(Large x) {
+  return x < core::RL(0) ? -x : x;
 }
 
 bool positive_or_off(float x) {
-  return x >= 0.0f;  // also refuses NaN
+  return protocol::float_less_equal(0.0f, x);  // also refuses NaN
+}
+
+/// A limit (a parameter's float) in the monitors' arithmetic.
+Large limit(float x) {
+  return real_of<Large>(x);
 }
 
 }  // namespace
@@ -24,7 +34,8 @@ const char* validate(const MonitorLimits& l) {
       return "a monitor limit is negative or not a number";
     }
   }
-  if (!(l.box_north_min_m <= l.box_north_max_m) || !(l.box_east_min_m <= l.box_east_max_m)) {
+  if (!protocol::float_less_equal(l.box_north_min_m, l.box_north_max_m) ||
+      !protocol::float_less_equal(l.box_east_min_m, l.box_east_max_m)) {
     return "the operating box has a minimum above its maximum";
   }
   return "";
@@ -35,7 +46,7 @@ void MissionMonitor::reset() {
   cross_track_high_ = false;
   window_open_ = false;
   rearm_pending_ = false;
-  tracking_from_s_ = 0.0f;
+  tracking_from_s_ = core::RL(0);
 }
 
 AbortReason MissionMonitor::update(const MonitorInputs& in) {
@@ -52,11 +63,13 @@ AbortReason MissionMonitor::update(const MonitorInputs& in) {
 }
 
 AbortReason MissionMonitor::check(const MonitorInputs& in) {
-  const MonitorLimits& l = limits_;
-  if (l.navigation_lost_time_s > 0.0f && in.navigation_lost_s > l.navigation_lost_time_s) {
+  const MonitorLimits& f = limits_;
+  const Large zero = core::RL(0);
+  if (limit(f.navigation_lost_time_s) > zero &&
+      in.navigation_lost_s > limit(f.navigation_lost_time_s)) {
     return AbortReason::NavigationLost;
   }
-  if (l.mission_time_s > 0.0f && in.run_time_s > l.mission_time_s) {
+  if (limit(f.mission_time_s) > zero && in.run_time_s > limit(f.mission_time_s)) {
     return AbortReason::MissionTime;
   }
   if (!in.navigation) {
@@ -64,40 +77,41 @@ AbortReason MissionMonitor::check(const MonitorInputs& in) {
     // next one (an excursion's time keeps running: a gap in it does not end it).
     return AbortReason::None;
   }
-  if (l.max_depth_m > 0.0f && in.depth_m > l.max_depth_m) {
+  if (limit(f.max_depth_m) > zero && in.depth_m > limit(f.max_depth_m)) {
     return AbortReason::Depth;
   }
-  const bool box_on = l.box_north_min_m < l.box_north_max_m && l.box_east_min_m < l.box_east_max_m;
-  if (box_on && (in.north_m < l.box_north_min_m || in.north_m > l.box_north_max_m ||
-                 in.east_m < l.box_east_min_m || in.east_m > l.box_east_max_m)) {
+  const bool box_on = limit(f.box_north_min_m) < limit(f.box_north_max_m) &&
+                      limit(f.box_east_min_m) < limit(f.box_east_max_m);
+  if (box_on && (in.north_m < limit(f.box_north_min_m) || in.north_m > limit(f.box_north_max_m) ||
+                 in.east_m < limit(f.box_east_min_m) || in.east_m > limit(f.box_east_max_m))) {
     return AbortReason::OperatingBox;
   }
-  if ((l.max_roll_rad > 0.0f && magnitude(in.roll_rad) > l.max_roll_rad) ||
-      (l.max_pitch_rad > 0.0f && magnitude(in.pitch_rad) > l.max_pitch_rad)) {
+  if ((limit(f.max_roll_rad) > zero && magnitude(in.roll_rad) > limit(f.max_roll_rad)) ||
+      (limit(f.max_pitch_rad) > zero && magnitude(in.pitch_rad) > limit(f.max_pitch_rad))) {
     return AbortReason::Attitude;
   }
-  if (in.run_time_s - tracking_from_s_ < l.arm_tracking_after_s) {
+  if (in.run_time_s - tracking_from_s_ < limit(f.arm_tracking_after_s)) {
     return AbortReason::None;
   }
-  if (l.cross_track_time_s > 0.0f && l.cross_track_limit_m > 0.0f) {
-    if (magnitude(in.cross_track_m) > l.cross_track_limit_m) {
+  if (limit(f.cross_track_time_s) > zero && limit(f.cross_track_limit_m) > zero) {
+    if (magnitude(in.cross_track_m) > limit(f.cross_track_limit_m)) {
       if (!cross_track_high_) {
         cross_track_high_ = true;
         cross_track_high_since_s_ = in.run_time_s;
-      } else if (in.run_time_s - cross_track_high_since_s_ > l.cross_track_time_s) {
+      } else if (in.run_time_s - cross_track_high_since_s_ > limit(f.cross_track_time_s)) {
         return AbortReason::CrossTrack;
       }
     } else {
       cross_track_high_ = false;
     }
   }
-  if (l.progress_window_s > 0.0f && l.progress_min_m > 0.0f) {
+  if (limit(f.progress_window_s) > zero && limit(f.progress_min_m) > zero) {
     if (!window_open_) {
       window_open_ = true;
       window_start_s_ = in.run_time_s;
       window_start_progress_m_ = in.progress_m;
-    } else if (in.run_time_s - window_start_s_ >= l.progress_window_s) {
-      if (in.progress_m - window_start_progress_m_ < l.progress_min_m) {
+    } else if (in.run_time_s - window_start_s_ >= limit(f.progress_window_s)) {
+      if (in.progress_m - window_start_progress_m_ < limit(f.progress_min_m)) {
         return AbortReason::NoProgress;
       }
       window_start_s_ = in.run_time_s;  // the next window starts where this one ended

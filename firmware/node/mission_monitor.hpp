@@ -14,6 +14,7 @@
 
 #include <cstdint>
 
+#include "firmware/core/real.hpp"
 #include "firmware/core/variant.hpp"
 #include "firmware/protocol/enums.hpp"
 
@@ -45,18 +46,21 @@ struct MonitorLimits {
 /// Empty when the limits are usable, else what is wrong (a static string).
 [[nodiscard]] const char* validate(const MonitorLimits& limits);
 
-/// What one tick shows the monitors.
+/// What one tick shows the monitors. LargeReal: the times run to a week and the positions
+/// and the progress to 1,000 km (Q23.8 in the fixed build: 3.9 mm, 3.9 ms, 3.9 mrad steps;
+/// float in the float build).
 struct MonitorInputs {
-  float run_time_s = 0.0f;  ///< since RUN began
+  core::LargeReal run_time_s = core::RL(0);  ///< since RUN began
   bool navigation = false;  ///< this tick had a fresh, valid reading (the rest is its)
-  float cross_track_m = 0.0f;
-  float progress_m = 0.0f;  ///< along the whole path
-  float depth_m = 0.0f;
-  float north_m = 0.0f;
-  float east_m = 0.0f;
-  float roll_rad = 0.0f;
-  float pitch_rad = 0.0f;
-  float navigation_lost_s = 0.0f;  ///< how long the node has been in failsafe (0: not)
+  core::LargeReal cross_track_m = core::RL(0);
+  core::LargeReal progress_m = core::RL(0);  ///< along the whole path
+  core::LargeReal depth_m = core::RL(0);
+  core::LargeReal north_m = core::RL(0);
+  core::LargeReal east_m = core::RL(0);
+  core::LargeReal roll_rad = core::RL(0);
+  core::LargeReal pitch_rad = core::RL(0);
+  core::LargeReal navigation_lost_s =
+      core::RL(0);  ///< how long the node has been in failsafe (0: not)
 };
 
 class MissionMonitor {
@@ -85,12 +89,12 @@ class MissionMonitor {
   MonitorLimits limits_;
   AbortReason tripped_ = AbortReason::None;
   bool cross_track_high_ = false;
-  float cross_track_high_since_s_ = 0.0f;
+  core::LargeReal cross_track_high_since_s_ = core::RL(0);
   bool window_open_ = false;
   bool rearm_pending_ = false;
-  float tracking_from_s_ = 0.0f;  ///< the run's start, or the last switch of the path
-  float window_start_s_ = 0.0f;
-  float window_start_progress_m_ = 0.0f;
+  core::LargeReal tracking_from_s_ = core::RL(0);  ///< the run's start, or the last switch
+  core::LargeReal window_start_s_ = core::RL(0);
+  core::LargeReal window_start_progress_m_ = core::RL(0);
 };
 
 }  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -5,7 +5,9 @@
 
 #include "firmware/contract/contract.hpp"
 #include "firmware/core/guidance/corner_rounding.hpp"
+#include "firmware/core/math.hpp"
 #include "firmware/node/mission_check.hpp"
+#include "firmware/node/node_real.hpp"
 #include "firmware/protocol/integer_scaling.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
@@ -20,20 +22,40 @@ namespace {
 constexpr std::int64_t kCmPerKm = 100'000;
 constexpr std::int64_t kMmPerKm = 1'000'000;
 constexpr int kFractionBits = 20;  // split points as fractions of 2^20 of a line
-constexpr float kTwoPi = 6.28318530718f;
 
 bool is_line(const WireSegment& s) {
   return s.kind == SegmentKind::kLine;
 }
 
-float line_length_m(const WireSegment& s) {
-  const float dn = static_cast<float>(std::int64_t{s.north1_cm} - s.north0_cm) * 0.01f;
-  const float de = static_cast<float>(std::int64_t{s.east1_cm} - s.east0_cm) * 0.01f;
+// The fixed build's segments are at most MissionLimits::kMaxFixedSegmentM long (the mission
+// check holds them to it), so their lengths are Reals.
+core::Real line_length_m(const WireSegment& s) {
+  const core::Real dn = from_cm(std::int64_t{s.north1_cm} - s.north0_cm);
+  const core::Real de = from_cm(std::int64_t{s.east1_cm} - s.east0_cm);
+#if defined(AUV_CORE_FIXED)
+  return core::math::hypot(dn, de);
+#else
   return std::hypot(dn, de);
+#endif
 }
 
-float arc_length_m(const WireSegment& s) {
+core::Real arc_length_m(const WireSegment& s) {
+#if defined(AUV_CORE_FIXED)
+  return from_cm(s.radius_cm) * from_micro(s.sweep_urad);
+#else
   return static_cast<float>(s.radius_cm) * 0.01f * static_cast<float>(s.sweep_urad) * 1e-6f;
+#endif
+}
+
+/// ceil(length / kMaxPieceM), at least `least`, as a piece count.
+std::uint16_t pieces_for(core::Real length_m, std::uint16_t least) {
+#if defined(AUV_CORE_FIXED)
+  const std::int32_t piece = MissionWindow::kMaxPieceM.raw();
+  const std::int32_t n = (length_m.raw() + piece - 1) / piece;  // a length is >= 0
+#else
+  const float n = std::ceil(length_m / MissionWindow::kMaxPieceM);
+#endif
+  return n < least ? least : static_cast<std::uint16_t>(n);
 }
 
 /// a + (b - a) q / 2^20, rounded to the nearest (an arithmetic shift floors).
@@ -49,19 +71,19 @@ std::int64_t sweep_part(std::uint32_t sweep, std::uint32_t j, std::uint32_t n) {
   return std::int64_t{whole} + rest;
 }
 
-bool within(float v, float bound) {
+bool within(core::Real v, core::Real bound) {
   return v >= -bound && v <= bound;
 }
 
 /// Every coordinate of the piece within reach of its origin.
-bool in_reach(const g::PathSegment& s, float reach_m) {
+bool in_reach(const g::PathSegment& s, core::Real reach_m) {
   if (s.kind == g::SegmentKind::kLine) {
     return within(s.line.start.north_m, reach_m) && within(s.line.start.east_m, reach_m) &&
            within(s.line.end.north_m, reach_m) && within(s.line.end.east_m, reach_m);
   }
-  const float r = s.arc.radius_m;
-  return within(std::fabs(s.arc.centre_north_m) + r, reach_m) &&
-         within(std::fabs(s.arc.centre_east_m) + r, reach_m);
+  const core::Real r = s.arc.radius_m;
+  return within(core::math::abs(s.arc.centre_north_m) + r, reach_m) &&
+         within(core::math::abs(s.arc.centre_east_m) + r, reach_m);
 }
 
 }  // namespace
@@ -75,7 +97,7 @@ void MissionWindow::clear() {
   offset_mm_ = 0;
 }
 
-WindowResult MissionWindow::start(std::span<const WireSegment> mission, float corner_radius_m,
+WindowResult MissionWindow::start(std::span<const WireSegment> mission, core::Real corner_radius_m,
                                   GridOrigin origin) {
   clear();
   if (mission.empty() || mission.size() > piece_counts_.size()) {
@@ -97,8 +119,8 @@ WindowResult MissionWindow::start(std::span<const WireSegment> mission, float co
   return WindowResult::kOk;
 }
 
-WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path, float corner_radius_m,
-                                        GridOrigin origin) {
+WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path,
+                                        core::Real corner_radius_m, GridOrigin origin) {
   clear();
   if (path.empty() || path.size() > kMaxPieces) {
     return path.empty() ? WindowResult::kEmpty : WindowResult::kTooMany;
@@ -109,8 +131,8 @@ WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path, fl
   for (std::size_t i = 0; i < path.size(); ++i) {
     pieces_[i] = path[i];
     if (origin.north_km != 0 || origin.east_km != 0) {
-      g::translate(pieces_[i], static_cast<float>(origin.north_km) * 1000.0f,
-                   static_cast<float>(origin.east_km) * 1000.0f);
+      g::translate(pieces_[i], kilometres_as_metres(origin.north_km),
+                   kilometres_as_metres(origin.east_km));
     }
     refs_[i] = PieceRef{static_cast<std::uint8_t>(i), 0};
   }
@@ -120,14 +142,14 @@ WindowResult MissionWindow::start_local(std::span<const g::PathSegment> path, fl
   return WindowResult::kOk;
 }
 
-float MissionWindow::tangent_m(std::size_t segment, bool at_start) const {
-  if (!(corner_radius_m_ > 0.0f)) {
-    return 0.0f;
+core::Real MissionWindow::tangent_m(std::size_t segment, bool at_start) const {
+  if (!(corner_radius_m_ > core::R(0))) {
+    return core::R(0);
   }
   const std::size_t a = at_start ? segment - 1 : segment;
   if ((at_start && segment == 0) || a + 1 >= mission_.size() || !is_line(mission_[a]) ||
       !is_line(mission_[a + 1])) {
-    return 0.0f;
+    return core::R(0);
   }
   // In a frame at the waypoint: the corner does not depend on where the origin is.
   const std::int64_t north_cm = mission_[a].north1_cm;
@@ -136,25 +158,23 @@ float MissionWindow::tangent_m(std::size_t segment, bool at_start) const {
   g::PathSegment after;
   if (to_segment(mission_[a], north_cm, east_cm, before) != MissionResult::kOk ||
       to_segment(mission_[a + 1], north_cm, east_cm, after) != MissionResult::kOk) {
-    return 0.0f;
+    return core::R(0);
   }
   const g::Corner corner = g::corner_between(before, after, corner_radius_m_);
-  return corner.rounded ? corner.tangent_m : 0.0f;
+  return corner.rounded ? corner.tangent_m : core::R(0);
 }
 
 std::uint16_t MissionWindow::piece_count(std::size_t segment) const {
   const WireSegment& s = mission_[segment];
   if (is_line(s)) {
-    const float length_m = line_length_m(s);
-    const float straight_m = length_m - tangent_m(segment, true) - tangent_m(segment, false);
+    const core::Real length_m = line_length_m(s);
+    const core::Real straight_m = length_m - tangent_m(segment, true) - tangent_m(segment, false);
     if (!(straight_m >= kMinStraightM)) {
       return 1;
     }
-    const float n = std::ceil(length_m / kMaxPieceM);
-    return static_cast<std::uint16_t>(n < 2.0f ? 2.0f : n);
+    return pieces_for(length_m, 2);
   }
-  const float n = std::ceil(arc_length_m(s) / kMaxPieceM);
-  return static_cast<std::uint16_t>(n < 1.0f ? 1.0f : n);
+  return pieces_for(arc_length_m(s), 1);
 }
 
 g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
@@ -171,9 +191,9 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
   const std::int64_t j = ref.index;
   if (is_line(s)) {
     // Split evenly over the straight part, at exact points (mm) of the line.
-    const float length_m = line_length_m(s);
-    const float t_start_m = tangent_m(ref.segment, true);
-    const float straight_m = length_m - t_start_m - tangent_m(ref.segment, false);
+    const core::Real length_m = line_length_m(s);
+    const core::Real t_start_m = tangent_m(ref.segment, true);
+    const core::Real straight_m = length_m - t_start_m - tangent_m(ref.segment, false);
     const auto fraction = [&](std::int64_t k) -> std::int64_t {
       if (k <= 0) {
         return 0;
@@ -181,9 +201,17 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
       if (k >= n) {
         return std::int64_t{1} << kFractionBits;
       }
+#if defined(AUV_CORE_FIXED)
+      // In raw Q15.16 steps: at = t_start + straight k / n, then at / length in 2^-20.
+      const std::int64_t at_raw =
+          std::int64_t{t_start_m.raw()} +
+          core::fixed::divide_rounded(std::int64_t{straight_m.raw()} * k, n);
+      return core::fixed::divide_rounded(at_raw << kFractionBits, length_m.raw());
+#else
       const float at_m = t_start_m + straight_m * static_cast<float>(k) / static_cast<float>(n);
       return protocol::nearest_integer(at_m / length_m *
                                        static_cast<float>(std::int64_t{1} << kFractionBits));
+#endif
     };
     const std::int64_t origin_north_mm = std::int64_t{origin_.north_km} * kMmPerKm;
     const std::int64_t origin_east_mm = std::int64_t{origin_.east_km} * kMmPerKm;
@@ -194,9 +222,8 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
           between(std::int64_t{s.east0_cm} * 10, std::int64_t{s.east1_cm} * 10, q);
       const std::int64_t down_mm =
           between(std::int64_t{s.down0_cm} * 10, std::int64_t{s.down1_cm} * 10, q);
-      return g::NedPoint{static_cast<float>(north_mm - origin_north_mm) * 0.001f,
-                         static_cast<float>(east_mm - origin_east_mm) * 0.001f,
-                         static_cast<float>(down_mm) * 0.001f};
+      return g::NedPoint{from_mm(north_mm - origin_north_mm), from_mm(east_mm - origin_east_mm),
+                         from_mm(down_mm)};
     };
     if (j > 0) {
       out.line.start = point(fraction(j));
@@ -211,18 +238,29 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
   const std::int64_t from = sweep_part(s.sweep_urad, static_cast<std::uint32_t>(j), pieces);
   const std::int64_t to = sweep_part(s.sweep_urad, static_cast<std::uint32_t>(j + 1), pieces);
   const std::int64_t sign = s.kind == SegmentKind::kArcClockwise ? 1 : -1;
+  const std::int64_t bearing_urad = std::int64_t{s.start_bearing_urad} + sign * from;
+#if defined(AUV_CORE_FIXED)
+  // Q15.16's step is the same at every angle below its 32,768 rad (a bearing here is at
+  // most 6,500): one rounding, then the core's reduction into (-pi, pi].
+  out.arc.start_bearing_rad = core::math::wrap_pi(from_micro(bearing_urad));
+  out.arc.sweep_rad = from_micro(to - from);
+  // The depth at the piece's start: down_per_turn (from / 2 pi) [cm], rounded once.
+  const core::Real turns_done = core::math::div<core::Real>(from_micro(from), core::math::kTwoPi);
+  out.arc.start_depth_m = from_cm(s.start_down_cm) + from_cm(s.down_per_turn_cm) * turns_done;
+#else
   // Reduced to about (-pi, pi] before it becomes a float (after hundreds of turns a float's
   // step would be 3e-5 rad): whole turns of 6,283,185 urad off in integers, their
   // 0.307 urad each in float.
-  const std::int64_t bearing_urad = std::int64_t{s.start_bearing_urad} + sign * from;
   const std::int64_t turns =
       protocol::nearest_integer(static_cast<float>(bearing_urad) / 6283185.307f);
   out.arc.start_bearing_rad = static_cast<float>(bearing_urad - turns * 6283185) * 1e-6f -
                               static_cast<float>(turns) * 3.07179586e-7f;
   out.arc.sweep_rad = static_cast<float>(to - from) * 1e-6f;
+  constexpr float kTwoPi = 6.28318530718f;
   out.arc.start_depth_m =
       static_cast<float>(s.start_down_cm) * 0.01f +
       static_cast<float>(s.down_per_turn_cm) * 0.01f * (static_cast<float>(from) * 1e-6f / kTwoPi);
+#endif
   return out;
 }
 
@@ -243,11 +281,11 @@ bool MissionWindow::build(PieceRef from) {
   count_ = 0;
   at_end_ = false;
   PieceRef ref = from;
-  float length_m = 0.0f;
+  core::Real length_m = core::R(0);
   bool reached_end = false;
   while (count_ < kMaxPieces) {
     const g::PathSegment piece = local_piece(ref);
-    const float piece_m = g::segment_length_m(piece);
+    const core::Real piece_m = g::segment_length_m(piece);
     if (!in_reach(piece, kReachM) || (count_ > 0 && length_m + piece_m > kMaxLengthM)) {
       break;
     }
@@ -306,14 +344,14 @@ void MissionWindow::index_legs() {
   for (std::size_t i = 0; i < count_; ++i) {
     rounded_index_[i] = static_cast<std::uint8_t>(index);
     const bool rounded_after = i + 1 < count_ && !cut_before_[i + 1];
-    float trimmed_m = g::segment_length_m(pieces_[i]);
+    core::Real trimmed_m = g::segment_length_m(pieces_[i]);
     if (i > 0 && !cut_before_[i]) {
       trimmed_m -= g::corner_between(pieces_[i - 1], pieces_[i], corner_radius_m_).tangent_m;
     }
     if (rounded_after) {
       trimmed_m -= g::corner_between(pieces_[i], pieces_[i + 1], corner_radius_m_).tangent_m;
     }
-    leg_kept_[i] = pieces_[i].kind != g::SegmentKind::kLine || trimmed_m > 0.001f;
+    leg_kept_[i] = pieces_[i].kind != g::SegmentKind::kLine || trimmed_m > core::R(0.001);
     index += (leg_kept_[i] ? 1 : 0) + (rounded_after ? 1 : 0);
   }
 }
@@ -324,7 +362,7 @@ bool MissionWindow::move_origin(GridOrigin to, std::int32_t& north_m, std::int32
   origin_ = to;
   // As the core moves its copy: the same operation on the same floats.
   for (std::size_t i = 0; i < count_; ++i) {
-    g::translate(pieces_[i], static_cast<float>(north_m), static_cast<float>(east_m));
+    g::translate(pieces_[i], core::Real(north_m), core::Real(east_m));
   }
   return count_ == 0 || in_reach(pieces_[0], kReachM);
 }
@@ -349,8 +387,18 @@ bool MissionWindow::move_on(std::size_t core_index) {
   return false;
 }
 
-void MissionWindow::moved_on(float dropped_progress_m) {
-  offset_mm_ += protocol::nearest_integer(dropped_progress_m * 1000.0f);
+void MissionWindow::moved_on(core::Real dropped_progress_m) {
+  offset_mm_ += to_mm(dropped_progress_m);
+}
+
+MissionProgress mission_progress(std::int64_t offset_mm, core::Real window_m) {
+#if defined(AUV_CORE_FIXED)
+  const std::int64_t mm = offset_mm + to_mm(window_m);
+  return {protocol::steps_to_float(mm, 1000), from_mm<core::LargeReal>(mm)};
+#else
+  const float m = static_cast<float>(offset_mm) * 0.001f + window_m;
+  return {m, m};
+#endif
 }
 
 void MissionWindow::stay() {

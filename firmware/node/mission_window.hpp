@@ -58,20 +58,20 @@ enum class WindowResult : std::uint8_t {
 
 class MissionWindow {
  public:
-  static constexpr float kMaxPieceM = 2000.0f;
+  static constexpr core::Real kMaxPieceM = core::R(2000.0);
   static constexpr std::size_t kMaxPieces = 32;  ///< 63 segments at most once rounded
-  static constexpr float kReachM = 16000.0f;
-  static constexpr float kMaxLengthM = 24000.0f;
+  static constexpr core::Real kReachM = core::R(16000.0);
+  static constexpr core::Real kMaxLengthM = core::R(24000.0);
   /// A leg whose straight part (between its corners' tangents) is shorter is not split.
-  static constexpr float kMinStraightM = 1.0f;
+  static constexpr core::Real kMinStraightM = core::R(1.0);
 
   /// A mission in mission coordinates, flown from its first piece. The segments must stay
   /// where they are while it is flown (PathStore's). corner_radius_m: the core's (0: none).
   [[nodiscard]] WindowResult start(std::span<const protocol::mission::WireSegment> mission,
-                                   float corner_radius_m, GridOrigin origin);
+                                   core::Real corner_radius_m, GridOrigin origin);
   /// A path in the coordinates of the grid origin (0, 0): the whole of it is the window.
   [[nodiscard]] WindowResult start_local(std::span<const core::guidance::PathSegment> path,
-                                         float corner_radius_m, GridOrigin origin);
+                                         core::Real corner_radius_m, GridOrigin origin);
   void clear();
 
   /// The window's pieces relative to origin(), for Autopilot::set_path / continue_path.
@@ -90,7 +90,7 @@ class MissionWindow {
   /// piece after a cut, and pieces() now hold the window from it (give them to
   /// Autopilot::continue_path, then moved_on() or, if refused, stay()).
   [[nodiscard]] bool move_on(std::size_t core_index);
-  void moved_on(float dropped_progress_m);
+  void moved_on(core::Real dropped_progress_m);
   void stay();
 
   /// The window ends where the mission does (the core's completion is the mission's).
@@ -112,7 +112,7 @@ class MissionWindow {
   bool build(PieceRef from);
   [[nodiscard]] std::uint16_t piece_count(std::size_t segment) const;
   /// The corner tangent [m] where segment i starts (`at_start`) or ends; 0 without a corner.
-  [[nodiscard]] float tangent_m(std::size_t segment, bool at_start) const;
+  [[nodiscard]] core::Real tangent_m(std::size_t segment, bool at_start) const;
   [[nodiscard]] core::guidance::PathSegment local_piece(PieceRef ref) const;
   [[nodiscard]] bool next(PieceRef& ref) const;
   /// The cuts, the core's index of each piece once rounded, and the legs kept.
@@ -122,7 +122,7 @@ class MissionWindow {
 
   std::span<const protocol::mission::WireSegment> mission_{};
   std::span<const core::guidance::PathSegment> local_{};
-  float corner_radius_m_ = 0.0f;
+  core::Real corner_radius_m_ = core::R(0);
   GridOrigin origin_{};
   std::array<std::uint16_t, protocol::mission::kMaxSegments> piece_counts_{};
 
@@ -153,23 +153,34 @@ void move_origin(MissionWindow& window, Autopilot& autopilot, GridOrigin origin)
   autopilot.shift_origin(north_m, east_m);
 }
 
+/// The progress along the whole mission: the pieces the window left behind and the core's
+/// along its window. `wire_m` for TLM_GUIDANCE, `monitor_m` for the monitors; the fixed
+/// build sums in millimetres (the core's Real ends at 32 km, a mission's progress does not).
+struct MissionProgress {
+  float wire_m = 0.0f;
+  core::LargeReal monitor_m = core::RL(0);
+};
+[[nodiscard]] MissionProgress mission_progress(std::int64_t offset_mm, core::Real window_m);
+
 /// After a step: the telemetry in the mission's terms (progress, completion, the mission's
-/// segment), then the window moved on where it can. false: the autopilot refused the next
-/// window (its rounding and the window's would disagree), or the core came to the end of a
-/// window that is not the mission's end (it could not move on): the path ahead is not
-/// flown as planned, and the caller must not fly on.
+/// segment), then the window moved on where it can. The progress also into `progress` (in
+/// the fixed build t.progress_m saturates at the Real's 32 km; `progress` does not). false: the
+/// autopilot refused the next window (its rounding and the window's would disagree), or the core
+/// came to the end of a window that is not the mission's end (it could not move on): the path ahead
+/// is not flown as planned, and the caller must not fly on.
 template <class Autopilot>
 [[nodiscard]] bool follow_window(MissionWindow& window, Autopilot& autopilot,
-                                 core::AutopilotTelemetry& t) {
+                                 core::AutopilotTelemetry& t, MissionProgress& progress) {
   const std::size_t core_index = t.segment_index;
   const bool stranded = t.complete && !window.at_end();
-  t.progress_m = static_cast<float>(window.progress_offset_mm()) * 0.001f + t.progress_m;
+  progress = mission_progress(window.progress_offset_mm(), t.progress_m);
+  t.progress_m = core::Real(progress.monitor_m);
   t.complete = t.complete && window.at_end();
   t.segment_index = window.mission_segment(core_index);
   if (!window.move_on(core_index)) {
     return !stranded;
   }
-  float dropped_m = 0.0f;
+  core::Real dropped_m = core::R(0);
   if (autopilot.continue_path(window.pieces(), dropped_m) != core::AutopilotError::kOk) {
     window.stay();
     return false;

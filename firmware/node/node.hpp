@@ -257,6 +257,7 @@ class BasicNode {
   bool slot_restored_ = false;
   protocol::NodeMode mode_ = protocol::NodeMode::Boot;
   core::AutopilotOutput autopilot_out_{};  ///< the last step's output (telemetry source)
+  MissionProgress progress_{};             ///< the last step's along the whole mission
   core::ActuatorCommand command_{};        ///< what went to the actuators last
   bool limited_ = false;                   ///< this tick's command was limited somewhere
   CycleStats stats_{};

@@ -7,11 +7,13 @@
 
 #include "firmware/core/variant.hpp"
 #include "firmware/node/node.hpp"
+#include "firmware/node/node_real.hpp"
 #include "firmware/node/seconds.hpp"
 
 #include "firmware/contract/contract.hpp"
 #include "firmware/node/telemetry_frames.hpp"
 #include "firmware/protocol/codec.hpp"
+#include "firmware/protocol/float_order.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
 namespace node_detail {
@@ -234,6 +236,7 @@ void BasicNode<Core>::on_mode(const p::CmdMode& m, std::uint8_t counter) {
         if (mode_ == NodeMode::Idle && autopilot_.ready() && select_path(path_id_)) {
           autopilot_.reset(command_);
           autopilot_out_ = core::AutopilotOutput{};
+          progress_ = MissionProgress{};
           monitor_.reset();
           run_clock_started_ = false;
           mode_ = NodeMode::Run;
@@ -330,8 +333,8 @@ bool BasicNode<Core>::load(MissionWindow& window, std::uint8_t id) {
   const PathSource source = paths_.find(id);
   const WindowResult result =
       source.mission.empty()
-          ? window.start_local(source.local, params_.autopilot.corner_radius_m, origin_)
-          : window.start(source.mission, params_.autopilot.corner_radius_m, origin_);
+          ? window.start_local(source.local, real_of(params_.autopilot.corner_radius_m), origin_)
+          : window.start(source.mission, real_of(params_.autopilot.corner_radius_m), origin_);
   return result == WindowResult::kOk;
 }
 
@@ -375,7 +378,7 @@ template <class Core>
 void BasicNode<Core>::step_window(core::AutopilotTelemetry& t) {
   // Refused, the window's rounding and the core's would disagree on a piece (the same code
   // on the same floats): a programming error; the old window flies on.
-  const bool followed = follow_window(flown_window(), autopilot_, t);
+  const bool followed = follow_window(flown_window(), autopilot_, t, progress_);
   // The mission check refuses what no window can fly, so this is a programming error; and
   // the vehicle must not fly on past a window's end: up it comes.
   AUV_EXPECTS(followed);
@@ -390,8 +393,8 @@ void BasicNode<Core>::fly_mission_speed() {
   // while it is selected, sets parameter 2 to that speed. A CMD_PARAM 2 after that still
   // sets the speed, until the mission is selected or replaced again.
   const float speed_mps = paths_.upload_speed_mps();
-  if (path_id_ != path_id::kUploaded || !(speed_mps > 0.0f) ||
-      speed_mps == params_.autopilot.surge_ref_mps) {
+  if (path_id_ != path_id::kUploaded || !p::float_less(0.0f, speed_mps) ||
+      p::float_equal(speed_mps, params_.autopilot.surge_ref_mps)) {
     return;
   }
   NodeParameters next = params_;
@@ -400,7 +403,7 @@ void BasicNode<Core>::fly_mission_speed() {
   // configuration is the current one with another valid speed. In flight only the speed
   // changes (a new configuration would reset the laws).
   if (mode_ == NodeMode::Run) {
-    const bool applied = autopilot_.set_surge_ref(speed_mps) == core::AutopilotError::kOk;
+    const bool applied = autopilot_.set_surge_ref(real_of(speed_mps)) == core::AutopilotError::kOk;
     AUV_EXPECTS(applied);
     if (applied) {
       params_ = next;
@@ -455,13 +458,13 @@ core::ActuatorCommand BasicNode<Core>::run_tick(const hal::NavReading& reading, 
                                                 hal::Micros node_time_us) {
   if (health == NavHealth::kLost) {
     mode_ = NodeMode::Failsafe;
-    return core::failsafe_command(params_.failsafe_stern_rise_rad);
+    return core::failsafe_command(real_of(params_.failsafe_stern_rise_rad));
   }
   if (health == NavHealth::kHolding) {
     return command_;  // a reading is late: hold, the watchdog decides when that ends
   }
   core::NavSample sample = to_core(reading.sample);
-  sample.time_s = seconds_of(node_time_us);
+  sample.time_s = seconds_of<core::Real>(node_time_us);
   if (switch_ == PathSwitchState::kDue) {
     // The last step left the segment: this one flies the new path (the switch between two
     // steps, as an AT_ONCE one, so that the monitors see the new path's progress next).
@@ -501,7 +504,7 @@ void BasicNode<Core>::tick(const TickTime& time) {
         out = run_tick(reading, nav.health, time.node_time_us);
         break;
       case NodeMode::Failsafe:
-        out = core::failsafe_command(params_.failsafe_stern_rise_rad);
+        out = core::failsafe_command(real_of(params_.failsafe_stern_rise_rad));
         break;
       case NodeMode::Abort:
         out = abort_tick(reading, nav);
@@ -540,21 +543,23 @@ void BasicNode<Core>::supervise(const hal::NavReading& reading, const NavStatus&
     failsafe_since_us_ = node_time_us;
   }
   MonitorInputs in;
-  in.run_time_s = seconds_of(node_time_us - run_started_us_);
-  in.navigation_lost_s = in_failsafe_ ? seconds_of(node_time_us - failsafe_since_us_) : 0.0f;
+  in.run_time_s = seconds_of<core::LargeReal>(node_time_us - run_started_us_);
+  in.navigation_lost_s =
+      in_failsafe_ ? seconds_of<core::LargeReal>(node_time_us - failsafe_since_us_) : core::RL(0);
   // The reading the autopilot just stepped on, and its errors to the path.
   in.navigation = mode_ == NodeMode::Run && nav.health == NavHealth::kFresh;
   if (in.navigation) {
     const hal::NavSample& n = reading.sample;
     const core::AutopilotTelemetry& t = autopilot_out_.telemetry;
-    in.cross_track_m = t.cross_track_m;
-    in.progress_m = t.progress_m;
-    in.depth_m = n.depth_m;
+    using Large = core::LargeReal;
+    in.cross_track_m = Large(t.cross_track_m);
+    in.progress_m = progress_.monitor_m;
+    in.depth_m = real_of<Large>(n.depth_m);
     // The operating box is in mission coordinates.
-    in.north_m = n.north_m + static_cast<float>(origin_.north_km) * 1000.0f;
-    in.east_m = n.east_m + static_cast<float>(origin_.east_km) * 1000.0f;
-    in.roll_rad = n.roll_rad;
-    in.pitch_rad = n.pitch_rad;
+    in.north_m = real_of<Large>(n.north_m) + kilometres_as_metres<Large>(origin_.north_km);
+    in.east_m = real_of<Large>(n.east_m) + kilometres_as_metres<Large>(origin_.east_km);
+    in.roll_rad = real_of<Large>(n.roll_rad);
+    in.pitch_rad = real_of<Large>(n.pitch_rad);
   }
   const AbortReason reason = monitor_.update(in);
   if (reason != AbortReason::None) {
@@ -588,11 +593,11 @@ core::ActuatorCommand BasicNode<Core>::ascent_command(const hal::NavReading& rea
   if (nav.health == NavHealth::kFresh) {
     const hal::NavSample& n = reading.sample;
     core::AscentInputs in;
-    in.depth_m = n.depth_m;
-    in.pitch_rad = n.pitch_rad;
-    in.yaw_rad = n.yaw_rad;
-    in.pitch_rate_rps = n.pitch_rate_rps;
-    in.yaw_rate_rps = n.yaw_rate_rps;
+    in.depth_m = real_of(n.depth_m);
+    in.pitch_rad = real_of(n.pitch_rad);
+    in.yaw_rad = real_of(n.yaw_rad);
+    in.pitch_rate_rps = real_of(n.pitch_rate_rps);
+    in.yaw_rate_rps = real_of(n.yaw_rate_rps);
     return ascent_.with_navigation(in);
   }
   return ascent_.without_navigation(period_s_);
@@ -621,7 +626,7 @@ std::uint8_t BasicNode<Core>::fault_bits(const NavStatus& nav) const {
 template <class Core>
 void BasicNode<Core>::send_outputs(const TickTime& time, const NavStatus& nav) {
   if (mode_ != NodeMode::Boot) {
-    const TelemetryFrames f = telemetry_frames(autopilot_out_.telemetry);
+    const TelemetryFrames f = telemetry_frames(autopilot_out_.telemetry, progress_.wire_m);
     (void)sender_.send(f.tracking);
     (void)sender_.send(f.adaptive);
     (void)sender_.send(f.steering);

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "firmware/core/guidance/los.hpp"
+#include "firmware/node/node_real.hpp"
 #include "firmware/protocol/float_order.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
@@ -17,6 +18,11 @@ constexpr float kSternRiseMax_rad = 0.349f;
 constexpr float kCornerRadiusMin_m = 10.0f;  // below the vehicle's 16 m at full rudder
 constexpr float kCornerRadiusMax_m = 200.0f;
 constexpr float kTurnPreviewMax_s = 10.0f;
+// The guidance's range of n as the parameter's floats (compared on their bits).
+constexpr float kLookaheadFactorMin = 2.0f;
+constexpr float kLookaheadFactorMax = 5.0f;
+static_assert(real_of(kLookaheadFactorMin) == core::guidance::kLookaheadFactorMin &&
+              real_of(kLookaheadFactorMax) == core::guidance::kLookaheadFactorMax);
 
 /// A monitor's limit: its field, and the range one value may take.
 struct MonitorParameter {
@@ -105,8 +111,7 @@ AckResult set_parameter(NodeParameters& p, std::uint8_t id, float value) {
       p.autopilot.surge_ref_mps = value;
       return AckResult::Accepted;
     case param::kLookaheadFactor:
-      if (!within(value, core::guidance::kLookaheadFactorMin,
-                  core::guidance::kLookaheadFactorMax)) {
+      if (!within(value, kLookaheadFactorMin, kLookaheadFactorMax)) {
         return AckResult::ValueOutOfRange;
       }
       p.autopilot.lookahead_factor = value;

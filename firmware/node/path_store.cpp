@@ -5,6 +5,7 @@
 
 #include "firmware/core/guidance/paper_mission.hpp"
 #include "firmware/node/mission_check.hpp"
+#include "firmware/protocol/integer_scaling.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
@@ -76,7 +77,8 @@ bool PathStore::store_upload(const protocol::mission::MissionView& mission) {
   slot.count = mission.count();
   // Divided, not multiplied by 0.001f: the quotient is correctly rounded, so 1800 mm/s is
   // 1.8f exactly as parameter 2 would hold it.
-  slot.speed_mps = static_cast<float>(mission.speed_mmps()) / 1000.0f;
+  // The float nearest to mm/s / 1000 (as the float division gives it), in integers.
+  slot.speed_mps = protocol::steps_to_float(mission.speed_mmps(), 1000);
   return true;
 }
 

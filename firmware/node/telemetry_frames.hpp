@@ -21,7 +21,9 @@ struct TelemetryFrames {
   protocol::TlmControl control;
 };
 
-[[nodiscard]] TelemetryFrames telemetry_frames(const core::AutopilotTelemetry& t);
+/// progress_m: the progress along the whole mission (MissionProgress::wire_m), which the
+/// fixed build's Real telemetry cannot hold beyond 32 km.
+[[nodiscard]] TelemetryFrames telemetry_frames(const core::AutopilotTelemetry& t, float progress_m);
 
 void apply(const protocol::TlmTracking& m, core::AutopilotTelemetry& t);
 void apply(const protocol::TlmAdaptive& m, core::AutopilotTelemetry& t);

@@ -17,6 +17,10 @@ auv_add_unit_test(NAME fixed_core_tests SOURCES test_fixed_core.cpp
   LIBS auv_core_fixed_autopilot auv_core)
 target_compile_definitions(fixed_core_tests PRIVATE AUV_FIXED_NAV_LOG="${AUV_FIXED_NAV_LOG}")
 
+# The node's fixed build (firmware/node/node_real.hpp: its integer conversions), compiled
+# with AUV_CORE_FIXED through auv_node_fx.
+auv_add_unit_test(NAME fixed_node_tests SOURCES test_node_real.cpp LIBS auv_node_fx)
+
 # Instructions per fixed-point autopilot step (callgrind_fixed.sh, beside the float one of
 # tests/bench; never in CTest).
 add_executable(fixed_instructions fixed_instructions.cpp)

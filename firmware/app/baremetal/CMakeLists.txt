@@ -64,6 +64,26 @@ auv_check_firmware_image(auv_fw_m4
   FORBID_SYMBOLS ${AUV_TABLE_DESCRIPTION_SYMBOLS}
   FORBID_TEXT ${AUV_TABLE_DESCRIPTION_TEXT})
 
+# The Cortex-M3 flight image (cortex-m3 preset; issue 12): the same node_main.cpp, the node
+# and the core in their fixed-point build (auv_node_fx, auv_core_fx), for a vehicle
+# computer without an FPU. Its check adds FORBID_SOFT_FLOAT: not one soft-float helper.
+if(AUV_FIXED_CORE_M3_IMAGES)
+  auv_m4_image(auv_fw_m3 SOURCES node_main.cpp bus_key.cpp
+    LIBS auv_node_fx auv_hal_baremetal auv_hal_flash auv_hal_loopback auv_core_fx auv_protocol)
+  auv_check_firmware_image(auv_fw_m3
+    FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
+    RAM_BUDGET ${AUV_FW_RAM_BUDGET_BYTES}
+    STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES}
+    EXCEPTION_FRAME_BYTES 32
+    CALLGRAPH_TARGETS auv_fw_m3 auv_m4_startup auv_core_fx_math auv_core_fx_guidance
+                      auv_core_fx_control auv_core_fx_autopilot auv_core_fixed auv_protocol
+                      auv_crypto auv_node_fx auv_hal_baremetal auv_hal_flash auv_hal_loopback
+    REPORT ${CMAKE_BINARY_DIR}/auv_fw_m3.size.txt
+    FORBID_SOFT_FLOAT
+    FORBID_SYMBOLS ${AUV_TABLE_DESCRIPTION_SYMBOLS}
+    FORBID_TEXT ${AUV_TABLE_DESCRIPTION_TEXT})
+endif()
+
 auv_m4_image(auv_replay_m4 SOURCES replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>
   LIBS auv_core)
 auv_check_firmware_image(auv_replay_m4

@@ -16,6 +16,9 @@
 
 #include "firmware/app/baremetal/nav_log_bytes.hpp"
 #include "firmware/core/autopilot/nav_sample.hpp"
+#if defined(AUV_CORE_FIXED)
+#include "firmware/core/fixed/q_convert.hpp"
+#endif
 
 namespace auv::baremetal::nav_record {
 
@@ -75,6 +78,7 @@ inline Header decode_header(std::span<const std::uint8_t, kHeaderBytes> in) {
   return h;
 }
 
+#if !defined(AUV_CORE_FIXED)  // the log is written from the float core's samples
 inline void encode(const core::NavSample& sample, std::span<std::uint8_t, kRecordBytes> out) {
   std::size_t at = 0;
   detail::visit_floats(sample, [&](const core::Real& v) {
@@ -83,12 +87,19 @@ inline void encode(const core::NavSample& sample, std::span<std::uint8_t, kRecor
   });
   detail::store_u32(out, at, sample.valid ? 1u : 0u);
 }
+#endif
 
+/// The sample in the core's build: its floats as they are, or (the fixed build) each float
+/// as the nearest Q15.16 from its bits, as the fixed core's boundary converts them.
 inline core::NavSample decode(std::span<const std::uint8_t, kRecordBytes> in) {
   core::NavSample sample;
   std::size_t at = 0;
   detail::visit_floats(sample, [&](core::Real& v) {
+#if defined(AUV_CORE_FIXED)
+    v = core::fixed::from_float_bits<core::Real>(detail::load_u32(in, at));
+#else
     v = std::bit_cast<core::Real>(detail::load_u32(in, at));
+#endif
     at += 4;
   });
   sample.valid = (detail::load_u32(in, at) & 1u) != 0;

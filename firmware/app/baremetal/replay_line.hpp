@@ -83,6 +83,7 @@ class LineBuilder {
   std::size_t length_ = 0;
 };
 
+#if !defined(AUV_CORE_FIXED)  // the float core's replay (the fixed one has its own lines)
 /// The replay line of one tick, ending in '\n'.
 inline void format_replay_line(LineBuilder& line, std::uint32_t tick,
                                const core::AutopilotOutput& out) {
@@ -103,5 +104,6 @@ inline void format_replay_line(LineBuilder& line, std::uint32_t tick,
   }
   line.text("\n");
 }
+#endif
 
 }  // namespace auv::baremetal

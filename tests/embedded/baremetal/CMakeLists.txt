@@ -26,7 +26,8 @@ ExternalProject_Add(auv_host_replay
              "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
-  BUILD_BYPRODUCTS ${host_replay_dir}/auv-nav-replay ${host_replay_dir}/auv-node-replay)
+  BUILD_BYPRODUCTS ${host_replay_dir}/auv-nav-replay ${host_replay_dir}/auv-node-replay
+                   ${host_replay_dir}/auv-node-replay-fx)
 
 add_test(NAME m4_replay_matches_host
   COMMAND ${CMAKE_COMMAND}
@@ -82,6 +83,35 @@ foreach(what mode command)
   set_tests_properties(m4_node_replay_compare_catches_${what} PROPERTIES
     FIXTURES_REQUIRED node_replay_output)
 endforeach()
+
+# ... and on the Cortex-M3, the node and the core in their fixed-point build (issue 12): the
+# host's fixed build (auv-node-replay-fx) must print exactly the same lines (integer
+# arithmetic throughout: no bound).
+if(AUV_FIXED_CORE_M3_IMAGES)
+  auv_m4_image(auv_node_replay_m3
+    SOURCES node_replay_main.cpp $<TARGET_OBJECTS:auv_m4_semihosting>
+    LIBS auv_node_fx auv_hal_loopback auv_core_fx auv_protocol)
+  auv_check_firmware_image(auv_node_replay_m3
+    FLASH_BUDGET ${AUV_FW_FLASH_BUDGET_BYTES}
+    RAM_BUDGET 131072
+    STACK_BUDGET ${AUV_FW_STACK_BUDGET_BYTES}
+    EXCEPTION_FRAME_BYTES 32
+    CALLGRAPH_TARGETS auv_node_replay_m3 auv_m4_startup auv_m4_semihosting auv_core_fx_math
+                      auv_core_fx_guidance auv_core_fx_control auv_core_fx_autopilot
+                      auv_core_fixed auv_protocol auv_crypto auv_node_fx auv_hal_loopback
+    FORBID_SOFT_FLOAT)
+  add_test(NAME m3_node_replay_matches_host
+    COMMAND ${CMAKE_COMMAND}
+      -DQEMU=${AUV_QEMU_SYSTEM_ARM}
+      -DMACHINE=mps2-an385
+      -DIMAGE=$<TARGET_FILE:auv_node_replay_m3>
+      -DNAV=${AUV_NAV_LOG}
+      -DHOST_TOOL=${host_replay_dir}/auv-node-replay-fx
+      -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance_fixed.txt
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m3.txt
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
+  set_tests_properties(m3_node_replay_matches_host PROPERTIES TIMEOUT 300)
+endif()
 
 # ---- the image check can fail ------------------------------------------------------------
 set(check_args

@@ -4,6 +4,8 @@
 # target's outputs with the host's without a second build tree by hand:
 #   auv-nav-replay    the core alone (m4_replay_matches_host)
 #   auv-node-replay   the node in lockstep on a loopback bus (m4_node_replay_matches_host)
+#   auv-node-replay-fx   ... the node and the core in their fixed-point build
+#                        (m3_node_replay_matches_host)
 cmake_minimum_required(VERSION 3.25)
 project(auv_host_replay LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -27,3 +29,6 @@ target_link_libraries(auv-nav-replay PRIVATE auv_core)
 
 add_executable(auv-node-replay node_replay_host.cpp)
 target_link_libraries(auv-node-replay PRIVATE auv_node auv_hal_loopback)
+
+add_executable(auv-node-replay-fx node_replay_host.cpp)
+target_link_libraries(auv-node-replay-fx PRIVATE auv_node_fx auv_hal_loopback)
