@@ -52,21 +52,6 @@ bool within(std::int64_t cm, core::LargeReal bound_m) {
   return cm >= -bound_cm && cm <= bound_cm;
 }
 
-/// The fixed build's segments fit its Reals (kMaxFixedSegmentCm); the float build's all do.
-bool length_carried(const WireSegment& s) {
-#if defined(AUV_CORE_FIXED)
-  if (s.kind == SegmentKind::kLine) {
-    const std::int64_t dn = std::int64_t{s.north1_cm} - s.north0_cm;
-    const std::int64_t de = std::int64_t{s.east1_cm} - s.east0_cm;  // each < 2^31: no overflow
-    return dn * dn + de * de <= kMaxFixedSegmentCm * kMaxFixedSegmentCm;
-  }
-  return std::int64_t{s.radius_cm} * std::int64_t{s.sweep_urad} <= kMaxFixedSegmentCm * 1'000'000;
-#else
-  (void)s;
-  return true;
-#endif
-}
-
 /// Every coordinate of the segment within the position bound; an arc with its extent.
 bool positions_carried(const WireSegment& s, core::LargeReal bound_m) {
   if (s.kind == SegmentKind::kLine) {
@@ -106,7 +91,82 @@ bool depth_ok(core::Real depth_m, core::Real deepest_m, const MissionLimits& lim
   return depth_m >= limits.min_depth_m && depth_m <= deepest_m;
 }
 
+/// The segment's (horizontal) length: the core's in the float build. In the fixed build a
+/// line's from its integers (mm) and an arc's as R sweep in LargeReal: either may be beyond
+/// the Real.
+core::LargeReal segment_length(const WireSegment& s, const g::PathSegment& segment) {
+#if defined(AUV_CORE_FIXED)
+  if (s.kind == SegmentKind::kLine) {
+    return from_mm<core::LargeReal>(line_length_mm(s));
+  }
+  return core::fixed::mul<core::LargeReal>(segment.arc.radius_m, segment.arc.sweep_rad);
+#else
+  (void)s;
+  return g::segment_length_m(segment);
+#endif
+}
+
+#if defined(AUV_CORE_FIXED)
+/// The corner between a and b at their waypoint (a's end), in a frame there, each line seen
+/// near it (near_end): a leg of any length, where the float build sees both from a's anchor.
+g::Corner corner_at(const WireSegment& a, const WireSegment& b, core::Real radius_m) {
+  if (a.kind != SegmentKind::kLine) {
+    return {};
+  }
+  g::PathSegment before;
+  g::PathSegment after;
+  if (to_segment(near_end(a, true), a.north1_cm, a.east1_cm, before) != MissionResult::kOk ||
+      to_segment(near_end(b, false), a.north1_cm, a.east1_cm, after) != MissionResult::kOk) {
+    return {};
+  }
+  return g::corner_between(before, after, radius_m);
+}
+#endif
+
 }  // namespace
+
+WireSegment near_end(const WireSegment& s, bool keep_end) {
+#if defined(AUV_CORE_FIXED)
+  if (s.kind != SegmentKind::kLine) {
+    return s;
+  }
+  const std::int64_t length_mm = line_length_mm(s);
+  if (length_mm <= kNearReachCm * 10) {
+    return s;
+  }
+  // The far end moved to kNearReachCm along the line: (far - kept) reach / length, rounded
+  // once per coordinate (each product < 2^59, each quotient within the wire's int32).
+  WireSegment out = s;
+  const std::int32_t kept[3] = {keep_end ? s.north1_cm : s.north0_cm,
+                                keep_end ? s.east1_cm : s.east0_cm,
+                                keep_end ? s.down1_cm : s.down0_cm};
+  const std::int32_t far[3] = {keep_end ? s.north0_cm : s.north1_cm,
+                               keep_end ? s.east0_cm : s.east1_cm,
+                               keep_end ? s.down0_cm : s.down1_cm};
+  std::int32_t moved[3] = {};
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t d = std::int64_t{far[k]} - kept[k];
+    moved[k] = kept[k] + core::fixed::divide_rounded(d * kNearReachCm * 10, length_mm);
+  }
+  std::int32_t& north = keep_end ? out.north0_cm : out.north1_cm;
+  std::int32_t& east = keep_end ? out.east0_cm : out.east1_cm;
+  std::int32_t& down = keep_end ? out.down0_cm : out.down1_cm;
+  north = moved[0];
+  east = moved[1];
+  down = moved[2];
+  return out;
+#else
+  (void)keep_end;
+  return s;
+#endif
+}
+
+std::int64_t line_length_mm(const WireSegment& s) {
+  const std::int64_t dn = (std::int64_t{s.north1_cm} - s.north0_cm) * 10;
+  const std::int64_t de = (std::int64_t{s.east1_cm} - s.east0_cm) * 10;
+  // Each difference of two int32 cm is below 2^32 cm: the sum of squares below 2^63 mm^2.
+  return isqrt(static_cast<std::uint64_t>(dn * dn) + static_cast<std::uint64_t>(de * de));
+}
 
 MissionResult to_segment(const WireSegment& in, g::PathSegment& out) {
   return to_segment(in, 0, 0, out);
@@ -182,12 +242,12 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
 
   core::LargeReal total_m = core::RL(0);
   std::size_t uncut_legs = 0;  // consecutive legs without a straight part, joined by corners
-  core::Real uncut_m = core::R(0);
+  core::LargeReal uncut_m = core::RL(0);
   for (std::size_t i = 0; i < mission.count(); ++i) {
     const auto index = static_cast<std::uint8_t>(i);
     const WireSegment s = mission.segment(i);
     // Positions first: a coordinate beyond them may not even convert faithfully.
-    if (!positions_carried(s, limits.max_position_m) || !length_carried(s)) {
+    if (!positions_carried(s, limits.max_position_m)) {
       return {MissionResult::kPositionOutOfRange, index};
     }
     // This segment and its neighbours seen from a point of it (float's centimetres hold a
@@ -207,13 +267,14 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
     if (has_previous && !(distance_m(g::segment_end(previous), start) <= limits.join_tolerance_m)) {
       return {MissionResult::kGap, index};
     }
-    const core::Real length_m = g::segment_length_m(segment);
-    total_m += core::LargeReal(length_m);
+    const core::LargeReal length_m = segment_length(s, segment);
+    total_m += length_m;
     if (!(total_m <= limits.max_length_m)) {
       return {MissionResult::kPositionOutOfRange, index};
     }
     const core::Real climb_m = core::math::abs(end.down_m - start.down_m);
-    if (!(climb_m <= limits.max_slope * length_m)) {
+    if (!(core::LargeReal(climb_m) <=
+          core::math::mul<core::LargeReal>(limits.max_slope, length_m))) {
       return {MissionResult::kTooSteep, index};
     }
     if (segment.kind == g::SegmentKind::kArc) {
@@ -222,7 +283,7 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
         return {MissionResult::kPositionOutOfRange, index};
       }
       if (!(radius_m >= limits.min_radius_m) ||
-          !(speed_mps <= limits.max_turn_rate_rps * radius_m)) {
+          !(speed_mps <= core::math::mul<core::Real>(limits.max_turn_rate_rps, radius_m))) {
         return {MissionResult::kTooTight, index};
       }
       // A helix's depth per turn against the turn's length (the same slope, said per turn).
@@ -232,6 +293,22 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
       }
     }
     if (limits.corner_radius_m > core::R(0)) {
+#if defined(AUV_CORE_FIXED)
+      // Each corner in a frame at its waypoint (corner_at), the leg's length from integers.
+      const g::Corner before = i > 0 && has_previous
+                                   ? corner_at(mission.segment(i - 1), s, limits.corner_radius_m)
+                                   : g::Corner{};
+      const g::Corner after = i + 1 < mission.count()
+                                  ? corner_at(s, mission.segment(i + 1), limits.corner_radius_m)
+                                  : g::Corner{};
+      const core::Real before_m = before.rounded ? before.tangent_m : core::R(0);
+      const core::Real after_m = after.rounded ? after.tangent_m : core::R(0);
+      // core::guidance::leg_holds_corners' rule, on a length the Real may not hold.
+      if (segment.kind == g::SegmentKind::kLine &&
+          !(core::LargeReal(before_m + after_m) <= length_m + core::RL(0.001))) {
+        return {MissionResult::kCornerTooTight, index};
+      }
+#else
       g::PathSegment next{};
       const bool has_next =
           i + 1 < mission.count() && to_segment(mission.segment(i + 1), anchor.north_cm,
@@ -240,24 +317,25 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
                                 has_next ? &next : nullptr, limits.corner_radius_m)) {
         return {MissionResult::kCornerTooTight, index};
       }
-      // A leg its corners leave no straight part of is not split (mission_window.hpp): no
-      // window may start inside it. A run of them must leave a window room for two places
-      // to start at (32 pieces, within reach): at most kMaxUncutLegs, kMaxUncutM long.
       const g::Corner before =
           has_previous ? g::corner_between(previous, segment, limits.corner_radius_m) : g::Corner{};
       const g::Corner after =
           has_next ? g::corner_between(segment, next, limits.corner_radius_m) : g::Corner{};
-      const bool uncut =
-          segment.kind == g::SegmentKind::kLine &&
-          !(length_m - (before.tangent_m + after.tangent_m) >= MissionWindow::kMinStraightM);
+#endif
+      // A leg its corners leave no straight part of is not split (mission_window.hpp): no
+      // window may start inside it. A run of them must leave a window room for two places
+      // to start at (32 pieces, within reach): at most kMaxUncutLegs, kMaxUncutM long.
+      const bool uncut = segment.kind == g::SegmentKind::kLine &&
+                         !(length_m - core::LargeReal(before.tangent_m + after.tangent_m) >=
+                           core::LargeReal(MissionWindow::kMinStraightM));
       if (!uncut || !before.rounded) {
         uncut_legs = 0;
-        uncut_m = core::R(0);
+        uncut_m = core::RL(0);
       }
       if (uncut) {
         ++uncut_legs;
         uncut_m += length_m;
-        if (uncut_legs > kMaxUncutLegs || uncut_m > kMaxUncutM) {
+        if (uncut_legs > kMaxUncutLegs || uncut_m > core::LargeReal(kMaxUncutM)) {
           return {MissionResult::kCornerTooTight, index};
         }
       }

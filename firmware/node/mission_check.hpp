@@ -36,8 +36,8 @@ struct MissionLimits {
   core::Real min_speed_mps = core::R(0.5);
   core::Real max_speed_mps = core::R(2.5);
   core::Real min_radius_m = core::R(20.0);
-  core::Real max_turn_rate_rps = core::R(0.09);
-  core::Real max_slope = core::R(0.364);  ///< tan(20 deg)
+  core::SmallReal max_turn_rate_rps = core::RS(0.09);  ///< SmallReal: 0.09 to 2e-10
+  core::Real max_slope = core::R(0.364);               ///< tan(20 deg)
   core::Real min_depth_m = core::R(0.3);
   core::Real max_depth_m = core::R(100.0);
   core::Real join_tolerance_m = core::R(0.5);
@@ -49,11 +49,17 @@ struct MissionLimits {
   core::Real corner_radius_m = core::R(0);
 };
 
-/// The fixed build's longest segment [cm] (a line's horizontal length, an arc's): each is
-/// seen from a point of its own or of a neighbour in the core's Q15.16 (+-32 km), so a
-/// mission there has legs of at most 10 km (a survey line longer is uploaded as several).
-/// The float build has no such limit.
-inline constexpr std::int64_t kMaxFixedSegmentCm = 1'000'000;
+/// A line seen near one of its ends (`keep_end`: its end, else its start). In the fixed build
+/// a line longer than kNearReachCm has its other end moved along it to that distance, so that
+/// it converts to the core's Q15.16 (+-32 km) in a frame at the kept end, its direction and
+/// slope kept to 1e-6 rad: what a corner at that end needs. The float build carries every
+/// line whole: there, and for an arc, the segment as it is.
+[[nodiscard]] protocol::mission::WireSegment near_end(const protocol::mission::WireSegment& s,
+                                                      bool keep_end);
+inline constexpr std::int64_t kNearReachCm = 1'000'000;  ///< 10 km
+
+/// A line's horizontal length [mm] (integers: a 1,341 km line is beyond the fixed core's Real).
+[[nodiscard]] std::int64_t line_length_mm(const protocol::mission::WireSegment& s);
 
 /// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or
 /// kBadKind.

@@ -27,36 +27,36 @@ bool is_line(const WireSegment& s) {
   return s.kind == SegmentKind::kLine;
 }
 
-// The fixed build's segments are at most MissionLimits::kMaxFixedSegmentM long (the mission
-// check holds them to it), so their lengths are Reals.
-core::Real line_length_m(const WireSegment& s) {
-  const core::Real dn = from_cm(std::int64_t{s.north1_cm} - s.north0_cm);
-  const core::Real de = from_cm(std::int64_t{s.east1_cm} - s.east0_cm);
 #if defined(AUV_CORE_FIXED)
-  return core::math::hypot(dn, de);
-#else
-  return std::hypot(dn, de);
-#endif
-}
+// The fixed build measures a segment in integers (a line's mm, an arc's Q23.8): a survey
+// line of 1,341 km is far beyond the core's Q15.16. Its pieces, at most 2 km, are Reals.
+constexpr std::int64_t kMaxPieceMm = 2'000'000;
+static_assert(MissionWindow::kMaxPieceM == core::R(2000.0));
 
-core::Real arc_length_m(const WireSegment& s) {
-#if defined(AUV_CORE_FIXED)
-  return from_cm(s.radius_cm) * from_micro(s.sweep_urad);
-#else
-  return static_cast<float>(s.radius_cm) * 0.01f * static_cast<float>(s.sweep_urad) * 1e-6f;
-#endif
-}
-
-/// ceil(length / kMaxPieceM), at least `least`, as a piece count.
-std::uint16_t pieces_for(core::Real length_m, std::uint16_t least) {
-#if defined(AUV_CORE_FIXED)
-  const std::int32_t piece = MissionWindow::kMaxPieceM.raw();
-  const std::int32_t n = (length_m.raw() + piece - 1) / piece;  // a length is >= 0
-#else
-  const float n = std::ceil(length_m / MissionWindow::kMaxPieceM);
-#endif
+/// ceil(length / 2 km), at least `least` (lengths below 2^32 mm: 32-bit divisions).
+std::uint16_t pieces_for_mm(std::int64_t length_mm, std::uint16_t least) {
+  const auto length = static_cast<std::uint32_t>(length_mm);
+  const std::uint32_t n = (length + static_cast<std::uint32_t>(kMaxPieceMm) - 1) /
+                          static_cast<std::uint32_t>(kMaxPieceMm);
   return n < least ? least : static_cast<std::uint16_t>(n);
 }
+
+std::int64_t arc_length_mm(const WireSegment& s) {
+  const core::LargeReal length =
+      core::fixed::mul<core::LargeReal>(from_cm(s.radius_cm), from_micro(s.sweep_urad));
+  return to_mm(length);
+}
+#else
+float line_length_m(const WireSegment& s) {
+  const float dn = static_cast<float>(std::int64_t{s.north1_cm} - s.north0_cm) * 0.01f;
+  const float de = static_cast<float>(std::int64_t{s.east1_cm} - s.east0_cm) * 0.01f;
+  return std::hypot(dn, de);
+}
+
+float arc_length_m(const WireSegment& s) {
+  return static_cast<float>(s.radius_cm) * 0.01f * static_cast<float>(s.sweep_urad) * 1e-6f;
+}
+#endif
 
 /// a + (b - a) q / 2^20, rounded to the nearest (an arithmetic shift floors).
 std::int64_t between(std::int64_t a, std::int64_t b, std::int64_t q) {
@@ -156,8 +156,10 @@ core::Real MissionWindow::tangent_m(std::size_t segment, bool at_start) const {
   const std::int64_t east_cm = mission_[a].east1_cm;
   g::PathSegment before;
   g::PathSegment after;
-  if (to_segment(mission_[a], north_cm, east_cm, before) != MissionResult::kOk ||
-      to_segment(mission_[a + 1], north_cm, east_cm, after) != MissionResult::kOk) {
+  // Each line seen near the waypoint (near_end: the whole of it in the float build).
+  if (to_segment(near_end(mission_[a], true), north_cm, east_cm, before) != MissionResult::kOk ||
+      to_segment(near_end(mission_[a + 1], false), north_cm, east_cm, after) !=
+          MissionResult::kOk) {
     return core::R(0);
   }
   const g::Corner corner = g::corner_between(before, after, corner_radius_m_);
@@ -166,53 +168,38 @@ core::Real MissionWindow::tangent_m(std::size_t segment, bool at_start) const {
 
 std::uint16_t MissionWindow::piece_count(std::size_t segment) const {
   const WireSegment& s = mission_[segment];
+#if defined(AUV_CORE_FIXED)
   if (is_line(s)) {
-    const core::Real length_m = line_length_m(s);
-    const core::Real straight_m = length_m - tangent_m(segment, true) - tangent_m(segment, false);
+    const std::int64_t length_mm = line_length_mm(s);
+    const std::int64_t straight_mm =
+        length_mm - to_mm(tangent_m(segment, true)) - to_mm(tangent_m(segment, false));
+    if (!(straight_mm >= to_mm(kMinStraightM))) {
+      return 1;
+    }
+    return pieces_for_mm(length_mm, 2);
+  }
+  return pieces_for_mm(arc_length_mm(s), 1);
+#else
+  if (is_line(s)) {
+    const float length_m = line_length_m(s);
+    const float straight_m = length_m - tangent_m(segment, true) - tangent_m(segment, false);
     if (!(straight_m >= kMinStraightM)) {
       return 1;
     }
-    return pieces_for(length_m, 2);
+    const float n = std::ceil(length_m / kMaxPieceM);
+    return static_cast<std::uint16_t>(n < 2.0f ? 2.0f : n);
   }
-  return pieces_for(arc_length_m(s), 1);
+  const float n = std::ceil(arc_length_m(s) / kMaxPieceM);
+  return static_cast<std::uint16_t>(n < 1.0f ? 1.0f : n);
+#endif
 }
 
 g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
   const WireSegment& s = mission_[ref.segment];
-  const std::int64_t origin_north_cm = std::int64_t{origin_.north_km} * kCmPerKm;
-  const std::int64_t origin_east_cm = std::int64_t{origin_.east_km} * kCmPerKm;
-  g::PathSegment out;
-  const MissionResult converted = to_segment(s, origin_north_cm, origin_east_cm, out);
-  AUV_EXPECTS(converted == MissionResult::kOk);  // checked when stored: every segment converts
   const std::int64_t n = piece_counts_[ref.segment];
-  if (n <= 1) {
-    return out;
-  }
   const std::int64_t j = ref.index;
   if (is_line(s)) {
     // Split evenly over the straight part, at exact points (mm) of the line.
-    const core::Real length_m = line_length_m(s);
-    const core::Real t_start_m = tangent_m(ref.segment, true);
-    const core::Real straight_m = length_m - t_start_m - tangent_m(ref.segment, false);
-    const auto fraction = [&](std::int64_t k) -> std::int64_t {
-      if (k <= 0) {
-        return 0;
-      }
-      if (k >= n) {
-        return std::int64_t{1} << kFractionBits;
-      }
-#if defined(AUV_CORE_FIXED)
-      // In raw Q15.16 steps: at = t_start + straight k / n, then at / length in 2^-20.
-      const std::int64_t at_raw =
-          std::int64_t{t_start_m.raw()} +
-          core::fixed::divide_rounded(std::int64_t{straight_m.raw()} * k, n);
-      return core::fixed::divide_rounded(at_raw << kFractionBits, length_m.raw());
-#else
-      const float at_m = t_start_m + straight_m * static_cast<float>(k) / static_cast<float>(n);
-      return protocol::nearest_integer(at_m / length_m *
-                                       static_cast<float>(std::int64_t{1} << kFractionBits));
-#endif
-    };
     const std::int64_t origin_north_mm = std::int64_t{origin_.north_km} * kMmPerKm;
     const std::int64_t origin_east_mm = std::int64_t{origin_.east_km} * kMmPerKm;
     const auto point = [&](std::int64_t q) {
@@ -225,12 +212,65 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
       return g::NedPoint{from_mm(north_mm - origin_north_mm), from_mm(east_mm - origin_east_mm),
                          from_mm(down_mm)};
     };
+#if defined(AUV_CORE_FIXED)
+    // In integers throughout (the line may be 1,341 km long): at = t_start + straight k / n
+    // [mm], then at / length in 2^-20 (each quotient well within 32 bits).
+    const std::int64_t length_mm = line_length_mm(s);
+    const std::int64_t t_start_mm = to_mm(tangent_m(ref.segment, true));
+    const std::int64_t straight_mm = length_mm - t_start_mm - to_mm(tangent_m(ref.segment, false));
+    const auto fraction = [&](std::int64_t k) -> std::int64_t {
+      if (k <= 0) {
+        return 0;
+      }
+      if (k >= n) {
+        return std::int64_t{1} << kFractionBits;
+      }
+      const std::int64_t at_mm = t_start_mm + core::fixed::divide_rounded(straight_mm * k, n);
+      return core::fixed::divide_rounded(at_mm << kFractionBits, length_mm);
+    };
+    g::PathSegment out;
+    out.kind = g::SegmentKind::kLine;
+    out.line.start = point(fraction(j));
+    out.line.end = point(fraction(j + 1));
+    return out;
+#else
+    const std::int64_t origin_north_cm = std::int64_t{origin_.north_km} * kCmPerKm;
+    const std::int64_t origin_east_cm = std::int64_t{origin_.east_km} * kCmPerKm;
+    g::PathSegment out;
+    const MissionResult converted = to_segment(s, origin_north_cm, origin_east_cm, out);
+    AUV_EXPECTS(converted == MissionResult::kOk);  // checked when stored: every segment converts
+    if (n <= 1) {
+      return out;
+    }
+    const float length_m = line_length_m(s);
+    const float t_start_m = tangent_m(ref.segment, true);
+    const float straight_m = length_m - t_start_m - tangent_m(ref.segment, false);
+    const auto fraction = [&](std::int64_t k) -> std::int64_t {
+      if (k <= 0) {
+        return 0;
+      }
+      if (k >= n) {
+        return std::int64_t{1} << kFractionBits;
+      }
+      const float at_m = t_start_m + straight_m * static_cast<float>(k) / static_cast<float>(n);
+      return protocol::nearest_integer(at_m / length_m *
+                                       static_cast<float>(std::int64_t{1} << kFractionBits));
+    };
     if (j > 0) {
       out.line.start = point(fraction(j));
     }
     if (j + 1 < n) {
       out.line.end = point(fraction(j + 1));
     }
+    return out;
+#endif
+  }
+  const std::int64_t origin_north_cm = std::int64_t{origin_.north_km} * kCmPerKm;
+  const std::int64_t origin_east_cm = std::int64_t{origin_.east_km} * kCmPerKm;
+  g::PathSegment out;
+  const MissionResult converted = to_segment(s, origin_north_cm, origin_east_cm, out);
+  AUV_EXPECTS(converted == MissionResult::kOk);  // checked when stored: every segment converts
+  if (n <= 1) {
     return out;
   }
   // An arc by sweep, at exact bearings (urad).

@@ -9,10 +9,13 @@
 
 #include "firmware/core/guidance/paper_mission.hpp"
 #include "firmware/node/mission_check.hpp"
+#include "tests/support/real_value.hpp"
 
 using namespace auv::node;
 using namespace auv::protocol::mission;
 namespace g = auv::core::guidance;
+using auv::test::real;
+using auv::test::value;
 
 namespace {
 
@@ -58,11 +61,11 @@ WireMission mission_of(std::initializer_list<WireSegment> segments, double speed
 /// The paper's spiral: helix about the origin, R = 30 m, three turns, 10 m per turn.
 WireMission paper_spiral() {
   const g::HelixSpec h = g::paper_spiral_spec();
-  const double bearing_deg = double(h.start_bearing_rad) * 180.0 / kPi;
+  const double bearing_deg = value(h.start_bearing_rad) * 180.0 / kPi;
   return mission_of(
-      {arc(double(h.centre_north_m), double(h.centre_east_m), double(h.radius_m), bearing_deg,
-           double(h.turns) * 360.0, h.direction == g::TurnDirection::kClockwise,
-           double(h.start_depth_m), double(h.depth_change_per_turn_m))});
+      {arc(value(h.centre_north_m), value(h.centre_east_m), value(h.radius_m), bearing_deg,
+           value(h.turns) * 360.0, h.direction == g::TurnDirection::kClockwise,
+           value(h.start_depth_m), value(h.depth_change_per_turn_m))});
 }
 
 /// The lawnmower scenario: three 150 m legs joined by 25 m half circles at 10 m.
@@ -91,11 +94,11 @@ TEST(MissionCheck, ThePaperSpiralPassesAndConvertsToTheCoresHelix) {
   LONGS_EQUAL(1, path.size());
   const g::PathSegment expected = g::make_paper_spiral().segment;
   const g::PathSegment& got = path.segments()[0];
-  DOUBLES_EQUAL(double(expected.arc.radius_m), double(got.arc.radius_m), 1e-4);
-  DOUBLES_EQUAL(double(expected.arc.sweep_rad), double(got.arc.sweep_rad), 1e-5);
-  DOUBLES_EQUAL(double(expected.arc.start_bearing_rad), double(got.arc.start_bearing_rad), 1e-5);
-  DOUBLES_EQUAL(double(expected.arc.depth_change_per_turn_m),
-                double(got.arc.depth_change_per_turn_m), 1e-4);
+  DOUBLES_EQUAL(value(expected.arc.radius_m), value(got.arc.radius_m), 1e-4);
+  DOUBLES_EQUAL(value(expected.arc.sweep_rad), value(got.arc.sweep_rad), 1e-5);
+  DOUBLES_EQUAL(value(expected.arc.start_bearing_rad), value(got.arc.start_bearing_rad), 1e-5);
+  DOUBLES_EQUAL(value(expected.arc.depth_change_per_turn_m), value(got.arc.depth_change_per_turn_m),
+                1e-4);
 }
 
 TEST(MissionCheck, TheLawnmowerPasses) {
@@ -207,9 +210,9 @@ TEST(MissionCheck, WithCornersRoundedEachLegMustHoldItsCornersTangents) {
       {line(0, 0, 10, 100, 0, 10), line(100, 0, 10, 100, 30, 10), line(100, 30, 10, 0, 30, 10)});
   CHECK(check_mission(m, MissionLimits{}).result == MissionResult::kOk);  // not rounded: kinks
   MissionLimits rounded;
-  rounded.corner_radius_m = 20.0f;
+  rounded.corner_radius_m = real(20.0);
   check_refused(m, MissionResult::kCornerTooTight, 1, rounded);
-  rounded.corner_radius_m = 15.0f;
+  rounded.corner_radius_m = real(15.0);
   CHECK(check_mission(m, rounded).result == MissionResult::kOk);
 }
 
@@ -225,7 +228,7 @@ TEST(MissionCheck, ALongRunOfLegsWithoutAStraightPartIsRefused) {
   // too little to split, so no window may start inside them (mission_window.hpp). Twelve
   // such legs in a row are flown; the thirteenth is refused, naming it.
   MissionLimits rounded;
-  rounded.corner_radius_m = 15.0f;
+  rounded.corner_radius_m = real(15.0);
   const auto staircase = [](int legs) {
     WireMission m = mission_of({line(0, 0, 10, 5000, 0, 10)});
     double n = 5000.0, e = 0.0;
@@ -240,4 +243,51 @@ TEST(MissionCheck, ALongRunOfLegsWithoutAStraightPartIsRefused) {
   CHECK(check_mission(staircase(12), rounded).result == MissionResult::kOk);
   check_refused(staircase(13), MissionResult::kCornerTooTight, 13, rounded);
   CHECK(check_mission(staircase(13), MissionLimits{}).result == MissionResult::kOk);  // kinks
+}
+
+TEST(MissionCheck, CornersBetweenSurveyLinesAreCheckedWhateverTheirLength) {
+  // 100 km legs (beyond the fixed build's Q15.16 in any frame but one at the corner): a
+  // 90 deg corner of 15 m passes, and a 20 m leg between two such corners cannot hold their
+  // 2 x 15 m of tangent.
+  MissionLimits rounded;
+  rounded.corner_radius_m = real(15.0);
+  CHECK(check_mission(
+            mission_of({line(0, 0, 10, 100000, 0, 10), line(100000, 0, 10, 100000, 100000, 10)}),
+            rounded)
+            .result == MissionResult::kOk);
+  check_refused(mission_of({line(0, 0, 10, 100000, 0, 10), line(100000, 0, 10, 100000, 20, 10),
+                            line(100000, 20, 10, 0, 20, 10)}),
+                MissionResult::kCornerTooTight, 1, rounded);
+  CHECK(
+      check_mission(mission_of({line(0, 0, 10, 100000, 0, 10), line(100000, 0, 10, 100000, 31, 10),
+                                line(100000, 31, 10, 0, 31, 10)}),
+                    rounded)
+          .result == MissionResult::kOk);
+}
+
+TEST(MissionCheck, ALineSeenNearItsEndKeepsItsDirection) {
+  // near_end: the fixed build moves a long line's far end to 10 km from the kept one, along
+  // it; the float build keeps the line whole. Either way the direction is the line's.
+  const WireSegment s = line(-400000, 123456, 10, 600000, -654321, 60);
+  for (const bool keep_end : {false, true}) {
+    const WireSegment near = near_end(s, keep_end);
+    const double dn = near.north1_cm - near.north0_cm;
+    const double de = near.east1_cm - near.east0_cm;
+    const double dd = near.down1_cm - near.down0_cm;
+    const double full_dn = s.north1_cm - s.north0_cm;
+    const double full_de = s.east1_cm - s.east0_cm;
+    const double full_dd = s.down1_cm - s.down0_cm;
+    DOUBLES_EQUAL(std::atan2(full_de, full_dn), std::atan2(de, dn), 1e-6);
+    DOUBLES_EQUAL(full_dd / std::hypot(full_dn, full_de), dd / std::hypot(dn, de), 1e-5);
+    // The kept end is the line's own.
+    LONGS_EQUAL(keep_end ? s.north1_cm : s.north0_cm, keep_end ? near.north1_cm : near.north0_cm);
+    LONGS_EQUAL(keep_end ? s.east1_cm : s.east0_cm, keep_end ? near.east1_cm : near.east0_cm);
+#if defined(AUV_CORE_FIXED)
+    DOUBLES_EQUAL(1.0e6, std::hypot(dn, de), 1.0);  // 10 km, to the cm
+#else
+    DOUBLES_EQUAL(std::hypot(full_dn, full_de), std::hypot(dn, de), 0.0);
+#endif
+  }
+  LONGS_EQUAL(1'000'000'000 + 0, line_length_mm(line(0, 0, 10, 1000000, 0, 10)));
+  LONGS_EQUAL(5000, line_length_mm(line(0, 0, 10, 3, 4, 10)));
 }

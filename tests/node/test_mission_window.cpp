@@ -13,16 +13,20 @@
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/node/mission_check.hpp"
 #include "firmware/node/mission_window.hpp"
+#include "tests/support/real_value.hpp"
 
 using namespace auv::node;
 using namespace auv::protocol::mission;
 namespace g = auv::core::guidance;
+using auv::core::Real;
+using auv::test::real;
+using auv::test::value;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDt = 0.1;
-constexpr float kCornerRadiusM = 15.0f;
+constexpr Real kCornerRadiusM = real(15.0);
 
 std::int32_t cm(double metres) {
   return static_cast<std::int32_t>(std::lround(metres * 100.0));
@@ -50,7 +54,7 @@ WireSegment half_circle(double cn, double ce, double radius, double bearing_deg,
 g::GuidanceConfig config() {
   g::GuidanceConfig c;
   g::use_law(c, g::GuidanceLaw::kIlos);
-  c.position_filter_rps = 0.2f;
+  c.position_filter_rps = real(0.2);
   c.corner_radius_m = kCornerRadiusM;
   return c;
 }
@@ -65,16 +69,16 @@ struct PointVehicle {
 
   [[nodiscard]] g::GuidanceInputs inputs(GridOrigin origin) const {
     g::GuidanceInputs in;
-    in.position = {static_cast<float>(north_m - origin.north_km * 1000.0),
-                   static_cast<float>(east_m - origin.east_km * 1000.0), 5.0f};
-    in.heading_rad = static_cast<float>(heading_rad);
-    in.ground_north_mps = static_cast<float>(speed_mps * std::cos(heading_rad));
-    in.ground_east_mps = static_cast<float>(speed_mps * std::sin(heading_rad) + current_east_mps);
-    in.surge_mps = static_cast<float>(speed_mps);
+    in.position = {real(north_m - origin.north_km * 1000.0), real(east_m - origin.east_km * 1000.0),
+                   real(5.0)};
+    in.heading_rad = real(heading_rad);
+    in.ground_north_mps = real(speed_mps * std::cos(heading_rad));
+    in.ground_east_mps = real(speed_mps * std::sin(heading_rad) + current_east_mps);
+    in.surge_mps = real(speed_mps);
     return in;
   }
   void move(const g::GuidanceOutput& out) {
-    heading_rad = static_cast<double>(out.heading_ref_rad);
+    heading_rad = value(out.heading_ref_rad);
     north_m += kDt * speed_mps * std::cos(heading_rad);
     east_m += kDt * (speed_mps * std::sin(heading_rad) + current_east_mps);
   }
@@ -99,7 +103,7 @@ struct WindowedFlight {
   int origin_moves = 0;
   double progress_m = 0.0;  ///< the mission's, at the last step
   bool complete = false;
-  float widest_coordinate_m = 0.0f;  ///< of any piece the core was given
+  double widest_coordinate_m = 0.0;  ///< of any piece the core was given
 
   void start(std::span<const WireSegment> mission) {
     CHECK(window.start(mission, kCornerRadiusM, GridOrigin{}) == WindowResult::kOk);
@@ -116,13 +120,13 @@ struct WindowedFlight {
       guidance.shift_origin(north_m, east_m);
       ++origin_moves;
     }
-    const g::GuidanceOutput out = guidance.update(vehicle.inputs(window.origin()), kDt);
+    const g::GuidanceOutput out = guidance.update(vehicle.inputs(window.origin()), real(kDt));
     CHECK(out.status == g::GuidanceStatus::kOk);
     // The mission's progress and completion as of this step, before the window moves on.
-    progress_m = static_cast<double>(window.progress_offset_mm()) * 1e-3 + out.progress_m;
+    progress_m = static_cast<double>(window.progress_offset_mm()) * 1e-3 + value(out.progress_m);
     complete = out.complete && window.at_end();
     if (window.move_on(out.segment_index)) {
-      float dropped_m = 0.0f;
+      Real dropped_m = real(0.0);
       const g::GuidanceError moved = guidance.continue_path(window.pieces(), dropped_m);
       CHECK(moved == g::GuidanceError::kOk);
       window.moved_on(dropped_m);
@@ -135,8 +139,8 @@ struct WindowedFlight {
     for (const g::PathSegment& s : window.pieces()) {
       const g::NedPoint a = g::segment_start(s);
       const g::NedPoint b = g::segment_end(s);
-      for (const float v : {a.north_m, a.east_m, b.north_m, b.east_m}) {
-        widest_coordinate_m = std::fmax(widest_coordinate_m, std::fabs(v));
+      for (const Real v : {a.north_m, a.east_m, b.north_m, b.east_m}) {
+        widest_coordinate_m = std::fmax(widest_coordinate_m, std::fabs(value(v)));
       }
     }
   }
@@ -158,14 +162,15 @@ TEST(MissionWindow, LinesSplitAtExactPointsThatContinueAndArcsBySweep) {
   for (std::size_t i = 0; i + 1 < pieces.size(); ++i) {
     const g::NedPoint end = g::segment_end(pieces[i]);
     const g::NedPoint start = g::segment_start(pieces[i + 1]);
-    DOUBLES_EQUAL(end.north_m, start.north_m, i < 3 ? 0.0 : 2e-3);  // exact within a line
-    DOUBLES_EQUAL(end.east_m, start.east_m, i < 3 ? 0.0 : 2e-3);
-    CHECK_TRUE(g::segment_length_m(pieces[i]) <= MissionWindow::kMaxPieceM + 1.0f);
+    DOUBLES_EQUAL(value(end.north_m), value(start.north_m),
+                  i < 3 ? 0.0 : 2e-3);  // exact within a line
+    DOUBLES_EQUAL(value(end.east_m), value(start.east_m), i < 3 ? 0.0 : 2e-3);
+    CHECK_TRUE(value(g::segment_length_m(pieces[i])) <= value(MissionWindow::kMaxPieceM) + 1.0);
     CHECK_TRUE(i == 3 || g::continues(pieces[i], pieces[i + 1]));
   }
-  DOUBLES_EQUAL(7000.0, g::segment_end(pieces[3]).north_m, 0.0);
-  DOUBLES_EQUAL(2300.0, g::segment_end(pieces[5]).east_m, 1e-2);
-  DOUBLES_EQUAL(1000.0 * kPi / 2.0, g::segment_length_m(pieces[4]), 1e-2);
+  DOUBLES_EQUAL(7000.0, value(g::segment_end(pieces[3]).north_m), 0.0);
+  DOUBLES_EQUAL(2300.0, value(g::segment_end(pieces[5]).east_m), 1e-2);
+  DOUBLES_EQUAL(1000.0 * kPi / 2.0, value(g::segment_length_m(pieces[4])), 1e-2);
 }
 
 TEST(MissionWindow, AWindowedMissionFliesAsTheWholeMissionDoes) {
@@ -195,10 +200,12 @@ TEST(MissionWindow, AWindowedMissionFliesAsTheWholeMissionDoes) {
   double worst_progress_m = 0.0;
   int k = 0;
   for (; k < 200000; ++k) {
-    const g::GuidanceOutput a = whole.update(vehicle.inputs(GridOrigin{}), kDt);
+    const g::GuidanceOutput a = whole.update(vehicle.inputs(GridOrigin{}), real(kDt));
     const g::GuidanceOutput b = windowed.step(vehicle);
-    worst_cross_m = std::fmax(worst_cross_m, std::fabs(a.cross_track_m - b.cross_track_m));
-    worst_progress_m = std::fmax(worst_progress_m, std::fabs(a.progress_m - windowed.progress_m));
+    worst_cross_m =
+        std::fmax(worst_cross_m, std::fabs(value(a.cross_track_m) - value(b.cross_track_m)));
+    worst_progress_m =
+        std::fmax(worst_progress_m, std::fabs(value(a.progress_m) - windowed.progress_m));
     CHECK_EQUAL(a.complete, windowed.complete);
     if (a.complete) {
       break;
@@ -236,7 +243,7 @@ TEST(MissionWindow, ASurveyOf150KmReaches100KmWithEveryCoordinateInReach) {
     }
     last_progress_m = progress_m;
     if (k > 12000) {  // past ILOS's approach from 6 m off (the first 2 km)
-      worst_cross_m = std::fmax(worst_cross_m, std::fabs(out.cross_track_m));
+      worst_cross_m = std::fmax(worst_cross_m, std::fabs(value(out.cross_track_m)));
     }
     farthest_m = std::fmax(farthest_m, std::hypot(vehicle.north_m, vehicle.east_m));
     if (flight.complete) {
@@ -250,7 +257,7 @@ TEST(MissionWindow, ASurveyOf150KmReaches100KmWithEveryCoordinateInReach) {
   DOUBLES_EQUAL(length_m, last_progress_m, 1.0);
   DOUBLES_EQUAL(60000.0, vehicle.north_m, 5.0);
   CHECK_TRUE(farthest_m > 105000.0);
-  CHECK_TRUE(flight.widest_coordinate_m <= MissionWindow::kReachM);
+  CHECK_TRUE(flight.widest_coordinate_m <= value(MissionWindow::kReachM));
   CHECK_TRUE(worst_progress_drop_m < 0.01);  // progress never steps back at a move
   CHECK_TRUE(worst_cross_m < 0.05);          // measured 0.020 m, on the half circle
   CHECK_TRUE(flight.moves > 70);
