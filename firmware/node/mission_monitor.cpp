@@ -2,7 +2,6 @@
 #include "firmware/node/mission_monitor.hpp"
 
 #include "firmware/node/node_real.hpp"
-#include "firmware/protocol/float_order.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
@@ -13,33 +12,12 @@ Large magnitude(Large x) {
   return x < core::RL(0) ? -x : x;
 }
 
-bool positive_or_off(float x) {
-  return protocol::float_less_equal(0.0f, x);  // also refuses NaN
-}
-
 /// A limit (a parameter's float) in the monitors' arithmetic.
 Large limit(float x) {
   return real_of<Large>(x);
 }
 
 }  // namespace
-
-const char* validate(const MonitorLimits& l) {
-  const float all[] = {l.arm_tracking_after_s,  l.cross_track_limit_m, l.cross_track_time_s,
-                       l.progress_window_s,     l.progress_min_m,      l.max_depth_m,
-                       l.max_roll_rad,          l.max_pitch_rad,       l.mission_time_s,
-                       l.navigation_lost_time_s};
-  for (const float x : all) {
-    if (!positive_or_off(x)) {
-      return "a monitor limit is negative or not a number";
-    }
-  }
-  if (!protocol::float_less_equal(l.box_north_min_m, l.box_north_max_m) ||
-      !protocol::float_less_equal(l.box_east_min_m, l.box_east_max_m)) {
-    return "the operating box has a minimum above its maximum";
-  }
-  return "";
-}
 
 void MissionMonitor::reset() {
   tripped_ = AbortReason::None;

@@ -16,35 +16,10 @@
 
 #include "firmware/core/real.hpp"
 #include "firmware/core/variant.hpp"
+#include "firmware/node/node_parameters.hpp"
 #include "firmware/protocol/enums.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
-
-/// The reasons are the wire's (NODE_ABORT.reason, protocol/enums.hpp).
-using AbortReason = protocol::AbortReason;
-
-struct MonitorLimits {
-  /// The tracking monitors (cross-track, progress) watch from this time on: the start of a
-  /// run is a transient (the paper mission's vehicle starts at rest, 5 m off its helix, and
-  /// is 34 m off after 36 s before it converges).
-  float arm_tracking_after_s = 120.0f;
-  float cross_track_limit_m = 25.0f;  ///< |e_y| above this ...
-  float cross_track_time_s = 60.0f;   ///< ... for longer than this trips (0: off)
-  float progress_window_s = 60.0f;    ///< over every window this long (0: off) ...
-  float progress_min_m = 10.0f;       ///< ... the progress must grow at least this much
-  float max_depth_m = 120.0f;         ///< deeper trips (0: off)
-  float box_north_min_m = 0.0f;       ///< operating box; off while min >= max
-  float box_north_max_m = 0.0f;
-  float box_east_min_m = 0.0f;
-  float box_east_max_m = 0.0f;
-  float max_roll_rad = 0.6981f;          ///< 40 deg (0: off)
-  float max_pitch_rad = 0.6981f;         ///< 40 deg (0: off)
-  float mission_time_s = 0.0f;           ///< RUN longer than this trips (0: off)
-  float navigation_lost_time_s = 10.0f;  ///< failsafe longer than this trips (0: off)
-};
-
-/// Empty when the limits are usable, else what is wrong (a static string).
-[[nodiscard]] const char* validate(const MonitorLimits& limits);
 
 /// What one tick shows the monitors. LargeReal: the times run to a week and the positions
 /// and the progress to 1,000 km (Q23.8 in the fixed build: 3.9 mm, 3.9 ms, 3.9 mrad steps;

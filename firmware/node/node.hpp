@@ -68,19 +68,6 @@ inline constexpr std::array<hal::CanFilter, 6> kNodeFilters{{
     {0x600, 0x7F7},
 }};
 
-struct NodeConfig {
-  NodeParameters parameters{};
-  std::uint8_t path_id = path_id::kNone;  ///< selected at boot; kNone: wait for CMD_PATH
-  core::AscentConfig ascent{};            ///< the way up after an abort (core/autopilot/ascent.hpp)
-};
-
-enum class [[nodiscard]] BootResult : std::uint8_t{
-    kOk = 0,
-    kBadConfiguration,  ///< the autopilot refused the parameters' configuration
-    kUnknownPath,       ///< path_id is not in the store
-    kBadSupervision,    ///< the monitor limits or the ascent configuration are unusable
-};
-
 /// When a tick happens, in the three time bases the node uses.
 struct TickTime {
   hal::Micros node_time_us = 0;  ///< watchdog time: SYNC tick * period, or the tick deadline

@@ -87,13 +87,14 @@ BootResult BasicNode<Core>::boot(const NodeConfig& config) {
   if (mode_ != NodeMode::Boot) {
     return BootResult::kOk;
   }
-  if (validate(config.parameters.monitors)[0] != '\0' || core::validate(config.ascent)[0] != '\0') {
+  const core::AscentConfig ascent = core::ascent_config(config.ascent);
+  if (validate(config.parameters.monitors)[0] != '\0' || core::validate(ascent)[0] != '\0') {
     return BootResult::kBadSupervision;
   }
   if (!apply_configuration(config.parameters)) {
     return BootResult::kBadConfiguration;
   }
-  ascent_.configure(config.ascent);
+  ascent_.configure(ascent);
   if (config.path_id != path_id::kNone) {
     if (!select_path(config.path_id)) {
       return BootResult::kUnknownPath;

@@ -5,10 +5,11 @@
 #include <iterator>
 
 #include "firmware/core/guidance/los.hpp"
-#include "firmware/node/node_real.hpp"
 #include "firmware/protocol/float_order.hpp"
 
-namespace auv::node::inline AUV_CORE_VARIANT {
+// Compiled once, in the float build (the core's names below are fl's): the node's
+// configuration is the same for both builds (node_parameters.hpp).
+namespace auv::node {
 namespace {
 
 using protocol::AckResult;
@@ -18,11 +19,12 @@ constexpr float kSternRiseMax_rad = 0.349f;
 constexpr float kCornerRadiusMin_m = 10.0f;  // below the vehicle's 16 m at full rudder
 constexpr float kCornerRadiusMax_m = 200.0f;
 constexpr float kTurnPreviewMax_s = 10.0f;
-// The guidance's range of n as the parameter's floats (compared on their bits).
-constexpr float kLookaheadFactorMin = 2.0f;
-constexpr float kLookaheadFactorMax = 5.0f;
-static_assert(real_of(kLookaheadFactorMin) == core::guidance::kLookaheadFactorMin &&
-              real_of(kLookaheadFactorMax) == core::guidance::kLookaheadFactorMax);
+static_assert(kLookaheadFactorMin == core::guidance::kLookaheadFactorMin &&
+              kLookaheadFactorMax == core::guidance::kLookaheadFactorMax);
+
+bool positive_or_off(float x) {
+  return protocol::float_less_equal(0.0f, x);  // also refuses NaN
+}
 
 /// A monitor's limit: its field, and the range one value may take.
 struct MonitorParameter {
@@ -182,4 +184,21 @@ float parameter_value(const NodeParameters& p, std::uint8_t id) {
   }
 }
 
-}  // namespace auv::node::inline AUV_CORE_VARIANT
+const char* validate(const MonitorLimits& l) {
+  const float all[] = {l.arm_tracking_after_s,  l.cross_track_limit_m, l.cross_track_time_s,
+                       l.progress_window_s,     l.progress_min_m,      l.max_depth_m,
+                       l.max_roll_rad,          l.max_pitch_rad,       l.mission_time_s,
+                       l.navigation_lost_time_s};
+  for (const float x : all) {
+    if (!positive_or_off(x)) {
+      return "a monitor limit is negative or not a number";
+    }
+  }
+  if (!protocol::float_less_equal(l.box_north_min_m, l.box_north_max_m) ||
+      !protocol::float_less_equal(l.box_east_min_m, l.box_east_max_m)) {
+    return "the operating box has a minimum above its maximum";
+  }
+  return "";
+}
+
+}  // namespace auv::node

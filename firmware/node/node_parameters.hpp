@@ -37,12 +37,13 @@
 
 #include <cstdint>
 
-#include "firmware/core/autopilot/autopilot_config.hpp"
-#include "firmware/core/variant.hpp"
-#include "firmware/node/mission_monitor.hpp"
+#include "firmware/core/autopilot/ascent_setup.hpp"
+#include "firmware/core/autopilot/autopilot_setup.hpp"
 #include "firmware/protocol/enums.hpp"
 
-namespace auv::node::inline AUV_CORE_VARIANT {
+// Outside variant.hpp's namespaces: the float and the fixed build of the node take the same
+// configuration (plain floats and bytes), compiled once (auv_node_config).
+namespace auv::node {
 
 namespace param {
 inline constexpr std::uint8_t kController = 0;
@@ -71,6 +72,33 @@ inline constexpr std::uint8_t kNavigationLostTime = 22;
 inline constexpr std::uint8_t kCount = 23;
 }  // namespace param
 
+/// The reasons are the wire's (NODE_ABORT.reason, protocol/enums.hpp).
+using AbortReason = protocol::AbortReason;
+
+/// The mission monitors' limits (mission_monitor.hpp; parameters 9-22). A limit of 0 is off.
+struct MonitorLimits {
+  /// The tracking monitors (cross-track, progress) watch from this time on: the start of a
+  /// run is a transient (the paper mission's vehicle starts at rest, 5 m off its helix, and
+  /// is 34 m off after 36 s before it converges).
+  float arm_tracking_after_s = 120.0f;
+  float cross_track_limit_m = 25.0f;  ///< |e_y| above this ...
+  float cross_track_time_s = 60.0f;   ///< ... for longer than this trips (0: off)
+  float progress_window_s = 60.0f;    ///< over every window this long (0: off) ...
+  float progress_min_m = 10.0f;       ///< ... the progress must grow at least this much
+  float max_depth_m = 120.0f;         ///< deeper trips (0: off)
+  float box_north_min_m = 0.0f;       ///< operating box; off while min >= max
+  float box_north_max_m = 0.0f;
+  float box_east_min_m = 0.0f;
+  float box_east_max_m = 0.0f;
+  float max_roll_rad = 0.6981f;          ///< 40 deg (0: off)
+  float max_pitch_rad = 0.6981f;         ///< 40 deg (0: off)
+  float mission_time_s = 0.0f;           ///< RUN longer than this trips (0: off)
+  float navigation_lost_time_s = 10.0f;  ///< failsafe longer than this trips (0: off)
+};
+
+/// Empty when the limits are usable, else what is wrong (a static string).
+[[nodiscard]] const char* validate(const MonitorLimits& limits);
+
 struct NodeParameters {
   /// The autopilot's choices (parameters 0-5, 7, 8): the same type the simulator's scenario
   /// and the fixed-point core take (core/autopilot/autopilot_setup.hpp). Parameter 5 is
@@ -89,4 +117,30 @@ struct NodeParameters {
 /// The value of a parameter as CMD_ACK echoes it (0 for an unknown id).
 [[nodiscard]] float parameter_value(const NodeParameters& p, std::uint8_t id);
 
-}  // namespace auv::node::inline AUV_CORE_VARIANT
+/// The range of parameter 3 (the guidance's n, core/guidance/los.hpp: each build checks that
+/// its core agrees).
+inline constexpr float kLookaheadFactorMin = 2.0f;
+inline constexpr float kLookaheadFactorMax = 5.0f;
+
+/// CMD_PATH's ids of the paths a node can fly (path_store.hpp).
+namespace path_id {
+inline constexpr std::uint8_t kNone = 0;  ///< no path selected
+inline constexpr std::uint8_t kPaperSpiral = 1;
+inline constexpr std::uint8_t kUploaded = 255;
+}  // namespace path_id
+
+/// What the node boots with.
+struct NodeConfig {
+  NodeParameters parameters{};
+  std::uint8_t path_id = path_id::kNone;  ///< selected at boot; kNone: wait for CMD_PATH
+  core::AscentSetup ascent{};             ///< the way up after an abort (core/autopilot/ascent.hpp)
+};
+
+enum class [[nodiscard]] BootResult : std::uint8_t{
+    kOk = 0,
+    kBadConfiguration,  ///< the autopilot refused the parameters' configuration
+    kUnknownPath,       ///< path_id is not in the store
+    kBadSupervision,    ///< the monitor limits or the ascent configuration are unusable
+};
+
+}  // namespace auv::node

@@ -16,15 +16,10 @@
 #include "firmware/core/guidance/path.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
 #include "firmware/core/variant.hpp"
+#include "firmware/node/node_parameters.hpp"
 #include "firmware/protocol/mission_wire.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
-
-namespace path_id {
-inline constexpr std::uint8_t kNone = 0;  ///< no path selected
-inline constexpr std::uint8_t kPaperSpiral = 1;
-inline constexpr std::uint8_t kUploaded = 255;
-}  // namespace path_id
 
 /// The built-in path whose segments equal these exactly, or path_id::kNone. The bench
 /// uses it to fly a scenario's path by id (and so over a real bus too).

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "firmware/core/autopilot/autopilot_config.hpp"
 #include "firmware/core/guidance/paper_mission.hpp"
 #include "firmware/node/node_parameters.hpp"
 #include "firmware/node/path_store.hpp"

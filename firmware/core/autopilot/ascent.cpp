@@ -2,8 +2,47 @@
 #include "firmware/core/autopilot/ascent.hpp"
 
 #include "firmware/core/math.hpp"
+#if defined(AUV_CORE_FIXED)
+#include "firmware/core/fixed/q_convert.hpp"
+#endif
 
 namespace auv::core::inline AUV_CORE_VARIANT {
+
+namespace {
+
+#if !defined(AUV_CORE_FIXED)
+// The defaults were the literals R(1500), R(0.35), ...: AscentSetup's floats are the same.
+static_assert(AscentConfig{}.pitch_rad == static_cast<float>(0.35) &&
+              AscentConfig{}.fin_limit_rad == static_cast<float>(0.349) &&
+              AscentConfig{}.open_loop_stern_rad == static_cast<float>(0.0873) &&
+              AscentConfig{}.rpm == 1500.0f && AscentConfig{}.open_loop_time_s == 180.0f);
+#endif
+
+Real real_of(float x) {
+#if defined(AUV_CORE_FIXED)
+  return fixed::from_float<Real>(x);
+#else
+  return x;
+#endif
+}
+
+}  // namespace
+
+AscentConfig ascent_config(const AscentSetup& s) {
+  AscentConfig c;
+  c.rpm = real_of(s.rpm);
+  c.pitch_rad = real_of(s.pitch_rad);
+  c.pitch_gain = real_of(s.pitch_gain);
+  c.pitch_rate_gain = real_of(s.pitch_rate_gain);
+  c.heading_gain = real_of(s.heading_gain);
+  c.yaw_rate_gain = real_of(s.yaw_rate_gain);
+  c.fin_limit_rad = real_of(s.fin_limit_rad);
+  c.surface_depth_m = real_of(s.surface_depth_m);
+  c.open_loop_rpm = real_of(s.open_loop_rpm);
+  c.open_loop_stern_rad = real_of(s.open_loop_stern_rad);
+  c.open_loop_time_s = real_of(s.open_loop_time_s);
+  return c;
+}
 
 const char* validate(const AscentConfig& c) {
   const Real non_negative[] = {c.rpm,           c.pitch_gain,       c.pitch_rate_gain,

@@ -13,26 +13,37 @@
 #pragma once
 
 #include "firmware/core/autopilot/actuator_command.hpp"
+#include "firmware/core/autopilot/ascent_setup.hpp"
 #include "firmware/core/real.hpp"
 
 namespace auv::core::inline AUV_CORE_VARIANT {
 
+/// The defaults are AscentSetup's (ascent_setup.hpp), the one place of the numbers.
 struct AscentConfig {
-  Real rpm = R(1500);  ///< both propellers while climbing (~1.6 m/s: a heavy vehicle needs lift)
-  Real pitch_rad = R(0.35);              ///< nose-up pitch held (20 deg)
-  Real pitch_gain = R(1.5);              ///< stern rad per rad of pitch error
-  Real pitch_rate_gain = R(1.0);         ///< stern rad per rad/s of pitch rate (damping)
-  Real heading_gain = R(1.0);            ///< rudder rad per rad of heading error
-  Real yaw_rate_gain = R(1.0);           ///< rudder rad per rad/s of yaw rate
-  Real fin_limit_rad = R(0.349);         ///< 20 deg, the fins' travel
-  Real surface_depth_m = R(0.5);         ///< shallower: propellers off, fins centred
-  Real open_loop_rpm = R(1500);          ///< without navigation
-  Real open_loop_stern_rad = R(0.0873);  ///< nose up, without navigation (5 deg)
-  Real open_loop_time_s = R(180);        ///< then everything off
+  Real rpm =
+      R(AscentSetup{}
+            .rpm);  ///< both propellers while climbing (~1.6 m/s: a heavy vehicle needs lift)
+  Real pitch_rad = R(AscentSetup{}.pitch_rad);    ///< nose-up pitch held (20 deg)
+  Real pitch_gain = R(AscentSetup{}.pitch_gain);  ///< stern rad per rad of pitch error
+  Real pitch_rate_gain =
+      R(AscentSetup{}.pitch_rate_gain);  ///< stern rad per rad/s of pitch rate (damping)
+  Real heading_gain = R(AscentSetup{}.heading_gain);    ///< rudder rad per rad of heading error
+  Real yaw_rate_gain = R(AscentSetup{}.yaw_rate_gain);  ///< rudder rad per rad/s of yaw rate
+  Real fin_limit_rad = R(AscentSetup{}.fin_limit_rad);  ///< 20 deg, the fins' travel
+  Real surface_depth_m =
+      R(AscentSetup{}.surface_depth_m);                 ///< shallower: propellers off, fins centred
+  Real open_loop_rpm = R(AscentSetup{}.open_loop_rpm);  ///< without navigation
+  Real open_loop_stern_rad =
+      R(AscentSetup{}.open_loop_stern_rad);  ///< nose up, without navigation (5 deg)
+  Real open_loop_time_s = R(AscentSetup{}.open_loop_time_s);  ///< then everything off
 };
 
 /// Empty when the configuration is usable, else what is wrong (a static string).
 [[nodiscard]] const char* validate(const AscentConfig& config);
+
+/// The configuration of a setup, in this build's Real (the fixed build reads the floats by
+/// their bits: integer code only).
+[[nodiscard]] AscentConfig ascent_config(const AscentSetup& setup);
 
 /// What the ascent law reads of a navigation reading.
 struct AscentInputs {
