@@ -1,8 +1,7 @@
 # firmware/node: the runtime between the bus and the autopilot (modes, commands, watchdog,
 # tick sources). Talks to hal interfaces only: no Linux headers, so it cross-compiles.
 file(GLOB node_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM node_sources ${CMAKE_CURRENT_SOURCE_DIR}/node_fixed_core.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/node_parameters.cpp)
+list(REMOVE_ITEM node_sources ${CMAKE_CURRENT_SOURCE_DIR}/node_parameters.cpp)
 
 # The node's configuration (node_parameters.hpp): the same plain floats and bytes for both
 # builds of the node, compiled once.
@@ -24,10 +23,3 @@ add_library(auv_node_fx STATIC ${node_sources})
 target_include_directories(auv_node_fx PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(auv_node_fx PUBLIC auv_node_config auv_core_fx auv_protocol auv_hal)
 auv_firmware_target(auv_node_fx)
-
-# The same node on the fixed-point core (node_fixed_core.hpp), behind the fixed core's
-# float boundary: auv-fw --core fixed and the simulator link it; the flight image does not
-# (it is the float core's node).
-add_library(auv_node_fixed_core STATIC node_fixed_core.cpp)
-target_link_libraries(auv_node_fixed_core PUBLIC auv_node auv_core_fixed_autopilot)
-auv_firmware_target(auv_node_fixed_core)

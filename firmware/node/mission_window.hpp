@@ -139,7 +139,7 @@ class MissionWindow {
 };
 
 /// The origin moved: the window and the autopilot's copy of its pieces with it. Autopilot:
-/// core::Autopilot, or core::FixedCoreAutopilot (node::FixedCoreNode).
+/// core::Autopilot (of either build), or a test's guidance.
 template <class Autopilot>
 void move_origin(MissionWindow& window, Autopilot& autopilot, GridOrigin origin) {
   if (origin == window.origin()) {

@@ -92,12 +92,10 @@ struct Handled {
   std::uint32_t sync_tick = 0;  ///< when kind == kSync
 };
 
-/// The node, for either build of the core: core::Autopilot (the float core, `Node`) or
-/// core::FixedCoreAutopilot (the fixed-point core behind its float boundary,
-/// `FixedCoreNode`, node_fixed_core.hpp). Both offer the calls the node makes; the
-/// definitions are in node_impl.hpp, instantiated in node.cpp and node_fixed_core.cpp.
-template <class Core>
-class BasicNode {
+/// The node, in either build of the core (variant.hpp): node::fl::Node on core::fl::Autopilot
+/// (the vehicle build), node::fx::Node on core::fx::Autopilot (the fixed-point build, for a
+/// vehicle computer without an FPU; auv_node_fx). One source, node.cpp.
+class Node {
  public:
   static constexpr hal::Micros kPeriod_us = 100'000;
   static constexpr hal::Micros kNavTimeout_us = 300'000;
@@ -106,10 +104,10 @@ class BasicNode {
   /// The clock only measures cycle times. `keys` authenticates the bus (docs/security.md)
   /// and takes a rotated key (the seals of checker and sender follow it); `freshness` keeps
   /// the streams' freshness across a reboot. Contract: all outlive the node.
-  BasicNode(hal::CanBus& bus, hal::Clock& clock, protocol::KeyRing& keys,
-            hal::FreshnessStore& freshness);
-  BasicNode(const BasicNode&) = delete;
-  BasicNode& operator=(const BasicNode&) = delete;
+  Node(hal::CanBus& bus, hal::Clock& clock, protocol::KeyRing& keys,
+       hal::FreshnessStore& freshness);
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
 
   /// BOOT -> IDLE with this configuration; on failure the node stays in BOOT.
   BootResult boot(const NodeConfig& config);
@@ -141,7 +139,7 @@ class BasicNode {
   [[nodiscard]] const protocol::RxCounters& rx_counters() const { return checker_.counters(); }
   /// Frames waiting for their seal (every frame handled is accepted, rejected or held).
   [[nodiscard]] std::size_t rx_held() const { return checker_.held(); }
-  [[nodiscard]] const Core& autopilot() const { return autopilot_; }
+  [[nodiscard]] const core::Autopilot& autopilot() const { return autopilot_; }
   /// The last step's telemetry in the mission's terms (TLM_*): its progress, completion and
   /// segment, not the core's within its window.
   [[nodiscard]] const core::AutopilotTelemetry& telemetry() const {
@@ -221,7 +219,7 @@ class BasicNode {
   CanNavigationInput navigation_{};
   CanActuatorOutput actuators_;
   NavWatchdog watchdog_{kNavTimeout_us};
-  Core autopilot_{};
+  core::Autopilot autopilot_{};
   core::CommandShaper output_stage_{};  ///< slews RUN outputs from whatever was sent before
   core::Real period_s_ = core::R(0.1);  ///< the configuration's control period
   PathStore paths_{};
@@ -266,9 +264,5 @@ class BasicNode {
   static constexpr std::uint32_t kAnswerEveryStaleSeal = 8;
   std::uint32_t stale_seals_ = 0;
 };
-
-/// The node on the float core (the vehicle build).
-using Node = BasicNode<core::Autopilot>;
-extern template class BasicNode<core::Autopilot>;
 
 }  // namespace auv::node::inline AUV_CORE_VARIANT

@@ -6,9 +6,9 @@
 //           frames handled while waiting, a deadline missed by more than a period counted
 //           as an overrun and skipped (no burst to make up for them), node time = the deadline.
 // Both use only hal interfaces; the Linux executable and the in-process bench share them.
-// Templates on the node (node::Node or node::FixedCoreNode) rather than an interface: the
-// image check's stack bound follows direct calls, where an indirect call could be any
-// function whose address is in a table (a virtual node made it assume flush -> tick).
+// Templates on the node (node::Node of either build, or a test double) rather than an interface:
+// the image check's stack bound follows direct calls, where an indirect call could be any function
+// whose address is in a table (a virtual node made it assume flush -> tick).
 #pragma once
 
 #include <cstdint>

@@ -305,8 +305,9 @@ std::function<int()> add_mission_command(CLI::App& app) {
       ->default_val("sync");
   cmd->add_option("--core", o.core,
                   "The controller core behind the node. float: the vehicle build (default); "
-                  "fixed: its fixed-point build (Q15.16, docs/fixed-point.md), the same node "
-                  "around it. On the loopback the node in this process has it; with --bus IFACE "
+                  "fixed: the node and the core in their fixed-point build (Q15.16, integer "
+                  "only: the Cortex-M3 image's code, docs/fixed-point.md). On the loopback the "
+                  "node in this process has it; with --bus IFACE "
                   "it is auv-fw's: start auv-fw with the same --core")
       ->check(CLI::IsMember({"float", "fixed"}))
       ->default_val("float");

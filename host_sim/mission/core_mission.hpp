@@ -3,7 +3,7 @@
 // its output straight to the actuators, nothing quantised; the node's modes, watchdog and
 // failsafe are not in this loop (no navigation cut). The paper's own conditions fly it
 // (paper_conditions.hpp): the float core at the paper's 0.01 s step with ideal actuators.
-// (Both builds of the core fly behind the node otherwise: node_fixed_core.hpp.)
+// (Both builds of the core fly behind the node otherwise: the node in either build, node.hpp.)
 #pragma once
 
 #include <functional>

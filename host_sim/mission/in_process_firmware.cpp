@@ -8,8 +8,7 @@ namespace auv::sim {
 namespace {
 
 /// Boots `n` with `config`, else with the defaults (which always boot).
-template <class N>
-void boot(N& n, const node::NodeConfig& config) {
+void boot(node::Node& n, const node::NodeConfig& config) {
   if (n.boot(config) != node::BootResult::kOk) {
     (void)n.boot(node::NodeConfig{});
   }
@@ -44,9 +43,7 @@ InProcessFirmware::InProcessFirmware(CoreKind core, const crypto::Aes128Key& key
 void InProcessFirmware::start(const node::NodeConfig& config) {
   (void)bus_.b().set_filters(node::kNodeFilters);  // as auv-fw does
   if (core_ == CoreKind::kFixed) {
-    fixed_node_.emplace(bus_.b(), clock_, keys_, node_store_);
-    boot(*fixed_node_, config);
-    fixed_source_.emplace(*fixed_node_, bus_.b(), clock_);
+    fixed_node_ = make_fixed_node_host(bus_.b(), clock_, keys_, node_store_, config);
   } else {
     float_node_.emplace(bus_.b(), clock_, keys_, node_store_);
     boot(*float_node_, config);
@@ -70,8 +67,7 @@ void InProcessFirmware::run_node() {
     while (float_source_->service(clock_.now_us()).ticked) {
     }
   } else {
-    while (fixed_source_->service(clock_.now_us()).ticked) {
-    }
+    fixed_node_->run(clock_.now_us());
   }
 }
 

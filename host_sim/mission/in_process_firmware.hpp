@@ -2,26 +2,28 @@
 // bus. To the simulator it is just a CAN bus (hal::CanBus); whenever the simulator waits
 // for frames, the node first handles what was sent to it (lockstep: a SYNC runs its tick),
 // so one thread plays both sides deterministically, through the same codec as over vcan.
-// The node runs on either build of the core (node.hpp, node_fixed_core.hpp).
+// The node runs in either build: the float one (node::Node), or its fixed-point build, the
+// Cortex-M3 image's code (fixed_node_host.hpp).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <span>
 
 #include "firmware/node/node.hpp"
-#include "firmware/node/node_fixed_core.hpp"
 #include "firmware/node/tick_source.hpp"
 #include "hal/linux/linux_clock.hpp"
 #include "hal/loopback/loopback_bus.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
 #include "hal/loopback/ram_key_store.hpp"
+#include "host_sim/mission/fixed_node_host.hpp"
 
 namespace auv::sim {
 
 /// Which build of the controller core flies (docs/fixed-point.md).
 enum class CoreKind {
   kFloat,  ///< the vehicle build
-  kFixed,  ///< the fixed-point build (Q15.16), behind the same node
+  kFixed,  ///< the node's and the core's fixed-point build (Q15.16), the Cortex-M3 image's
 };
 
 /// A bus key for a run whose both ends are in this process (from std::random_device).
@@ -66,9 +68,8 @@ class InProcessFirmware final : public hal::CanBus {
   hal::FreshnessStore& node_store_;  ///< freshness_ unless the caller gave one
   CoreKind core_;
   std::optional<node::Node> float_node_;
-  std::optional<node::FixedCoreNode> fixed_node_;
   std::optional<node::SyncTickSource> float_source_;
-  std::optional<node::BasicSyncTickSource<node::FixedCoreNode>> fixed_source_;
+  std::unique_ptr<FixedNodeHost> fixed_node_;
 };
 
 }  // namespace auv::sim

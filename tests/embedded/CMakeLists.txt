@@ -23,9 +23,15 @@ target_include_directories(auv-nav-replay PRIVATE ${PROJECT_SOURCE_DIR})
 # The same for 10,000 node ticks on the loopback bus (firmware/node, hal/loopback).
 if(TARGET auv_node AND TARGET auv_hal_loopback)
   add_executable(node_no_allocation_test node_no_allocation_test.cpp counting_allocator.cpp)
-  target_link_libraries(node_no_allocation_test PRIVATE auv_node auv_node_fixed_core auv_hal_loopback)
+  target_link_libraries(node_no_allocation_test PRIVATE auv_node auv_hal_loopback)
   target_include_directories(node_no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME node_no_allocation_after_startup COMMAND node_no_allocation_test ${AUV_NAV_LOG})
+  # ... and the node's fixed-point build (the Cortex-M3 image's).
+  add_executable(node_fx_no_allocation_test node_no_allocation_test.cpp counting_allocator.cpp)
+  target_link_libraries(node_fx_no_allocation_test PRIVATE auv_node_fx auv_hal_loopback)
+  target_include_directories(node_fx_no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_test(NAME node_fx_no_allocation_after_startup
+    COMMAND node_fx_no_allocation_test ${AUV_NAV_LOG})
 endif()
 
 # In a cross build (aarch64), auv-fw run as a target command, so CTest puts the emulator

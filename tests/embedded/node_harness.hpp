@@ -18,7 +18,7 @@
 
 namespace auv::test {
 
-/// N: the node on either core (node::Node, node::FixedCoreNode).
+/// N: the node (node::Node of the build this is compiled for).
 template <class N>
 class BasicNodeHarness {
  public:

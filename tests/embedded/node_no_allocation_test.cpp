@@ -1,4 +1,5 @@
-// No allocation in the node (on either core) after start-up: with operator new / delete and the
+// No allocation in the node after start-up (this source is built twice: the float node, and
+// the node's fixed-point build, node_fx_no_allocation_test): with operator new / delete and the
 // malloc family counting (counting_allocator.cpp), 10,000 lockstep node ticks on the loopback bus
 // (six NAV frames and SYNC in, every tick's ACT, telemetry and status out), fed the recorded paper
 // mission over and over, must allocate nothing. Boot and the RUN command are start-up. A plain
@@ -8,7 +9,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "firmware/node/node_fixed_core.hpp"
+#include "firmware/node/node.hpp"
 #include "tests/bench/autopilot_log.hpp"
 #include "tests/embedded/counting_allocator.hpp"
 #include "tests/embedded/node_harness.hpp"
@@ -17,16 +18,21 @@ namespace {
 
 constexpr int kTicks = 10'000;
 
-template <class Node>
+#if defined(AUV_CORE_FIXED)
+constexpr const char* kNodeName = "node, fixed-point build, adaptive/tuned";
+#else
+constexpr const char* kNodeName = "node, adaptive/tuned";
+#endif
+
 bool run(const char* name, const auv::node::NodeParameters& parameters,
          const std::vector<auv::core::NavSample>& samples) {
-  static auv::test::BasicNodeHarness<Node> harness;  // static: 28 KiB, and built once
+  static auv::test::NodeHarness harness;  // static: 28 KiB, and built once
   if (!harness.start(parameters)) {
     std::printf("FAIL %s: the node did not boot into RUN\n", name);
     return false;
   }
   auv::test::reset_allocation_counts();
-  float checksum = 0.0f;
+  float checksum = 0.0f;  // the wire's floats, in either build
   for (int k = 0; k < kTicks; ++k) {
     checksum += harness.tick(samples[static_cast<std::size_t>(k) % samples.size()]).rudder_rad;
   }
@@ -55,10 +61,7 @@ int main(int argc, char** argv) {
   }
   const auv::node::NodeParameters adaptive;
   bool ok = auv::test::allocation_hooks_are_live();
-  ok = run<auv::node::Node>("node, adaptive/tuned", adaptive, samples) && ok;
-  ok = run<auv::node::FixedCoreNode>("node on the fixed-point core, adaptive/tuned", adaptive,
-                                     samples) &&
-       ok;
+  ok = run(kNodeName, adaptive, samples) && ok;
   std::printf("%s\n", ok ? "no allocation in the node after start-up" : "NODE ALLOCATES");
   return ok ? 0 : 1;
 }

@@ -1,8 +1,8 @@
-// The fixed-point core behind the node (`--core fixed`, docs/fixed-point.md: the same node,
-// node_fixed_core.hpp) against the float core on the paper's mission: it completes the path, and
-// its steady (t >= 120 s) cross-track, depth and speed RMS are within 10 % of the float core's, or
-// within 0.05 m, 0.05 m, 0.01 m/s when that is larger (issue 6); with and without current, adaptive
-// and baseline.
+// The fixed-point core behind the node (`--core fixed`, docs/fixed-point.md: the node's
+// fixed-point build, node::fx::Node) against the float core on the paper's mission: it completes
+// the path, and its steady (t >= 120 s) cross-track, depth and speed RMS are within 10 % of the
+// float core's, or within 0.05 m, 0.05 m, 0.01 m/s when that is larger (issue 6); with and without
+// current, adaptive and baseline.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

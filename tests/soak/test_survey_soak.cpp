@@ -1,7 +1,8 @@
 // A day at sea on the survey range (issue 11 part 2; docs/protocol.md "Survey range"): the
 // survey-150km scenario, 105 km north, a half circle, 45 km back in a 0.25 m/s cross current,
 // flown in lockstep in this process for 23.6 h, by the node with the float core over the
-// in-memory bus and by the same node on the fixed-point core (node_fixed_core.hpp). Both fly
+// in-memory bus and by the node's fixed-point build on the fixed-point core (node::fx::Node,
+// the Cortex-M3 image's code; host_sim/mission/fixed_node_host.hpp). Both fly
 // it through the node's window of 2 km pieces near the vehicle, the navigation moving its grid
 // origin with the vehicle. Checked: the mission completes (the node says so and the truth agrees),
 // the truth track holds to the path all the way, the telemetry's progress is the truth's, and

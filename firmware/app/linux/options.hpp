@@ -3,13 +3,13 @@
 
 #include <cstdint>
 
-#include "firmware/node/node.hpp"
+#include "firmware/node/node_parameters.hpp"
 
 namespace auv::app {
 
 enum class TickMode : std::uint8_t { kSync, kRealtime };
 
-/// Which build of the controller core the node flies (node.hpp, node_fixed_core.hpp).
+/// Which build of the node and its core flies (node.hpp; fly_node.hpp).
 enum class CoreBuild : std::uint8_t { kFloat, kFixed };
 
 struct Options {
