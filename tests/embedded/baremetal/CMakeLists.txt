@@ -110,7 +110,24 @@ if(AUV_FIXED_CORE_M3_IMAGES)
       -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance_fixed.txt
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m3.txt
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
-  set_tests_properties(m3_node_replay_matches_host PROPERTIES TIMEOUT 300)
+  set_tests_properties(m3_node_replay_matches_host PROPERTIES TIMEOUT 300
+    FIXTURES_SETUP node_replay_m3_output)
+  # ... and its comparison, bound 0, tells another run from the same one.
+  foreach(what mode command)
+    if(what STREQUAL "mode")
+      set(expect "1 with a different mode")
+    else()
+      set(expect "at tick 1000, 1 ticks differ .bound 0.: FAIL")
+    endif()
+    add_test(NAME m3_node_replay_compare_catches_${what}
+      COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m3.txt
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m3_${what}.txt -DWHAT=${what}
+        -DTOOL=${host_replay_dir}/auv-node-replay-fx -DNAV=${AUV_NAV_LOG}
+        -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance_fixed.txt
+        "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/tamper_node_replay.cmake)
+    set_tests_properties(m3_node_replay_compare_catches_${what} PROPERTIES
+      FIXTURES_REQUIRED node_replay_m3_output)
+  endforeach()
 endif()
 
 # ---- the image check can fail ------------------------------------------------------------
