@@ -8,13 +8,18 @@ namespace {
 
 using Large = core::LargeReal;
 
-Large magnitude(Large x) {
-  return x < core::RL(0) ? -x : x;
+core::Real magnitude(core::Real x) {
+  return x < core::R(0) ? -x : x;
 }
 
-/// A limit (a parameter's float) in the monitors' arithmetic.
+/// A limit (a parameter's float) in the monitors' arithmetic: times, positions, progress.
 Large limit(float x) {
   return real_of<Large>(x);
+}
+
+/// ... attitude, depth, cross-track (in Real: 1.5e-5 steps).
+core::Real fine_limit(float x) {
+  return real_of(x);
 }
 
 }  // namespace
@@ -55,7 +60,7 @@ AbortReason MissionMonitor::check(const MonitorInputs& in) {
     // next one (an excursion's time keeps running: a gap in it does not end it).
     return AbortReason::None;
   }
-  if (limit(f.max_depth_m) > zero && in.depth_m > limit(f.max_depth_m)) {
+  if (fine_limit(f.max_depth_m) > core::R(0) && in.depth_m > fine_limit(f.max_depth_m)) {
     return AbortReason::Depth;
   }
   const bool box_on = limit(f.box_north_min_m) < limit(f.box_north_max_m) &&
@@ -64,15 +69,17 @@ AbortReason MissionMonitor::check(const MonitorInputs& in) {
                  in.east_m < limit(f.box_east_min_m) || in.east_m > limit(f.box_east_max_m))) {
     return AbortReason::OperatingBox;
   }
-  if ((limit(f.max_roll_rad) > zero && magnitude(in.roll_rad) > limit(f.max_roll_rad)) ||
-      (limit(f.max_pitch_rad) > zero && magnitude(in.pitch_rad) > limit(f.max_pitch_rad))) {
+  if ((fine_limit(f.max_roll_rad) > core::R(0) &&
+       magnitude(in.roll_rad) > fine_limit(f.max_roll_rad)) ||
+      (fine_limit(f.max_pitch_rad) > core::R(0) &&
+       magnitude(in.pitch_rad) > fine_limit(f.max_pitch_rad))) {
     return AbortReason::Attitude;
   }
   if (in.run_time_s - tracking_from_s_ < limit(f.arm_tracking_after_s)) {
     return AbortReason::None;
   }
-  if (limit(f.cross_track_time_s) > zero && limit(f.cross_track_limit_m) > zero) {
-    if (magnitude(in.cross_track_m) > limit(f.cross_track_limit_m)) {
+  if (limit(f.cross_track_time_s) > zero && fine_limit(f.cross_track_limit_m) > core::R(0)) {
+    if (magnitude(in.cross_track_m) > fine_limit(f.cross_track_limit_m)) {
       if (!cross_track_high_) {
         cross_track_high_ = true;
         cross_track_high_since_s_ = in.run_time_s;

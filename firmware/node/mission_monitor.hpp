@@ -21,19 +21,19 @@
 
 namespace auv::node::inline AUV_CORE_VARIANT {
 
-/// What one tick shows the monitors. LargeReal: the times run to a week and the positions
-/// and the progress to 1,000 km (Q23.8 in the fixed build: 3.9 mm, 3.9 ms, 3.9 mrad steps;
-/// float in the float build).
+/// What one tick shows the monitors. LargeReal for the times (to a week), the positions and
+/// the progress (to 1,000 km): Q23.8 in the fixed build, 3.9 ms and 3.9 mm steps; Real
+/// (Q15.16) for the attitude, the depth and the cross-track. float in the float build.
 struct MonitorInputs {
   core::LargeReal run_time_s = core::RL(0);  ///< since RUN began
   bool navigation = false;  ///< this tick had a fresh, valid reading (the rest is its)
-  core::LargeReal cross_track_m = core::RL(0);
+  core::Real cross_track_m = core::R(0);
   core::LargeReal progress_m = core::RL(0);  ///< along the whole path
-  core::LargeReal depth_m = core::RL(0);
+  core::Real depth_m = core::R(0);
   core::LargeReal north_m = core::RL(0);
   core::LargeReal east_m = core::RL(0);
-  core::LargeReal roll_rad = core::RL(0);
-  core::LargeReal pitch_rad = core::RL(0);
+  core::Real roll_rad = core::R(0);
+  core::Real pitch_rad = core::R(0);
   core::LargeReal navigation_lost_s =
       core::RL(0);  ///< how long the node has been in failsafe (0: not)
 };

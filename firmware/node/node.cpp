@@ -518,14 +518,14 @@ void Node::supervise(const hal::NavReading& reading, const NavStatus& nav,
     const hal::NavSample& n = reading.sample;
     const core::AutopilotTelemetry& t = autopilot_out_.telemetry;
     using Large = core::LargeReal;
-    in.cross_track_m = Large(t.cross_track_m);
+    in.cross_track_m = t.cross_track_m;
     in.progress_m = progress_.monitor_m;
-    in.depth_m = real_of<Large>(n.depth_m);
+    in.depth_m = real_of(n.depth_m);
     // The operating box is in mission coordinates.
     in.north_m = real_of<Large>(n.north_m) + kilometres_as_metres<Large>(origin_.north_km);
     in.east_m = real_of<Large>(n.east_m) + kilometres_as_metres<Large>(origin_.east_km);
-    in.roll_rad = real_of<Large>(n.roll_rad);
-    in.pitch_rad = real_of<Large>(n.pitch_rad);
+    in.roll_rad = real_of(n.roll_rad);
+    in.pitch_rad = real_of(n.pitch_rad);
   }
   const AbortReason reason = monitor_.update(in);
   if (reason != AbortReason::None) {

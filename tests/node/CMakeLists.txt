@@ -6,7 +6,9 @@ auv_add_unit_test(NAME node_tests SOURCES ${node_test_sources} LIBS auv_node auv
 
 # The same tests on the node's fixed-point build (auv_node_fx: AUV_CORE_FIXED): those whose
 # sources are written for either build (tests/support/real_value.hpp).
-set(node_fx_test_sources test_mission_check.cpp test_mission_window.cpp)
+set(node_fx_test_sources test_mission_check.cpp test_mission_window.cpp test_mission_monitor.cpp
+  test_supervision.cpp test_node_modes.cpp test_watchdog.cpp test_parameters_and_paths.cpp
+  test_rx_errors.cpp test_mission_link.cpp test_nav_frames.cpp test_tick_sources.cpp)
 list(TRANSFORM node_fx_test_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 auv_add_unit_test(NAME node_fx_tests SOURCES ${node_fx_test_sources} LIBS auv_node_fx
   auv_hal_loopback)

@@ -23,6 +23,7 @@
 #include "tests/node/node_bench.hpp"
 #include "tests/support/bus_key.hpp"
 #include "tests/support/failing_freshness_store.hpp"
+#include "tests/support/real_value.hpp"
 
 using namespace auv::node;
 using namespace auv::node::test;
@@ -333,11 +334,11 @@ namespace pr = auv::protocol;
 /// The vehicle at (north, east), 10 m deep, heading north at 1.8 m/s.
 auv::core::NavSample at(double north_m, double east_m) {
   auv::core::NavSample n;
-  n.north_m = static_cast<float>(north_m);
-  n.east_m = static_cast<float>(east_m);
-  n.depth_m = 10.0f;
-  n.surge_mps = 1.8f;
-  n.ground_north_mps = 1.8f;
+  n.north_m = auv::test::real(static_cast<float>(north_m));
+  n.east_m = auv::test::real(static_cast<float>(east_m));
+  n.depth_m = auv::test::real(10.0f);
+  n.surge_mps = auv::test::real(1.8f);
+  n.ground_north_mps = auv::test::real(1.8f);
   n.valid = true;
   return n;
 }
@@ -369,7 +370,8 @@ TEST(MissionLink, AnUploadInRunIsStoredAndFlownOnlyAfterACmdPath) {
   Operator op(bench);
   start_run(bench);
   auv::core::NavSample slow = at(0.0, 35.0);
-  slow.surge_mps = 1.7f;  // 0.1 m/s short: the speed law adapts until its thrust saturates
+  slow.surge_mps =
+      auv::test::real(1.7f);  // 0.1 m/s short: the speed law adapts until its thrust saturates
   for (int k = 0; k < 30; ++k) {
     bench.send_nav(slow);
     (void)bench.tick();
@@ -382,7 +384,8 @@ TEST(MissionLink, AnUploadInRunIsStoredAndFlownOnlyAfterACmdPath) {
   // Stored, not flown: the autopilot follows the spiral it had.
   LONGS_EQUAL(path_id::kPaperSpiral, bench.node.path());
   LONGS_EQUAL(spiral, bench.node.flown_segments());
-  const float speed_weights = bench.node.autopilot().speed().network().weight_norm();
+  const double speed_weights =
+      auv::test::value(bench.node.autopilot().speed().network().weight_norm());
   CHECK(speed_weights > 0.0f);
 
   const pr::CmdAck ack = bench.command(switch_to(path_id::kUploaded, pr::PathSwitch::AtOnce));
@@ -390,13 +393,15 @@ TEST(MissionLink, AnUploadInRunIsStoredAndFlownOnlyAfterACmdPath) {
   LONGS_EQUAL(path_id::kUploaded, bench.node.path());
   LONGS_EQUAL(5, bench.node.flown_segments());
   // The laws went on: no reset of what they learnt, and still in RUN.
-  DOUBLES_EQUAL(speed_weights, bench.node.autopilot().speed().network().weight_norm(), 0.0);
+  DOUBLES_EQUAL(speed_weights,
+                auv::test::value(bench.node.autopilot().speed().network().weight_norm()), 0.0);
   CHECK(bench.node.mode() == pr::NodeMode::Run);
   bench.send_nav(slow);
   const TickOutput out = bench.tick();
   LONGS_EQUAL(0, bench.node.telemetry().segment_index);
   CHECK(out.has_act);
-  CHECK(bench.node.autopilot().speed().network().weight_norm() >= speed_weights);  // not reset
+  CHECK(auv::test::value(bench.node.autopilot().speed().network().weight_norm()) >=
+        speed_weights);  // not reset
 
   // An unknown path or one in ABORT is refused, and the flown one stays.
   CHECK(bench.command(switch_to(7, pr::PathSwitch::AtOnce)).result == pr::AckResult::UnknownId);
@@ -429,7 +434,7 @@ TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
     bench.send_nav(at(120.0 + k, 0.0));
     (void)bench.tick();
     // Still on the first mission's first leg (on the second's, the progress would be 0).
-    CHECK(bench.node.telemetry().progress_m > 100.0f);
+    CHECK(auv::test::value(bench.node.telemetry().progress_m) > 100.0);
     LONGS_EQUAL(5, bench.node.flown_segments());
   }
   // Past the leg's end: the guidance moves to the arc on this tick; the next tick flies the
@@ -442,7 +447,7 @@ TEST(MissionLink, ASegmentEndSwitchWaitsForTheVehicleToLeaveItsSegment) {
   (void)bench.tick();
   LONGS_EQUAL(2, bench.node.flown_segments());
   LONGS_EQUAL(0, bench.node.telemetry().segment_index);
-  DOUBLES_EQUAL(10.0, bench.node.telemetry().progress_m, 0.5);
+  DOUBLES_EQUAL(10.0, auv::test::value(bench.node.telemetry().progress_m), 0.5);
   CHECK(bench.node.mode() == pr::NodeMode::Run);
 }
 
@@ -598,23 +603,23 @@ TEST(MissionLink, TheMissionIsFlownAtItsOwnSpeed) {
   CHECK(bench.command(path).result == auv::protocol::AckResult::Accepted);
   // Selected: the mission's speed is parameter 2 and the autopilot's reference.
   CHECK(bench.node.parameters().autopilot.surge_ref_mps == 1.2f);
-  CHECK(bench.node.autopilot().config().surge_ref_mps == 1.2f);
+  CHECK(bench.node.autopilot().config().surge_ref_mps == auv::test::real(1.2f));
   // The operator's CMD_PARAM 2 after that still sets it ...
   const auv::protocol::CmdAck set = bench.command(auv::protocol::CmdParam{2, 1.5f});
   CHECK(set.result == auv::protocol::AckResult::Accepted);
-  CHECK(bench.node.autopilot().config().surge_ref_mps == 1.5f);
+  CHECK(bench.node.autopilot().config().surge_ref_mps == auv::test::real(1.5f));
   // ... until a new mission is stored while the upload slot is selected: its speed, exactly
   // (1800 mm/s is 1.8f, what the operator's parameter 2 would be).
   check_result(m::MissionResult::kOk, op.upload(bytes_of(lawnmower(8))));
   LONGS_EQUAL(path_id::kUploaded, bench.node.path());
   CHECK(bench.node.parameters().autopilot.surge_ref_mps == 1.8f);
-  CHECK(bench.node.autopilot().config().surge_ref_mps == 1.8f);
+  CHECK(bench.node.autopilot().config().surge_ref_mps == auv::test::real(1.8f));
   // The paper spiral (built in, no speed of its own) keeps whatever parameter 2 says.
   CHECK(bench.command(auv::protocol::CmdParam{2, 1.5f}).result ==
         auv::protocol::AckResult::Accepted);
   path.path_id = path_id::kPaperSpiral;
   CHECK(bench.command(path).result == auv::protocol::AckResult::Accepted);
-  CHECK(bench.node.autopilot().config().surge_ref_mps == 1.5f);
+  CHECK(bench.node.autopilot().config().surge_ref_mps == auv::test::real(1.5f));
 }
 
 TEST(MissionLink, ARefusedCommandLeavesAPendingSwitchAsItWas) {

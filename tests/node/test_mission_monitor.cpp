@@ -6,23 +6,34 @@
 #include <cstring>
 
 #include "firmware/node/mission_monitor.hpp"
+#include "tests/support/real_value.hpp"
 
 using auv::node::AbortReason;
 using auv::node::MissionMonitor;
 using auv::node::MonitorInputs;
 using auv::node::MonitorLimits;
+using Large = auv::core::LargeReal;
+using auv::test::value;
 
 namespace {
+
+/// A monitor input from a float (the float build's value exactly; the fixed build's Q23.8).
+Large large(float x) {
+  return auv::test::real<Large>(x);
+}
+auv::core::Real fine(float x) {
+  return auv::test::real(x);
+}
 
 constexpr float kTickS = 0.1f;
 
 /// A vehicle on the path, making 1.8 m/s of progress, at 10 m depth.
 MonitorInputs on_track(int tick) {
   MonitorInputs in;
-  in.run_time_s = static_cast<float>(tick) * kTickS;
+  in.run_time_s = large(static_cast<float>(tick) * kTickS);
   in.navigation = true;
-  in.progress_m = 1.8f * in.run_time_s;
-  in.depth_m = 10.0f;
+  in.progress_m = large(1.8f * static_cast<float>(value(in.run_time_s)));
+  in.depth_m = fine(10.0f);
   return in;
 }
 
@@ -60,7 +71,7 @@ TEST(MissionMonitor, CrossTrackTripsOnlyAfterItsTimeAboveTheLimit) {
       m, 1000,
       [](int t) {
         MonitorInputs in = on_track(t);
-        in.cross_track_m = t >= 50 ? -12.0f : 0.5f;
+        in.cross_track_m = fine(t >= 50 ? -12.0f : 0.5f);
         return in;
       },
       reason);
@@ -80,7 +91,7 @@ TEST(MissionMonitor, ABriefReturnInsideTheLimitRestartsTheCrossTrackTime) {
                       m, 3000,
                       [](int t) {
                         MonitorInputs in = on_track(t);
-                        in.cross_track_m = t % 250 == 0 ? 0.0f : 12.0f;
+                        in.cross_track_m = fine(t % 250 == 0 ? 0.0f : 12.0f);
                         return in;
                       },
                       reason));
@@ -99,8 +110,8 @@ TEST(MissionMonitor, NoProgressTripsAtTheEndOfTheFirstWindowThatFallsShort) {
       m, 5000,
       [](int t) {
         MonitorInputs in = on_track(t);
-        const float time_s = in.run_time_s;
-        in.progress_m = time_s <= 100.0f ? 1.8f * time_s : 180.0f + 0.1f * (time_s - 100.0f);
+        const auto time_s = static_cast<float>(value(in.run_time_s));
+        in.progress_m = large(time_s <= 100.0f ? 1.8f * time_s : 180.0f + 0.1f * (time_s - 100.0f));
         return in;
       },
       reason);
@@ -114,10 +125,10 @@ TEST(MissionMonitor, OperationalLimitsTripAtOnce) {
     void (*spoil)(MonitorInputs&);
   };
   const Case cases[] = {
-      {AbortReason::Depth, [](MonitorInputs& in) { in.depth_m = 120.5f; }},
-      {AbortReason::OperatingBox, [](MonitorInputs& in) { in.east_m = 501.0f; }},
-      {AbortReason::Attitude, [](MonitorInputs& in) { in.pitch_rad = -0.70f; }},
-      {AbortReason::Attitude, [](MonitorInputs& in) { in.roll_rad = 0.70f; }},
+      {AbortReason::Depth, [](MonitorInputs& in) { in.depth_m = fine(120.5f); }},
+      {AbortReason::OperatingBox, [](MonitorInputs& in) { in.east_m = large(501.0f); }},
+      {AbortReason::Attitude, [](MonitorInputs& in) { in.pitch_rad = fine(-0.70f); }},
+      {AbortReason::Attitude, [](MonitorInputs& in) { in.roll_rad = fine(0.70f); }},
   };
   for (const Case& c : cases) {
     MonitorLimits l;
@@ -141,26 +152,26 @@ TEST(MissionMonitor, MissionTimeAndNavigationLossTripWithoutAReading) {
   MissionMonitor m(l);
   MonitorInputs in;
   in.navigation = false;
-  in.run_time_s = 100.0f;
+  in.run_time_s = large(100.0f);
   CHECK(m.update(in) == AbortReason::None);
-  in.run_time_s = 100.1f;
+  in.run_time_s = large(100.1f);
   CHECK(m.update(in) == AbortReason::MissionTime);
 
   MissionMonitor lost;  // defaults: navigation lost for more than 10 s
-  in.run_time_s = 50.0f;
-  in.navigation_lost_s = 10.0f;
+  in.run_time_s = large(50.0f);
+  in.navigation_lost_s = large(10.0f);
   CHECK(lost.update(in) == AbortReason::None);
-  in.navigation_lost_s = 10.1f;
+  in.navigation_lost_s = large(10.1f);
   CHECK(lost.update(in) == AbortReason::NavigationLost);
 }
 
 TEST(MissionMonitor, TheFirstReasonStaysUntilReset) {
   MissionMonitor m;
   MonitorInputs deep = on_track(1);
-  deep.depth_m = 500.0f;
+  deep.depth_m = fine(500.0f);
   CHECK(m.update(deep) == AbortReason::Depth);
   MonitorInputs rolled = on_track(2);
-  rolled.roll_rad = 1.5f;
+  rolled.roll_rad = fine(1.5f);
   CHECK(m.update(rolled) == AbortReason::Depth);
   CHECK(m.tripped() == AbortReason::Depth);
   m.reset();
@@ -177,8 +188,8 @@ TEST(MissionMonitor, TrackingIsWatchedOnlyOnceArmed) {
       m, 5000,
       [](int t) {
         MonitorInputs in = on_track(t);
-        in.cross_track_m = 40.0f;
-        in.progress_m = 0.0f;
+        in.cross_track_m = fine(40.0f);
+        in.progress_m = large(0.0f);
         return in;
       },
       reason);
@@ -195,13 +206,13 @@ TEST(MissionMonitor, MonitorsAtZeroAreOff) {
   l.max_pitch_rad = 0.0f;
   MissionMonitor m(l);
   MonitorInputs in = on_track(5000);
-  in.cross_track_m = 99.0f;
-  in.progress_m = 0.0f;
-  in.depth_m = 999.0f;
-  in.roll_rad = 3.0f;
-  in.pitch_rad = 1.5f;
+  in.cross_track_m = fine(99.0f);
+  in.progress_m = large(0.0f);
+  in.depth_m = fine(999.0f);
+  in.roll_rad = fine(3.0f);
+  in.pitch_rad = fine(1.5f);
   for (int k = 0; k < 2000; ++k) {
-    in.run_time_s = static_cast<float>(k) * kTickS;
+    in.run_time_s = large(static_cast<float>(k) * kTickS);
     CHECK(m.update(in) == AbortReason::None);
   }
 }
@@ -225,9 +236,9 @@ TEST(MissionMonitor, ALimitOfZeroTurnsItsMonitorOff) {
   // over the bus (node parameters 9-22) without an order that passes through a refusal.
   MonitorInputs in;
   in.navigation = true;
-  in.run_time_s = 200.0f;
-  in.cross_track_m = 30.0f;  // beyond the default 25 m
-  in.progress_m = 0.0f;      // and no progress
+  in.run_time_s = large(200.0f);
+  in.cross_track_m = fine(30.0f);  // beyond the default 25 m
+  in.progress_m = large(0.0f);     // and no progress
   for (const int off : {0, 1, 2, 3}) {
     MonitorLimits l;
     l.cross_track_time_s = 1.0f;
@@ -244,7 +255,7 @@ TEST(MissionMonitor, ALimitOfZeroTurnsItsMonitorOff) {
     MissionMonitor m(l);
     AbortReason first = AbortReason::None;
     for (int k = 0; k < 100 && first == AbortReason::None; ++k) {
-      in.run_time_s = 200.0f + 0.1f * static_cast<float>(k);
+      in.run_time_s = large(200.0f + 0.1f * static_cast<float>(k));
       first = m.update(in);
     }
     // The other monitor still trips: progress when cross-track is off, and the reverse.

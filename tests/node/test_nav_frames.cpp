@@ -11,6 +11,7 @@
 #include "firmware/protocol/tx_sequencer.hpp"
 #include "hal/loopback/ram_freshness_store.hpp"
 #include "tests/support/bus_key.hpp"
+#include "tests/support/real_value.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -42,8 +43,9 @@ float uniform(std::mt19937& g, float lo, float hi) {
 }  // namespace
 
 // Within half the wire's step, plus the float's own rounding at that magnitude (two ulps).
-#define CHECK_NEAR(expected, actual, half_step) \
-  DOUBLES_EQUAL(expected, actual, (half_step) + 2.4e-7 * std::fabs(static_cast<double>(expected)))
+#define CHECK_NEAR(expected, actual, half_step)                       \
+  DOUBLES_EQUAL(auv::test::value(expected), auv::test::value(actual), \
+                (half_step) + 2.4e-7 * std::fabs(auv::test::value(expected)))
 
 TEST_GROUP(NavFrames){};
 
@@ -54,21 +56,21 @@ TEST(NavFrames, EveryFieldComesBackInItsPlaceWithinHalfItsResolution) {
   for (int k = 0; k < 500; ++k) {
     core::NavSample n;
     n.valid = true;
-    n.north_m = uniform(g, -1500.0f, 1500.0f);
-    n.east_m = uniform(g, -1500.0f, 1500.0f);
-    n.depth_m = uniform(g, 0.0f, 120.0f);
-    n.roll_rad = uniform(g, -3.14f, 3.14f);
-    n.pitch_rad = uniform(g, -1.5f, 1.5f);
-    n.yaw_rad = uniform(g, -3.14f, 3.14f);
-    n.surge_mps = uniform(g, -3.0f, 3.0f);
-    n.sway_mps = uniform(g, -3.0f, 3.0f);
-    n.heave_mps = uniform(g, -3.0f, 3.0f);
-    n.roll_rate_rps = uniform(g, -3.0f, 3.0f);
-    n.pitch_rate_rps = uniform(g, -3.0f, 3.0f);
-    n.yaw_rate_rps = uniform(g, -3.0f, 3.0f);
-    n.ground_north_mps = uniform(g, -3.0f, 3.0f);
-    n.ground_east_mps = uniform(g, -3.0f, 3.0f);
-    n.ground_down_mps = uniform(g, -3.0f, 3.0f);
+    n.north_m = auv::test::real(uniform(g, -1500.0f, 1500.0f));
+    n.east_m = auv::test::real(uniform(g, -1500.0f, 1500.0f));
+    n.depth_m = auv::test::real(uniform(g, 0.0f, 120.0f));
+    n.roll_rad = auv::test::real(uniform(g, -3.14f, 3.14f));
+    n.pitch_rad = auv::test::real(uniform(g, -1.5f, 1.5f));
+    n.yaw_rad = auv::test::real(uniform(g, -3.14f, 3.14f));
+    n.surge_mps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.sway_mps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.heave_mps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.roll_rate_rps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.pitch_rate_rps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.yaw_rate_rps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.ground_north_mps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.ground_east_mps = auv::test::real(uniform(g, -3.0f, 3.0f));
+    n.ground_down_mps = auv::test::real(uniform(g, -3.0f, 3.0f));
     const auto north_km = static_cast<std::int32_t>(uniform(g, -1000.0f, 1000.0f));
     const auto east_km = static_cast<std::int32_t>(uniform(g, -1000.0f, 1000.0f));
     std::size_t frames = 0;
@@ -101,7 +103,7 @@ TEST(NavFrames, EveryFieldComesBackInItsPlaceWithinHalfItsResolution) {
 TEST(NavFrames, AnInvalidSampleArrivesCompleteWithEveryPartInvalid) {
   core::NavSample n;
   n.valid = false;
-  n.north_m = 12.0f;
+  n.north_m = auv::test::real(12.0f);
   std::size_t frames = 0;
   const hal::NavReading r = round_trip(n, 3, -4, frames);
   CHECK_TRUE(r.complete());
@@ -112,7 +114,7 @@ TEST(NavFrames, AnInvalidSampleArrivesCompleteWithEveryPartInvalid) {
 TEST(NavFrames, APositionBeyondTheWiresRangeArrivesInvalidAloneNotSaturated) {
   core::NavSample n;
   n.valid = true;
-  n.north_m = 9000.0f;  // beyond NAV_POSITION's +-8,388.607 m
+  n.north_m = auv::test::real(9000.0f);  // beyond NAV_POSITION's +-8,388.607 m
   std::size_t frames = 0;
   const hal::NavReading r = round_trip(n, 0, 0, frames);
   CHECK_TRUE(r.complete());

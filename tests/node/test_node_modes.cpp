@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "tests/node/node_bench.hpp"
+#include "tests/support/real_value.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -83,7 +84,7 @@ TEST(NodeModes, RunAbortIdleAndWhatEachRefuses) {
   CHECK_TRUE(b.node.abort_reason() == auv::node::AbortReason::Operator);
   CHECK((aborted.status.fault_bits & p::fault::kFailsafe) != 0);
   // The way up (core/autopilot/ascent.hpp), not a stop at depth: the ascent's rpm, nose up.
-  DOUBLES_EQUAL(auv::core::fl::AscentConfig{}.rpm, aborted.act.port_rpm, 0.5);
+  DOUBLES_EQUAL(auv::test::value(auv::core::AscentConfig{}.rpm), aborted.act.port_rpm, 0.5);
   CHECK(aborted.act.stern_plane_rad < 0.0);
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Idle}).result == AckResult::Accepted);
   CHECK_TRUE(b.node.mode() == NodeMode::Idle);
@@ -159,7 +160,8 @@ TEST(NodeModes, ParametersOutOfRangeChangeNothing) {
   CHECK_TRUE(bad.result == AckResult::ValueOutOfRange);
   DOUBLES_EQUAL(2.0, bad.value, 0.0);
   CHECK_TRUE(b.command(p::CmdParam{param::kController, 0.5f}).result == AckResult::ValueOutOfRange);
-  DOUBLES_EQUAL(2.0, b.node.autopilot().config().guidance.los.lookahead_factor, 0.0);
+  DOUBLES_EQUAL(2.0, auv::test::value(b.node.autopilot().config().guidance.los.lookahead_factor),
+                0.0);
 }
 
 TEST(NodeModes, AParameterReconfiguresTheAutopilotAndKeepsThePath) {
@@ -167,7 +169,7 @@ TEST(NodeModes, AParameterReconfiguresTheAutopilotAndKeepsThePath) {
   const p::CmdAck ack = b.command(p::CmdParam{param::kSurgeRef, 1.5f});
   CHECK_TRUE(ack.result == AckResult::Accepted);
   DOUBLES_EQUAL(1.5, ack.value, 0.0);
-  DOUBLES_EQUAL(1.5, b.node.autopilot().config().surge_ref_mps, 0.0);
+  DOUBLES_EQUAL(1.5, auv::test::value(b.node.autopilot().config().surge_ref_mps), 0.0);
   CHECK_TRUE(b.command(p::CmdParam{param::kController, 1.0f}).result == AckResult::Accepted);
   CHECK_TRUE(b.node.autopilot().config().controller == core::ControllerKind::kBaseline);
   CHECK_TRUE(b.node.autopilot().ready());  // the path survived the reconfiguration

@@ -7,6 +7,7 @@
 #include "firmware/node/node_parameters.hpp"
 #include "firmware/node/path_store.hpp"
 #include "firmware/protocol/mission_wire.hpp"
+#include "tests/support/real_value.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -86,15 +87,15 @@ TEST(Parameters, TheConfigurationFollowsTheParameters) {
   params.autopilot.stock_propellers = true;
   const core::AutopilotConfig c = core::make_autopilot_config(params.autopilot);
   CHECK_TRUE(c.controller == core::ControllerKind::kBaseline);
-  DOUBLES_EQUAL(1.5, c.surge_ref_mps, 0.0);
-  DOUBLES_EQUAL(3.0, c.guidance.los.lookahead_factor, 0.0);
+  DOUBLES_EQUAL(1.5, auv::test::value(c.surge_ref_mps), 0.0);
+  DOUBLES_EQUAL(3.0, auv::test::value(c.guidance.los.lookahead_factor), 0.0);
   CHECK_TRUE(c.guidance.los.integral_enabled);
   CHECK_FALSE(c.guidance.adaptive_los);
   params.autopilot.guidance_law = core::guidance::GuidanceLaw::kAlos;
   CHECK_TRUE(core::make_autopilot_config(params.autopilot).guidance.adaptive_los);
   CHECK_FALSE(core::make_autopilot_config(params.autopilot).guidance.los.integral_enabled);
-  DOUBLES_EQUAL(1500.0, c.limits.rpm_limit, 0.0);
-  DOUBLES_EQUAL(c.propellers.rpm_max, c.limits.rpm_limit, 0.0);
+  DOUBLES_EQUAL(1500.0, auv::test::value(c.limits.rpm_limit), 0.0);
+  DOUBLES_EQUAL(auv::test::value(c.propellers.rpm_max), auv::test::value(c.limits.rpm_limit), 0.0);
 }
 
 TEST_GROUP(PathStore) {
@@ -113,9 +114,10 @@ TEST(PathStore, ThePaperSpiralIsBuiltIn) {
 
 TEST(PathStore, OtherPathsAreNotBuiltIn) {
   g::SegmentResult changed = g::make_paper_spiral();
-  changed.segment.arc.radius_m += 0.001f;
+  changed.segment.arc.radius_m += auv::test::real(0.001);
   LONGS_EQUAL(path_id::kNone, builtin_path_id({&changed.segment, 1}));
-  const g::SegmentResult line = g::make_line({0, 0, 5}, {50, 0, 5});
+  const g::SegmentResult line = g::make_line({auv::core::R(0), auv::core::R(0), auv::core::R(5)},
+                                             {auv::core::R(50), auv::core::R(0), auv::core::R(5)});
   LONGS_EQUAL(path_id::kNone, builtin_path_id({&line.segment, 1}));
 }
 

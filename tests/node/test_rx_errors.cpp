@@ -5,6 +5,7 @@
 
 #include "firmware/protocol/e2e.hpp"
 #include "tests/node/node_bench.hpp"
+#include "tests/support/real_value.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -43,7 +44,8 @@ TEST(RxErrors, EachKindOfBadFrameIsCountedAndReported) {
   // held (the last group's counter may be a restarted sender's) and dropped, unsealed, when
   // the next group commits; the second is a copy of a held frame.
   const auto last = static_cast<std::uint8_t>(b.tx.next_counter(p::ids::kNavDepth) - 1u);
-  const p::CanFrame repeat = p::encode(p::NavDepth{start_pose_nav().depth_m, true}, last).frame;
+  const p::CanFrame repeat =
+      p::encode(p::NavDepth{auv::test::wire(start_pose_nav().depth_m), true}, last).frame;
   // A stranger's seal: correct CRC, the next counter and freshness bits, a made-up tag.
   const std::uint32_t next = b.tx.next_value(p::Stream::Nav);
   p::CanFrame seal =

@@ -4,6 +4,7 @@
 #include <CppUTest/TestHarness.h>
 
 #include "tests/node/node_bench.hpp"
+#include "tests/support/real_value.hpp"
 
 using namespace auv::node;
 using namespace auv::node::test;
@@ -33,13 +34,13 @@ TEST(Supervision, ADepthBeyondTheLimitAbortsOnTheTickItIsSeen) {
   for (int i = 0; i < 5; ++i) {
     CHECK_TRUE(b.tick_with_nav().status.mode == NodeMode::Run);  // 0.5 m deep
   }
-  auv::core::fl::NavSample deep = start_pose_nav();
-  deep.depth_m = 5.5f;
+  auv::core::NavSample deep = start_pose_nav();
+  deep.depth_m = auv::test::real(5.5f);
   b.send_nav(deep);
   const TickOutput out = b.tick();
   CHECK_TRUE(out.status.mode == NodeMode::Abort);
   CHECK_TRUE(b.node.abort_reason() == AbortReason::Depth);
-  DOUBLES_EQUAL(auv::core::fl::AscentConfig{}.rpm, out.act.port_rpm, 0.5);
+  DOUBLES_EQUAL(auv::test::value(auv::core::AscentConfig{}.rpm), out.act.port_rpm, 0.5);
   CHECK(out.act.stern_plane_rad < 0.0);
   // RUN is refused until the operator has seen it and commanded IDLE.
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::RejectedInMode);
@@ -60,8 +61,8 @@ TEST(Supervision, TheLimitsAreSetOverTheBusAsParameters) {
   // Not in RUN.
   CHECK_TRUE(b.command(p::CmdParam{auv::node::param::kMaxDepth, 50.0f}).result ==
              AckResult::RejectedInMode);
-  auv::core::fl::NavSample deep = start_pose_nav();
-  deep.depth_m = 5.5f;
+  auv::core::NavSample deep = start_pose_nav();
+  deep.depth_m = auv::test::real(5.5f);
   b.send_nav(deep);
   CHECK_TRUE(b.tick().status.mode == NodeMode::Abort);
   CHECK_TRUE(b.node.abort_reason() == AbortReason::Depth);
@@ -72,11 +73,11 @@ TEST(Supervision, AtTheSurfaceThePropellersStop) {
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Run}).result == AckResult::Accepted);
   (void)b.tick_with_nav();
   CHECK_TRUE(b.command(p::CmdMode{p::ModeRequest::Abort}).result == AckResult::Accepted);
-  auv::core::fl::NavSample n = start_pose_nav();
-  n.depth_m = 3.0f;
+  auv::core::NavSample n = start_pose_nav();
+  n.depth_m = auv::test::real(3.0f);
   b.send_nav(n);
   CHECK(b.tick().act.port_rpm > 100.0);
-  n.depth_m = 0.4f;
+  n.depth_m = auv::test::real(0.4f);
   b.send_nav(n);
   const TickOutput top = b.tick();
   CHECK_TRUE(b.node.at_surface());
@@ -109,9 +110,9 @@ TEST(Supervision, AFailsafeLongerThanItsLimitBecomesTheOpenLoopAscent) {
   LONGS_EQUAL(3, failsafe_at);
   LONGS_EQUAL(3 + 21, abort_at);  // 2.1 s of failsafe: more than 2 s
   CHECK_TRUE(b.node.abort_reason() == AbortReason::NavigationLost);
-  const auv::core::fl::AscentConfig ascent{};
-  DOUBLES_EQUAL(ascent.open_loop_rpm, out.act.port_rpm, 0.5);
-  DOUBLES_EQUAL(-ascent.open_loop_stern_rad, out.act.stern_plane_rad, 2e-4);
+  const auv::core::AscentConfig ascent{};
+  DOUBLES_EQUAL(auv::test::value(ascent.open_loop_rpm), out.act.port_rpm, 0.5);
+  DOUBLES_EQUAL(-auv::test::value(ascent.open_loop_stern_rad), out.act.stern_plane_rad, 2e-4);
 }
 
 TEST(Supervision, UnusableLimitsKeepTheNodeInBoot) {

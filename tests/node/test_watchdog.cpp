@@ -5,6 +5,7 @@
 
 #include "firmware/node/nav_watchdog.hpp"
 #include "tests/node/node_bench.hpp"
+#include "tests/support/real_value.hpp"
 
 // CppUTest last: its leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -92,7 +93,8 @@ TEST(Failsafe, RunAfterFreshDataResumesThePathWhereItWas) {
 TEST(Failsafe, InvalidNavigationEngagesTheFailsafeAtOnce) {
   core::NavSample n = start_pose_nav();
   b.send_nav(n);
-  b.send(p::NavDepth{n.depth_m, false});  // the depth sensor says its value is unusable
+  b.send(p::NavDepth{auv::test::wire(n.depth_m),
+                     false});  // the depth sensor says its value is unusable
   // Its own counter follows the one above, so the frame is accepted; the depth part is now
   // invalid and the reading complete.
   const TickOutput out = b.tick();
@@ -106,13 +108,13 @@ TEST(Failsafe, APositionBeyondTheWiresRangeIsLostNavigationNotTheRangesEdge) {
   // says its value is unusable rather than carrying the saturated edge, and the node fails
   // safe at once instead of flying a position that is not the vehicle's.
   core::NavSample n = start_pose_nav();
-  n.north_m = p::kNavPositionLimit_m - 1.0f;
+  n.north_m = auv::test::real(p::kNavPositionLimit_m - 1.0f);
   CHECK_TRUE(nav_messages(n, 0, 0).position.valid);
-  n.north_m = p::kNavPositionLimit_m + 1.0f;
+  n.north_m = auv::test::real(p::kNavPositionLimit_m + 1.0f);
   CHECK_FALSE(nav_messages(n, 0, 0).position.valid);
   CHECK_TRUE(nav_messages(n, 0, 0).depth.valid);
-  n.north_m = 0.0f;
-  n.east_m = -p::kNavPositionLimit_m - 1.0f;
+  n.north_m = auv::test::real(0.0f);
+  n.east_m = auv::test::real(-p::kNavPositionLimit_m - 1.0f);
   CHECK_FALSE(nav_messages(n, 0, 0).position.valid);
   b.send_nav(n);
   const TickOutput out = b.tick();

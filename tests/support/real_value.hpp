@@ -35,4 +35,10 @@ template <class T = core::Real>
 }
 #endif
 
+/// A core value as the nearest float (what the wire's float fields take).
+template <class T>
+[[nodiscard]] float wire(T x) {
+  return static_cast<float>(value(x));
+}
+
 }  // namespace auv::test
