@@ -103,7 +103,7 @@ struct WindowedFlight {
   int origin_moves = 0;
   double progress_m = 0.0;  ///< the mission's, at the last step
   bool complete = false;
-  double widest_coordinate_m = 0.0;  ///< of any piece the core was given
+  float widest_coordinate_m = 0.0f;  ///< of any piece the core was given
 
   void start(std::span<const WireSegment> mission) {
     CHECK(window.start(mission, kCornerRadiusM, GridOrigin{}) == WindowResult::kOk);
@@ -139,8 +139,11 @@ struct WindowedFlight {
     for (const g::PathSegment& s : window.pieces()) {
       const g::NedPoint a = g::segment_start(s);
       const g::NedPoint b = g::segment_end(s);
+      // In float, as before the fixed build: aarch64's g++ 12 vectorises a double fmax
+      // reduction here into an internal compiler error (tree-vect-loop.cc:7457).
       for (const Real v : {a.north_m, a.east_m, b.north_m, b.east_m}) {
-        widest_coordinate_m = std::fmax(widest_coordinate_m, std::fabs(value(v)));
+        widest_coordinate_m =
+            std::fmax(widest_coordinate_m, std::fabs(static_cast<float>(value(v))));
       }
     }
   }
