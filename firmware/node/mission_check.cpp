@@ -26,6 +26,12 @@ constexpr core::Real kTwoPi = core::R(6.28318530718);
 /// a window holds two such runs and the pieces around them (32 pieces, 16 km of reach).
 constexpr std::size_t kMaxUncutLegs = 12;
 constexpr core::Real kMaxUncutM = core::R(2000.0);
+/// What a leg must hold beyond its corners' tangents (the core's own check allows 1 mm).
+#if defined(AUV_CORE_FIXED)
+constexpr std::int64_t kCornerMarginMm = 10;
+#else
+constexpr core::Real kCornerMargin = core::R(0.01);
+#endif
 
 #if !defined(AUV_CORE_FIXED)
 // The limits were float literals before they were Reals: the same floats.
@@ -164,7 +170,8 @@ WireSegment near_end(const WireSegment& s, bool keep_end) {
 std::int64_t line_length_mm(const WireSegment& s) {
   const std::int64_t dn = (std::int64_t{s.north1_cm} - s.north0_cm) * 10;
   const std::int64_t de = (std::int64_t{s.east1_cm} - s.east0_cm) * 10;
-  // Each difference of two int32 cm is below 2^32 cm: the sum of squares below 2^63 mm^2.
+  // Contract: the positions were checked (positions_carried: within +-10^8 cm), so each
+  // difference is below 2^31 mm and the sum of squares below 2^63 mm^2.
   return isqrt(static_cast<std::uint64_t>(dn * dn) + static_cast<std::uint64_t>(de * de));
 }
 
@@ -294,40 +301,59 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
     }
     if (limits.corner_radius_m > core::R(0)) {
 #if defined(AUV_CORE_FIXED)
-      // Each corner in a frame at its waypoint (corner_at), the leg's length from integers.
+      // Each corner in a frame at its waypoint (corner_at), as the window sees it; the next
+      // segment only once its positions are known to fit the integers below.
       const g::Corner before = i > 0 && has_previous
                                    ? corner_at(mission.segment(i - 1), s, limits.corner_radius_m)
                                    : g::Corner{};
-      const g::Corner after = i + 1 < mission.count()
-                                  ? corner_at(s, mission.segment(i + 1), limits.corner_radius_m)
-                                  : g::Corner{};
-      const core::Real before_m = before.rounded ? before.tangent_m : core::R(0);
-      const core::Real after_m = after.rounded ? after.tangent_m : core::R(0);
-      // core::guidance::leg_holds_corners' rule, on a length the Real may not hold.
-      if (segment.kind == g::SegmentKind::kLine &&
-          !(core::LargeReal(before_m + after_m) <= length_m + core::RL(0.001))) {
-        return {MissionResult::kCornerTooTight, index};
-      }
+      const bool next_carried = i + 1 < mission.count() &&
+                                positions_carried(mission.segment(i + 1), limits.max_position_m);
+      const g::Corner after =
+          next_carried ? corner_at(s, mission.segment(i + 1), limits.corner_radius_m) : g::Corner{};
 #else
       g::PathSegment next{};
       const bool has_next =
           i + 1 < mission.count() && to_segment(mission.segment(i + 1), anchor.north_cm,
                                                 anchor.east_cm, next) == MissionResult::kOk;
-      if (!g::leg_holds_corners(has_previous ? &previous : nullptr, segment,
-                                has_next ? &next : nullptr, limits.corner_radius_m)) {
-        return {MissionResult::kCornerTooTight, index};
-      }
       const g::Corner before =
           has_previous ? g::corner_between(previous, segment, limits.corner_radius_m) : g::Corner{};
       const g::Corner after =
           has_next ? g::corner_between(segment, next, limits.corner_radius_m) : g::Corner{};
 #endif
+      const core::Real before_m = before.rounded ? before.tangent_m : core::R(0);
+      const core::Real after_m = after.rounded ? after.tangent_m : core::R(0);
+      // A corner whose tangent is beyond a window's reach cannot be flown (and the fixed
+      // build's Real would saturate on it, where it would look as if it fitted).
+      if (!(before_m < MissionWindow::kReachM) || !(after_m < MissionWindow::kReachM)) {
+        return {MissionResult::kCornerTooTight, index};
+      }
+      // The leg holds its corners' tangents with kCornerMargin to spare: the core checks the
+      // same (leg_holds_corners, 1 mm of slack) on the window's pieces, in its own frame and
+      // rounding, and must never refuse what was accepted here.
+#if defined(AUV_CORE_FIXED)
+      const std::int64_t straight_mm = segment.kind == g::SegmentKind::kLine
+                                           ? line_length_mm(s) - to_mm(before_m) - to_mm(after_m)
+                                           : std::int64_t{0};
+      if (segment.kind == g::SegmentKind::kLine && straight_mm < kCornerMarginMm) {
+        return {MissionResult::kCornerTooTight, index};
+      }
+      // The window's rule for a leg it does not split (piece_count), on the same millimetres.
+      const bool uncut = segment.kind == g::SegmentKind::kLine &&
+                         straight_mm < to_mm(MissionWindow::kMinStraightM);
+#else
+      if (segment.kind == g::SegmentKind::kLine &&
+          !(before_m + after_m + kCornerMargin <= length_m)) {
+        return {MissionResult::kCornerTooTight, index};
+      }
+#endif
       // A leg its corners leave no straight part of is not split (mission_window.hpp): no
       // window may start inside it. A run of them must leave a window room for two places
       // to start at (32 pieces, within reach): at most kMaxUncutLegs, kMaxUncutM long.
+#if !defined(AUV_CORE_FIXED)
       const bool uncut = segment.kind == g::SegmentKind::kLine &&
                          !(length_m - core::LargeReal(before.tangent_m + after.tangent_m) >=
                            core::LargeReal(MissionWindow::kMinStraightM));
+#endif
       if (!uncut || !before.rounded) {
         uncut_legs = 0;
         uncut_m = core::RL(0);

@@ -2,6 +2,7 @@
 #include "firmware/node/mission_monitor.hpp"
 
 #include "firmware/node/node_real.hpp"
+#include "firmware/protocol/float_order.hpp"
 
 namespace auv::node::inline AUV_CORE_VARIANT {
 namespace {
@@ -12,14 +13,27 @@ core::Real magnitude(core::Real x) {
   return x < core::R(0) ? -x : x;
 }
 
-/// A limit (a parameter's float) in the monitors' arithmetic: times, positions, progress.
-Large limit(float x) {
-  return real_of<Large>(x);
+/// A limit (a parameter's float) in the monitors' arithmetic. A positive limit stays
+/// positive (at least one step of the format): a monitor is off only when its float is 0.
+template <class T>
+T limit_of(float x) {
+  const T q = real_of<T>(x);
+#if defined(AUV_CORE_FIXED)
+  if (protocol::float_less(0.0f, x) && !(q > T{})) {
+    return T::epsilon();
+  }
+#endif
+  return q;
 }
 
-/// ... attitude, depth, cross-track (in Real: 1.5e-5 steps).
+/// Times, positions, progress.
+Large limit(float x) {
+  return limit_of<Large>(x);
+}
+
+/// Attitude, depth, cross-track (in Real: 1.5e-5 steps).
 core::Real fine_limit(float x) {
-  return real_of(x);
+  return limit_of<core::Real>(x);
 }
 
 }  // namespace

@@ -194,6 +194,15 @@ std::uint16_t MissionWindow::piece_count(std::size_t segment) const {
 #endif
 }
 
+g::PathSegment MissionWindow::whole_segment(const WireSegment& s) const {
+  const std::int64_t origin_north_cm = std::int64_t{origin_.north_km} * kCmPerKm;
+  const std::int64_t origin_east_cm = std::int64_t{origin_.east_km} * kCmPerKm;
+  g::PathSegment out;
+  const MissionResult converted = to_segment(s, origin_north_cm, origin_east_cm, out);
+  AUV_EXPECTS(converted == MissionResult::kOk);  // checked when stored: every segment converts
+  return out;
+}
+
 g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
   const WireSegment& s = mission_[ref.segment];
   const std::int64_t n = piece_counts_[ref.segment];
@@ -234,11 +243,7 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
     out.line.end = point(fraction(j + 1));
     return out;
 #else
-    const std::int64_t origin_north_cm = std::int64_t{origin_.north_km} * kCmPerKm;
-    const std::int64_t origin_east_cm = std::int64_t{origin_.east_km} * kCmPerKm;
-    g::PathSegment out;
-    const MissionResult converted = to_segment(s, origin_north_cm, origin_east_cm, out);
-    AUV_EXPECTS(converted == MissionResult::kOk);  // checked when stored: every segment converts
+    g::PathSegment out = whole_segment(s);
     if (n <= 1) {
       return out;
     }
@@ -265,11 +270,7 @@ g::PathSegment MissionWindow::local_piece(PieceRef ref) const {
     return out;
 #endif
   }
-  const std::int64_t origin_north_cm = std::int64_t{origin_.north_km} * kCmPerKm;
-  const std::int64_t origin_east_cm = std::int64_t{origin_.east_km} * kCmPerKm;
-  g::PathSegment out;
-  const MissionResult converted = to_segment(s, origin_north_cm, origin_east_cm, out);
-  AUV_EXPECTS(converted == MissionResult::kOk);  // checked when stored: every segment converts
+  g::PathSegment out = whole_segment(s);
   if (n <= 1) {
     return out;
   }

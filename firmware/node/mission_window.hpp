@@ -114,6 +114,9 @@ class MissionWindow {
   /// The corner tangent [m] where segment i starts (`at_start`) or ends; 0 without a corner.
   [[nodiscard]] core::Real tangent_m(std::size_t segment, bool at_start) const;
   [[nodiscard]] core::guidance::PathSegment local_piece(PieceRef ref) const;
+  /// A whole segment of the mission relative to origin_ (an arc's, or the float build's line).
+  [[nodiscard]] core::guidance::PathSegment whole_segment(
+      const protocol::mission::WireSegment& s) const;
   [[nodiscard]] bool next(PieceRef& ref) const;
   /// The cuts, the core's index of each piece once rounded, and the legs kept.
   void index_pieces();

@@ -3,12 +3,16 @@
 // segment at fault.
 #include <CppUTest/TestHarness.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <string>
 
+#include "firmware/core/guidance/corner_rounding.hpp"
 #include "firmware/core/guidance/paper_mission.hpp"
 #include "firmware/node/mission_check.hpp"
+#include "firmware/node/mission_window.hpp"
 #include "tests/support/real_value.hpp"
 
 using namespace auv::node;
@@ -205,7 +209,10 @@ TEST(MissionCheck, CountsBeyondTheStoreAreRefused) {
 }
 
 TEST(MissionCheck, WithCornersRoundedEachLegMustHoldItsCornersTangents) {
-  // Two 90 deg corners 30 m apart: 20 m corners need 40 m of the middle leg, 15 m ones 30 m.
+  // Two 90 deg corners 30 m apart: 20 m corners need 40 m of the middle leg; 15 m ones all
+  // of its 30 m, which leaves nothing of the 1 cm the check keeps to spare (the core's own
+  // check has 1 mm of slack in another frame: WhatTheCheckAcceptsTheCoresCornersHoldToo);
+  // 14.99 m ones leave 2 cm.
   const WireMission m = mission_of(
       {line(0, 0, 10, 100, 0, 10), line(100, 0, 10, 100, 30, 10), line(100, 30, 10, 0, 30, 10)});
   CHECK(check_mission(m, MissionLimits{}).result == MissionResult::kOk);  // not rounded: kinks
@@ -213,6 +220,8 @@ TEST(MissionCheck, WithCornersRoundedEachLegMustHoldItsCornersTangents) {
   rounded.corner_radius_m = real(20.0);
   check_refused(m, MissionResult::kCornerTooTight, 1, rounded);
   rounded.corner_radius_m = real(15.0);
+  check_refused(m, MissionResult::kCornerTooTight, 1, rounded);
+  rounded.corner_radius_m = real(14.99);
   CHECK(check_mission(m, rounded).result == MissionResult::kOk);
 }
 
@@ -290,4 +299,62 @@ TEST(MissionCheck, ALineSeenNearItsEndKeepsItsDirection) {
   }
   LONGS_EQUAL(1'000'000'000 + 0, line_length_mm(line(0, 0, 10, 1000000, 0, 10)));
   LONGS_EQUAL(5000, line_length_mm(line(0, 0, 10, 3, 4, 10)));
+}
+
+TEST(MissionCheck, WhatTheCheckAcceptsTheCoresCornersHoldToo) {
+  // Three legs whose middle one is within -2 / +5 cm of its two corners' tangents (R = 40 m):
+  // whatever the check accepts, the core's own corner check (check_corners, on the window's
+  // pieces, in its frame and rounding) must accept too, or the vehicle would find out in
+  // flight. The check keeps 1 cm to spare for that.
+  MissionLimits rounded;
+  rounded.corner_radius_m = real(40.0);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> turn_deg(20.0, 120.0);
+  std::uniform_real_distribution<double> slack_m(-0.02, 0.05);
+  int accepted = 0;
+  int refused_by_core = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double a1 = turn_deg(rng) * kPi / 180.0;
+    const double a2 = turn_deg(rng) * kPi / 180.0;
+    const double tangents_m = 40.0 * (std::tan(a1 / 2.0) + std::tan(a2 / 2.0));
+    const double middle_m = tangents_m + slack_m(rng);
+    const double n1 = 500.0, e1 = 0.0;
+    const double n2 = n1 + middle_m * std::cos(a1), e2 = e1 + middle_m * std::sin(a1);
+    const double n3 = n2 + 500.0 * std::cos(a1 + a2), e3 = e2 + 500.0 * std::sin(a1 + a2);
+    const WireMission m = mission_of(
+        {line(0, 0, 10, n1, e1, 10), line(n1, e1, 10, n2, e2, 10), line(n2, e2, 10, n3, e3, 10)});
+    if (check_mission(m, rounded).result != MissionResult::kOk) {
+      continue;
+    }
+    ++accepted;
+    MissionWindow window;
+    CHECK(window.start({m.segments.data(), m.count}, rounded.corner_radius_m, GridOrigin{}) ==
+          WindowResult::kOk);
+    refused_by_core +=
+        g::check_corners(window.pieces(), rounded.corner_radius_m).error == g::CornerError::kOk ? 0
+                                                                                                : 1;
+  }
+  CHECK(accepted > 500 && accepted < 1800);  // the test sees both sides of the boundary
+  LONGS_EQUAL(0, refused_by_core);
+}
+
+TEST(MissionCheck, ACornerWhoseTangentIsBeyondAWindowsReachIsRefused) {
+  // 179.7 deg between two long legs with 200 m corners: the tangent is 80 km (beyond the
+  // window's 16 km, and the fixed build's Real).
+  MissionLimits rounded;
+  rounded.corner_radius_m = real(200.0);
+  check_refused(mission_of({line(0, 0, 10, 40000, 0, 10), line(40000, 0, 10, 0, 200, 10)}),
+                MissionResult::kCornerTooTight, 0, rounded);
+}
+
+TEST(MissionCheck, TheNextSegmentsPositionsAreCheckedBeforeItsCornerIsComputed) {
+  // Segment 1 at the ends of int32 (beyond the survey range): refused for its positions,
+  // and nothing overflows on the way (UBSan watches the host-asan run).
+  MissionLimits rounded;
+  rounded.corner_radius_m = real(15.0);
+  WireMission m = mission_of({line(0, 0, 10, 100, 0, 10), line(100, 0, 10, 200, 0, 10)});
+  m.segments[1].north0_cm = 10000;
+  m.segments[1].north1_cm = INT32_MAX;
+  m.segments[1].east1_cm = INT32_MIN + 1;
+  check_refused(m, MissionResult::kPositionOutOfRange, 1, rounded);
 }

@@ -262,3 +262,16 @@ TEST(MissionMonitor, ALimitOfZeroTurnsItsMonitorOff) {
     CHECK(first == (off < 2 ? AbortReason::NoProgress : AbortReason::CrossTrack));
   }
 }
+
+TEST(MissionMonitor, ALimitBelowTheFormatsStepIsOnNotOff) {
+  // 1 ms of lost navigation (the fixed build's Q23.8 step is 3.9 ms): the monitor is on, and
+  // trips on the first tick of failsafe.
+  MonitorLimits l;
+  l.navigation_lost_time_s = 0.001f;
+  MissionMonitor m(l);
+  MonitorInputs in;
+  in.navigation = false;
+  in.run_time_s = large(50.0f);
+  in.navigation_lost_s = large(0.1f);
+  CHECK(m.update(in) == AbortReason::NavigationLost);
+}
