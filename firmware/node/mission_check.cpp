@@ -30,7 +30,33 @@ constexpr core::Real kMaxUncutM = core::R(2000.0);
 #if defined(AUV_CORE_FIXED)
 constexpr std::int64_t kCornerMarginMm = 10;
 #else
-constexpr core::Real kCornerMargin = core::R(0.01);
+constexpr float kCornerMargin = 0.01f;
+#endif
+/// A corner's tangent at most this: the window (24 km, 2 km pieces) must hold the pieces on
+/// both sides of it and one more (a tangent of 10.5 km strands a flight: the window cannot
+/// move on).
+constexpr core::Real kMaxTangentM = core::R(5000.0);
+
+/// How far a corner's tangent moves when the turn's direction is off by the rounding of the
+/// window's pieces (dT/dtheta = (R^2 + T^2) / 2R, times 1e-4 rad in Q15.16, 1e-5 in float):
+/// metres at a turn of 170 deg, millimetres below 90.
+#if defined(AUV_CORE_FIXED)
+std::int64_t tangent_sensitivity_mm(core::Real tangent_m, core::Real radius_m) {
+  const std::int64_t t = to_mm(tangent_m);  // <= 5 km: the products below fit
+  const std::int64_t r = to_mm(radius_m);   // 10 .. 200 m
+  if (t == 0 || r <= 0) {
+    return 0;
+  }
+  const std::int32_t per_rad = core::fixed::divide_rounded(r * r + t * t, 2 * r);
+  return per_rad / 10'000;
+}
+#else
+float tangent_sensitivity_m(float tangent_m, float radius_m) {
+  if (!(tangent_m > 0.0f) || !(radius_m > 0.0f)) {
+    return 0.0f;
+  }
+  return (radius_m * radius_m + tangent_m * tangent_m) / (2.0f * radius_m) * 1e-5f;
+}
 #endif
 
 #if !defined(AUV_CORE_FIXED)
@@ -165,6 +191,22 @@ WireSegment near_end(const WireSegment& s, bool keep_end) {
   (void)keep_end;
   return s;
 #endif
+}
+
+core::Real corner_tangent_m(const g::Corner& c, core::Real radius_m) {
+  if (c.rounded) {
+    return c.tangent_m;
+  }
+  // Not rounded here, but within kTurnAmbiguityRad of the rounding's threshold: the window's
+  // pieces (their points rounded to mm) may tip it over, and the core would round it.
+  constexpr core::Real kThreshold = core::R(g::kMinRoundedTurnRad);
+  constexpr core::Real kAmbiguity = core::R(kTurnAmbiguityRad);
+  // tan((threshold + ambiguity) / 2), the widest turn it could be seen as.
+  constexpr core::Real kTanHalf = core::R(0.0097270);
+  const core::Real turn = core::math::abs(c.turn_rad);
+  return radius_m > core::R(0) && turn > core::R(0) && !(turn < kThreshold - kAmbiguity)
+             ? radius_m * kTanHalf
+             : core::R(0);
 }
 
 std::int64_t line_length_mm(const WireSegment& s) {
@@ -320,41 +362,46 @@ DecodeResult check_any(const Mission& mission, const MissionLimits& limits) {
       const g::Corner after =
           has_next ? g::corner_between(segment, next, limits.corner_radius_m) : g::Corner{};
 #endif
-      const core::Real before_m = before.rounded ? before.tangent_m : core::R(0);
-      const core::Real after_m = after.rounded ? after.tangent_m : core::R(0);
-      // A corner whose tangent is beyond a window's reach cannot be flown (and the fixed
-      // build's Real would saturate on it, where it would look as if it fitted).
-      if (!(before_m < MissionWindow::kReachM) || !(after_m < MissionWindow::kReachM)) {
+      const core::Real before_m = corner_tangent_m(before, limits.corner_radius_m);
+      const core::Real after_m = corner_tangent_m(after, limits.corner_radius_m);
+      // A corner whose tangent is beyond kMaxTangentM cannot be flown: no window holds the
+      // pieces on both sides of it and the next (and the fixed build's Real would saturate).
+      if (!(before_m <= kMaxTangentM) || !(after_m <= kMaxTangentM)) {
         return {MissionResult::kCornerTooTight, index};
       }
-      // The leg holds its corners' tangents with kCornerMargin to spare: the core checks the
-      // same (leg_holds_corners, 1 mm of slack) on the window's pieces, in its own frame and
-      // rounding, and must never refuse what was accepted here.
+      // The leg holds its corners' tangents with a margin to spare: the core checks the same
+      // (leg_holds_corners, 1 mm of slack) on the window's pieces, in its own frame and
+      // rounding, and must never refuse what was accepted here. The margin: 1 cm, and per
+      // corner how far its tangent moves for the directions' rounding (dT/dtheta eps).
 #if defined(AUV_CORE_FIXED)
       const std::int64_t straight_mm = segment.kind == g::SegmentKind::kLine
                                            ? line_length_mm(s) - to_mm(before_m) - to_mm(after_m)
                                            : std::int64_t{0};
-      if (segment.kind == g::SegmentKind::kLine && straight_mm < kCornerMarginMm) {
+      const std::int64_t margin_mm = kCornerMarginMm +
+                                     tangent_sensitivity_mm(before_m, limits.corner_radius_m) +
+                                     tangent_sensitivity_mm(after_m, limits.corner_radius_m);
+      if (segment.kind == g::SegmentKind::kLine && straight_mm < margin_mm) {
         return {MissionResult::kCornerTooTight, index};
       }
       // The window's rule for a leg it does not split (piece_count), on the same millimetres.
       const bool uncut = segment.kind == g::SegmentKind::kLine &&
                          straight_mm < to_mm(MissionWindow::kMinStraightM);
 #else
-      if (segment.kind == g::SegmentKind::kLine &&
-          !(before_m + after_m + kCornerMargin <= length_m)) {
+      const float margin_m = kCornerMargin +
+                             tangent_sensitivity_m(before_m, limits.corner_radius_m) +
+                             tangent_sensitivity_m(after_m, limits.corner_radius_m);
+      if (segment.kind == g::SegmentKind::kLine && !(before_m + after_m + margin_m <= length_m)) {
         return {MissionResult::kCornerTooTight, index};
       }
+      const bool uncut =
+          segment.kind == g::SegmentKind::kLine &&
+          !(length_m - (before_m + after_m) >= core::LargeReal(MissionWindow::kMinStraightM));
 #endif
       // A leg its corners leave no straight part of is not split (mission_window.hpp): no
-      // window may start inside it. A run of them must leave a window room for two places
-      // to start at (32 pieces, within reach): at most kMaxUncutLegs, kMaxUncutM long.
-#if !defined(AUV_CORE_FIXED)
-      const bool uncut = segment.kind == g::SegmentKind::kLine &&
-                         !(length_m - core::LargeReal(before.tangent_m + after.tangent_m) >=
-                           core::LargeReal(MissionWindow::kMinStraightM));
-#endif
-      if (!uncut || !before.rounded) {
+      // window may start inside it. A run of them (joined by corners that are, or may be,
+      // rounded) must leave a window room for two places to start at (32 pieces, within
+      // reach): at most kMaxUncutLegs, kMaxUncutM long.
+      if (!uncut || !(before_m > core::R(0))) {
         uncut_legs = 0;
         uncut_m = core::RL(0);
       }

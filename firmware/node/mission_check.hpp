@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/core/guidance/corner_rounding.hpp"
 #include "firmware/core/guidance/guidance.hpp"
 #include "firmware/core/guidance/path.hpp"
 #include "firmware/core/guidance/path_segment.hpp"
@@ -57,6 +58,14 @@ struct MissionLimits {
 [[nodiscard]] protocol::mission::WireSegment near_end(const protocol::mission::WireSegment& s,
                                                       bool keep_end);
 inline constexpr std::int64_t kNearReachCm = 1'000'000;  ///< 10 km
+
+/// The tangent a corner takes from each of its legs: a rounded corner's own; for one that is
+/// not rounded but within kTurnAmbiguityRad of the rounding's 1 deg, the tangent of a turn of
+/// 1 deg + kTurnAmbiguityRad, since the window's pieces (points rounded to 1 mm, a direction
+/// off by up to 1.4 mm over a piece's length) may tip it over and the core would round it;
+/// else 0. The mission check and the window's split use it alike.
+[[nodiscard]] core::Real corner_tangent_m(const core::guidance::Corner& c, core::Real radius_m);
+inline constexpr double kTurnAmbiguityRad = 0.002;
 
 /// A line's horizontal length [mm] (integers: a 1,341 km line is beyond the fixed core's Real).
 [[nodiscard]] std::int64_t line_length_mm(const protocol::mission::WireSegment& s);

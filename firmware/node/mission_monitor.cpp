@@ -13,14 +13,20 @@ core::Real magnitude(core::Real x) {
   return x < core::R(0) ? -x : x;
 }
 
-/// A limit (a parameter's float) in the monitors' arithmetic. A positive limit stays
-/// positive (at least one step of the format): a monitor is off only when its float is 0.
+/// A limit (a parameter's float) in the monitors' arithmetic. A limit keeps its sign (at
+/// least one step of the format from 0): a monitor is off only when its float is 0, and a
+/// box edge below 0 stays below.
 template <class T>
 T limit_of(float x) {
   const T q = real_of<T>(x);
 #if defined(AUV_CORE_FIXED)
-  if (protocol::float_less(0.0f, x) && !(q > T{})) {
-    return T::epsilon();
+  if (q == T{}) {
+    if (protocol::float_less(0.0f, x)) {
+      return T::epsilon();
+    }
+    if (protocol::float_less(x, 0.0f)) {
+      return -T::epsilon();
+    }
   }
 #endif
   return q;

@@ -162,8 +162,7 @@ core::Real MissionWindow::tangent_m(std::size_t segment, bool at_start) const {
           MissionResult::kOk) {
     return core::R(0);
   }
-  const g::Corner corner = g::corner_between(before, after, corner_radius_m_);
-  return corner.rounded ? corner.tangent_m : core::R(0);
+  return corner_tangent_m(g::corner_between(before, after, corner_radius_m_), corner_radius_m_);
 }
 
 std::uint16_t MissionWindow::piece_count(std::size_t segment) const {

@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -357,4 +358,92 @@ TEST(MissionCheck, TheNextSegmentsPositionsAreCheckedBeforeItsCornerIsComputed) 
   m.segments[1].north1_cm = INT32_MAX;
   m.segments[1].east1_cm = INT32_MIN + 1;
   check_refused(m, MissionResult::kPositionOutOfRange, 1, rounded);
+}
+
+namespace {
+
+struct EdgeCount {
+  int accepted = 0;
+  int refused_by_core = 0;
+};
+
+// Three legs a, b, c from a point `base_m` of the survey range: turns t1 (a to b) and t2 (b to
+// c) [rad], b `slack_m` longer than the two corners' tangents at radius r. Checked, and if
+// accepted, the window built at the grid point nearest the start and its pieces given to the
+// core's own corner check.
+void check_against_core(double base_n, double base_e, double heading, double lead_m, double t1,
+                        double t2, double r, double slack_m, EdgeCount& count) {
+  const double tangents_m = r * (std::tan(std::fabs(t1) / 2.0) + std::tan(std::fabs(t2) / 2.0));
+  const double b_m = std::fmax(tangents_m + slack_m, 0.5);
+  const double n1 = base_n + lead_m * std::cos(heading), e1 = base_e + lead_m * std::sin(heading);
+  const double h2 = heading + t1, h3 = heading + t1 + t2;
+  const double n2 = n1 + b_m * std::cos(h2), e2 = e1 + b_m * std::sin(h2);
+  const double n3 = n2 + 6000.0 * std::cos(h3), e3 = e2 + 6000.0 * std::sin(h3);
+  const WireMission m = mission_of({line(base_n, base_e, 10, n1, e1, 10),
+                                    line(n1, e1, 10, n2, e2, 10), line(n2, e2, 10, n3, e3, 10)});
+  MissionLimits limits;
+  limits.corner_radius_m = real(r);
+  if (check_mission(m, limits).result != MissionResult::kOk) {
+    return;
+  }
+  ++count.accepted;
+  MissionWindow window;
+  const GridOrigin origin{static_cast<std::int32_t>(std::lround(base_n / 1000.0)),
+                          static_cast<std::int32_t>(std::lround(base_e / 1000.0))};
+  if (window.start({m.segments.data(), m.count}, limits.corner_radius_m, origin) !=
+          WindowResult::kOk ||
+      g::check_corners(window.pieces(), limits.corner_radius_m).error != g::CornerError::kOk) {
+    ++count.refused_by_core;
+  }
+}
+
+}  // namespace
+
+TEST(MissionCheck, WhatTheCheckAcceptsTheCoreAcceptsAtTheEdges) {
+  // Where the check and the core could part: a turn within 0.02 deg of the 1 deg at which
+  // corners are rounded (the window's pieces, rounded to 1 mm, may tip it over), and sharp
+  // turns of 140-178 deg, whose tangent moves metres for a 1e-5 rad slip of a direction;
+  // radii 10-200 m, middle legs from 3 cm short of their tangents to 5 cm over (the sharp
+  // ones to 8 m over: their margin grows with the tangent's sensitivity), anywhere in the
+  // survey range.
+  std::mt19937 rng(2412);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  constexpr double kDeg = kPi / 180.0;
+  EdgeCount near_threshold;
+  EdgeCount sharp;
+  for (int k = 0; k < 4000; ++k) {
+    const double base_n = (unit(rng) - 0.5) * 1.6e6, base_e = (unit(rng) - 0.5) * 1.6e6;
+    const double heading = unit(rng) * 2.0 * kPi;
+    const double lead_m = 200.0 + 9000.0 * unit(rng);
+    const double r = 10.0 + 190.0 * unit(rng);
+    const double slack = -0.03 + 0.08 * unit(rng);
+    const double sign = unit(rng) < 0.5 ? -1.0 : 1.0;
+    check_against_core(base_n, base_e, heading, lead_m, sign * (0.98 + 0.04 * unit(rng)) * kDeg,
+                       (20.0 + 150.0 * unit(rng)) * kDeg, r, slack, near_threshold);
+    check_against_core(base_n, base_e, heading, lead_m, sign * (140.0 + 39.0 * unit(rng)) * kDeg,
+                       -sign * (1.0 + 178.0 * unit(rng)) * kDeg, r,
+                       -0.03 + (unit(rng) < 0.5 ? 0.08 : 8.0) * unit(rng), sharp);
+  }
+  std::printf("\n  edges: near 1 deg %d accepted, %d refused by the core; sharp %d, %d\n",
+              near_threshold.accepted, near_threshold.refused_by_core, sharp.accepted,
+              sharp.refused_by_core);
+  CHECK(near_threshold.accepted > 300);
+  CHECK(sharp.accepted > 200);
+  LONGS_EQUAL(0, near_threshold.refused_by_core);
+  LONGS_EQUAL(0, sharp.refused_by_core);
+}
+
+TEST(MissionCheck, ACornerWhoseTangentNoWindowHoldsIsRefused) {
+  // 200 m corners between 30 km legs: a turn of 177.8 deg has a tangent of 10.4 km (no window
+  // of 24 km holds both sides and the next piece: the flight would strand), 176 deg 5.7 km.
+  MissionLimits rounded;
+  rounded.corner_radius_m = real(200.0);
+  const auto reversal = [](double turn_deg) {
+    const double h = turn_deg * kPi / 180.0;
+    return mission_of({line(0, 0, 10, 30000, 0, 10),
+                       line(30000, 0, 10, 30000 + 30000 * std::cos(h), 30000 * std::sin(h), 10)});
+  };
+  check_refused(reversal(177.8), MissionResult::kCornerTooTight, 0, rounded);
+  check_refused(reversal(176.0), MissionResult::kCornerTooTight, 0, rounded);
+  CHECK(check_mission(reversal(174.0), rounded).result == MissionResult::kOk);  // 3.8 km
 }
