@@ -18,24 +18,40 @@
 
 namespace auv::core::inline AUV_CORE_VARIANT {
 
+namespace ascent_detail {
+/// A default of AscentSetup's as this build's Real, at compile time.
+#if defined(AUV_CORE_FIXED)
+consteval Real from_setup(float x) {
+  return Real::from_double(static_cast<double>(x));
+}
+#else
+constexpr Real from_setup(float x) {
+  return x;
+}
+#endif
+}  // namespace ascent_detail
+
 /// The defaults are AscentSetup's (ascent_setup.hpp), the one place of the numbers.
 struct AscentConfig {
-  Real rpm =
-      R(AscentSetup{}
-            .rpm);  ///< both propellers while climbing (~1.6 m/s: a heavy vehicle needs lift)
-  Real pitch_rad = R(AscentSetup{}.pitch_rad);    ///< nose-up pitch held (20 deg)
-  Real pitch_gain = R(AscentSetup{}.pitch_gain);  ///< stern rad per rad of pitch error
-  Real pitch_rate_gain =
-      R(AscentSetup{}.pitch_rate_gain);  ///< stern rad per rad/s of pitch rate (damping)
-  Real heading_gain = R(AscentSetup{}.heading_gain);    ///< rudder rad per rad of heading error
-  Real yaw_rate_gain = R(AscentSetup{}.yaw_rate_gain);  ///< rudder rad per rad/s of yaw rate
-  Real fin_limit_rad = R(AscentSetup{}.fin_limit_rad);  ///< 20 deg, the fins' travel
-  Real surface_depth_m =
-      R(AscentSetup{}.surface_depth_m);                 ///< shallower: propellers off, fins centred
-  Real open_loop_rpm = R(AscentSetup{}.open_loop_rpm);  ///< without navigation
-  Real open_loop_stern_rad =
-      R(AscentSetup{}.open_loop_stern_rad);  ///< nose up, without navigation (5 deg)
-  Real open_loop_time_s = R(AscentSetup{}.open_loop_time_s);  ///< then everything off
+  /// Both propellers while climbing (~1.6 m/s: a heavy vehicle needs lift).
+  Real rpm = ascent_detail::from_setup(AscentSetup{}.rpm);
+  /// Nose-up pitch held (20 deg).
+  Real pitch_rad = ascent_detail::from_setup(AscentSetup{}.pitch_rad);
+  /// Stern rad per rad of pitch error, and per rad/s of pitch rate (damping).
+  Real pitch_gain = ascent_detail::from_setup(AscentSetup{}.pitch_gain);
+  Real pitch_rate_gain = ascent_detail::from_setup(AscentSetup{}.pitch_rate_gain);
+  /// Rudder rad per rad of heading error, and per rad/s of yaw rate.
+  Real heading_gain = ascent_detail::from_setup(AscentSetup{}.heading_gain);
+  Real yaw_rate_gain = ascent_detail::from_setup(AscentSetup{}.yaw_rate_gain);
+  /// 20 deg, the fins' travel.
+  Real fin_limit_rad = ascent_detail::from_setup(AscentSetup{}.fin_limit_rad);
+  /// Shallower: propellers off, fins centred.
+  Real surface_depth_m = ascent_detail::from_setup(AscentSetup{}.surface_depth_m);
+  /// Without navigation: this rpm, the stern plane nose up (5 deg), for this long; then
+  /// everything off.
+  Real open_loop_rpm = ascent_detail::from_setup(AscentSetup{}.open_loop_rpm);
+  Real open_loop_stern_rad = ascent_detail::from_setup(AscentSetup{}.open_loop_stern_rad);
+  Real open_loop_time_s = ascent_detail::from_setup(AscentSetup{}.open_loop_time_s);
 };
 
 /// Empty when the configuration is usable, else what is wrong (a static string).
