@@ -56,33 +56,37 @@ auv_check_firmware_image(auv_node_replay_m4
                     auv_core_guidance auv_core_control auv_core_autopilot auv_protocol
                     auv_crypto auv_node auv_hal_loopback
   FORBID_DOUBLE)
-add_test(NAME m4_node_replay_matches_host
-  COMMAND ${CMAKE_COMMAND}
-    -DQEMU=${AUV_QEMU_SYSTEM_ARM}
-    -DIMAGE=$<TARGET_FILE:auv_node_replay_m4>
-    -DNAV=${AUV_NAV_LOG}
-    -DHOST_TOOL=${host_replay_dir}/auv-node-replay
-    -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance.txt
-    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m4.txt
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
-set_tests_properties(m4_node_replay_matches_host PROPERTIES TIMEOUT 300
-  FIXTURES_SETUP node_replay_output)
-# ... and the comparison tells another run from the same one (its output, tampered).
-foreach(what mode command)
-  set(tampered ${CMAKE_CURRENT_BINARY_DIR}/node_replay_m4_${what}.txt)
-  if(what STREQUAL "mode")
-    set(expect "1 with a different mode")
-  else()
-    set(expect "at tick 1000, 1 ticks differ .bound 1.: FAIL")
-  endif()
-  add_test(NAME m4_node_replay_compare_catches_${what}
-    COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m4.txt
-      -DOUT=${tampered} -DWHAT=${what} -DTOOL=${host_replay_dir}/auv-node-replay
-      -DNAV=${AUV_NAV_LOG} -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance.txt
-      "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/tamper_node_replay.cmake)
-  set_tests_properties(m4_node_replay_compare_catches_${what} PROPERTIES
-    FIXTURES_REQUIRED node_replay_output)
-endforeach()
+# auv_node_replay_tests(<prefix> <machine> <image> <host tool> <tolerance file> <bound>):
+# <prefix>_node_replay_matches_host runs the image under QEMU and has the host's build of
+# the same node compare its lines; <prefix>_node_replay_compare_catches_mode / _command feed
+# the comparison the target's output with tick 1000 tampered and require it to fail.
+function(auv_node_replay_tests prefix machine image tool tolerance bound)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/node_replay_${prefix}.txt)
+  add_test(NAME ${prefix}_node_replay_matches_host
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${AUV_QEMU_SYSTEM_ARM} -DMACHINE=${machine}
+      -DIMAGE=$<TARGET_FILE:${image}> -DNAV=${AUV_NAV_LOG} -DHOST_TOOL=${tool}
+      -DTOLERANCE=${tolerance} -DOUT=${out}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
+  set_tests_properties(${prefix}_node_replay_matches_host PROPERTIES TIMEOUT 300
+    FIXTURES_SETUP node_replay_${prefix}_output)
+  foreach(what mode command)
+    if(what STREQUAL "mode")
+      set(expect "1 with a different mode")
+    else()
+      set(expect "at tick 1000, 1 ticks differ .bound ${bound}.: FAIL")
+    endif()
+    add_test(NAME ${prefix}_node_replay_compare_catches_${what}
+      COMMAND ${CMAKE_COMMAND} -DSOURCE=${out}
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_${prefix}_${what}.txt -DWHAT=${what}
+        -DTOOL=${tool} -DNAV=${AUV_NAV_LOG} -DTOLERANCE=${tolerance}
+        "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/tamper_node_replay.cmake)
+    set_tests_properties(${prefix}_node_replay_compare_catches_${what} PROPERTIES
+      FIXTURES_REQUIRED node_replay_${prefix}_output)
+  endforeach()
+endfunction()
+
+auv_node_replay_tests(m4 mps2-an386 auv_node_replay_m4 ${host_replay_dir}/auv-node-replay
+  ${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance.txt 1)
 
 # ... and on the Cortex-M3, the node and the core in their fixed-point build (issue 12): the
 # host's fixed build (auv-node-replay-fx) must print exactly the same lines (integer
@@ -100,34 +104,8 @@ if(AUV_FIXED_CORE_M3_IMAGES)
                       auv_core_fx_guidance auv_core_fx_control auv_core_fx_autopilot
                       auv_core_fixed auv_protocol auv_crypto auv_node_fx auv_hal_loopback
     FORBID_SOFT_FLOAT)
-  add_test(NAME m3_node_replay_matches_host
-    COMMAND ${CMAKE_COMMAND}
-      -DQEMU=${AUV_QEMU_SYSTEM_ARM}
-      -DMACHINE=mps2-an385
-      -DIMAGE=$<TARGET_FILE:auv_node_replay_m3>
-      -DNAV=${AUV_NAV_LOG}
-      -DHOST_TOOL=${host_replay_dir}/auv-node-replay-fx
-      -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance_fixed.txt
-      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m3.txt
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_compare.cmake)
-  set_tests_properties(m3_node_replay_matches_host PROPERTIES TIMEOUT 300
-    FIXTURES_SETUP node_replay_m3_output)
-  # ... and its comparison, bound 0, tells another run from the same one.
-  foreach(what mode command)
-    if(what STREQUAL "mode")
-      set(expect "1 with a different mode")
-    else()
-      set(expect "at tick 1000, 1 ticks differ .bound 0.: FAIL")
-    endif()
-    add_test(NAME m3_node_replay_compare_catches_${what}
-      COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m3.txt
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/node_replay_m3_${what}.txt -DWHAT=${what}
-        -DTOOL=${host_replay_dir}/auv-node-replay-fx -DNAV=${AUV_NAV_LOG}
-        -DTOLERANCE=${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance_fixed.txt
-        "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/tamper_node_replay.cmake)
-    set_tests_properties(m3_node_replay_compare_catches_${what} PROPERTIES
-      FIXTURES_REQUIRED node_replay_m3_output)
-  endforeach()
+  auv_node_replay_tests(m3 mps2-an385 auv_node_replay_m3 ${host_replay_dir}/auv-node-replay-fx
+    ${CMAKE_CURRENT_SOURCE_DIR}/node_replay_tolerance_fixed.txt 0)
 endif()
 
 # ---- the image check can fail ------------------------------------------------------------
