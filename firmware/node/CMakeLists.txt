@@ -12,7 +12,8 @@ auv_firmware_target(auv_node_config)
 
 add_library(auv_node STATIC ${node_sources})
 target_include_directories(auv_node PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(auv_node PUBLIC auv_node_config auv_core auv_protocol auv_hal)
+# auv_core_fixed: the integer square root of line lengths (q_math_kernels), in both builds.
+target_link_libraries(auv_node PUBLIC auv_node_config auv_core auv_core_fixed auv_protocol auv_hal)
 auv_firmware_target(auv_node)
 
 # The node compiled a second time in the core's fixed-point build (AUV_CORE_FIXED, from

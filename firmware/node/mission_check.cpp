@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "firmware/core/fixed/q_math_kernels.hpp"
 #include "firmware/core/guidance/corner_rounding.hpp"
 #include "firmware/core/math.hpp"
 #include "firmware/node/mission_window.hpp"
@@ -214,7 +215,8 @@ std::int64_t line_length_mm(const WireSegment& s) {
   const std::int64_t de = (std::int64_t{s.east1_cm} - s.east0_cm) * 10;
   // Contract: the positions were checked (positions_carried: within +-10^8 cm), so each
   // difference is below 2^31 mm and the sum of squares below 2^63 mm^2.
-  return isqrt(static_cast<std::uint64_t>(dn * dn) + static_cast<std::uint64_t>(de * de));
+  return static_cast<std::int64_t>(core::fixed::detail::isqrt_rounded(
+      static_cast<std::uint64_t>(dn * dn) + static_cast<std::uint64_t>(de * de)));
 }
 
 MissionResult to_segment(const WireSegment& in, g::PathSegment& out) {

@@ -67,7 +67,8 @@ inline constexpr std::int64_t kNearReachCm = 1'000'000;  ///< 10 km
 [[nodiscard]] core::Real corner_tangent_m(const core::guidance::Corner& c, core::Real radius_m);
 inline constexpr double kTurnAmbiguityRad = 0.002;
 
-/// A line's horizontal length [mm] (integers: a 1,341 km line is beyond the fixed core's Real).
+/// A line's horizontal length [mm], rounded (integers: a 1,341 km line is beyond the fixed
+/// core's Real).
 [[nodiscard]] std::int64_t line_length_mm(const protocol::mission::WireSegment& s);
 
 /// One wire segment as the core's. kOk, kDegenerate (no length, radius or sweep) or

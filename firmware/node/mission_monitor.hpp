@@ -40,9 +40,13 @@ struct MonitorInputs {
 
 class MissionMonitor {
  public:
-  explicit MissionMonitor(const MonitorLimits& limits = {}) : limits_(limits) {}
+  explicit MissionMonitor(const MonitorLimits& limits = {})
+      : limits_(limits), scaled_(scaled(limits)) {}
 
-  void configure(const MonitorLimits& limits) { limits_ = limits; }
+  void configure(const MonitorLimits& limits) {
+    limits_ = limits;
+    scaled_ = scaled(limits);
+  }
   [[nodiscard]] const MonitorLimits& limits() const { return limits_; }
 
   /// A new run: every timer and window starts again.
@@ -61,7 +65,19 @@ class MissionMonitor {
  private:
   AbortReason check(const MonitorInputs& in);
 
+  /// The limits in the monitors' arithmetic, converted once: times, positions and progress
+  /// LargeReal, attitude, depth and cross-track Real. A limit keeps its sign (at least one
+  /// step of the format from 0): a monitor is off only when its float is 0.
+  struct Scaled {
+    core::LargeReal arm_tracking_after_s, cross_track_time_s, progress_window_s, progress_min_m;
+    core::LargeReal box_north_min_m, box_north_max_m, box_east_min_m, box_east_max_m;
+    core::LargeReal mission_time_s, navigation_lost_time_s;
+    core::Real cross_track_limit_m, max_depth_m, max_roll_rad, max_pitch_rad;
+  };
+  [[nodiscard]] static Scaled scaled(const MonitorLimits& limits);
+
   MonitorLimits limits_;
+  Scaled scaled_;
   AbortReason tripped_ = AbortReason::None;
   bool cross_track_high_ = false;
   core::LargeReal cross_track_high_since_s_ = core::RL(0);

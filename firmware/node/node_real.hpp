@@ -21,25 +21,6 @@
 
 namespace auv::node::inline AUV_CORE_VARIANT {
 
-/// floor(sqrt(x)), digit by digit (integers only, a fixed 32 steps).
-[[nodiscard]] constexpr std::uint32_t isqrt(std::uint64_t x) {
-  std::uint64_t root = 0;
-  std::uint64_t bit = std::uint64_t{1} << 62;
-  while (bit > x) {
-    bit >>= 2;
-  }
-  while (bit != 0) {
-    if (x >= root + bit) {
-      x -= root + bit;
-      root = (root >> 1) + bit;
-    } else {
-      root >>= 1;
-    }
-    bit >>= 2;
-  }
-  return static_cast<std::uint32_t>(root);
-}
-
 #if defined(AUV_CORE_FIXED)
 
 namespace real_detail {
