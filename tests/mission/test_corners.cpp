@@ -1,12 +1,11 @@
 // Corners flown, not overshot (issue 11, part 3): the waypoints-3d scenario (seven
 // waypoints, turns of 5-35 deg with slope changes up to 15 deg, a 0.3 m/s cross current)
 // through the node, both autopilots, measured as the horizontal distance of the truth from
-// the waypoint polyline itself. With the corners rounded (20 m) and the turn-rate preview
-// (2.5 s, eased with 2.0 s) the run's RMS is within the issue's 0.3 m and the 25 and 35 deg
-// corners within their bounds 1.2 R (1 - cos(theta/2)) + 0.1 m (R = 16.2 m at full rudder);
-// the paper's guidance (the leg switched at the waypoint) overshoots them by metres. The other
-// corners' bounds are not all met yet (docs/autopilot.md "Corners" has the numbers); they are
-// printed.
+// the waypoint polyline itself. With the corners rounded (20 m), the turn-rate preview
+// (2.75 s, eased with 0.8 of it) and, for the ANN, the heading lead on short arcs (1.25 s)
+// every corner is within its bound 1.2 R (1 - cos(theta/2)) + 0.1 m (R = 16.2 m at full
+// rudder) and the run's RMS within the issue's 0.3 m; the paper's guidance (the leg switched
+// at the waypoint) overshoots them by metres. docs/autopilot.md "Corners" has the numbers.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -89,7 +88,7 @@ Corners fly(ControllerKind controller, bool rounded) {
   }
   std::printf("\n  %s, %s: RMS %.3f m; corner peaks (bound)",
               controller == ControllerKind::kAdaptive ? "ann" : "pid",
-              rounded ? "corners rounded 20 m, preview 2.5 s" : "the paper's guidance", c.rms_m);
+              rounded ? "corners rounded 20 m, preview 2.75 s" : "the paper's guidance", c.rms_m);
   for (std::size_t k = 0; k < c.peak_m.size(); ++k) {
     std::printf(" %.2f (%.2f)", c.peak_m[k], c.bound_m[k]);
   }
@@ -98,11 +97,9 @@ Corners fly(ControllerKind controller, bool rounded) {
 
 void check_rounded(const Corners& c) {
   CHECK_TRUE(c.result.completed);
-  CHECK(c.rms_m <= 0.3);               // the issue's bound for the whole run
-  CHECK(c.peak_m[1] <= c.bound_m[1]);  // the 25 deg corner
-  CHECK(c.peak_m[2] <= c.bound_m[2]);  // the 35 deg corner
-  for (const double peak : c.peak_m) {
-    CHECK(peak <= 0.8);  // measured 0.07-0.77 m: a regression's margin, not the issue's bound
+  CHECK(c.rms_m <= 0.3);  // the issue's bound for the whole run
+  for (std::size_t k = 0; k < c.peak_m.size(); ++k) {
+    CHECK(c.peak_m[k] <= c.bound_m[k]);  // the issue's bound at each corner
   }
 }
 
@@ -110,11 +107,11 @@ void check_rounded(const Corners& c) {
 
 TEST_GROUP(Corners){};
 
-TEST(Corners, AdaptiveFliesRoundedCornersWithinTheRunsBound) {
+TEST(Corners, AdaptiveFliesEveryCornerWithinItsBound) {
   check_rounded(fly(ControllerKind::kAdaptive, true));
 }
 
-TEST(Corners, BaselineFliesRoundedCornersWithinTheRunsBound) {
+TEST(Corners, BaselineFliesEveryCornerWithinItsBound) {
   check_rounded(fly(ControllerKind::kBaseline, true));
 }
 

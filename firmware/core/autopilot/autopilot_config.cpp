@@ -41,6 +41,15 @@ AutopilotConfig AutopilotConfig::make(ControllerKind controller, GainPreset pres
   // The heading reference takes the path's turn acceleration too (10 s low-pass): on the
   // spiral in the current, cross-track -15 % for both laws (docs/robustness.md, session 7).
   c.guidance.turn_accel_smoothing_s = tuned_guidance ? R(10) : R(0);
+  // On a corner's short arc that asks for nearly the rudder's whole turn rate, the heading
+  // reference aims at the course the path will have up to this much travel ahead
+  // (GuidanceConfig::heading_lead_s), for the ANN: it follows its reference's rate closely
+  // and is left behind where the rudder saturates, then runs out of the turn. The PID
+  // overshoots its reference and needs none (with a lead it cut the corners by 0.2-0.4 m).
+  // Swept on waypoints-3d (docs/autopilot.md "Corners"): every corner within its bound for
+  // 1.5-2.5 s with the scenario's 2.75 s preview in its 0.3 m/s cross current.
+  c.guidance.heading_lead_s =
+      controller == ControllerKind::kAdaptive && preset == GainPreset::kTuned ? R(2) : R(0);
   if (preset == GainPreset::kPaper) {
     c.diving = control::DivingControllerConfig::paper();
     c.steering = control::SteeringControllerConfig::paper();

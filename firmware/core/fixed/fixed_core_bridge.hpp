@@ -19,7 +19,7 @@
 namespace auv::core::boundary {
 
 /// Bytes of a fixed-point Autopilot (checked against its sizeof in fixed_core_bridge.cpp).
-inline constexpr std::size_t kFixedAutopilotBytes = 8144;
+inline constexpr std::size_t kFixedAutopilotBytes = 8168;
 
 struct FixedAutopilotStorage {
   alignas(8) std::byte bytes[kFixedAutopilotBytes];

@@ -43,6 +43,7 @@ GuidanceError validate(const GuidanceConfig& config) {
     return GuidanceError::kBadCornerRadius;
   }
   if (!m::is_finite(config.turn_preview_s) || config.turn_preview_s < R(0) ||
+      !m::is_finite(config.heading_lead_s) || config.heading_lead_s < R(0) ||
       !(config.turn_preview_exit_fraction >= R(0) && config.turn_preview_exit_fraction <= R(1))) {
     return GuidanceError::kBadTurnPreview;
   }
@@ -100,6 +101,13 @@ void Guidance::load_path(std::span<const PathSegment> segments) {
       const PathError added = path_.add(segment);
       AUV_EXPECTS(added == PathError::kOk);  // validated and within capacity: cannot refuse
     }
+  }
+  // Whether the heading lead can be anything but zero here: a helix or a lawnmower's half
+  // circles need not walk the path ahead every tick.
+  short_arcs_ = false;
+  for (const PathSegment& segment : path_.segments()) {
+    short_arcs_ = short_arcs_ || (segment.kind == SegmentKind::kArc &&
+                                  segment_length_m(segment) < R(2) * R(kLeadArcFullM));
   }
 }
 
@@ -265,6 +273,61 @@ Real Guidance::curvature_previewed(const TrackResult& track, Real preview_s,
   return s.arc.direction == TurnDirection::kClockwise ? k : -k;
 }
 
+Real Guidance::heading_lead_rad(const TrackResult& track, Real progress_rate_mps) const {
+  const auto segments = path_.segments();
+  Real ahead_m = config_.heading_lead_s * m::abs(progress_rate_mps);
+  // Before a segment's start (the approach) the window starts at it.
+  Real along_m = m::max(track.query.along_track_m, R(0));
+  Real lead_rad = R(0);
+  for (std::size_t i = track.segment_index; i < segments.size() && ahead_m > R(0); ++i) {
+    const PathSegment& s = segments[i];
+    const Real length_m = segment_length_m(s);
+    const Real used_m = m::clamp(length_m - along_m, R(0), ahead_m);
+    const Real weight = s.kind == SegmentKind::kArc ? short_arc_weight(i, length_m) : R(0);
+    if (weight > R(0) && used_m > R(0)) {
+      const Real turn_rad =
+          used_m / s.arc.radius_m * weight * hard_turn_weight(progress_rate_mps, s.arc.radius_m);
+      lead_rad = lead_rad + (s.arc.direction == TurnDirection::kClockwise ? turn_rad : -turn_rad);
+    }
+    ahead_m = ahead_m - used_m;
+    along_m = R(0);
+  }
+  return lead_rad;
+}
+
+Real Guidance::hard_turn_weight(Real progress_rate_mps, Real radius_m) const {
+  const Real max_rate_rps = config_.heading_reference.max_rate_rps;
+  if (!(max_rate_rps > R(0))) {
+    return R(1);  // no limit known: nothing to weigh the turn against
+  }
+  const Real from = R(kLeadRateFrom);
+  const Real of_limit = m::abs(progress_rate_mps) / radius_m / max_rate_rps;
+  return m::clamp((of_limit - from) / (R(1) - from), R(0), R(1));
+}
+
+Real Guidance::short_arc_weight(std::size_t index, Real length_m) const {
+  const auto segments = path_.segments();
+  const Real full_m = R(kLeadArcFullM);
+  const Real none_m = R(2) * full_m;
+  if (!(length_m < none_m)) {
+    return R(0);  // a helix, a long arc: at once, without looking at the pieces around it
+  }
+  // Summed only until it weighs nothing: a helix's pieces add up to kilometres.
+  Real run_m = length_m;
+  for (std::size_t i = index; i > 0 && run_m < none_m && continues(segments[i - 1], segments[i]);
+       --i) {
+    run_m = run_m + segment_length_m(segments[i - 1]);
+  }
+  for (std::size_t i = index;
+       i + 1 < segments.size() && run_m < none_m && continues(segments[i], segments[i + 1]); ++i) {
+    run_m = run_m + segment_length_m(segments[i + 1]);
+  }
+  if (!(run_m < none_m)) {
+    return R(0);
+  }
+  return m::clamp(R(2) - run_m / full_m, R(0), R(1));
+}
+
 namespace {
 
 /// The turn acceleration counts within this fraction of the look-ahead of the path (0.53 m
@@ -405,8 +468,14 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
   }
   out.heading_rate_ff_rps =
       config_.path_rate_feedforward ? out.path_turn_rate_rps - out.crab_rate_rps : R(0);
+  if (short_arcs_ && config_.heading_lead_s > R(0)) {
+    out.heading_lead_rad = heading_lead_rad(track, out.progress_rate_mps);
+  }
+  const Real target_rad = out.heading_lead_rad == R(0)
+                              ? out.heading_desired_rad
+                              : m::wrap_pi(out.heading_desired_rad + out.heading_lead_rad);
   const ReferenceOutput ref =
-      reference_.update(out.heading_desired_rad, out.heading_rate_ff_rps, dt_s,
+      reference_.update(target_rad, out.heading_rate_ff_rps, dt_s,
                         config_.path_rate_feedforward ? turn_accel_rps2 : R(0));
   out.heading_ref_rad = ref.angle_rad;
   out.heading_rate_ref_rps = ref.rate_rps;

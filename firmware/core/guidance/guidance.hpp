@@ -38,6 +38,20 @@ namespace auv::core::inline AUV_CORE_VARIANT::guidance {
 
 inline constexpr std::size_t kMaxPathSegments = 64;
 
+/// GuidanceConfig::heading_lead_s counts an arc whole up to this length [m], less from there,
+/// linearly, and nothing from twice it: 10 s of travel at 1.8 m/s, about what the vehicle
+/// takes to settle into a turn at full rudder (the yaw rate ~5 s, the sideslip longer). The
+/// corners of waypoints-3d are 1.7-12.2 m of arc at 20 m; the lawnmower's half circles 78 m.
+inline constexpr double kLeadArcFullM = 18.0;
+
+/// GuidanceConfig::heading_lead_s counts an arc's turn from where its turn rate over ground
+/// (ds/dt / R) passes this fraction of the heading reference's rate limit, and whole at the
+/// limit. The lead makes up for the lag of a turn the rudder can barely give (saturated at
+/// its start); a turn it gives easily has none to make up, and led it was cut: in a 0.3 m/s
+/// head current (waypoints-3d, 1.5 m/s over ground on a 20 m arc, 0.075 rad/s) a 1.25 s lead
+/// took the 25 deg corner 0.49 -> 1.23 m inside (docs/autopilot.md "Corners").
+inline constexpr double kLeadRateFrom = 0.8;
+
 /// The guidance law, as a mission chooses it: one type for both builds (autopilot_setup.hpp).
 using GuidanceLaw = ::auv::core::GuidanceLaw;
 
@@ -77,6 +91,16 @@ struct GuidanceConfig {
   /// it straightened out early and left the lawnmower's half circles 0.4 m outside them
   /// (docs/autopilot.md "Corners").
   Real turn_preview_exit_fraction = R(0.8);
+  /// The heading reference's target leads psi_d by the path's course change over this much
+  /// travel ahead [s at the progress rate], counted on short arcs only (a corner's: whole up
+  /// to kLeadArcFullM, none from twice that) whose turn rate nears the reference's limit
+  /// (kLeadRateFrom), 0 = none (the paper's). An arc shorter than the vehicle's turn
+  /// transient ends before the yaw rate and the sideslip have settled; where the rudder
+  /// saturates, the ANN, which follows its reference closely, fell behind it and ran out of
+  /// the turn (docs/autopilot.md "Corners"). On a long arc or a helix the lead would be a
+  /// steady inward bias (0.8 m of cross-track on the paper's helix at 1.25 s): there it is
+  /// zero.
+  Real heading_lead_s = R(0);
   /// The path's turn acceleration, kappa d(ds/dt)/dt (the ground speed along the path changes
   /// in a current as the path turns), fed forward to the heading reference through a
   /// first-order low-pass of this time constant [s] (ds/dt carries the INS's velocity noise),
@@ -98,7 +122,8 @@ enum class GuidanceError : std::uint8_t {
   kBadPositionFilter,   ///< position_filter_rps < 0 or position_filter_reset_m <= 0
   kBadDepthRateSlew,    ///< depth_rate_slew_mps2 or depth_rate_smoothing_s < 0 or not finite
   kBadCornerRadius,     ///< corner_radius_m < 0 or not finite
-  kBadTurnPreview,      ///< turn_preview_s < 0, exit fraction outside [0, 1], or not finite
+  kBadTurnPreview,      ///< turn_preview_s or heading_lead_s < 0, exit fraction outside [0, 1],
+                        ///< or not finite
   kBadTurnAccel,        ///< turn_accel_smoothing_s < 0 or not finite
   kEmptyPath,
   kPathTooLong,       ///< more than kMaxPathSegments
@@ -140,6 +165,7 @@ struct GuidanceOutput {
   Real heading_accel_ref_rps2 = R(0);  ///< d2psi_ref/dt2
   Real path_turn_rate_rps = R(0);      ///< kappa ds/dt, turn rate of the path tangent
   Real heading_rate_ff_rps = R(0);     ///< feedforward given to the model (0 when off)
+  Real heading_lead_rad = R(0);        ///< added to psi_d for the model (heading_lead_s)
 
   Real course_rad = R(0);  ///< chi over ground
   Real ground_speed_mps = R(0);
@@ -224,6 +250,15 @@ class Guidance {
   /// The path's curvature [1/m] preview_s of travel ahead of the closest point.
   [[nodiscard]] Real curvature_previewed(const TrackResult& track, Real preview_s,
                                          Real progress_rate_mps) const;
+  /// The course change of the short arcs within heading_lead_s of travel ahead [rad].
+  [[nodiscard]] Real heading_lead_rad(const TrackResult& track, Real progress_rate_mps) const;
+  /// How much of an arc of radius_m's turn the lead counts at this progress rate, in [0, 1]
+  /// (kLeadRateFrom).
+  [[nodiscard]] Real hard_turn_weight(Real progress_rate_mps, Real radius_m) const;
+  /// How much of arc `index` (length_m long)'s turn the lead counts, in [0, 1], from the
+  /// length of the arc it is a piece of (the pieces that continue one another, as far as the
+  /// path holds them).
+  [[nodiscard]] Real short_arc_weight(std::size_t index, Real length_m) const;
 
   GuidanceConfig config_{};
   Path<kMaxPathSegments> path_{};
@@ -246,6 +281,7 @@ class Guidance {
   bool turn_accel_started_ = false;
   HeadingReferenceModel reference_{};
   bool reference_started_ = false;
+  bool short_arcs_ = false;  ///< the path holds an arc the heading lead may count
   GuidanceOutput last_{};
 };
 
