@@ -7,6 +7,7 @@
 // comes in pieces that continue one another.
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "firmware/core/guidance/guidance.hpp"
@@ -15,6 +16,7 @@
 #include <CppUTest/TestHarness.h>
 
 using auv::core::R;
+using auv::core::Real;
 using namespace auv::core::guidance;
 
 namespace {
@@ -86,6 +88,28 @@ double lead_at(const std::vector<PathSegment>& path, double north_m, double lead
   return double(g.update(heading_north_at(north_m), R(0.1)).heading_lead_rad);
 }
 
+/// Flies `g` along line_then_arcs' path, on it at kSpeedMps a tick of 0.1 s, from 5 m
+/// before the arcs until the bearing from their centre passes bearing_deg: the last output.
+GuidanceOutput fly_to_bearing(Guidance& g, double bearing_deg) {
+  GuidanceOutput out;
+  for (double north = 95.0; north < 100.0; north += 0.18) {
+    out = g.update(heading_north_at(north), R(0.1));
+  }
+  for (double b = -90.0; b < bearing_deg; b += 0.18 / 20.0 * 180.0 / kPi) {
+    const double bearing = b * kPi / 180.0;
+    const double course = bearing + kPi / 2.0;
+    GuidanceInputs in;
+    in.position =
+        NedPoint{R(100.0 + 20.0 * std::cos(bearing)), R(20.0 + 20.0 * std::sin(bearing)), R(10)};
+    in.heading_rad = R(course);
+    in.surge_mps = R(kSpeedMps);
+    in.ground_north_mps = R(kSpeedMps * std::cos(course));
+    in.ground_east_mps = R(kSpeedMps * std::sin(course));
+    out = g.update(in, R(0.1));
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST_GROUP(HeadingLead){};
@@ -137,6 +161,83 @@ TEST(HeadingLead, AnArcInPiecesWeighsAsTheWholeArc) {
   DOUBLES_EQUAL(turn_rad * (2.0 - 2.0 * 20.0 * 50.0 * kPi / 180.0 / kLeadArcFullM),
                 lead_at(line_then_arcs({50.0, 50.0}), 99.0), 1e-4);
   DOUBLES_EQUAL(0.0, lead_at(line_then_arcs({50.0, 50.0, 50.0}), 99.0), 1e-6);
+}
+
+TEST(HeadingLead, ThePiecesBehindCountToo) {
+  // Pieces of 50, 50 and 20 deg: 41.9 m, nothing. On the second piece, what lies ahead of
+  // the vehicle alone (24.4 m) would weigh 0.64: a lead of 0.058 rad.
+  const std::vector<PathSegment> path = line_then_arcs({50.0, 50.0, 20.0});
+  GuidanceConfig config;
+  config.heading_lead_s = R(1);
+  Guidance g;
+  CHECK(g.configure(config) == GuidanceError::kOk);
+  CHECK(g.set_path(path) == GuidanceError::kOk);
+  const GuidanceOutput out = fly_to_bearing(g, -20.0);
+  LONGS_EQUAL(2, out.segment_index);
+  DOUBLES_EQUAL(0.0, double(out.heading_lead_rad), 1e-6);
+}
+
+TEST(HeadingLead, APathContinuedOnAnArcKeepsThePiecesItDropped) {
+  // The same flight; then the path continues from the piece being flown (as the node's
+  // window moves on): the pieces it drops still make the arc long.
+  std::vector<PathSegment> path = line_then_arcs({50.0, 50.0, 20.0});
+  GuidanceConfig config;
+  config.heading_lead_s = R(1);
+  Guidance g;
+  CHECK(g.configure(config) == GuidanceError::kOk);
+  CHECK(g.set_path(path) == GuidanceError::kOk);
+  (void)fly_to_bearing(g, -20.0);
+  Real dropped_m = R(0);
+  CHECK(g.continue_path(std::span<const PathSegment>(path).subspan(2), dropped_m) ==
+        GuidanceError::kOk);
+  const GuidanceOutput out = fly_to_bearing(g, -19.0);
+  LONGS_EQUAL(0, out.segment_index);
+  DOUBLES_EQUAL(0.0, double(out.heading_lead_rad), 1e-6);
+  // A new path starts afresh: the same pieces alone are short enough to count (24.4 m).
+  CHECK(g.set_path(std::span<const PathSegment>(path).subspan(2)) == GuidanceError::kOk);
+  GuidanceInputs in;
+  const double bearing = -39.0 * kPi / 180.0;
+  in.position =
+      NedPoint{R(100.0 + 20.0 * std::cos(bearing)), R(20.0 + 20.0 * std::sin(bearing)), R(10)};
+  in.heading_rad = R(bearing + kPi / 2.0);
+  in.surge_mps = R(kSpeedMps);
+  in.ground_north_mps = R(kSpeedMps * std::cos(bearing + kPi / 2.0));
+  in.ground_east_mps = R(kSpeedMps * std::sin(bearing + kPi / 2.0));
+  DOUBLES_EQUAL(1.8 / 20.0 * (2.0 - 20.0 * 70.0 * kPi / 180.0 / kLeadArcFullM),
+                double(g.update(in, R(0.1)).heading_lead_rad), 2e-3);
+}
+
+TEST(HeadingLead, TheGapBeforeThePathsFirstArcIsTakenOffTheWindow) {
+  // The path starts with the 40 deg arc at (100, 0): from 1 m before it, 0.8 m of the 1.8 m
+  // ahead lie on it (0.796 m: off the circle the progress rate is R / rho of the speed);
+  // from 50 m before it, none.
+  std::vector<PathSegment> path = line_then_arcs({40.0});
+  path.erase(path.begin());
+  DOUBLES_EQUAL(0.8 / 20.0, lead_at(path, 99.0), 5e-4);
+  DOUBLES_EQUAL(0.0, lead_at(path, 50.0), 1e-6);
+}
+
+TEST(HeadingLead, NotWithAlosWhoseProgressRateIsThroughTheWater) {
+  GuidanceConfig config;
+  config.heading_lead_s = R(1);
+  use_law(config, GuidanceLaw::kAlos);
+  Guidance g;
+  CHECK(g.configure(config) == GuidanceError::kOk);
+  CHECK(g.set_path(line_then_arcs({40.0})) == GuidanceError::kOk);
+  DOUBLES_EQUAL(0.0, double(g.update(heading_north_at(99.0), R(0.1)).heading_lead_rad), 0.0);
+}
+
+TEST(HeadingLead, AtMostAQuarterTurn) {
+  // A 300 deg arc of 1 m (5.2 m: short) with a 10 s lead: 5.2 rad of turn ahead, pi/2 led.
+  ArcSpec spec;
+  spec.centre_north_m = R(100);
+  spec.centre_east_m = R(1);
+  spec.radius_m = R(1);
+  spec.start_bearing_rad = R(-kPi / 2.0);
+  spec.sweep_rad = R(300.0 * kPi / 180.0);
+  spec.depth_m = R(10);
+  const std::vector<PathSegment> path{line(0, 0, 100, 0), make_arc(spec).segment};
+  DOUBLES_EQUAL(kPi / 2.0, lead_at(path, 99.9, 10.0), 1e-5);
 }
 
 TEST(HeadingLead, OnlyATurnNearTheRateLimitIsLed) {

@@ -2,7 +2,7 @@
 // waypoints, turns of 5-35 deg with slope changes up to 15 deg, a 0.3 m/s cross current)
 // through the node, both autopilots, measured as the horizontal distance of the truth from
 // the waypoint polyline itself. With the corners rounded (20 m), the turn-rate preview
-// (2.75 s, eased with 0.8 of it) and, for the ANN, the heading lead on short arcs (1.25 s)
+// (2.75 s, eased with 0.8 of it) and, for the ANN, the heading lead on hard corners (2 s)
 // every corner is within its bound 1.2 R (1 - cos(theta/2)) + 0.1 m (R = 16.2 m at full
 // rudder) and the run's RMS within the 0.3 m; the paper's guidance (the leg switched
 // at the waypoint) overshoots them by metres. docs/autopilot.md "Corners" has the numbers.

@@ -116,6 +116,7 @@ GuidanceError Guidance::set_path(std::span<const PathSegment> segments) {
     return error;
   }
   load_path(segments);
+  arc_run_before_m_ = R(0);
   tracker_.reset();
   los_.reset();
   alos_.reset();
@@ -147,7 +148,9 @@ GuidanceError Guidance::continue_path(std::span<const PathSegment> segments,
       m::abs(segment_length_m(flown) - segment_length_m(first)) > tolerance_m) {
     return GuidanceError::kNotAContinuation;
   }
+  const Real run_before_m = arc_run_before(tracker_.segment_index());
   load_path(segments);
+  arc_run_before_m_ = run_before_m;
   dropped_progress_m = tracker_.rebase();
   // An output held for an invalid input is in the new path's terms too.
   last_.segment_index = 0;
@@ -275,9 +278,11 @@ Real Guidance::curvature_previewed(const TrackResult& track, Real preview_s,
 
 Real Guidance::heading_lead_rad(const TrackResult& track, Real progress_rate_mps) const {
   const auto segments = path_.segments();
-  Real ahead_m = config_.heading_lead_s * m::abs(progress_rate_mps);
-  // Before a segment's start (the approach) the window starts at it.
-  Real along_m = m::max(track.query.along_track_m, R(0));
+  // Before a segment's start (the approach) the window starts at the vehicle, the gap to
+  // the segment taken off it.
+  const Real along_track_m = track.query.along_track_m;
+  Real ahead_m = config_.heading_lead_s * m::abs(progress_rate_mps) + m::min(along_track_m, R(0));
+  Real along_m = m::max(along_track_m, R(0));
   Real lead_rad = R(0);
   for (std::size_t i = track.segment_index; i < segments.size() && ahead_m > R(0); ++i) {
     const PathSegment& s = segments[i];
@@ -292,7 +297,9 @@ Real Guidance::heading_lead_rad(const TrackResult& track, Real progress_rate_mps
     ahead_m = ahead_m - used_m;
     along_m = R(0);
   }
-  return lead_rad;
+  // Arcs of a few metres' radius (valid, if no vehicle flies them) must not turn the target
+  // past the side the path turns to.
+  return m::clamp(lead_rad, -m::kPi / R(2), m::kPi / R(2));
 }
 
 Real Guidance::hard_turn_weight(Real progress_rate_mps, Real radius_m) const {
@@ -301,8 +308,26 @@ Real Guidance::hard_turn_weight(Real progress_rate_mps, Real radius_m) const {
     return R(1);  // no limit known: nothing to weigh the turn against
   }
   const Real from = R(kLeadRateFrom);
-  const Real of_limit = m::abs(progress_rate_mps) / radius_m / max_rate_rps;
+  const Real of_limit = m::abs(progress_rate_mps) / (radius_m * max_rate_rps);
   return m::clamp((of_limit - from) / (R(1) - from), R(0), R(1));
+}
+
+Real Guidance::arc_run_before(std::size_t index) const {
+  const auto segments = path_.segments();
+  if (index >= segments.size() || segments[index].kind != SegmentKind::kArc) {
+    return R(0);
+  }
+  const Real none_m = R(2) * R(kLeadArcFullM);
+  Real run_m = R(0);
+  std::size_t first = index;
+  while (first > 0 && run_m < none_m && continues(segments[first - 1], segments[first])) {
+    run_m = run_m + segment_length_m(segments[first - 1]);
+    --first;
+  }
+  if (first == 0) {
+    run_m = run_m + arc_run_before_m_;
+  }
+  return m::min(run_m, none_m);  // enough to weigh nothing; Q15.16 stays in range
 }
 
 Real Guidance::short_arc_weight(std::size_t index, Real length_m) const {
@@ -314,9 +339,13 @@ Real Guidance::short_arc_weight(std::size_t index, Real length_m) const {
   }
   // Summed only until it weighs nothing: a helix's pieces add up to kilometres.
   Real run_m = length_m;
-  for (std::size_t i = index; i > 0 && run_m < none_m && continues(segments[i - 1], segments[i]);
-       --i) {
-    run_m = run_m + segment_length_m(segments[i - 1]);
+  std::size_t first = index;
+  while (first > 0 && run_m < none_m && continues(segments[first - 1], segments[first])) {
+    run_m = run_m + segment_length_m(segments[first - 1]);
+    --first;
+  }
+  if (first == 0) {
+    run_m = run_m + arc_run_before_m_;  // the pieces continue_path dropped
   }
   for (std::size_t i = index;
        i + 1 < segments.size() && run_m < none_m && continues(segments[i], segments[i + 1]); ++i) {
@@ -468,7 +497,7 @@ GuidanceOutput Guidance::update(const GuidanceInputs& inputs, Real dt_s) {
   }
   out.heading_rate_ff_rps =
       config_.path_rate_feedforward ? out.path_turn_rate_rps - out.crab_rate_rps : R(0);
-  if (short_arcs_ && config_.heading_lead_s > R(0)) {
+  if (short_arcs_ && config_.heading_lead_s > R(0) && !config_.adaptive_los) {
     out.heading_lead_rad = heading_lead_rad(track, out.progress_rate_mps);
   }
   const Real target_rad = out.heading_lead_rad == R(0)

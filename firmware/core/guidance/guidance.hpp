@@ -98,8 +98,9 @@ struct GuidanceConfig {
   /// transient ends before the yaw rate and the sideslip have settled; where the rudder
   /// saturates, the ANN, which follows its reference closely, fell behind it and ran out of
   /// the turn (docs/autopilot.md "Corners"). On a long arc or a helix the lead would be a
-  /// steady inward bias (0.8 m of cross-track on the paper's helix at 1.25 s): there it is
-  /// zero.
+  /// steady inward bias (0.83 m RMS of cross-track on the paper's helix at 1.25 s): there it
+  /// is zero. Not with ALOS, whose ds/dt is through the water: the turn rate over ground that
+  /// weighs the lead is not known there. At most pi/2 either way.
   Real heading_lead_s = R(0);
   /// The path's turn acceleration, kappa d(ds/dt)/dt (the ground speed along the path changes
   /// in a current as the path turns), fed forward to the heading reference through a
@@ -252,6 +253,9 @@ class Guidance {
                                          Real progress_rate_mps) const;
   /// The course change of the short arcs within heading_lead_s of travel ahead [rad].
   [[nodiscard]] Real heading_lead_rad(const TrackResult& track, Real progress_rate_mps) const;
+  /// The length of the arc pieces before segment `index` that it continues (with those
+  /// continue_path dropped before), at most 2 kLeadArcFullM; 0 for a line.
+  [[nodiscard]] Real arc_run_before(std::size_t index) const;
   /// How much of an arc of radius_m's turn the lead counts at this progress rate, in [0, 1]
   /// (kLeadRateFrom).
   [[nodiscard]] Real hard_turn_weight(Real progress_rate_mps, Real radius_m) const;
@@ -282,6 +286,9 @@ class Guidance {
   HeadingReferenceModel reference_{};
   bool reference_started_ = false;
   bool short_arcs_ = false;  ///< the path holds an arc the heading lead may count
+  /// The length of the arc pieces that went on into the path's first segment and that
+  /// continue_path dropped (as far as kLeadArcFullM needs to know), for short_arc_weight.
+  Real arc_run_before_m_ = R(0);
   GuidanceOutput last_{};
 };
 
