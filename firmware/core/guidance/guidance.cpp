@@ -325,7 +325,7 @@ Real Guidance::arc_run_before(std::size_t index) const {
     --first;
   }
   if (first == 0) {
-    run_m = run_m + arc_run_before_m_;
+    run_m = run_m + arc_run_before_m_;  // the pieces continue_path dropped
   }
   return m::min(run_m, none_m);  // enough to weigh nothing; Q15.16 stays in range
 }
@@ -338,15 +338,7 @@ Real Guidance::short_arc_weight(std::size_t index, Real length_m) const {
     return R(0);  // a helix, a long arc: at once, without looking at the pieces around it
   }
   // Summed only until it weighs nothing: a helix's pieces add up to kilometres.
-  Real run_m = length_m;
-  std::size_t first = index;
-  while (first > 0 && run_m < none_m && continues(segments[first - 1], segments[first])) {
-    run_m = run_m + segment_length_m(segments[first - 1]);
-    --first;
-  }
-  if (first == 0) {
-    run_m = run_m + arc_run_before_m_;  // the pieces continue_path dropped
-  }
+  Real run_m = length_m + arc_run_before(index);
   for (std::size_t i = index;
        i + 1 < segments.size() && run_m < none_m && continues(segments[i], segments[i + 1]); ++i) {
     run_m = run_m + segment_length_m(segments[i + 1]);
