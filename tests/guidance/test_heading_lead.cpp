@@ -88,6 +88,20 @@ double lead_at(const std::vector<PathSegment>& path, double north_m, double lead
   return double(g.update(heading_north_at(north_m), R(0.1)).heading_lead_rad);
 }
 
+/// On line_then_arcs' arcs at `bearing_deg` from their centre, moving along them.
+GuidanceInputs on_the_arcs_at(double bearing_deg) {
+  const double bearing = bearing_deg * kPi / 180.0;
+  const double course = bearing + kPi / 2.0;
+  GuidanceInputs in;
+  in.position =
+      NedPoint{R(100.0 + 20.0 * std::cos(bearing)), R(20.0 + 20.0 * std::sin(bearing)), R(10)};
+  in.heading_rad = R(course);
+  in.surge_mps = R(kSpeedMps);
+  in.ground_north_mps = R(kSpeedMps * std::cos(course));
+  in.ground_east_mps = R(kSpeedMps * std::sin(course));
+  return in;
+}
+
 /// Flies `g` along line_then_arcs' path, on it at kSpeedMps a tick of 0.1 s, from 5 m
 /// before the arcs until the bearing from their centre passes bearing_deg: the last output.
 GuidanceOutput fly_to_bearing(Guidance& g, double bearing_deg) {
@@ -96,16 +110,7 @@ GuidanceOutput fly_to_bearing(Guidance& g, double bearing_deg) {
     out = g.update(heading_north_at(north), R(0.1));
   }
   for (double b = -90.0; b < bearing_deg; b += 0.18 / 20.0 * 180.0 / kPi) {
-    const double bearing = b * kPi / 180.0;
-    const double course = bearing + kPi / 2.0;
-    GuidanceInputs in;
-    in.position =
-        NedPoint{R(100.0 + 20.0 * std::cos(bearing)), R(20.0 + 20.0 * std::sin(bearing)), R(10)};
-    in.heading_rad = R(course);
-    in.surge_mps = R(kSpeedMps);
-    in.ground_north_mps = R(kSpeedMps * std::cos(course));
-    in.ground_east_mps = R(kSpeedMps * std::sin(course));
-    out = g.update(in, R(0.1));
+    out = g.update(on_the_arcs_at(b), R(0.1));
   }
   return out;
 }
@@ -195,16 +200,8 @@ TEST(HeadingLead, APathContinuedOnAnArcKeepsThePiecesItDropped) {
   DOUBLES_EQUAL(0.0, double(out.heading_lead_rad), 1e-6);
   // A new path starts afresh: the same pieces alone are short enough to count (24.4 m).
   CHECK(g.set_path(std::span<const PathSegment>(path).subspan(2)) == GuidanceError::kOk);
-  GuidanceInputs in;
-  const double bearing = -39.0 * kPi / 180.0;
-  in.position =
-      NedPoint{R(100.0 + 20.0 * std::cos(bearing)), R(20.0 + 20.0 * std::sin(bearing)), R(10)};
-  in.heading_rad = R(bearing + kPi / 2.0);
-  in.surge_mps = R(kSpeedMps);
-  in.ground_north_mps = R(kSpeedMps * std::cos(bearing + kPi / 2.0));
-  in.ground_east_mps = R(kSpeedMps * std::sin(bearing + kPi / 2.0));
   DOUBLES_EQUAL(1.8 / 20.0 * (2.0 - 20.0 * 70.0 * kPi / 180.0 / kLeadArcFullM),
-                double(g.update(in, R(0.1)).heading_lead_rad), 2e-3);
+                double(g.update(on_the_arcs_at(-39.0), R(0.1)).heading_lead_rad), 2e-3);
 }
 
 TEST(HeadingLead, TheGapBeforeThePathsFirstArcIsTakenOffTheWindow) {

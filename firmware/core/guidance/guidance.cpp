@@ -11,6 +11,10 @@ namespace m = auv::core::math;
 
 namespace {
 
+/// The heading lead's arcs: whole up to kLeadArcFullM, nothing from twice it.
+constexpr Real kLeadArcFull = R(kLeadArcFullM);
+constexpr Real kLeadArcNone = R(2 * kLeadArcFullM);
+
 bool finite(const GuidanceInputs& in) {
   return m::all_finite({in.position.north_m, in.position.east_m, in.position.down_m, in.heading_rad,
                         in.yaw_rate_rps, in.ground_north_mps, in.ground_east_mps, in.surge_mps,
@@ -106,8 +110,8 @@ void Guidance::load_path(std::span<const PathSegment> segments) {
   // circles need not walk the path ahead every tick.
   short_arcs_ = false;
   for (const PathSegment& segment : path_.segments()) {
-    short_arcs_ = short_arcs_ || (segment.kind == SegmentKind::kArc &&
-                                  segment_length_m(segment) < R(2) * R(kLeadArcFullM));
+    short_arcs_ = short_arcs_ ||
+                  (segment.kind == SegmentKind::kArc && segment_length_m(segment) < kLeadArcNone);
   }
 }
 
@@ -317,36 +321,34 @@ Real Guidance::arc_run_before(std::size_t index) const {
   if (index >= segments.size() || segments[index].kind != SegmentKind::kArc) {
     return R(0);
   }
-  const Real none_m = R(2) * R(kLeadArcFullM);
   Real run_m = R(0);
   std::size_t first = index;
-  while (first > 0 && run_m < none_m && continues(segments[first - 1], segments[first])) {
+  while (first > 0 && run_m < kLeadArcNone && continues(segments[first - 1], segments[first])) {
     run_m = run_m + segment_length_m(segments[first - 1]);
     --first;
   }
   if (first == 0) {
     run_m = run_m + arc_run_before_m_;  // the pieces continue_path dropped
   }
-  return m::min(run_m, none_m);  // enough to weigh nothing; Q15.16 stays in range
+  return m::min(run_m, kLeadArcNone);  // enough to weigh nothing; Q15.16 stays in range
 }
 
 Real Guidance::short_arc_weight(std::size_t index, Real length_m) const {
   const auto segments = path_.segments();
-  const Real full_m = R(kLeadArcFullM);
-  const Real none_m = R(2) * full_m;
-  if (!(length_m < none_m)) {
+  if (!(length_m < kLeadArcNone)) {
     return R(0);  // a helix, a long arc: at once, without looking at the pieces around it
   }
   // Summed only until it weighs nothing: a helix's pieces add up to kilometres.
   Real run_m = length_m + arc_run_before(index);
   for (std::size_t i = index;
-       i + 1 < segments.size() && run_m < none_m && continues(segments[i], segments[i + 1]); ++i) {
+       i + 1 < segments.size() && run_m < kLeadArcNone && continues(segments[i], segments[i + 1]);
+       ++i) {
     run_m = run_m + segment_length_m(segments[i + 1]);
   }
-  if (!(run_m < none_m)) {
+  if (!(run_m < kLeadArcNone)) {
     return R(0);
   }
-  return m::clamp(R(2) - run_m / full_m, R(0), R(1));
+  return m::clamp(R(2) - run_m / kLeadArcFull, R(0), R(1));
 }
 
 namespace {
